@@ -75,11 +75,11 @@ RSFD_API const char *rsfd_sfd_errmsg(const rsfd_sfd *s);
 RSFD_API int rsfd_sfd_force(const rsfd_sfd *s, double x, double y, double vx,
                             double vy, double f[2]);
 
-/* The integrals I[0..2] = I1, I2, I3 over [theta1, theta1 + pi] (pi-film) or
+/* The integrals integrals[0..2] = I1, I2, I3 over [theta1, theta1 + pi] (pi-film) or
  * [theta1, theta1 + 2 pi] (full film) at the eccentricity ratio eps in
  * [0, 1), by the handle's method. */
 RSFD_API int rsfd_sfd_integrals(const rsfd_sfd *s, double eps, double theta1,
-                                double I[3]);
+                                double integrals[3]);
 
 /* Linearised coefficients for a circular centred orbit of eccentricity ratio
  * eps in [0, 1) and whirl speed whirl (rad/s) — the quantities rotordynamics

@@ -5,7 +5,9 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "kernels.h"
 #include "mathconst.h"
+#include "param_access.h"
 #include "param_table.h"
 #include "rotorsfd/status.h"
 
@@ -18,6 +20,12 @@ struct rsfd_coupling {
   double *kl;          /* per-tooth stiffness KLi, z entries */
   double *cos0, *sin0; /* tooth angles 2 pi i / z at shaft angle 0 */
   double sum_kl;       /* sum KLi, for phi (eq. 6) and the mean */
+  /* Moments of the teeth in the frame turning with the shaft, where their
+   * angles a_i are constant: S = sum KLi (cos^2, cos sin, sin^2)(a_i) and
+   * b = sum KLi (cos, sin)(a_i). Eqs. 10-12 summed over the teeth are then
+   * exactly F_rot = phi Li b + S (u, w), (u, w) the misalignment turned back
+   * by the shaft angle: O(1) per call instead of O(z). */
+  double s_cc, s_cs, s_ss, b_c, b_s;
   char msg[RSFD_ERRMSG_LEN];
 };
 
@@ -31,10 +39,36 @@ static const rsfd_param_spec SPEC[NPARAM] = {
     {RSFD_COUPLING_TOOTH_STIFFNESS, "RSFD_COUPLING_TOOTH_STIFFNESS", "tooth stiffness KLi (N/m)", DBL_MIN, DBL_MAX, 0},
 };
 
+const rsfd_param_spec *rsfd_coupling_param_specs(size_t *n) {
+  *n = NPARAM;
+  return SPEC;
+}
+
+/* Re-sum the tooth moments (rather than update them, so that no rounding
+ * drift accumulates). */
+static void update_moments(rsfd_coupling *c) {
+  double sum = 0, scc = 0, scs = 0, sss = 0, bc = 0, bs = 0;
+  for (int i = 0; i < c->z; ++i) {
+    const double k = c->kl[i], co = c->cos0[i], si = c->sin0[i];
+    sum += k;
+    scc += k * co * co;
+    scs += k * co * si;
+    sss += k * si * si;
+    bc += k * co;
+    bs += k * si;
+  }
+  c->sum_kl = sum;
+  c->s_cc = scc;
+  c->s_cs = scs;
+  c->s_ss = sss;
+  c->b_c = bc;
+  c->b_s = bs;
+}
+
 /* Give every tooth the stiffness k (the tables already hold c->z teeth). */
 static void uniform_teeth(rsfd_coupling *c, double k) {
   for (int i = 0; i < c->z; ++i) c->kl[i] = k;
-  c->sum_kl = k * c->z;
+  update_moments(c);
   c->v[RSFD_COUPLING_TOOTH_STIFFNESS] = k;
 }
 
@@ -155,10 +189,7 @@ int rsfd_coupling_set_tooth_stiffness(rsfd_coupling *c, int tooth, double k) {
                             "rsfd_coupling_set_tooth_stiffness", c->msg);
   if (rc != RSFD_OK) return rc;
   c->kl[tooth] = k;
-  /* re-sum rather than update, so that no rounding drift accumulates */
-  double sum = 0;
-  for (int i = 0; i < c->z; ++i) sum += c->kl[i];
-  c->sum_kl = sum;
+  update_moments(c);
   return RSFD_OK;
 }
 
@@ -176,23 +207,24 @@ double rsfd_coupling_deflection_angle(const rsfd_coupling *c) {
   return c->v[RSFD_COUPLING_TORQUE] / (li * (r + li) * c->sum_kl);
 }
 
+void rsfd_coupling_eval(const rsfd_coupling *c, double x, double y, double cr, double sr,
+                        double f[2]) {
+  const double mx = x + c->v[RSFD_COUPLING_OFFSET_X];
+  const double my = y + c->v[RSFD_COUPLING_OFFSET_Y];
+  const double torque_defl = rsfd_coupling_deflection_angle(c) * c->v[RSFD_COUPLING_ARM];
+  /* the misalignment in the shaft frame; there tooth i's line of action is
+   * (cos a_i, sin a_i) and its force (phi Li + u cos a_i + w sin a_i) KLi (eq. 10) */
+  const double u = mx * cr + my * sr, w = my * cr - mx * sr;
+  const double fu = torque_defl * c->b_c + c->s_cc * u + c->s_cs * w; /* eqs. 11-12 */
+  const double fw = torque_defl * c->b_s + c->s_cs * u + c->s_ss * w;
+  f[0] = -(cr * fu - sr * fw); /* back to the fixed frame; hub A receives -F */
+  f[1] = -(sr * fu + cr * fw);
+}
+
 int rsfd_coupling_force(const rsfd_coupling *c, double x, double y, double shaft_angle,
                         double f[2]) {
   if (!c || !f) return RSFD_EINVAL;
   if (!isfinite(x) || !isfinite(y) || !isfinite(shaft_angle)) return RSFD_ENONFINITE;
-  const double mx = x + c->v[RSFD_COUPLING_OFFSET_X];
-  const double my = y + c->v[RSFD_COUPLING_OFFSET_Y];
-  const double torque_defl = rsfd_coupling_deflection_angle(c) * c->v[RSFD_COUPLING_ARM];
-  const double cr = cos(shaft_angle), sr = sin(shaft_angle);
-  double fx = 0, fy = 0;
-  for (int i = 0; i < c->z; ++i) {
-    const double ct = c->cos0[i] * cr - c->sin0[i] * sr;
-    const double st = c->sin0[i] * cr + c->cos0[i] * sr;
-    const double fl = (torque_defl + mx * ct + my * st) * c->kl[i]; /* eq. 10 */
-    fx += fl * ct; /* eq. 11 */
-    fy += fl * st; /* eq. 12 */
-  }
-  f[0] = -fx; /* hub A receives -F */
-  f[1] = -fy;
+  rsfd_coupling_eval(c, x, y, cos(shaft_angle), sin(shaft_angle), f);
   return RSFD_OK;
 }

@@ -5,6 +5,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "kernels.h"
+#include "param_access.h"
 #include "param_table.h"
 #include "rotorsfd/status.h"
 
@@ -21,6 +23,11 @@ static const rsfd_param_spec SPEC[NPARAM] = {
     {RSFD_MISALIGN2X_ANGULAR, "RSFD_MISALIGN2X_ANGULAR", "angular misalignment da (rad)", 0, 1.5707963267948, 0},
     {RSFD_MISALIGN2X_LENGTH, "RSFD_MISALIGN2X_LENGTH", "sleeve length dL (m)", 0, DBL_MAX, 0},
 };
+
+const rsfd_param_spec *rsfd_misalign2x_param_specs(size_t *n) {
+  *n = NPARAM;
+  return SPEC;
+}
 
 int rsfd_misalign2x_create(rsfd_misalign2x **out) {
   if (!out) return RSFD_EINVAL;
@@ -64,12 +71,17 @@ double rsfd_misalign2x_radius(const rsfd_misalign2x *m) {
          0.5 * m->v[RSFD_MISALIGN2X_LENGTH] * tan(0.5 * m->v[RSFD_MISALIGN2X_ANGULAR]);
 }
 
+void rsfd_misalign2x_eval(const rsfd_misalign2x *m, double c2, double s2, double omega,
+                          double f[2]) {
+  const double a = -2.0 * m->v[RSFD_MISALIGN2X_MASS] * rsfd_misalign2x_radius(m) * omega * omega;
+  f[0] = a * s2;
+  f[1] = a * c2;
+}
+
 int rsfd_misalign2x_force(const rsfd_misalign2x *m, double shaft_angle, double omega,
                           double f[2]) {
   if (!m || !f) return RSFD_EINVAL;
   if (!isfinite(shaft_angle) || !isfinite(omega)) return RSFD_ENONFINITE;
-  const double a = -2.0 * m->v[RSFD_MISALIGN2X_MASS] * rsfd_misalign2x_radius(m) * omega * omega;
-  f[0] = a * sin(2.0 * shaft_angle);
-  f[1] = a * cos(2.0 * shaft_angle);
+  rsfd_misalign2x_eval(m, cos(2.0 * shaft_angle), sin(2.0 * shaft_angle), omega, f);
   return RSFD_OK;
 }

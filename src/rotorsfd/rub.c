@@ -5,6 +5,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "kernels.h"
+#include "param_access.h"
 #include "param_table.h"
 #include "rotorsfd/status.h"
 
@@ -20,6 +22,11 @@ static const rsfd_param_spec SPEC[NPARAM] = {
     {RSFD_RUB_GAP, "RSFD_RUB_GAP", "rotor-stator gap delta (m)", DBL_MIN, DBL_MAX, 0},
     {RSFD_RUB_FRICTION, "RSFD_RUB_FRICTION", "friction coefficient f", 0, DBL_MAX, 0},
 };
+
+const rsfd_param_spec *rsfd_rub_param_specs(size_t *n) {
+  *n = NPARAM;
+  return SPEC;
+}
 
 int rsfd_rub_create(rsfd_rub **out) {
   if (!out) return RSFD_EINVAL;
@@ -56,17 +63,23 @@ int rsfd_rub_param_bounds(rsfd_rub_param p, double *lo, double *hi) {
 
 const char *rsfd_rub_errmsg(const rsfd_rub *r) { return r ? r->msg : ""; }
 
-int rsfd_rub_force(const rsfd_rub *r, double x, double y, double f[2]) {
-  if (!r || !f) return RSFD_EINVAL;
-  if (!isfinite(x) || !isfinite(y)) return RSFD_ENONFINITE;
-  const double e = hypot(x, y), delta = r->v[RSFD_RUB_GAP];
-  if (e < delta) { /* no contact (eq. 3) */
+void rsfd_rub_eval(const rsfd_rub *r, double x, double y, double f[2]) {
+  const double e2 = x * x + y * y;
+  const double e = e2 < 1e300 && e2 > 1e-300 ? sqrt(e2) : hypot(x, y);
+  const double delta = r->v[RSFD_RUB_GAP];
+  if (!(e >= delta) || e == 0) { /* no contact (eq. 3) */
     f[0] = f[1] = 0.0;
-    return RSFD_OK;
+    return;
   }
   const double fr = r->v[RSFD_RUB_FRICTION];
   const double g = r->v[RSFD_RUB_STIFFNESS] * (e - delta) / e; /* FN / e */
   f[0] = -g * (x - fr * y); /* eq. 4 */
   f[1] = -g * (fr * x + y);
+}
+
+int rsfd_rub_force(const rsfd_rub *r, double x, double y, double f[2]) {
+  if (!r || !f) return RSFD_EINVAL;
+  if (!isfinite(x) || !isfinite(y)) return RSFD_ENONFINITE;
+  rsfd_rub_eval(r, x, y, f);
   return RSFD_OK;
 }

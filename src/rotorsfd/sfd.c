@@ -6,7 +6,9 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "kernels.h"
 #include "mathconst.h"
+#include "param_access.h"
 #include "param_table.h"
 #include "rotorsfd/status.h"
 
@@ -32,6 +34,11 @@ static const rsfd_param_spec SPEC[NPARAM] = {
     {RSFD_SFD_QUAD_SPLIT, "RSFD_SFD_QUAD_SPLIT", "split at the minimum film (0 or 1)", 0, 1, 1},
     {RSFD_SFD_FILM, "RSFD_SFD_FILM", "film extent (0 pi-film, 1 full 2 pi film)", 0, 1, 1},
 };
+
+const rsfd_param_spec *rsfd_sfd_param_specs(size_t *n) {
+  *n = NPARAM;
+  return SPEC;
+}
 
 /* Tabulate the n-point rule on [-1, 1] from GSL's tables. n is already
  * validated, so GSL's error handler can only be reached by its own
@@ -184,28 +191,45 @@ static double g2(double psi, double sn, double cs) {
 static void integrals_closed(double eps, double ct, double st, double I[3]) {
   /* ct, st: cos and sin of theta1; the other end theta1 + pi has -ct, -st */
   const double beta = sqrt((1.0 - eps) * (1.0 + eps)), ome = 1.0 - eps;
-  const double lam = eps / (1.0 + beta);
-  const double tha = atan2(st, ct);
-  const double psia = tha - 2.0 * atan2(lam * st, 1.0 + lam * ct);
-  const double psib = tha + RSFD_PI - 2.0 * atan2(-lam * st, 1.0 - lam * ct);
   /* 1 - cos theta at both ends, without cancellation */
   const double omca = ct <= 0 ? 1.0 - ct : st * st / (1.0 + ct);
   const double omcb = ct >= 0 ? 1.0 + ct : st * st / (1.0 - ct);
   /* 1 + eps cos theta at both ends (h / c, down to 1 - eps at the minimum
    * film) as sums of positive terms: 1 + eps ct = (1 - eps) + eps (1 + ct) */
   const double ua = ome + eps * omcb, ub = ome + eps * omca;
-  const double va = ome * omca / ua, vb = ome * omcb / ub; /* 1 - cos psi at the ends */
-  const double sa = beta * st / ua, sb = -beta * st / ub;  /* sin psi */
-  const double dpsi = psib - psia;
-  const double dg1 = g1(psib, sb) - g1(psia, sa);
-  const double dg2 = g2(psib, sb, 1.0 - vb) - g2(psia, sa, 1.0 - va);
-  const double b2 = beta * beta, b3 = b2 * beta;
-  I[0] = (ome * ome * dpsi - 2.0 * ome * dg1 + dg2) / (b3 * b2);
+  const double rua = 1.0 / ua, rub = 1.0 / ub;
+  const double va = ome * omca * rua, vb = ome * omcb * rub; /* 1 - cos psi at the ends */
+  const double sa = beta * st * rua, sb = -beta * st * rub;  /* sin psi */
+  /* psi_b - psi_a in one atan: the two atan2 terms of psi differ by
+   * arg((1 - lam e^(i theta1)) / (1 + lam e^(i theta1))) =
+   * -atan(2 lam sin theta1 / (1 - lam^2)), and 2 lam / (1 - lam^2) = eps / beta */
+  const double rb = 1.0 / beta;
+  const double dpsi = RSFD_PI + 2.0 * atan(eps * st * rb);
+  double dg1, dg2;
+  if (dpsi >= 2.0) {
+    /* a wide interval: g1 and g2 grow by at least 0.9 and 0.3 over it, so
+     * their direct forms lose nothing to cancellation and the end points'
+     * psi themselves are not needed */
+    dg1 = dpsi - (sb - sa);
+    dg2 = 1.5 * dpsi - 2.0 * (sb - sa) + 0.5 * (sb * (1.0 - vb) - sa * (1.0 - va));
+  } else {
+    /* a narrow interval (eps > 0.55 only): the end points, and the series
+     * near psi = 0 */
+    const double lam = eps / (1.0 + beta);
+    const double tha = atan2(st, ct);
+    const double psia = tha - 2.0 * atan2(lam * st, 1.0 + lam * ct);
+    const double psib = psia + dpsi;
+    dg1 = g1(psib, sb) - g1(psia, sa);
+    dg2 = g2(psib, sb, 1.0 - vb) - g2(psia, sa, 1.0 - va);
+  }
+  const double rb3 = rb * rb * rb;
+  I[0] = (ome * ome * dpsi - 2.0 * ome * dg1 + dg2) * (rb3 * rb * rb);
   /* I2 integrates in closed form in theta directly: with u = 1 + eps cos,
    * sin cos / u^3 = -(u^-2 - u^-3) du / eps^2, which between theta1 and
    * theta1 + pi simplifies to -2 eps cos^3 theta1 / (ua ub)^2 */
-  I[1] = -2.0 * eps * ct * ct * ct / ((ua * ub) * (ua * ub));
-  I[2] = (2.0 * dg1 - dg2) / b3;
+  const double ruab = rua * rub;
+  I[1] = -2.0 * eps * ct * ct * ct * (ruab * ruab);
+  I[2] = (2.0 * dg1 - dg2) * rb3;
 }
 
 static void gl_panel(const rsfd_sfd *s, double eps, double a, double b, double I[3]) {
@@ -273,12 +297,11 @@ int rsfd_sfd_integrals(const rsfd_sfd *s, double eps, double theta1, double I[3]
   return rc;
 }
 
-int rsfd_sfd_force(const rsfd_sfd *s, double x, double y, double vx, double vy,
-                   double f[2]) {
-  if (!s || !f) return RSFD_EINVAL;
-  if (!isfinite(x) || !isfinite(y) || !isfinite(vx) || !isfinite(vy)) return RSFD_ENONFINITE;
+int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, double f[2]) {
   const double c = s->v[RSFD_SFD_CLEARANCE], k = film_constant(s);
-  const double e = hypot(x, y);
+  double e2 = x * x + y * y;
+  /* hypot's care only where the squares over- or underflow */
+  const double e = e2 < 1e300 && e2 > 1e-300 ? sqrt(e2) : hypot(x, y);
   if (e >= c) return RSFD_ETOUCH;
   if (e < EPS_LINEAR * c) {
     /* I1 = I3 = pi/2 (pi-film) or pi (full film), I2 = 0: a linear damper */
@@ -288,22 +311,36 @@ int rsfd_sfd_force(const rsfd_sfd *s, double x, double y, double vx, double vy,
     f[1] = -d * vy;
     return RSFD_OK;
   }
-  const double eps = e / c;
-  const double epsdot = (x * vx + y * vy) / (c * e);
-  const double epsomega = (x * vy - y * vx) / (c * e);
-  /* theta1 = pi - atan2(epsdot, epsomega), by its cosine and sine; at rest
-   * (r = 0) theta1 = pi, and the force is zero whatever the integrals */
-  const double r = hypot(epsdot, epsomega);
+  const double rc = 1.0 / c, re = 1.0 / e, eps = e * rc;
+  /* epsdot = (x vx + y vy) / (c e), epsOmega = (x vy - y vx) / (c e), and
+   * theta1 = pi - atan2(epsdot, epsOmega) by its cosine and sine,
+   * (-epsOmega, epsdot) / |(epsdot, epsOmega)|, where |(epsdot, epsOmega)| =
+   * |v| / c (Lagrange's identity): two independent square roots and one
+   * division, rather than a chain of them */
+  const double rad = x * vx + y * vy, tan_ = x * vy - y * vx;
+  const double epsdot = rad * re * rc, epsomega = tan_ * re * rc;
+  const double v2 = vx * vx + vy * vy;
+  const double vn = v2 < 1e300 && v2 > 1e-300 ? sqrt(v2) : hypot(vx, vy);
   double I[3];
-  if (r > 0)
-    integrals(s, eps, -epsomega / r, epsdot / r, I);
-  else
+  if (vn > 0) {
+    const double rr = re / vn;
+    integrals(s, eps, -tan_ * rr, rad * rr, I);
+  } else {
+    /* at rest theta1 = pi, and the force is zero whatever the integrals */
     integrals(s, eps, -1.0, 0.0, I);
+  }
   const double fr = -k * (epsdot * I[0] + epsomega * I[1]);
   const double ft = -k * (epsdot * I[1] + epsomega * I[2]);
-  f[0] = (x * fr - y * ft) / e;
-  f[1] = (y * fr + x * ft) / e;
+  f[0] = (x * fr - y * ft) * re;
+  f[1] = (y * fr + x * ft) * re;
   return RSFD_OK;
+}
+
+int rsfd_sfd_force(const rsfd_sfd *s, double x, double y, double vx, double vy,
+                   double f[2]) {
+  if (!s || !f) return RSFD_EINVAL;
+  if (!isfinite(x) || !isfinite(y) || !isfinite(vx) || !isfinite(vy)) return RSFD_ENONFINITE;
+  return rsfd_sfd_eval(s, x, y, vx, vy, f);
 }
 
 int rsfd_sfd_linear_coefficients(const rsfd_sfd *s, double eps, double whirl,

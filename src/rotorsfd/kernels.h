@@ -1,0 +1,28 @@
+/* Internal: the force models' evaluation kernels, without argument checks
+ * and with the trigonometry of the shaft and cage angles done by the caller
+ * (a right-hand side evaluates each angle once for all elements, and an RK4
+ * step has only two new times). The public rsfd_*_force calls check their
+ * arguments and call these. */
+#ifndef RSFD_KERNELS_H
+#define RSFD_KERNELS_H
+
+#include "rotorsfd/bearing.h"
+#include "rotorsfd/coupling.h"
+#include "rotorsfd/misalign2x.h"
+#include "rotorsfd/rub.h"
+#include "rotorsfd/sfd.h"
+
+/* cc, sc: cosine and sine of the cage angle (shaft angle * cage ratio). */
+void rsfd_bearing_eval(const rsfd_bearing *b, double x, double y, double cc, double sc,
+                       double f[2]);
+/* RSFD_ETOUCH for e >= c; inputs are assumed finite. */
+int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, double f[2]);
+/* cr, sr: cosine and sine of the shaft angle. */
+void rsfd_coupling_eval(const rsfd_coupling *c, double x, double y, double cr, double sr,
+                        double f[2]);
+void rsfd_rub_eval(const rsfd_rub *r, double x, double y, double f[2]);
+/* c2, s2: cosine and sine of twice the shaft angle. */
+void rsfd_misalign2x_eval(const rsfd_misalign2x *m, double c2, double s2, double omega,
+                          double f[2]);
+
+#endif /* RSFD_KERNELS_H */
