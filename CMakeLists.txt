@@ -44,11 +44,14 @@ find_package(GSL 2.5 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+# jansson reads and writes the JSON model files.
+pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 find_library(RSFD_LIBM m)
 
 add_library(rsfd_deps INTERFACE)
 target_include_directories(rsfd_deps INTERFACE ${GSL_INCLUDE_DIRS})
-target_link_libraries(rsfd_deps INTERFACE ${GSL_LIBRARY} PkgConfig::LAPACKE PkgConfig::OPENBLAS)
+target_link_libraries(rsfd_deps INTERFACE ${GSL_LIBRARY} PkgConfig::LAPACKE PkgConfig::OPENBLAS
+  PkgConfig::JANSSON)
 if(RSFD_LIBM)
   target_link_libraries(rsfd_deps INTERFACE ${RSFD_LIBM})
 endif()
@@ -65,6 +68,11 @@ function(rsfd_add_library name define mapfile)
   # Debug information in every build type: debuggable installs, and the types
   # the ABI check (tests/abi) compares.
   target_compile_options(${name}_objects PRIVATE -g)
+  # The library never reads errno: without it sqrt is one instruction and the
+  # ball loop vectorises (docs/benchmarks.md).
+  if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${name}_objects PRIVATE -fno-math-errno)
+  endif()
   target_include_directories(${name}_objects PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
   target_link_libraries(${name}_objects PRIVATE rsfd_deps)
@@ -81,7 +89,7 @@ function(rsfd_add_library name define mapfile)
   # Consumers of the static archive link the dependencies themselves.
   target_link_libraries(${name}_static INTERFACE
     $<BUILD_INTERFACE:rsfd_deps>
-    $<INSTALL_INTERFACE:gsl$<SEMICOLON>lapacke$<SEMICOLON>openblas$<SEMICOLON>m>)
+    $<INSTALL_INTERFACE:gsl$<SEMICOLON>lapacke$<SEMICOLON>openblas$<SEMICOLON>jansson$<SEMICOLON>m>)
 
   foreach(t ${name} ${name}_static)
     target_include_directories(${t} PUBLIC
@@ -101,7 +109,16 @@ rsfd_add_library(rotorsfd RSFD_BUILDING ${PROJECT_SOURCE_DIR}/src/rotorsfd/rotor
   src/rotorsfd/sfd.c
   src/rotorsfd/coupling.c
   src/rotorsfd/misalign2x.c
-  src/rotorsfd/rub.c)
+  src/rotorsfd/rub.c
+  src/rotorsfd/model.c
+  src/rotorsfd/model_forces.c
+  src/rotorsfd/static_solve.c
+  src/rotorsfd/reference.c
+  src/rotorsfd/sim.c
+  src/rotorsfd/integrator_rk4.c
+  src/rotorsfd/integrator_odeiv2.c
+  src/rotorsfd/spectrum.c
+  src/rotorsfd/model_file.c)
 
 rsfd_add_library(sfdopt SFDOPT_BUILDING ${PROJECT_SOURCE_DIR}/src/sfdopt/sfdopt.map
   src/sfdopt/version.c
@@ -109,6 +126,7 @@ rsfd_add_library(sfdopt SFDOPT_BUILDING ${PROJECT_SOURCE_DIR}/src/sfdopt/sfdopt.
 
 # ---- install: headers, libraries, pkg-config, CMake package -------------
 install(DIRECTORY include/rotorsfd DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES examples/models/reference.json DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsfd/models)
 install(TARGETS rotorsfd rotorsfd_static sfdopt sfdopt_static
   EXPORT rotorsfdTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,4 +1,12 @@
-foreach(ex forces host_integrator bench_forces sfd_quadrature_error)
+foreach(ex forces host_integrator bench_forces sfd_quadrature_error bench_simulate)
   add_executable(${ex} ${ex}.c)
   target_link_libraries(${ex} PRIVATE rotorsfd ${RSFD_LIBM})
 endforeach()
+
+# the command-line program, installed as `rotorsfd` (docs/cli.md)
+add_executable(rotorsfd_cli rotorsfd.c rotorsfd_output.c rotorsfd_plot.c)
+# installed next to its library under any prefix: find it relative to bin/
+set_target_properties(rotorsfd_cli PROPERTIES OUTPUT_NAME rotorsfd
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_link_libraries(rotorsfd_cli PRIVATE rotorsfd PkgConfig::JANSSON ${RSFD_LIBM})
+install(TARGETS rotorsfd_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

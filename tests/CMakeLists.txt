@@ -1,11 +1,15 @@
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 # ---- unit tests (cmocka), against the shared libraries -------------------
-foreach(t api bearing sfd coupling misalign2x rub)
+foreach(t api bearing sfd coupling misalign2x rub spectrum model model_file static_solve
+          sim sim_linear sim_reference reference)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE rotorsfd sfdopt PkgConfig::CMOCKA rsfd_deps)
   add_test(NAME unit_${t} COMMAND test_${t})
 endforeach()
+if(TARGET test_model_file)
+  target_compile_definitions(test_model_file PRIVATE RSFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
 
 # ---- every public header compiles alone, as C99 and as C++ ---------------
 file(GLOB RSFD_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
@@ -48,3 +52,6 @@ if(NOT RSFD_SANITIZE)
             ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/install ${CMAKE_C_COMPILER}
             ${CMAKE_COMMAND})
 endif()
+
+# ---- the rotorsfd command ---------------------------------------------------
+add_subdirectory(cli)

@@ -10,5 +10,10 @@
 #include "rotorsfd/coupling.h"
 #include "rotorsfd/misalign2x.h"
 #include "rotorsfd/rub.h"
+#include "rotorsfd/model.h"
+#include "rotorsfd/model_file.h"
+#include "rotorsfd/reference.h"
+#include "rotorsfd/spectrum.h"
+#include "rotorsfd/sim.h"
 
 #endif /* ROTORSFD_ROTORSFD_H */

@@ -23,7 +23,23 @@ typedef enum rsfd_status {
   RSFD_ETOUCH = -4,
   /* A query that the element's current parameters do not support (e.g. a
    * tooth index beyond the number of teeth). */
-  RSFD_ERANGE = -5
+  RSFD_ERANGE = -5,
+  /* Simulation: the state became non-finite or a displacement exceeded the
+   * run's bound (RSFD_SIM_MAX_DISPLACEMENT). */
+  RSFD_EDIVERGED = -6,
+  /* A user callback (force, sample) returned an error. */
+  RSFD_ECALLBACK = -7,
+  /* The progress callback asked the run to stop. */
+  RSFD_ECANCELLED = -8,
+  /* An iteration did not converge: the static-equilibrium Newton solve, or an
+   * adaptive integrator whose step fell below its minimum. */
+  RSFD_ENOCONVERGE = -9,
+  /* A linear system was singular (e.g. a static problem with a free rigid
+   * body mode). */
+  RSFD_ESINGULAR = -10,
+  /* A model file could not be read or is not a valid model; the message names
+   * the line or the JSON path. */
+  RSFD_EFILE = -11
 } rsfd_status;
 
 /* A short English description of a status code; never NULL (unknown codes

@@ -8,6 +8,12 @@ const char *rsfd_strerror(int status) {
     case RSFD_ENONFINITE: return "non-finite input (NaN or infinity)";
     case RSFD_ETOUCH: return "squeeze film damper touches its housing (eccentricity ratio >= 1)";
     case RSFD_ERANGE: return "index or query outside the element's current range";
+    case RSFD_EDIVERGED: return "simulation diverged (non-finite state or displacement beyond its bound)";
+    case RSFD_ECALLBACK: return "a user callback returned an error";
+    case RSFD_ECANCELLED: return "cancelled by the progress callback";
+    case RSFD_ENOCONVERGE: return "iteration did not converge";
+    case RSFD_ESINGULAR: return "singular linear system";
+    case RSFD_EFILE: return "model file unreadable or invalid";
     default: return "unknown status";
   }
 }

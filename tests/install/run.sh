@@ -13,6 +13,12 @@ libdir=$(cd "$libdir" && pwd)
 test -f "$prefix/include/rotorsfd/rotorsfd.h"
 test -f "$libdir/librotorsfd.so.0" && test -f "$libdir/libsfdopt.so.0"
 test -f "$libdir/librotorsfd.a" && test -f "$libdir/libsfdopt.a"
+test -f "$prefix/share/rotorsfd/models/reference.json"
+# the installed command finds its library without LD_LIBRARY_PATH, and the
+# installed reference model file loads
+"$prefix/bin/rotorsfd" --version
+"$prefix/bin/rotorsfd" simulate --model "$prefix/share/rotorsfd/models/reference.json" \
+  --transient-revs 1 --record-revs 1 --quiet >/dev/null
 
 # fail if a consumer meant to be static still needs a shared rotorsfd library
 assert_static() {

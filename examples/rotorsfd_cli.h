@@ -1,0 +1,87 @@
+/* rotorsfd — the command-line program: what its parts share.
+ *
+ * rotorsfd.c parses the command line, builds the model and runs the
+ * simulation; rotorsfd_output.c writes the JSON object and the CSV files;
+ * rotorsfd_plot.c draws the figures with gnuplot. Documented in docs/cli.md. */
+#ifndef ROTORSFD_CLI_H
+#define ROTORSFD_CLI_H
+
+#include <rotorsfd/rotorsfd.h>
+
+/* Exit statuses. */
+enum {
+  CLI_EXIT_OK = 0,
+  CLI_EXIT_FAILURE = 1, /* the run failed, or writing its output did */
+  CLI_EXIT_USAGE = 2    /* bad command line or bad model file */
+};
+
+/* Most force elements (and so dampers) a summary reports by name. */
+#define CLI_NAME_LEN (RSFD_NAME_MAX + 16)
+
+/* The options of `rotorsfd simulate`. A *_set flag says the option was given. */
+typedef struct cli_options {
+  const char *model_path; /* --model, NULL for the reference model */
+  int state, state_set;   /* --state, an rsfd_fault_state */
+  double cs, ka, mu;      /* --cs, --ka, --mu */
+  int cs_set, ka_set, mu_set;
+  int gravity, gravity_set; /* --gravity: 1 on, 0 off */
+  long steps_per_rev, transient_revs, record_revs;
+  int steps_per_rev_set, transient_revs_set, record_revs_set;
+  int integrator, integrator_set; /* an rsfd_integrator */
+  double rtol, atol;
+  int rtol_set, atol_set;
+  const char *station;   /* --station NAME|INDEX, NULL for the model's */
+  int direction, direction_set; /* 0 x, 1 y */
+  int window;            /* an rsfd_window, default rectangular */
+  int json, quiet;
+  const char *csv_dir, *plot_dir;
+} cli_options;
+
+/* What a run gave, as the outputs report it. */
+typedef struct cli_report {
+  const cli_options *opt;
+  rsfd_sim *sim;   /* the finished simulation; its model is the one simulated */
+  rsfd_model *model; /* rsfd_sim_model(sim) */
+  int status;      /* rsfd_sim_run's status */
+  double seconds;  /* wall time of rsfd_sim_run */
+  const char *state_name; /* fault state the model is in, NULL if not a reference-like model */
+  int have_design;
+  rsfd_sfd_design design;
+  double gravity, speed;
+  int integrator;
+  long steps_per_rev, transient_revs, record_revs;
+  double rtol, atol;
+  int station;     /* response station */
+  char station_name[CLI_NAME_LEN]; /* its name, or "station<i>" */
+  int direction;   /* 0 x, 1 y */
+  /* results (valid when status == RSFD_OK) */
+  double harmonic[3];       /* 1X, 2X, 3X, m */
+  int bearing;              /* first bearing element, -1 if none */
+  double clearance;         /* its radial clearance gamma, m */
+  double vc_order, vc_frequency, vc_amplitude;
+  double rhs_evaluations, steps, rejected_steps, end_time;
+  int failed_element;
+  size_t samples;           /* points of the record */
+} cli_report;
+
+/* Names of enum values as the command line spells them. */
+const char *cli_integrator_name(int integrator);
+const char *cli_window_name(int window);
+/* The name of element i, or "element<i>" when it has none (buf: CLI_NAME_LEN). */
+const char *cli_element_label(const rsfd_model *m, int i, char *buf);
+
+/* mkdir -p; 0 on success, else a message on stderr and -1. */
+int cli_make_dir(const char *path, const char *option);
+/* DIR/NAME into buf (size n); -1 (and a message on stderr) if too long. */
+int cli_join_path(char *buf, size_t n, const char *dir, const char *name);
+
+/* Print the JSON object to stdout; 0 or -1 (message on stderr). */
+int cli_write_json(const cli_report *r);
+/* Write timeseries.csv, spectrum.csv, orbit.csv into dir (created); 0 or -1. */
+int cli_write_csv(const cli_report *r, const char *dir);
+/* Draw spectrum.png and phase.png into dir with gnuplot; 0 or -1. */
+int cli_write_plots(const cli_report *r, const char *dir);
+/* Whether gnuplot can be run (checked before the simulation). */
+int cli_have_gnuplot(void);
+
+#endif /* ROTORSFD_CLI_H */

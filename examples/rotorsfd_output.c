@@ -1,0 +1,225 @@
+/* rotorsfd — the JSON object and the CSV files of `rotorsfd simulate`
+ * (docs/cli.md lists every key and column). */
+#define _POSIX_C_SOURCE 200809L
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+
+#include <jansson.h>
+
+#include "rotorsfd_cli.h"
+
+/* ---- files and directories --------------------------------------------------- */
+
+int cli_join_path(char *buf, size_t n, const char *dir, const char *name) {
+  int len = snprintf(buf, n, "%s/%s", dir, name);
+  if (len < 0 || (size_t)len >= n) {
+    fprintf(stderr, "rotorsfd: path too long: %s/%s\n", dir, name);
+    return -1;
+  }
+  return 0;
+}
+
+int cli_make_dir(const char *path, const char *option) {
+  char buf[4096];
+  size_t len = strlen(path);
+  if (len == 0 || len >= sizeof buf) {
+    fprintf(stderr, "rotorsfd: %s: bad directory name '%s'\n", option, path);
+    return -1;
+  }
+  memcpy(buf, path, len + 1);
+  /* every prefix ending before a '/', then the whole path */
+  for (size_t i = 1; i <= len; ++i) {
+    if (buf[i] != '/' && buf[i] != '\0') continue;
+    char c = buf[i];
+    buf[i] = '\0';
+    if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
+      fprintf(stderr, "rotorsfd: %s: cannot create directory %s: %s\n", option, buf,
+              strerror(errno));
+      return -1;
+    }
+    buf[i] = c;
+  }
+  struct stat st;
+  if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
+    fprintf(stderr, "rotorsfd: %s: %s is not a directory\n", option, path);
+    return -1;
+  }
+  return 0;
+}
+
+/* ---- JSON -------------------------------------------------------------------- */
+
+/* A number, or null when it is not finite (JSON has no NaN). */
+static json_t *num(double x) { return isfinite(x) ? json_real(x) : json_null(); }
+/* A string, or null when it is not UTF-8. */
+static json_t *str(const char *s) {
+  json_t *j = s ? json_string(s) : NULL;
+  return j ? j : json_null();
+}
+
+int cli_write_json(const cli_report *r) {
+  const cli_options *o = r->opt;
+  const int ok = r->status == RSFD_OK;
+  int bad = 0;
+  json_t *root = json_object();
+  if (!root) goto oom;
+#define PUT(obj, key, value) bad |= json_object_set_new((obj), (key), (value))
+
+  PUT(root, "rotorsfd_version", json_string(rsfd_version_string()));
+  PUT(root, "status", json_integer(r->status));
+  PUT(root, "status_text", json_string(rsfd_strerror(r->status)));
+  if (!ok) {
+    PUT(root, "error", str(rsfd_sim_errmsg(r->sim)));
+    PUT(root, "end_time", num(r->end_time));
+    char buf[CLI_NAME_LEN];
+    PUT(root, "failed_element",
+        r->failed_element >= 0 ? str(cli_element_label(r->model, r->failed_element, buf))
+                               : json_null());
+  }
+  PUT(root, "model", o->model_path ? str(o->model_path) : json_string("reference"));
+  PUT(root, "state", r->state_name ? json_string(r->state_name) : json_null());
+  PUT(root, "design",
+      r->have_design ? json_pack("{s:f,s:f,s:f}", "cs", r->design.clearance, "ka",
+                                 r->design.cage_stiffness, "mu", r->design.viscosity)
+                     : json_null());
+  PUT(root, "speed", num(r->speed));
+  PUT(root, "gravity", num(r->gravity));
+  PUT(root, "integrator", json_string(cli_integrator_name(r->integrator)));
+  PUT(root, "steps_per_rev", json_integer(r->steps_per_rev));
+  PUT(root, "transient_revs", json_integer(r->transient_revs));
+  PUT(root, "record_revs", json_integer(r->record_revs));
+  PUT(root, "rtol", num(r->rtol));
+  PUT(root, "atol", num(r->atol));
+  PUT(root, "station", str(r->station_name));
+  PUT(root, "station_index", json_integer(r->station));
+  PUT(root, "direction", json_string(r->direction ? "y" : "x"));
+  PUT(root, "window", json_string(cli_window_name(o->window)));
+  PUT(root, "samples", json_integer((json_int_t)r->samples));
+
+  if (ok) {
+    PUT(root, "harmonics",
+        json_pack("{s:o,s:o,s:o}", "1X", num(r->harmonic[0]), "2X", num(r->harmonic[1]), "3X",
+                  num(r->harmonic[2])));
+    char buf[CLI_NAME_LEN];
+    if (r->bearing >= 0) {
+      const double c = r->clearance;
+      PUT(root, "bearing", str(cli_element_label(r->model, r->bearing, buf)));
+      PUT(root, "bearing_clearance", num(c));
+      PUT(root, "harmonics_over_clearance",
+          c > 0 ? json_pack("{s:o,s:o,s:o}", "1X", num(r->harmonic[0] / c), "2X",
+                            num(r->harmonic[1] / c), "3X", num(r->harmonic[2] / c))
+                : json_null());
+      PUT(root, "vc",
+          json_pack("{s:o,s:o,s:o,s:o}", "order", num(r->vc_order), "frequency_rad_s",
+                    num(r->vc_frequency), "amplitude", num(r->vc_amplitude),
+                    "amplitude_over_clearance",
+                    c > 0 ? num(r->vc_amplitude / c) : json_null()));
+    } else {
+      PUT(root, "bearing", json_null());
+      PUT(root, "bearing_clearance", json_null());
+      PUT(root, "harmonics_over_clearance", json_null());
+      PUT(root, "vc", json_null());
+    }
+    json_t *eps = json_object();
+    const int nel = rsfd_model_element_count(r->model);
+    for (int i = 0; eps && i < nel; ++i) {
+      double e;
+      if (rsfd_model_element_kind(r->model, i) != RSFD_ELEMENT_SFD ||
+          rsfd_sim_max_eccentricity(r->sim, i, &e) != RSFD_OK)
+        continue;
+      PUT(eps, cli_element_label(r->model, i, buf), num(e));
+    }
+    PUT(root, "max_eccentricity_ratio", eps);
+  }
+  PUT(root, "rhs_evaluations", json_integer((json_int_t)r->rhs_evaluations));
+  PUT(root, "steps", json_integer((json_int_t)r->steps));
+  PUT(root, "rejected_steps", json_integer((json_int_t)r->rejected_steps));
+  PUT(root, "seconds", num(r->seconds));
+  PUT(root, "csv", o->csv_dir ? str(o->csv_dir) : json_null());
+  PUT(root, "plot", o->plot_dir ? str(o->plot_dir) : json_null());
+#undef PUT
+  if (bad) goto oom;
+  char *text = json_dumps(root, JSON_REAL_PRECISION(10));
+  json_decref(root);
+  if (!text) goto oom;
+  int rc = puts(text) < 0 ? -1 : 0;
+  free(text);
+  if (rc) fprintf(stderr, "rotorsfd: cannot write to stdout\n");
+  return rc;
+oom:
+  json_decref(root);
+  fprintf(stderr, "rotorsfd: cannot build the JSON output (out of memory)\n");
+  return -1;
+}
+
+/* ---- CSV --------------------------------------------------------------------- */
+
+static FILE *open_out(const char *dir, const char *name, char *path, size_t n) {
+  if (cli_join_path(path, n, dir, name)) return NULL;
+  FILE *f = fopen(path, "w");
+  if (!f) fprintf(stderr, "rotorsfd: cannot write %s: %s\n", path, strerror(errno));
+  return f;
+}
+
+static int close_out(FILE *f, const char *path) {
+  int bad = ferror(f);
+  if (fclose(f) != 0) bad = 1;
+  if (bad) fprintf(stderr, "rotorsfd: error writing %s\n", path);
+  return bad ? -1 : 0;
+}
+
+int cli_write_csv(const cli_report *r, const char *dir) {
+  const double *ch[4];
+  size_t n = 0;
+  double t0 = 0, dt = 0;
+  for (int c = 0; c < 4; ++c)
+    if (rsfd_sim_record_data(r->sim, 0, (rsfd_channel)c, &ch[c], &n) != RSFD_OK || !ch[c]) {
+      fprintf(stderr, "rotorsfd: --csv: the run recorded nothing\n");
+      return -1;
+    }
+  rsfd_sim_record_timing(r->sim, 0, &t0, &dt);
+  char path[4200];
+  FILE *f;
+
+  if (!(f = open_out(dir, "timeseries.csv", path, sizeof path))) return -1;
+  fputs("t,x,y,vx,vy\n", f);
+  for (size_t i = 0; i < n; ++i)
+    fprintf(f, "%.12g,%.12g,%.12g,%.12g,%.12g\n", t0 + (double)i * dt, ch[0][i], ch[1][i],
+            ch[2][i], ch[3][i]);
+  if (close_out(f, path)) return -1;
+
+  if (!(f = open_out(dir, "orbit.csv", path, sizeof path))) return -1;
+  fputs("x,y\n", f);
+  for (size_t i = 0; i < n; ++i) fprintf(f, "%.12g,%.12g\n", ch[0][i], ch[1][i]);
+  if (close_out(f, path)) return -1;
+
+  const size_t nb = n / 2 + 1;
+  double *amp = malloc(nb * sizeof *amp);
+  if (!amp) {
+    fprintf(stderr, "rotorsfd: --csv: out of memory\n");
+    return -1;
+  }
+  int rc = rsfd_spectrum_amplitudes(ch[r->direction], n, (rsfd_window)r->opt->window, amp);
+  if (rc != RSFD_OK) {
+    fprintf(stderr, "rotorsfd: --csv: the spectrum: %s\n", rsfd_strerror(rc));
+    free(amp);
+    return -1;
+  }
+  if (!(f = open_out(dir, "spectrum.csv", path, sizeof path))) {
+    free(amp);
+    return -1;
+  }
+  fputs("order,frequency_rad_s,amplitude_m\n", f);
+  for (size_t k = 0; k < nb; ++k) {
+    const double w = rsfd_spectrum_bin_frequency(k, n, dt);
+    fprintf(f, "%.12g,%.12g,%.12g\n", w / r->speed, w, amp[k]);
+  }
+  free(amp);
+  return close_out(f, path);
+}

@@ -1,0 +1,141 @@
+/* rotorsfd — time integration of a model (rsfd_model) at constant speed.
+ *
+ * A simulation owns a copy of the model it was created from (change it
+ * between runs through rsfd_sim_model()). A run integrates the first-order
+ * system (q, v) from its start state over `transient` revolutions, which are
+ * discarded, then `record` revolutions, sampled on a uniform grid of
+ * `steps_per_rev` points per revolution. Integrators:
+ *   RSFD_INTEGRATOR_RK4    fixed-step classical Runge–Kutta (the paper's), one
+ *                          step per grid point;
+ *   RSFD_INTEGRATOR_RKF45  GSL odeiv2 Runge–Kutta–Fehlberg 4(5), adaptive;
+ *   RSFD_INTEGRATOR_RK8PD  GSL odeiv2 Prince–Dormand 8(9), adaptive;
+ * the adaptive ones control the local error to RSFD_SIM_RTOL / RSFD_SIM_ATOL
+ * (GSL's standard control on displacements and velocities) and stop on
+ * every grid point.
+ *
+ * Record 0 always exists: the model's response station (RSFD_MODEL_RESPONSE_
+ * STATION), every grid point of the record window. MODEL.md's response
+ * measure is its RSFD_MODEL_RESPONSE_DIRECTION channel: with the defaults,
+ * 256 steps per revolution, 200 + 200 revolutions.
+ *
+ * A run ends early, with its status and the time it happened
+ * (RSFD_SIM_STAT_END_TIME), when the state turns non-finite or a displacement
+ * exceeds RSFD_SIM_MAX_DISPLACEMENT (RSFD_EDIVERGED), a damper reaches
+ * eps >= 1 (RSFD_ETOUCH; RSFD_SIM_STAT_FAILED_ELEMENT names it), a callback
+ * fails (RSFD_ECALLBACK) or the progress callback cancels (RSFD_ECANCELLED). */
+#ifndef ROTORSFD_SIM_H
+#define ROTORSFD_SIM_H
+
+#include <stddef.h>
+
+#include "rotorsfd/export.h"
+#include "rotorsfd/model.h"
+#include "rotorsfd/spectrum.h"
+
+RSFD_EXTERN_C_BEGIN
+
+typedef struct rsfd_sim rsfd_sim;
+
+typedef enum rsfd_integrator {
+  RSFD_INTEGRATOR_RK4 = 0,
+  RSFD_INTEGRATOR_RKF45 = 1,
+  RSFD_INTEGRATOR_RK8PD = 2
+} rsfd_integrator;
+
+typedef enum rsfd_start {
+  RSFD_START_STATIC = 0, /* the static equilibrium, zero velocity (default): the
+                            static problem is solved at the start of each run */
+  RSFD_START_REST = 1,   /* q = 0, zero velocity (preloads still solved for) */
+  RSFD_START_GIVEN = 2   /* the state given to rsfd_sim_set_initial_state */
+} rsfd_start;
+
+typedef enum rsfd_sim_param {
+  RSFD_SIM_INTEGRATOR = 1,       /* an rsfd_integrator, default RK4 */
+  RSFD_SIM_STEPS_PER_REV = 2,    /* grid points per revolution, integer 4..65536, default 256 */
+  RSFD_SIM_TRANSIENT_REVS = 3,   /* revolutions discarded, integer >= 0, default 200 */
+  RSFD_SIM_RECORD_REVS = 4,      /* revolutions recorded, integer >= 1, default 200 */
+  RSFD_SIM_RTOL = 5,             /* adaptive: relative tolerance, default 1e-9 */
+  RSFD_SIM_ATOL = 6,             /* adaptive: absolute tolerance, default 1e-14
+                                    (m and m/s alike) */
+  RSFD_SIM_MAX_DISPLACEMENT = 7, /* divergence bound on |x|, |y| of every station,
+                                    m, > 0, default 0.01 */
+  RSFD_SIM_START = 8             /* an rsfd_start, default RSFD_START_STATIC */
+} rsfd_sim_param;
+
+/* Counters and results of the last run. */
+typedef enum rsfd_sim_stat {
+  RSFD_SIM_STAT_RHS_EVALUATIONS = 1, /* right-hand-side evaluations */
+  RSFD_SIM_STAT_STEPS = 2,           /* accepted steps */
+  RSFD_SIM_STAT_REJECTED_STEPS = 3,  /* adaptive: rejected steps */
+  RSFD_SIM_STAT_END_TIME = 4,        /* time the run ended (s) */
+  RSFD_SIM_STAT_FAILED_ELEMENT = 5,  /* element whose failure ended it, or -1 */
+  RSFD_SIM_STAT_STATUS = 6           /* the run's status */
+} rsfd_sim_stat;
+
+/* Channels of a record. */
+typedef enum rsfd_channel {
+  RSFD_CHANNEL_X = 0,
+  RSFD_CHANNEL_Y = 1,
+  RSFD_CHANNEL_VX = 2,
+  RSFD_CHANNEL_VY = 3
+} rsfd_channel;
+
+/* Called at every grid point of the whole run (transient included) with the
+ * time and the state: q and v each hold 2 * stations values. Return 0 to go
+ * on, non-zero to end the run with RSFD_ECALLBACK. */
+typedef int (*rsfd_sample_fn)(void *userdata, double t, const double *q, const double *v,
+                              int ndof);
+/* Called once per revolution with the fraction done, in (0, 1]. Return 0 to go
+ * on, non-zero to cancel (RSFD_ECANCELLED). */
+typedef int (*rsfd_progress_fn)(void *userdata, double fraction);
+
+/* Create a simulation of a copy of m. */
+RSFD_API int rsfd_sim_create(rsfd_sim **out, const rsfd_model *m);
+RSFD_API void rsfd_sim_destroy(rsfd_sim *s);
+RSFD_API const char *rsfd_sim_errmsg(const rsfd_sim *s);
+/* The simulation's own model: change it between runs (not during one). */
+RSFD_API rsfd_model *rsfd_sim_model(rsfd_sim *s);
+
+RSFD_API int rsfd_sim_set(rsfd_sim *s, rsfd_sim_param p, double value);
+RSFD_API int rsfd_sim_get(const rsfd_sim *s, rsfd_sim_param p, double *value);
+RSFD_API int rsfd_sim_param_bounds(rsfd_sim_param p, double *lo, double *hi);
+
+/* The start state for RSFD_START_GIVEN: q and v of 2 * stations values each
+ * (copied). */
+RSFD_API int rsfd_sim_set_initial_state(rsfd_sim *s, const double *q, const double *v,
+                                        int ndof);
+/* Register callbacks (fn NULL removes). */
+RSFD_API int rsfd_sim_set_sample_callback(rsfd_sim *s, rsfd_sample_fn fn, void *userdata);
+RSFD_API int rsfd_sim_set_progress_callback(rsfd_sim *s, rsfd_progress_fn fn, void *userdata);
+
+/* Record a station every `every` grid points (1 = every point) of the record
+ * window; index receives the record's number (record 0 is the response). */
+RSFD_API int rsfd_sim_add_record(rsfd_sim *s, int station, int every, int *index);
+RSFD_API int rsfd_sim_record_count(const rsfd_sim *s);
+
+/* Run. Returns the run's status; records hold what was recorded until then. */
+RSFD_API int rsfd_sim_run(rsfd_sim *s);
+
+RSFD_API int rsfd_sim_get_stat(const rsfd_sim *s, rsfd_sim_stat stat, double *value);
+/* One channel of a record of the last run: *data points into the simulation
+ * (valid until the next run or destroy), *n samples, taken at t0 + i * dt. */
+RSFD_API int rsfd_sim_record_data(const rsfd_sim *s, int record, rsfd_channel channel,
+                                  const double **data, size_t *n);
+RSFD_API int rsfd_sim_record_timing(const rsfd_sim *s, int record, double *t0, double *dt);
+/* The station a record follows. */
+RSFD_API int rsfd_sim_record_station(const rsfd_sim *s, int record, int *station);
+
+/* Largest eccentricity ratio a damper element reached at the grid points of
+ * the record window of the last run. RSFD_EINVAL if the element is not a
+ * damper or no run has reached the record window. */
+RSFD_API int rsfd_sim_max_eccentricity(const rsfd_sim *s, int element, double *eps);
+
+/* Single-sided peak amplitude (m) of the response channel of record 0 at the
+ * harmonic order `order` (order * w; any real order, e.g. the VC line), mean
+ * removed; see rsfd_spectrum_amplitude_at. */
+RSFD_API int rsfd_sim_harmonic(const rsfd_sim *s, double order, rsfd_window window,
+                               double *amplitude);
+
+RSFD_EXTERN_C_END
+
+#endif /* ROTORSFD_SIM_H */

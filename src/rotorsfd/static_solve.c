@@ -1,0 +1,350 @@
+/* Static equilibrium (MODEL.md "Gravity"): Newton's method on the nonlinear
+ * static problem R(q) = F(q, v = 0, t = 0) = 0 over the free degrees of
+ * freedom, the centred stations held at 0. Jacobian: springs and bearings
+ * analytic (the Hertz contact has a kink at first contact, where differences
+ * would straddle it), other static elements by central differences (the
+ * coupling is linear; user elements are opaque). Linear solves by LAPACKE's
+ * dgesv. A ball bearing with clearance leaves the shaft free until it
+ * touches, so the first Jacobians are singular: they are regularised by a
+ * small diagonal shift (which changes the path, not the solution), and a
+ * backtracking line search keeps the residual decreasing. */
+#include <float.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "system.h"
+#include "rotorsfd/status.h"
+
+#define MAX_ITER 200
+#define FD_STEP 1e-9 /* m: central-difference step for non-analytic elements */
+
+typedef struct workspace {
+  int nd, nf;
+  int *free;      /* the free dofs */
+  double *q, *qt, *R, *Rt, *Jfull, *J, *dx, *Fp, *Fm, *zero;
+  lapack_int *ipiv;
+} workspace;
+
+static void ws_free(workspace *w) {
+  free(w->free);
+  free(w->q);
+  free(w->qt);
+  free(w->R);
+  free(w->Rt);
+  free(w->Jfull);
+  free(w->J);
+  free(w->dx);
+  free(w->Fp);
+  free(w->Fm);
+  free(w->zero);
+  free(w->ipiv);
+}
+
+static int ws_alloc(workspace *w, const rsfd_model *m) {
+  memset(w, 0, sizeof *w);
+  const int nd = 2 * m->nst;
+  w->nd = nd;
+  for (int i = 0; i < m->nst; ++i)
+    if (!m->st[i].centred) w->nf += 2;
+  const size_t n = (size_t)(nd > 0 ? nd : 1), nf = (size_t)(w->nf > 0 ? w->nf : 1);
+  w->free = malloc(nf * sizeof *w->free);
+  w->q = calloc(n, sizeof *w->q);
+  w->qt = calloc(n, sizeof *w->qt);
+  w->R = malloc(n * sizeof *w->R);
+  w->Rt = malloc(n * sizeof *w->Rt);
+  w->Jfull = malloc(n * n * sizeof *w->Jfull);
+  w->J = malloc(nf * nf * sizeof *w->J);
+  w->dx = malloc(nf * sizeof *w->dx);
+  w->Fp = malloc(n * sizeof *w->Fp);
+  w->Fm = malloc(n * sizeof *w->Fm);
+  w->zero = calloc(n, sizeof *w->zero);
+  w->ipiv = malloc(nf * sizeof *w->ipiv);
+  if (!w->free || !w->q || !w->qt || !w->R || !w->Rt || !w->Jfull || !w->J || !w->dx ||
+      !w->Fp || !w->Fm || !w->zero || !w->ipiv) {
+    ws_free(w);
+    return RSFD_ENOMEM;
+  }
+  int k = 0;
+  for (int i = 0; i < m->nst; ++i)
+    if (!m->st[i].centred) {
+      w->free[k++] = 2 * i;
+      w->free[k++] = 2 * i + 1;
+    }
+  return RSFD_OK;
+}
+
+/* Euclidean norm of R over the free dofs. */
+static double free_norm(const workspace *w, const double *R) {
+  double s = 0;
+  for (int i = 0; i < w->nf; ++i) s += R[w->free[i]] * R[w->free[i]];
+  return sqrt(s);
+}
+
+/* Add a 2x2 block k (row major, force on body d0 per displacement of d0
+ * relative to d1) to the full Jacobian, column-major nd x nd. */
+static void add_pair_block(double *J, int nd, int d0, int d1, const double k[4]) {
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c) {
+      const double v = k[2 * r + c];
+      J[(size_t)(d0 + c) * nd + d0 + r] += v;
+      if (d1 >= 0) {
+        J[(size_t)(d1 + c) * nd + d0 + r] -= v;
+        J[(size_t)(d0 + c) * nd + d1 + r] -= v;
+        J[(size_t)(d1 + c) * nd + d1 + r] += v;
+      }
+    }
+}
+
+/* append dof a to d[0..*n) unless present (a station listed twice by a user
+ * element must not be differenced twice) */
+static void add_dof(int *d, int *n, int a) {
+  for (int i = 0; i < *n; ++i)
+    if (d[i] == a) return;
+  d[(*n)++] = a;
+}
+
+/* dofs element e acts on, into d[0..*n) */
+static void element_dofs(const rsfd_sys_element *e, int *d, int *n) {
+  *n = 0;
+  if (e->kind == RSFD_ELEMENT_USER) {
+    for (int i = 0; i < e->un; ++i)
+      if (e->ust[i] >= 0) {
+        add_dof(d, n, 2 * e->ust[i]);
+        add_dof(d, n, 2 * e->ust[i] + 1);
+      }
+    return;
+  }
+  if (e->d0 >= 0) {
+    add_dof(d, n, e->d0);
+    add_dof(d, n, e->d0 + 1);
+  }
+  if (e->d1 >= 0) {
+    add_dof(d, n, e->d1);
+    add_dof(d, n, e->d1 + 1);
+  }
+}
+
+/* The full Jacobian dR/dq at w->q into w->Jfull. */
+static int jacobian(rsfd_system *sys, workspace *w, int *dbuf) {
+  const int nd = w->nd;
+  double *J = w->Jfull;
+  memset(J, 0, (size_t)nd * nd * sizeof *J);
+  for (int i = 0; i < sys->nsp; ++i) {
+    const double k = sys->spk[i];
+    const double blk[4] = {-k, 0, 0, -k};
+    add_pair_block(J, nd, sys->spa[i], sys->spb[i], blk);
+  }
+  for (int i = 0; i < sys->nel; ++i) {
+    const rsfd_sys_element *e = &sys->el[i];
+    if (e->kind == RSFD_ELEMENT_BEARING) {
+      double r[2], f[2], k[4];
+      r[0] = w->q[e->d0] - (e->d1 >= 0 ? w->q[e->d1] : 0.0);
+      r[1] = w->q[e->d0 + 1] - (e->d1 >= 0 ? w->q[e->d1 + 1] : 0.0);
+      int rc = rsfd_bearing_force_jacobian(e->h, r[0], r[1], 0.0, f, k);
+      if (rc != RSFD_OK) return rc;
+      add_pair_block(J, nd, e->d0, e->d1, k);
+      continue;
+    }
+    int nds;
+    element_dofs(e, dbuf, &nds);
+    for (int c = 0; c < nds; ++c) {
+      const int j = dbuf[c];
+      const double q0 = w->q[j];
+      memset(w->Fp, 0, (size_t)nd * sizeof *w->Fp);
+      memset(w->Fm, 0, (size_t)nd * sizeof *w->Fm);
+      w->q[j] = q0 + FD_STEP;
+      int rc = rsfd_system_element_force(sys, i, 0.0, w->q, w->zero, w->Fp);
+      w->q[j] = q0 - FD_STEP;
+      if (rc == RSFD_OK) rc = rsfd_system_element_force(sys, i, 0.0, w->q, w->zero, w->Fm);
+      w->q[j] = q0;
+      if (rc != RSFD_OK) return rc;
+      for (int r = 0; r < nds; ++r) {
+        const int ir = dbuf[r];
+        J[(size_t)j * nd + ir] += (w->Fp[ir] - w->Fm[ir]) / (2 * FD_STEP);
+      }
+    }
+  }
+  return RSFD_OK;
+}
+
+/* Solve J_ff dx = -R_f, shifting the diagonal by -mu (J is negative
+ * semi-definite for a stable structure) when J_ff is singular. *singular is
+ * set when the shift was needed; *pivot is the 0-based free index of the first
+ * zero pivot then. */
+static int newton_step(workspace *w, int *singular, int *pivot) {
+  const int nf = w->nf, nd = w->nd;
+  double scale = 0;
+  for (int a = 0; a < nf; ++a) {
+    const double d = fabs(w->Jfull[(size_t)w->free[a] * nd + w->free[a]]);
+    if (d > scale) scale = d;
+  }
+  if (scale == 0) scale = 1.0;
+  *singular = 0;
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const double mu = attempt == 0 ? 0.0 : scale * pow(10.0, -12.0 + 2.0 * attempt);
+    for (int a = 0; a < nf; ++a) {
+      for (int b = 0; b < nf; ++b)
+        w->J[(size_t)b * nf + a] = w->Jfull[(size_t)w->free[b] * nd + w->free[a]];
+      w->J[(size_t)a * nf + a] -= mu;
+      w->dx[a] = -w->R[w->free[a]];
+    }
+    lapack_int info =
+        LAPACKE_dgesv(LAPACK_COL_MAJOR, nf, 1, w->J, nf, w->ipiv, w->dx, nf);
+    if (info == 0) {
+      int ok = 1;
+      for (int a = 0; a < nf; ++a) ok &= isfinite(w->dx[a]);
+      if (ok) return RSFD_OK;
+    }
+    if (attempt == 0) {
+      *singular = 1;
+      *pivot = info > 0 ? (int)info - 1 : 0;
+    }
+  }
+  return RSFD_ESINGULAR;
+}
+
+static double max_abs(const double *x, int n) {
+  double s = 0;
+  for (int i = 0; i < n; ++i)
+    if (fabs(x[i]) > s) s = fabs(x[i]);
+  return s;
+}
+
+static int fail(rsfd_model *m, int rc, const char *why, int dof) {
+  const char *nm = dof >= 0 ? m->st[dof / 2].name : "";
+  if (dof >= 0)
+    rsfd_errmsg_set(m->msg, "rsfd_model_solve_static: %s (first found at station %d%s%s%s)",
+                    why, dof / 2, nm[0] ? " \"" : "", nm, nm[0] ? "\"" : "");
+  else
+    rsfd_errmsg_set(m->msg, "rsfd_model_solve_static: %s", why);
+  return rc;
+}
+
+int rsfd_model_solve_static(rsfd_model *m) {
+  if (!m) return RSFD_EINVAL;
+  rsfd_system sys;
+  int rc = rsfd_system_build(&sys, m, RSFD_SYS_STATIC);
+  if (rc != RSFD_OK) return rc;
+  workspace w;
+  int *dbuf = NULL;
+  int maxd = 4;
+  for (int i = 0; i < sys.nel; ++i)
+    if (sys.el[i].kind == RSFD_ELEMENT_USER && 2 * sys.el[i].un > maxd) maxd = 2 * sys.el[i].un;
+  if ((rc = ws_alloc(&w, m)) != RSFD_OK || !(dbuf = malloc((size_t)maxd * sizeof *dbuf))) {
+    if (rc == RSFD_OK) ws_free(&w);
+    free(dbuf);
+    rsfd_system_free(&sys);
+    return RSFD_ENOMEM;
+  }
+  /* force scale: the total static load */
+  double load = 0;
+  for (int i = 0; i < w.nd; ++i) load += fabs(sys.f0[i]);
+  const double ftol = 1e-12 * (load > 0 ? load : 1.0);
+
+  rc = rsfd_system_forces(&sys, 0.0, w.q, w.zero, w.R);
+  int converged = 0, iter = 0, singular = 0, pivot = 0;
+  while (rc == RSFD_OK && iter++ < MAX_ITER) {
+    double rn = free_norm(&w, w.R);
+    if (rn <= ftol) {
+      converged = 1;
+      break;
+    }
+    if ((rc = jacobian(&sys, &w, dbuf)) != RSFD_OK) break;
+    if ((rc = newton_step(&w, &singular, &pivot)) != RSFD_OK) {
+      rc = fail(m, RSFD_ESINGULAR, "singular static problem", w.free[pivot]);
+      break;
+    }
+    /* backtracking line search on |R| */
+    double alpha = 1.0, rnt = INFINITY;
+    int trc = RSFD_OK;
+    for (int k = 0; k < 80; ++k, alpha *= 0.5) {
+      memcpy(w.qt, w.q, (size_t)w.nd * sizeof *w.qt);
+      for (int a = 0; a < w.nf; ++a) w.qt[w.free[a]] += alpha * w.dx[a];
+      trc = rsfd_system_forces(&sys, 0.0, w.qt, w.zero, w.Rt);
+      if (trc != RSFD_OK) continue; /* e.g. a damper pushed out of its clearance */
+      rnt = free_norm(&w, w.Rt);
+      if (rnt <= (1.0 - 1e-4 * alpha) * rn && rnt < rn) break;
+    }
+    if (!(rnt <= (1.0 - 1e-4 * alpha) * rn && rnt < rn)) {
+      /* no decrease along the Newton direction: converged to round-off if the
+       * step was negligible, otherwise stuck */
+      double step = 0, qs = max_abs(w.q, w.nd);
+      for (int a = 0; a < w.nf; ++a) step = fmax(step, fabs(w.dx[a]));
+      if (step <= 1e-13 * qs + 1e-18) {
+        converged = 1;
+        break;
+      }
+      rc = singular ? fail(m, RSFD_ESINGULAR,
+                           "singular static problem: a free rigid mode under load",
+                           w.free[pivot])
+                    : fail(m, RSFD_ENOCONVERGE, "Newton iteration stalled", -1);
+      break;
+    }
+    memcpy(w.q, w.qt, (size_t)w.nd * sizeof *w.q);
+    memcpy(w.R, w.Rt, (size_t)w.nd * sizeof *w.R);
+    double step = 0;
+    for (int a = 0; a < w.nf; ++a) step = fmax(step, fabs(alpha * w.dx[a]));
+    if (!singular && alpha == 1.0 && step <= 1e-15 * max_abs(w.q, w.nd)) {
+      converged = 1;
+      break;
+    }
+  }
+  if (rc == RSFD_OK && !converged)
+    rc = fail(m, RSFD_ENOCONVERGE, "Newton iteration did not converge", -1);
+  else if (rc != RSFD_OK && rc != RSFD_ESINGULAR && rc != RSFD_ENOCONVERGE)
+    rsfd_errmsg_set(m->msg, "rsfd_model_solve_static: element %d failed: %s",
+                    sys.failed_element, rsfd_strerror(rc));
+  if (rc == RSFD_OK) {
+    memcpy(m->qstatic, w.q, (size_t)w.nd * sizeof *w.q);
+    for (int i = 0; i < m->nst; ++i) {
+      rsfd_station *s = &m->st[i];
+      s->preload[0] = s->centred ? -w.R[2 * i] : 0.0;
+      s->preload[1] = s->centred ? -w.R[2 * i + 1] : 0.0;
+    }
+  }
+  free(dbuf);
+  ws_free(&w);
+  rsfd_system_free(&sys);
+  return rc;
+}
+
+int rsfd_model_get_static(const rsfd_model *m, double *q, int n) {
+  if (!m || !q || n != 2 * m->nst) return RSFD_EINVAL;
+  memcpy(q, m->qstatic, (size_t)n * sizeof *q);
+  return RSFD_OK;
+}
+
+int rsfd_model_get_preload(const rsfd_model *m, int station, double f[2]) {
+  if (!m || !f || station < 0 || station >= m->nst) return RSFD_EINVAL;
+  f[0] = m->st[station].preload[0];
+  f[1] = m->st[station].preload[1];
+  return RSFD_OK;
+}
+
+int rsfd_model_get_static_element_force(const rsfd_model *m, int index, double f[2]) {
+  if (!m || !f || index < 0 || index >= m->nel) return RSFD_EINVAL;
+  /* evaluate the element alone, enabled, at the stored solution */
+  rsfd_model tmp = *m; /* shallow: only read through the one-element system */
+  rsfd_element e = m->el[index];
+  e.enabled = 1;
+  tmp.el = &e;
+  tmp.nel = 1;
+  rsfd_system sys;
+  int rc = rsfd_system_build(&sys, &tmp, RSFD_SYS_DYNAMIC);
+  if (rc != RSFD_OK) return rc;
+  double *F = calloc((size_t)(sys.ndof > 0 ? sys.ndof : 1), sizeof *F);
+  double *z = calloc((size_t)(sys.ndof > 0 ? sys.ndof : 1), sizeof *z);
+  if (!F || !z) rc = RSFD_ENOMEM;
+  if (rc == RSFD_OK) rc = rsfd_system_element_force(&sys, 0, 0.0, m->qstatic, z, F);
+  if (rc == RSFD_OK) {
+    const int d0 = 2 * e.st[0];
+    f[0] = d0 >= 0 ? F[d0] : 0.0;
+    f[1] = d0 >= 0 ? F[d0 + 1] : 0.0;
+  }
+  free(F);
+  free(z);
+  rsfd_system_free(&sys);
+  return rc;
+}

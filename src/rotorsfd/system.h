@@ -1,0 +1,90 @@
+/* Internal: a model "compiled" for evaluation. Building it gathers what the
+ * right-hand side needs into flat arrays (inverse masses, constant forces,
+ * the enabled elements only), so that an evaluation allocates nothing and
+ * walks no model structure. One system per run; not shared across threads. */
+#ifndef RSFD_SYSTEM_H
+#define RSFD_SYSTEM_H
+
+#include "model_internal.h"
+
+typedef struct rsfd_sys_element {
+  int kind, index; /* rsfd_element_kind, index in the model */
+  int d0, d1;      /* first dof (2 * station) of the two bodies, -1 for ground */
+  const void *h;
+  double centre[2]; /* rub: the stator centre */
+  double clearance; /* sfd: c, for the eccentricity ratio */
+  int slot;         /* bearings: their cage angle's slot in rsfd_system.ang */
+  /* user elements */
+  const int *ust;
+  int un;
+  rsfd_user_force_fn fn;
+  void *userdata;
+} rsfd_sys_element;
+
+/* An angle factor * w t and its cosine and sine at the last three times it
+ * was evaluated: slot 0 is the shaft angle, the others the bearings' distinct
+ * cage angles. An RK4 step evaluates the right-hand side four times at three
+ * times, t, t + h/2 and t + h, the first being the previous step's last; with
+ * rsfd_system_prepare_step only t + h needs a sine and cosine, the midpoint
+ * being the normalised sum of the two ends. */
+#define RSFD_SYS_MAX_SLOTS 8
+typedef struct rsfd_angle_slot {
+  double factor;
+  double t[3], c[3], s[3];
+  int next; /* the entry a miss overwrites */
+} rsfd_angle_slot;
+
+typedef struct rsfd_system {
+  rsfd_angle_slot ang[RSFD_SYS_MAX_SLOTS];
+  int nslot;
+  int nst, ndof;
+  double omega;
+  double *minv;  /* 1 / mass per station */
+  double *cdamp; /* damping to ground per station */
+  double *f0;    /* constant forces per dof: gravity, caller's forces, preloads */
+  /* The linear part by rows (one per station; x and y share it, the springs
+   * being isotropic): F_i = f0_i - kd_i q_i - cd_i v_i + sum over the row's
+   * neighbours j of (k_ij q_j + c_ij v_j). Gathering by rows, rather than
+   * scattering spring by spring, writes each force once. */
+  int nsp;
+  int *spa, *spb; /* first dof of each spring end, -1 for ground (static Jacobian) */
+  double *spk, *spc;
+  double *kd, *cd;  /* diagonal per station: spring stiffness / damping sums, damping to ground */
+  double *kdd, *cdd, *minvd; /* the diagonal and 1 / mass per dof (x and y alike) */
+  int *rowp, *col;  /* row i's neighbours are col[rowp[i] .. rowp[i+1]) (stations) */
+  double *ko, *co;  /* their stiffness and damping */
+  int nub;
+  int *ubd;                 /* first dof of the unbalanced station */
+  double *uba, *ubc, *ubs;  /* m e w^2 and cos, sin of the phase */
+  int nel;
+  rsfd_sys_element *el;
+  double *ubuf;             /* scratch for user elements: x, v, f of the largest */
+  int failed_element;       /* model index of the element whose error ended an evaluation */
+  long long nrhs;           /* evaluations counted */
+} rsfd_system;
+
+/* What the system is built for. */
+enum {
+  RSFD_SYS_DYNAMIC = 0, /* every enabled element, unbalances, damping, preloads */
+  RSFD_SYS_STATIC = 1   /* enabled static elements, no unbalance, no preload */
+};
+
+int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode);
+void rsfd_system_free(rsfd_system *sys);
+
+/* Total force on every dof, F[0 .. ndof), at time t for displacements q and
+ * velocities v: -C v - K q + unbalance + f0 + element forces. Returns the
+ * first element's error (failed_element set) or RSFD_OK. */
+int rsfd_system_forces(rsfd_system *sys, double t, const double *q, const double *v, double *F);
+
+/* Add element i's (of sys->el) forces into F. */
+int rsfd_system_element_force(rsfd_system *sys, int i, double t, const double *q,
+                              const double *v, double *F);
+
+/* Fill the angle caches for an RK4 step's three times (t, tm, t1). */
+void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1);
+
+/* The first-order right-hand side: y = (q, v), dy = (v, M^-1 F). */
+int rsfd_system_rhs(rsfd_system *sys, double t, const double *y, double *dy);
+
+#endif /* RSFD_SYSTEM_H */

@@ -1,0 +1,229 @@
+#!/bin/sh
+# Tests of the rotorsfd command-line program (docs/cli.md).
+#   sh tests/cli/run.sh BUILD/examples/rotorsfd [SOURCE_DIR]
+# SOURCE_DIR (default: two levels above this script) holds
+# examples/models/reference.json and include/rotorsfd/version.h.
+# (word splitting of $SHORT is intended; pass() always succeeds)
+# shellcheck disable=SC2086,SC2015
+set -u
+
+BIN=${1:?usage: run.sh PATH_TO_rotorsfd [SOURCE_DIR]}
+SRC=${2:-$(cd "$(dirname "$0")/../.." && pwd)}
+if [ -x /usr/bin/python3 ]; then PY=/usr/bin/python3; else PY=python3; fi
+
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/rotorsfd-cli.XXXXXX") || exit 1
+trap 'rm -rf "$TMP"' EXIT HUP INT TERM
+
+FAILS=0
+PASSES=0
+pass() { PASSES=$((PASSES + 1)); }
+fail() { echo "FAIL: $*" >&2; FAILS=$((FAILS + 1)); }
+skip() { echo "SKIP: $*"; }
+
+# run ARGS...: stdout in $TMP/out, stderr in $TMP/err, status in $RC
+run() {
+  "$BIN" "$@" >"$TMP/out" 2>"$TMP/err"
+  RC=$?
+}
+
+SHORT="--transient-revs 20 --record-revs 20"
+
+# ---- help and version -------------------------------------------------------
+for h in --help -h; do
+  run $h
+  if [ $RC -eq 0 ] && grep -q '^Usage: rotorsfd' "$TMP/out" && grep -q simulate "$TMP/out" &&
+     [ ! -s "$TMP/err" ]; then pass; else fail "rotorsfd $h (status $RC)"; fi
+done
+run simulate --help
+if [ $RC -eq 0 ] && grep -q '^Usage: rotorsfd simulate' "$TMP/out" &&
+   grep -q -- '--steps-per-rev' "$TMP/out"; then pass; else fail "rotorsfd simulate --help (status $RC)"; fi
+
+run --version
+want=$(sed -n 's/^#define RSFD_VERSION_STRING "\(.*\)"$/\1/p' "$SRC/include/rotorsfd/version.h")
+if [ $RC -eq 0 ] && [ "$(cat "$TMP/out")" = "rotorsfd $want" ]; then pass
+else fail "rotorsfd --version printed '$(cat "$TMP/out")', want 'rotorsfd $want' (status $RC)"; fi
+
+# ---- --json, each fault state ---------------------------------------------------
+# check_json STATE: the JSON in $TMP/out has the keys, positive finite amplitudes
+check_json() {
+  "$PY" - "$1" "$TMP/out" <<'EOF'
+import json, math, sys
+state, path = sys.argv[1], sys.argv[2]
+with open(path) as f:
+    text = f.read()
+d = json.loads(text)
+assert text.count("\n") == 1, "not one line"
+for k in ("harmonics", "harmonics_over_clearance", "vc", "max_eccentricity_ratio",
+          "rhs_evaluations", "steps", "seconds", "model", "state", "design", "integrator",
+          "steps_per_rev", "transient_revs", "record_revs", "station", "direction", "status",
+          "rotorsfd_version"):
+    assert k in d, "missing key " + k
+assert d["status"] == 0, d["status"]
+assert d["state"] == state, d["state"]
+assert d["model"] == "reference"
+assert d["integrator"] == "rk4" and d["steps_per_rev"] == 256
+assert d["transient_revs"] == 20 and d["record_revs"] == 20
+assert d["station"] == "Md1" and d["direction"] == "y"
+assert set(d["design"]) == {"cs", "ka", "mu"} and d["design"]["cs"] == 8e-5
+def pos(x, what):
+    assert isinstance(x, float) and math.isfinite(x) and x > 0, "%s = %r" % (what, x)
+for h in ("1X", "2X", "3X"):
+    pos(d["harmonics"][h], h)
+    pos(d["harmonics_over_clearance"][h], h + "/clearance")
+    assert abs(d["harmonics_over_clearance"][h] * 3e-6 / d["harmonics"][h] - 1) < 1e-8
+pos(d["vc"]["amplitude"], "vc amplitude")
+assert abs(d["vc"]["order"] - 2.8) < 1e-9, d["vc"]["order"]
+assert set(d["max_eccentricity_ratio"]) == {"sfd1", "sfd2"}
+for k, e in d["max_eccentricity_ratio"].items():
+    assert 0 < e < 1, (k, e)
+assert d["rhs_evaluations"] == 4 * d["steps"] == 4 * 40 * 256
+pos(d["seconds"], "seconds")
+if state == "normal":
+    assert 1e-6 < d["harmonics"]["1X"] < 1e-4, d["harmonics"]["1X"]
+print(repr(d["harmonics"]["1X"]))
+EOF
+}
+
+ONEX=
+for state in normal misalignment misalignment-rubbing; do
+  run simulate --json --state $state $SHORT
+  if [ $RC -ne 0 ]; then fail "simulate --json --state $state: status $RC: $(cat "$TMP/err")"; continue; fi
+  if x=$(check_json $state); then
+    pass
+    [ $state = normal ] && ONEX=$x
+  else
+    fail "simulate --json --state $state: bad JSON output"
+  fi
+done
+
+# ---- --model: the shipped reference model file gives the reference result --------
+MODEL="$SRC/examples/models/reference.json"
+if [ ! -f "$MODEL" ]; then
+  skip "$MODEL does not exist yet"
+elif [ -z "$ONEX" ]; then
+  fail "--model check: no 1X of the reference model to compare with"
+else
+  run simulate --json --model "$MODEL" $SHORT
+  if [ $RC -eq 0 ] && "$PY" - "$ONEX" "$TMP/out" <<'EOF'
+import json, sys
+ref = float(sys.argv[1])
+d = json.load(open(sys.argv[2]))
+x = d["harmonics"]["1X"]
+assert abs(x - ref) <= 1e-12 * abs(ref), (x, ref)
+assert d["state"] == "normal" and d["design"]["cs"] == 8e-5
+EOF
+  then pass; else fail "simulate --model $MODEL: status $RC, 1X differs from the reference model's $(cat "$TMP/err")"; fi
+fi
+
+# ---- a human summary by default, nothing with --quiet ------------------------------
+run simulate $SHORT
+if [ $RC -eq 0 ] && grep -q '1X' "$TMP/out" && [ ! -s "$TMP/err" ]; then pass; else fail "summary (status $RC)"; fi
+run simulate $SHORT --quiet
+if [ $RC -eq 0 ] && [ ! -s "$TMP/out" ] && [ ! -s "$TMP/err" ]; then pass; else fail "--quiet (status $RC)"; fi
+
+# ---- bad command lines: status 2 and a message naming the option or file ------------
+# bad STATUS WORD ARGS...: exits with STATUS, stderr names WORD, on one line, stdout empty
+bad() {
+  want=$1 word=$2
+  shift 2
+  run "$@"
+  if [ $RC -ne "$want" ]; then fail "rotorsfd $*: status $RC, want $want"; return; fi
+  if ! grep -q -F -- "$word" "$TMP/err"; then fail "rotorsfd $*: message does not name '$word': $(cat "$TMP/err")"; return; fi
+  if [ "$(wc -l <"$TMP/err")" -ne 1 ]; then fail "rotorsfd $*: message is not one line"; return; fi
+  if [ -s "$TMP/out" ]; then fail "rotorsfd $*: wrote to stdout"; return; fi
+  pass
+}
+bad 2 frobnicate frobnicate
+bad 2 --frob --frob
+bad 2 --frob simulate --frob
+bad 2 extra simulate extra
+bad 2 --cs simulate --cs abc
+bad 2 --cs simulate --cs -1
+bad 2 --cs simulate --cs 0
+bad 2 --cs simulate --cs nan
+bad 2 --cs simulate --cs
+bad 2 --ka simulate --ka 1e6x
+bad 2 --mu simulate --mu=-0.1
+bad 2 --steps-per-rev simulate --steps-per-rev 3
+bad 2 --steps-per-rev simulate --steps-per-rev 2.5
+bad 2 --transient-revs simulate --transient-revs -1
+bad 2 --record-revs simulate --record-revs 0
+bad 2 --state simulate --state broken
+bad 2 --integrator simulate --integrator euler
+bad 2 --rtol simulate --rtol 2
+bad 2 --atol simulate --atol 0
+bad 2 --gravity simulate --gravity maybe
+bad 2 --direction simulate --direction z
+bad 2 --window simulate --window flat
+bad 2 --station simulate --station nowhere
+bad 2 --station simulate --station 10
+bad 2 --json simulate --json=yes
+bad 2 --model simulate --model
+bad 2 "$TMP/missing.json" simulate --model "$TMP/missing.json"
+printf '{\n  "format": "rotorsfd-model",\n  "version": 1,,\n}\n' >"$TMP/broken.json"
+bad 2 "$TMP/broken.json" simulate --model "$TMP/broken.json"
+run simulate --model "$TMP/broken.json"
+grep -q 'line 3' "$TMP/err" && pass || fail "broken model file: message does not give the line: $(cat "$TMP/err")"
+# a model without the reference model's names cannot take --cs / --state
+printf '{"format": "rotorsfd-model", "version": 1, "stations": [{"mass": 1}],\n "springs": [{"between": [0, "ground"], "stiffness": 1e6}]}\n' >"$TMP/tiny.json"
+bad 2 --cs simulate --model "$TMP/tiny.json" --cs 1e-4
+bad 2 --state simulate --model "$TMP/tiny.json" --state misalignment
+# a run that fails (the damper touches its housing): status 1, the element named
+bad 1 sfd1 simulate --cs 4e-6 --transient-revs 1 --record-revs 1
+
+# ---- --csv ----------------------------------------------------------------------
+run simulate --csv "$TMP/csv/sub" --transient-revs 2 --record-revs 3 --steps-per-rev 64 --quiet
+N=$((3 * 64))
+if [ $RC -ne 0 ]; then
+  fail "--csv: status $RC: $(cat "$TMP/err")"
+else
+  # lines FILE COUNT HEADER
+  lines() {
+    if [ ! -f "$TMP/csv/sub/$1" ]; then fail "--csv: $1 missing"; return; fi
+    n=$(wc -l <"$TMP/csv/sub/$1")
+    h=$(head -n 1 "$TMP/csv/sub/$1")
+    if [ "$n" -eq "$2" ] && [ "$h" = "$3" ]; then pass
+    else fail "--csv: $1 has $n lines (want $2) and header '$h' (want '$3')"; fi
+  }
+  lines timeseries.csv $((N + 1)) "t,x,y,vx,vy"
+  lines orbit.csv $((N + 1)) "x,y"
+  lines spectrum.csv $((N / 2 + 2)) "order,frequency_rad_s,amplitude_m"
+  # the spectrum's 1X row is the JSON's 1X
+  run simulate --json --transient-revs 2 --record-revs 3 --steps-per-rev 64
+  if "$PY" - "$TMP/out" "$TMP/csv/sub/spectrum.csv" "$TMP/csv/sub/timeseries.csv" <<'EOF'
+import csv, json, sys
+d = json.load(open(sys.argv[1]))
+rows = list(csv.DictReader(open(sys.argv[2])))
+one = [r for r in rows if abs(float(r["order"]) - 1) < 1e-9]
+assert len(one) == 1
+assert abs(float(one[0]["amplitude_m"]) / d["harmonics"]["1X"] - 1) < 1e-8
+t = [float(r["t"]) for r in csv.DictReader(open(sys.argv[3]))]
+dt = 2 * 3.141592653589793 / 1000 / 64
+assert abs(t[0] - 2 * 64 * dt) < 1e-12 and abs(t[1] - t[0] - dt) < 1e-12
+EOF
+  then pass; else fail "--csv: spectrum.csv or timeseries.csv disagrees with the run"; fi
+fi
+
+# ---- --plot ---------------------------------------------------------------------
+if command -v gnuplot >/dev/null 2>&1; then
+  run simulate --plot "$TMP/plots" --transient-revs 2 --record-revs 5 --steps-per-rev 64 --quiet
+  if [ $RC -ne 0 ]; then
+    fail "--plot: status $RC: $(cat "$TMP/err")"
+  else
+    for f in spectrum.png phase.png; do
+      if [ -s "$TMP/plots/$f" ] && [ "$(od -An -c -N4 "$TMP/plots/$f" | tr -d ' ')" = '211PNG' ]; then
+        pass
+      else
+        fail "--plot: $f missing, empty or not a PNG"
+      fi
+    done
+    for f in spectrum.gp phase.gp spectrum.dat phase.dat; do
+      [ -s "$TMP/plots/$f" ] && pass || fail "--plot: $f missing"
+    done
+  fi
+else
+  skip "gnuplot is not installed: --plot not tested"
+fi
+
+echo "cli: $PASSES passed, $FAILS failed"
+[ $FAILS -eq 0 ]
