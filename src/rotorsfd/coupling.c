@@ -26,6 +26,7 @@ struct rsfd_coupling {
    * exactly F_rot = phi Li b + S (u, w), (u, w) the misalignment turned back
    * by the shaft angle: O(1) per call instead of O(z). */
   double s_cc, s_cs, s_ss, b_c, b_s;
+  double tb_c, tb_s; /* phi Li b, the torque's share (kept with T, R, Li, KLi) */
   char msg[RSFD_ERRMSG_LEN];
 };
 
@@ -42,6 +43,12 @@ static const rsfd_param_spec SPEC[NPARAM] = {
 const rsfd_param_spec *rsfd_coupling_param_specs(size_t *n) {
   *n = NPARAM;
   return SPEC;
+}
+
+static void update_torque(rsfd_coupling *c) {
+  const double torque_defl = rsfd_coupling_deflection_angle(c) * c->v[RSFD_COUPLING_ARM];
+  c->tb_c = torque_defl * c->b_c;
+  c->tb_s = torque_defl * c->b_s;
 }
 
 /* Re-sum the tooth moments (rather than update them, so that no rounding
@@ -63,6 +70,7 @@ static void update_moments(rsfd_coupling *c) {
   c->s_ss = sss;
   c->b_c = bc;
   c->b_s = bs;
+  update_torque(c);
 }
 
 /* Give every tooth the stiffness k (the tables already hold c->z teeth). */
@@ -158,6 +166,7 @@ int rsfd_coupling_set(rsfd_coupling *c, rsfd_coupling_param p, double value) {
       return RSFD_OK;
     default:
       c->v[p] = value;
+      update_torque(c);
       return RSFD_OK;
   }
 }
@@ -211,12 +220,11 @@ void rsfd_coupling_eval(const rsfd_coupling *c, double x, double y, double cr, d
                         double f[2]) {
   const double mx = x + c->v[RSFD_COUPLING_OFFSET_X];
   const double my = y + c->v[RSFD_COUPLING_OFFSET_Y];
-  const double torque_defl = rsfd_coupling_deflection_angle(c) * c->v[RSFD_COUPLING_ARM];
   /* the misalignment in the shaft frame; there tooth i's line of action is
    * (cos a_i, sin a_i) and its force (phi Li + u cos a_i + w sin a_i) KLi (eq. 10) */
   const double u = mx * cr + my * sr, w = my * cr - mx * sr;
-  const double fu = torque_defl * c->b_c + c->s_cc * u + c->s_cs * w; /* eqs. 11-12 */
-  const double fw = torque_defl * c->b_s + c->s_cs * u + c->s_ss * w;
+  const double fu = c->tb_c + c->s_cc * u + c->s_cs * w; /* eqs. 11-12 */
+  const double fw = c->tb_s + c->s_cs * u + c->s_ss * w;
   f[0] = -(cr * fu - sr * fw); /* back to the fixed frame; hub A receives -F */
   f[1] = -(sr * fu + cr * fw);
 }

@@ -7,14 +7,15 @@
 
 typedef struct rsfd_rk4 {
   int n;
-  double *k, *acc, *yt; /* stage slope, accumulated slope, stage state */
+  double *k, *acc, *yt; /* forces (n / 2), accumulated slopes (n), stage state (n) */
 } rsfd_rk4;
 
 int rsfd_rk4_alloc(rsfd_rk4 *w, int n);
 void rsfd_rk4_free(rsfd_rk4 *w);
 /* One classical RK4 step from (t, y) to t1; y is updated in place, or left
  * as it was and *tfail set to the stage time when an evaluation fails. */
-int rsfd_rk4_step(rsfd_rk4 *w, rsfd_system *sys, double t, double t1, double *y, double *tfail);
+int rsfd_rk4_step(rsfd_rk4 *w, rsfd_system *sys, double t, double t1, double *y,
+                  double *tfail);
 
 typedef struct rsfd_adaptive rsfd_adaptive;
 

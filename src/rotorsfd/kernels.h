@@ -17,6 +17,11 @@ void rsfd_bearing_eval(const rsfd_bearing *b, double x, double y, double cc, dou
                        double f[2]);
 /* RSFD_ETOUCH for e >= c; inputs are assumed finite. */
 int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, double f[2]);
+/* Two dampers at once (in: x, y, vx, vy of each; f: fx, fy of each; rc:
+ * each one's status): the same forces as two rsfd_sfd_eval calls, in less
+ * time than two. */
+void rsfd_sfd_eval_pair(const rsfd_sfd *s0, const rsfd_sfd *s1, const double in[8], double f[4],
+                        int rc[2]);
 /* cr, sr: cosine and sine of the shaft angle. */
 void rsfd_coupling_eval(const rsfd_coupling *c, double x, double y, double cr, double sr,
                         double f[2]);

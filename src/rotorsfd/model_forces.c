@@ -19,6 +19,10 @@ void rsfd_system_free(rsfd_system *sys) {
   free(sys->spc);
   free(sys->kd);
   free(sys->cd);
+  for (int j = 0; j < RSFD_SYS_MAX_BAND; ++j) {
+    free(sys->kb[j]);
+    free(sys->cb[j]);
+  }
   free(sys->kdd);
   free(sys->cdd);
   free(sys->minvd);
@@ -48,6 +52,7 @@ static int angle_slot(rsfd_system *sys, double factor) {
   a->factor = factor;
   for (int k = 0; k < 3; ++k) a->t[k] = NAN;
   a->next = 0;
+  a->h = NAN;
   return sys->nslot++;
 }
 
@@ -73,11 +78,34 @@ static inline void slot_trig(rsfd_system *sys, int i, double t, double *c, doubl
 }
 
 void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1) {
+  /* The end angle is the start angle turned by the step's angle, whose sine
+   * and cosine are kept for the step size; every RSFD_SYS_RESEED-th step (and
+   * whenever the step or the start time changes) it is a fresh sincos, so
+   * the rotations' rounding (an ulp each) never exceeds RSFD_SYS_RESEED
+   * ulps. */
+  const double h = t1 - t;
+  const int reseed = sys->nprep++ % RSFD_SYS_RESEED == 0;
+  /* grid steps differ from each other by an ulp or so: the same step */
   for (int i = 0; i < sys->nslot; ++i) {
     rsfd_angle_slot *a = &sys->ang[i];
+    const int hit = a->t[2] == t;
     const int k0 = slot_entry(sys, a, t);
-    const double c0 = a->c[k0], s0 = a->s[k0], x1 = a->factor * sys->omega * t1;
-    const double c1 = cos(x1), s1 = sin(x1);
+    const double c0 = a->c[k0], s0 = a->s[k0];
+    double c1, s1;
+    const int same_h = fabs(h - a->h) <= 1e-12 * h;
+    if (reseed || !hit || !same_h) {
+      const double x1 = a->factor * sys->omega * t1, xh = a->factor * sys->omega * h;
+      c1 = cos(x1);
+      s1 = sin(x1);
+      if (!same_h) {
+        a->h = h;
+        a->ch = cos(xh);
+        a->sh = sin(xh);
+      }
+    } else {
+      c1 = c0 * a->ch - s0 * a->sh;
+      s1 = s0 * a->ch + c0 * a->sh;
+    }
     /* the half angle: (e0 + e1) / |e0 + e1| for a step below pi (at least 4
      * steps per revolution, and cage ratios below 1) */
     const double cm = c0 + c1, sm = s0 + s1, r = 1.0 / sqrt(cm * cm + sm * sm);
@@ -193,6 +221,34 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
     sys->rowp[n] = at;
     free(fill);
   }
+  /* the banded form, when the springs allow it */
+  int band = 0;
+  for (int i = 0; i < m->nsp; ++i)
+    if (m->sp[i].b >= 0) {
+      const int width = abs(m->sp[i].a - m->sp[i].b);
+      if (width > band) band = width;
+    }
+  if (band <= RSFD_SYS_MAX_BAND) {
+    for (int j = 0; j < band; ++j) {
+      sys->kb[j] = calloc(2 * nn, sizeof *sys->kb[j]);
+      sys->cb[j] = calloc(2 * nn, sizeof *sys->cb[j]);
+      if (!sys->kb[j] || !sys->cb[j]) {
+        rsfd_system_free(sys);
+        return RSFD_ENOMEM;
+      }
+    }
+    for (int i = 0; i < m->nsp; ++i) {
+      const rsfd_spring *sp = &m->sp[i];
+      if (sp->b < 0) continue;
+      const int lo = sp->a < sp->b ? sp->a : sp->b, j = abs(sp->a - sp->b) - 1;
+      for (int d = 0; d < 2; ++d) {
+        sys->kb[j][2 * lo + d] += sp->k;
+        sys->cb[j][2 * lo + d] += sys->spc[i];
+      }
+      if (sys->spc[i] != 0) sys->band_damped = 1;
+    }
+    sys->band = band;
+  }
   for (int i = 0; i < 2 * n; ++i) {
     sys->kdd[i] = sys->kd[i / 2];
     sys->cdd[i] = sys->cd[i / 2];
@@ -221,10 +277,23 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
     }
     if (e->kind == RSFD_ELEMENT_SFD) rsfd_sfd_get(e->h, RSFD_SFD_CLEARANCE, &se->clearance);
     if (e->kind == RSFD_ELEMENT_BEARING) se->slot = angle_slot(sys, rsfd_bearing_cage_ratio(e->h));
+    se->partner = -1;
     se->ust = e->ust;
     se->un = e->un;
     se->fn = e->fn;
     se->userdata = e->userdata;
+  }
+  /* pair the dampers: two film forces computed side by side overlap their
+   * long chains of square roots, divisions and atan */
+  for (int i = 0, open_ = -1; i < sys->nel; ++i) {
+    if (sys->el[i].kind != RSFD_ELEMENT_SFD) continue;
+    if (open_ < 0) {
+      open_ = i;
+    } else {
+      sys->el[open_].partner = i;
+      sys->el[i].follower = 1;
+      open_ = -1;
+    }
   }
   return RSFD_OK;
 }
@@ -267,24 +336,25 @@ static int user_element(rsfd_system *sys, const rsfd_sys_element *e, double t, d
   return RSFD_OK;
 }
 
-/* inlined into the right-hand side's loop; rsfd_system_element_force is the
- * out-of-line version for the static Jacobian */
+/* Element i's force added into F; sc, ss hold the cosine and sine of every
+ * angle slot at t. Inlined into the right-hand side's loop;
+ * rsfd_system_element_force is the out-of-line version for the static
+ * Jacobian. */
 static inline int element_force(rsfd_system *sys, int i, double t, const double *q,
-                                const double *v, double *F) {
+                                const double *v, double *F, const double *sc,
+                                const double *ss) {
   const rsfd_sys_element *e = &sys->el[i];
-  double r[2], rv[2], f[2], c, sn;
+  double r[2], rv[2], f[2];
   int rc = RSFD_OK;
   switch (e->kind) {
     case RSFD_ELEMENT_BEARING:
       relative(q, e->d0, e->d1, r);
       if (e->slot >= 0) {
-        slot_trig(sys, e->slot, t, &c, &sn);
+        rsfd_bearing_eval(e->h, r[0], r[1], sc[e->slot], ss[e->slot], f);
       } else {
         const double cage = sys->omega * t * rsfd_bearing_cage_ratio(e->h);
-        c = cos(cage);
-        sn = sin(cage);
+        rsfd_bearing_eval(e->h, r[0], r[1], cos(cage), sin(cage), f);
       }
-      rsfd_bearing_eval(e->h, r[0], r[1], c, sn, f);
       break;
     case RSFD_ELEMENT_SFD:
       relative(q, e->d0, e->d1, r);
@@ -293,15 +363,14 @@ static inline int element_force(rsfd_system *sys, int i, double t, const double 
       break;
     case RSFD_ELEMENT_COUPLING:
       relative(q, e->d0, e->d1, r);
-      slot_trig(sys, 0, t, &c, &sn);
-      rsfd_coupling_eval(e->h, r[0], r[1], c, sn, f);
+      rsfd_coupling_eval(e->h, r[0], r[1], sc[0], ss[0], f);
       break;
     case RSFD_ELEMENT_RUB:
       rsfd_rub_eval(e->h, q[e->d0] - e->centre[0], q[e->d0 + 1] - e->centre[1], f);
       break;
     case RSFD_ELEMENT_MISALIGN2X:
-      slot_trig(sys, 0, t, &c, &sn);
-      rsfd_misalign2x_eval(e->h, c * c - sn * sn, 2.0 * sn * c, sys->omega, f);
+      rsfd_misalign2x_eval(e->h, sc[0] * sc[0] - ss[0] * ss[0], 2.0 * ss[0] * sc[0], sys->omega,
+                           f);
       break;
     case RSFD_ELEMENT_USER:
       rc = user_element(sys, e, t, sys->omega * t, q, v, F);
@@ -317,18 +386,40 @@ static inline int element_force(rsfd_system *sys, int i, double t, const double 
   return RSFD_OK;
 }
 
-int rsfd_system_element_force(rsfd_system *sys, int i, double t, const double *q,
-                              const double *v, double *F) {
-  return element_force(sys, i, t, q, v, F);
+/* cos and sin of every slot at t */
+static inline void all_slots(rsfd_system *sys, double t, double *sc, double *ss) {
+  for (int i = 0; i < sys->nslot; ++i) slot_trig(sys, i, t, &sc[i], &ss[i]);
 }
 
-int rsfd_system_forces(rsfd_system *sys, double t, const double *q, const double *v, double *F) {
-  sys->nrhs++;
+int rsfd_system_element_force(rsfd_system *sys, int i, double t, const double *q,
+                              const double *v, double *F) {
+  double sc[RSFD_SYS_MAX_SLOTS], ss[RSFD_SYS_MAX_SLOTS];
+  all_slots(sys, t, sc, ss);
+  return element_force(sys, i, t, q, v, F, sc, ss);
+}
+
+/* The linear part, F = f0 - K q - C v: the diagonal, then the neighbours by
+ * bands or by rows. A function of restrict parameters, so that the loops
+ * vectorise. */
+static void linear_forces(const rsfd_system *sys, const double *restrict q,
+                          const double *restrict v, double *restrict F) {
+  const int nd = sys->ndof;
   const double *restrict f0 = sys->f0, *restrict kd = sys->kdd, *restrict cd = sys->cdd;
+  for (int d = 0; d < nd; ++d) F[d] = f0[d] - kd[d] * q[d] - cd[d] * v[d];
+  for (int j = 0; j < sys->band; ++j) {
+    const int o = 2 * (j + 1);
+    const double *restrict kb = sys->kb[j], *restrict cb = sys->cb[j];
+    if (sys->band_damped) {
+      for (int d = 0; d < nd - o; ++d) F[d] += kb[d] * q[d + o] + cb[d] * v[d + o];
+      for (int d = 0; d < nd - o; ++d) F[d + o] += kb[d] * q[d] + cb[d] * v[d];
+    } else { /* shafts usually have no dashpots between stations */
+      for (int d = 0; d < nd - o; ++d) F[d] += kb[d] * q[d + o];
+      for (int d = 0; d < nd - o; ++d) F[d + o] += kb[d] * q[d];
+    }
+  }
+  if (sys->band) return;
   const double *restrict ko = sys->ko, *restrict co = sys->co;
   const int *restrict rowp = sys->rowp, *restrict col = sys->col;
-  /* the diagonal, dof by dof (vectorises), then the neighbours by rows */
-  for (int d = 0; d < sys->ndof; ++d) F[d] = f0[d] - kd[d] * q[d] - cd[d] * v[d];
   for (int i = 0; i < sys->nst; ++i) {
     double fx = F[2 * i], fy = F[2 * i + 1];
     for (int k = rowp[i]; k < rowp[i + 1]; ++k) {
@@ -339,9 +430,16 @@ int rsfd_system_forces(rsfd_system *sys, double t, const double *q, const double
     F[2 * i] = fx;
     F[2 * i + 1] = fy;
   }
+}
+
+int rsfd_system_forces(rsfd_system *sys, double t, const double *restrict q,
+                       const double *restrict v, double *restrict F) {
+  sys->nrhs++;
+  linear_forces(sys, q, v, F);
+  double sc[RSFD_SYS_MAX_SLOTS], ss[RSFD_SYS_MAX_SLOTS];
+  all_slots(sys, t, sc, ss);
   if (sys->nub) {
-    double c, s;
-    slot_trig(sys, 0, t, &c, &s);
+    const double c = sc[0], s = ss[0];
     for (int i = 0; i < sys->nub; ++i) {
       /* m e w^2 (cos(wt + a), sin(wt + a)) by the angle-sum rule */
       const int d = sys->ubd[i];
@@ -350,13 +448,35 @@ int rsfd_system_forces(rsfd_system *sys, double t, const double *q, const double
     }
   }
   for (int i = 0; i < sys->nel; ++i) {
-    int rc = element_force(sys, i, t, q, v, F);
+    const rsfd_sys_element *e = &sys->el[i];
+    if (e->follower) continue;
+    if (e->partner >= 0) {
+      const rsfd_sys_element *p = &sys->el[e->partner];
+      double in[8], f[4], r[2];
+      int rc[2];
+      relative(q, e->d0, e->d1, in);
+      relative(v, e->d0, e->d1, r);
+      in[2] = r[0], in[3] = r[1];
+      relative(q, p->d0, p->d1, in + 4);
+      relative(v, p->d0, p->d1, r);
+      in[6] = r[0], in[7] = r[1];
+      rsfd_sfd_eval_pair(e->h, p->h, in, f, rc);
+      for (int l = 0; l < 2; ++l)
+        if (rc[l] != RSFD_OK) {
+          sys->failed_element = (l ? p : e)->index;
+          return rc[l];
+        }
+      apply_pair(F, e->d0, e->d1, f);
+      apply_pair(F, p->d0, p->d1, f + 2);
+      continue;
+    }
+    int rc = element_force(sys, i, t, q, v, F, sc, ss);
     if (rc != RSFD_OK) return rc;
   }
   return RSFD_OK;
 }
 
-int rsfd_system_rhs(rsfd_system *sys, double t, const double *y, double *dy) {
+int rsfd_system_rhs(rsfd_system *sys, double t, const double *restrict y, double *restrict dy) {
   const int nd = sys->ndof;
   const double *q = y, *v = y + nd;
   double *a = dy + nd;

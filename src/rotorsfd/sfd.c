@@ -21,6 +21,10 @@ struct rsfd_sfd {
   double v[NPARAM + 1];
   int order;          /* Gauss–Legendre points per panel */
   double *gl_x, *gl_w; /* nodes and weights on [-1, 1], order each */
+  /* derived, kept by update_derived(): K = mu Rs L^3 / c^2 (eq. 14), 1 / c,
+   * and whether the hot path (closed form, pi-film) applies */
+  double k, rc;
+  int closed_pi;
   char msg[RSFD_ERRMSG_LEN];
 };
 
@@ -75,6 +79,14 @@ static int set_order(rsfd_sfd *s, int n) {
   return RSFD_OK;
 }
 
+static void update_derived(rsfd_sfd *s) {
+  const double c = s->v[RSFD_SFD_CLEARANCE], l = s->v[RSFD_SFD_LENGTH];
+  s->k = s->v[RSFD_SFD_VISCOSITY] * s->v[RSFD_SFD_RADIUS] * l * l * l / (c * c);
+  s->rc = 1.0 / c;
+  s->closed_pi = s->v[RSFD_SFD_METHOD] == RSFD_SFD_CLOSED_FORM &&
+                 s->v[RSFD_SFD_FILM] == RSFD_SFD_PI_FILM;
+}
+
 int rsfd_sfd_create(rsfd_sfd **out) {
   if (!out) return RSFD_EINVAL;
   rsfd_sfd *s = calloc(1, sizeof *s);
@@ -91,6 +103,7 @@ int rsfd_sfd_create(rsfd_sfd **out) {
     return RSFD_ENOMEM;
   }
   s->msg[0] = '\0';
+  update_derived(s);
   *out = s;
   return RSFD_OK;
 }
@@ -125,6 +138,7 @@ int rsfd_sfd_set(rsfd_sfd *s, rsfd_sfd_param p, double value) {
   if (rc != RSFD_OK) return rc;
   if (p == RSFD_SFD_QUAD_ORDER) return value == s->order ? RSFD_OK : set_order(s, (int)value);
   s->v[p] = value;
+  update_derived(s);
   return RSFD_OK;
 }
 
@@ -284,10 +298,7 @@ static int eps_status(double eps) {
 }
 
 /* K = mu Rs L^3 / c^2 of eq. 14 */
-static double film_constant(const rsfd_sfd *s) {
-  const double c = s->v[RSFD_SFD_CLEARANCE], l = s->v[RSFD_SFD_LENGTH];
-  return s->v[RSFD_SFD_VISCOSITY] * s->v[RSFD_SFD_RADIUS] * l * l * l / (c * c);
-}
+static double film_constant(const rsfd_sfd *s) { return s->k; }
 
 int rsfd_sfd_integrals(const rsfd_sfd *s, double eps, double theta1, double I[3]) {
   if (!s || !I) return RSFD_EINVAL;
@@ -297,7 +308,98 @@ int rsfd_sfd_integrals(const rsfd_sfd *s, double eps, double theta1, double I[3]
   return rc;
 }
 
+/* The hot path — closed form, pi-film, a regular state — for up to two
+ * dampers at once, lane by lane, arranged for the divider: three square
+ * roots and two divisions per damper instead of three and six.
+ *   e = sqrt(e^2), |e||v| = sqrt(e^2 |v|^2), beta = sqrt(1 - e^2 / c^2), and
+ *   one reciprocal D = 1 / (e |e||v| beta) gives 1 / e, 1 / (|e||v|) and
+ *   1 / beta by multiplications;
+ *   1 / (ua ub) gives 1 / ua and 1 / ub.
+ * 1 -+ cos(theta1) are taken directly, which is accurate here because the
+ * lane is regular only for eps < 0.9: their rounding (1e-16 absolute) then
+ * stays below 1e-15 of ua, ub >= 1 - eps. A lane is regular when
+ * 1e-12 < eps < 0.9, v != 0, the squares are far from over/underflow and the
+ * pressure zone is wide (psi_b - psi_a >= 2); ok[l] says whether lane l was
+ * (its force is then in f[2l], f[2l+1]); the others take the general path. */
+static void closed_pi_lanes(const rsfd_sfd *const *sv, int n, const double *in, double *f,
+                            int *ok) {
+  double x[2], y[2], vx[2], vy[2], rc[2], k[2], e2[2], v2[2], eps2[2];
+  for (int l = 0; l < n; ++l) {
+    const rsfd_sfd *s = sv[l];
+    x[l] = in[4 * l], y[l] = in[4 * l + 1], vx[l] = in[4 * l + 2], vy[l] = in[4 * l + 3];
+    rc[l] = s->rc;
+    k[l] = s->k;
+    e2[l] = x[l] * x[l] + y[l] * y[l];
+    v2[l] = vx[l] * vx[l] + vy[l] * vy[l];
+    eps2[l] = e2[l] * rc[l] * rc[l];
+    const double ev = e2[l] * v2[l];
+    ok[l] = s->closed_pi & (eps2[l] < 0.81) & (eps2[l] > 1.01 * EPS_LINEAR * EPS_LINEAR) &
+            (ev > 1e-300) & (ev < 1e300);
+  }
+  double dpsi[2], z[2], beta[2], rb[2], re[2], rr[2], eps[2], rad[2], tng[2];
+  for (int l = 0; l < n; ++l) {
+    beta[l] = sqrt(1.0 - (ok[l] ? eps2[l] : 0.0));
+    const double e = sqrt(e2[l]), ev = sqrt(e2[l] * v2[l]);
+    const double D = 1.0 / (e * ev * beta[l]);
+    re[l] = ev * beta[l] * D;
+    rr[l] = e * beta[l] * D;
+    rb[l] = e * ev * D;
+    eps[l] = e * rc[l];
+    rad[l] = x[l] * vx[l] + y[l] * vy[l];
+    tng[l] = x[l] * vy[l] - y[l] * vx[l];
+    z[l] = eps[l] * (rad[l] * rr[l]) * rb[l];
+  }
+  for (int l = 0; l < n; ++l) dpsi[l] = RSFD_PI + 2.0 * atan(z[l]);
+  for (int l = 0; l < n; ++l) {
+    if (!ok[l] || !(dpsi[l] >= 2.0)) {
+      ok[l] = 0;
+      continue;
+    }
+    const double ct = -tng[l] * rr[l], st = rad[l] * rr[l], ep = eps[l], ome = 1.0 - ep;
+    const double omca = 1.0 - ct, omcb = 1.0 + ct;
+    const double ua = ome + ep * omcb, ub = ome + ep * omca;
+    const double rab = 1.0 / (ua * ub), rua = ub * rab, rub = ua * rab;
+    const double va = ome * omca * rua, vb = ome * omcb * rub;
+    const double sa = beta[l] * st * rua, sb = -beta[l] * st * rub;
+    const double dp = dpsi[l];
+    const double dg1 = dp - (sb - sa);
+    const double dg2 = 1.5 * dp - 2.0 * (sb - sa) + 0.5 * (sb * (1.0 - vb) - sa * (1.0 - va));
+    const double rb3 = rb[l] * rb[l] * rb[l];
+    const double I1 = (ome * ome * dp - 2.0 * ome * dg1 + dg2) * (rb3 * rb[l] * rb[l]);
+    const double I2 = -2.0 * ep * ct * ct * ct * (rab * rab);
+    const double I3 = (2.0 * dg1 - dg2) * rb3;
+    const double epsdot = rad[l] * re[l] * rc[l], epsomega = tng[l] * re[l] * rc[l];
+    const double fr = -k[l] * (epsdot * I1 + epsomega * I2);
+    const double ft = -k[l] * (epsdot * I2 + epsomega * I3);
+    f[2 * l] = (x[l] * fr - y[l] * ft) * re[l];
+    f[2 * l + 1] = (y[l] * fr + x[l] * ft) * re[l];
+  }
+}
+
+/* The general path: every method, film, and the limits. */
+static int sfd_eval_general(const rsfd_sfd *s, double x, double y, double vx, double vy,
+                            double f[2]);
+
 int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, double f[2]) {
+  const double in[4] = {x, y, vx, vy};
+  int ok;
+  closed_pi_lanes(&s, 1, in, f, &ok);
+  return ok ? RSFD_OK : sfd_eval_general(s, x, y, vx, vy, f);
+}
+
+void rsfd_sfd_eval_pair(const rsfd_sfd *s0, const rsfd_sfd *s1, const double in[8],
+                        double f[4], int rc[2]) {
+  const rsfd_sfd *sv[2] = {s0, s1};
+  int ok[2];
+  closed_pi_lanes(sv, 2, in, f, ok);
+  for (int l = 0; l < 2; ++l)
+    rc[l] = ok[l] ? RSFD_OK
+                  : sfd_eval_general(sv[l], in[4 * l], in[4 * l + 1], in[4 * l + 2],
+                                     in[4 * l + 3], f + 2 * l);
+}
+
+static int sfd_eval_general(const rsfd_sfd *s, double x, double y, double vx, double vy,
+                            double f[2]) {
   const double c = s->v[RSFD_SFD_CLEARANCE], k = film_constant(s);
   double e2 = x * x + y * y;
   /* hypot's care only where the squares over- or underflow */

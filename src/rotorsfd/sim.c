@@ -256,12 +256,13 @@ static int grid_point(run *r, long long k) {
 /* RSFD_EDIVERGED if the state is not finite or beyond the bound: one
  * branch-free pass (NaN fails every comparison), the message only on failure. */
 static int check_state(run *r, double t) {
+  /* displacements only: a non-finite slope in a step reaches q in that step
+   * (through the stage velocities) or, from the last stage, in the next */
   const double *y = r->y, bound = r->maxdisp;
   int bad = 0;
   for (int i = 0; i < r->nd; ++i) bad |= !(fabs(y[i]) <= bound);
-  for (int i = r->nd; i < 2 * r->nd; ++i) bad |= !(fabs(y[i]) <= DBL_MAX);
   if (!bad) return RSFD_OK;
-  for (int i = 0; i < 2 * r->nd; ++i)
+  for (int i = 0; i < r->nd; ++i)
     if (!isfinite(y[i])) {
       rsfd_errmsg_set(r->s->msg, "rsfd_sim_run: the state turned non-finite at t = %.9g s", t);
       return RSFD_EDIVERGED;

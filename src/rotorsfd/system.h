@@ -14,6 +14,9 @@ typedef struct rsfd_sys_element {
   double centre[2]; /* rub: the stator centre */
   double clearance; /* sfd: c, for the eccentricity ratio */
   int slot;         /* bearings: their cage angle's slot in rsfd_system.ang */
+  int partner;      /* dampers: the next damper, evaluated together with this one
+                       by the right-hand side (-1: none) */
+  int follower;     /* 1: evaluated with its partner, skipped on its own */
   /* user elements */
   const int *ust;
   int un;
@@ -25,18 +28,23 @@ typedef struct rsfd_sys_element {
  * was evaluated: slot 0 is the shaft angle, the others the bearings' distinct
  * cage angles. An RK4 step evaluates the right-hand side four times at three
  * times, t, t + h/2 and t + h, the first being the previous step's last; with
- * rsfd_system_prepare_step only t + h needs a sine and cosine, the midpoint
- * being the normalised sum of the two ends. */
+ * rsfd_system_prepare_step t + h is the start turned by the step's angle and
+ * the midpoint the normalised sum of the two ends, so that most steps need no
+ * sine or cosine at all. */
 #define RSFD_SYS_MAX_SLOTS 8
 typedef struct rsfd_angle_slot {
   double factor;
   double t[3], c[3], s[3];
-  int next; /* the entry a miss overwrites */
+  int next;          /* the entry a miss overwrites */
+  double h, ch, sh;  /* the last RK4 step, and its angle's cosine and sine */
 } rsfd_angle_slot;
+#define RSFD_SYS_RESEED 64
 
+#define RSFD_SYS_MAX_BAND 4
 typedef struct rsfd_system {
   rsfd_angle_slot ang[RSFD_SYS_MAX_SLOTS];
   int nslot;
+  long long nprep; /* RK4 steps prepared */
   int nst, ndof;
   double omega;
   double *minv;  /* 1 / mass per station */
@@ -53,6 +61,13 @@ typedef struct rsfd_system {
   double *kdd, *cdd, *minvd; /* the diagonal and 1 / mass per dof (x and y alike) */
   int *rowp, *col;  /* row i's neighbours are col[rowp[i] .. rowp[i+1]) (stations) */
   double *ko, *co;  /* their stiffness and damping */
+  /* Banded form of the same, used when every inter-station spring joins
+   * stations at most RSFD_SYS_MAX_BAND apart (a shaft's chain is 1 apart):
+   * kb[j][d], cb[j][d] couple dof d and dof d + 2 (j + 1), so that each band
+   * is two passes over the dofs that vectorise, without indices. */
+  int band; /* 0: use the rows above */
+  int band_damped; /* 0: every cb is zero */
+  double *kb[4], *cb[4];
   int nub;
   int *ubd;                 /* first dof of the unbalanced station */
   double *uba, *ubc, *ubs;  /* m e w^2 and cos, sin of the phase */
@@ -75,7 +90,8 @@ void rsfd_system_free(rsfd_system *sys);
 /* Total force on every dof, F[0 .. ndof), at time t for displacements q and
  * velocities v: -C v - K q + unbalance + f0 + element forces. Returns the
  * first element's error (failed_element set) or RSFD_OK. */
-int rsfd_system_forces(rsfd_system *sys, double t, const double *q, const double *v, double *F);
+int rsfd_system_forces(rsfd_system *sys, double t, const double *restrict q,
+                       const double *restrict v, double *restrict F);
 
 /* Add element i's (of sys->el) forces into F. */
 int rsfd_system_element_force(rsfd_system *sys, int i, double t, const double *q,
@@ -85,6 +101,6 @@ int rsfd_system_element_force(rsfd_system *sys, int i, double t, const double *q
 void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1);
 
 /* The first-order right-hand side: y = (q, v), dy = (v, M^-1 F). */
-int rsfd_system_rhs(rsfd_system *sys, double t, const double *y, double *dy);
+int rsfd_system_rhs(rsfd_system *sys, double t, const double *restrict y, double *restrict dy);
 
 #endif /* RSFD_SYSTEM_H */
