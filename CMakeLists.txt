@@ -68,10 +68,11 @@ function(rsfd_add_library name define mapfile)
   # Debug information in every build type: debuggable installs, and the types
   # the ABI check (tests/abi) compares.
   target_compile_options(${name}_objects PRIVATE -g)
-  # The library never reads errno: without it sqrt is one instruction and the
-  # ball loop vectorises (docs/benchmarks.md).
+  # The library never reads errno nor enables floating-point traps: without
+  # them sqrt is one instruction and more loops vectorise (docs/benchmarks.md).
+  # Neither changes a result (no reassociation, no contraction).
   if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(${name}_objects PRIVATE -fno-math-errno)
+    target_compile_options(${name}_objects PRIVATE -fno-math-errno -fno-trapping-math)
   endif()
   target_include_directories(${name}_objects PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
