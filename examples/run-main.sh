@@ -1,15 +1,32 @@
 #!/bin/sh
-# The main job: install what is missing, build rotorsfd, and run the example
-# programs (the force models at the reference defaults, a host code's own RK4
-# integration of a disk on a ball bearing and damper, the SFD quadrature
-# error table of docs/model.md, the force-evaluation benchmark as JSON).
-#   sh examples/run-main.sh          build dir: ./build (or $RSFD_BUILD_DIR)
+# The main job: install what is missing, build rotorsfd, and run it.
+#   1. the paper's reference model (MODEL.md) in its three fault states: one
+#      simulation each (200 + 200 revolutions, RK4, 256 steps per revolution)
+#      with the `rotorsfd` command, its JSON result on stdout and the
+#      spectrum and phase-diagram figures (like the paper's Figures 6, 10, 14)
+#      in out/<state>/;
+#   2. the example programs: the force models at the reference defaults, a
+#      host code's own RK4 integration through the library's forces, and the
+#      SFD quadrature error table of docs/model.md;
+#   3. the benchmarks, as JSON: force evaluation and the reference simulation.
+#   sh examples/run-main.sh          build dir: ./build (or $RSFD_BUILD_DIR),
+#                                    figures: ./out (or $RSFD_OUT_DIR)
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${RSFD_BUILD_DIR:-$root/build}
+out=${RSFD_OUT_DIR:-$root/out}
+# The library's LAPACK solves are 20 x 20: OpenBLAS's worker threads only
+# compete with the simulation for the two cores.
+OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
+export OPENBLAS_NUM_THREADS
 sh "$root/cmake/install-deps.sh"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j "$(nproc)" >/dev/null
+for state in normal misalignment misalignment-rubbing; do
+  "$build/examples/rotorsfd" simulate --state "$state" --json --plot "$out/$state"
+done
+echo "figures: $out/<state>/spectrum.png, phase.png"
+echo
 "$build/examples/forces"
 echo
 "$build/examples/host_integrator"
@@ -17,3 +34,5 @@ echo
 "$build/examples/sfd_quadrature_error"
 echo
 "$build/examples/bench_forces"
+echo
+"$build/examples/bench_simulate"
