@@ -351,12 +351,58 @@ static void own_model(void **state) {
   rsfd_model_destroy(m);
 }
 
+/* a ring on a spring and a damper, unbalanced: copies index .. index+n */
+static void add_ring(rsfd_model *m, double unbalance) {
+  rsfd_sfd *d;
+  int st;
+  assert_int_equal(rsfd_sfd_create(&d), RSFD_OK);
+  rsfd_model_add_station(m, 1.0, 0.0, &st);
+  rsfd_model_add_spring(m, st, RSFD_GROUND, 3e6, 0.0, NULL);
+  rsfd_model_add_unbalance(m, st, 1.0, unbalance, 0.0, NULL);
+  assert_int_equal(rsfd_model_add_sfd(m, d, st, RSFD_GROUND, NULL), RSFD_OK);
+  rsfd_sfd_destroy(d);
+}
+
+/* The right-hand side evaluates dampers two at a time; a damper's force
+ * must not depend on its company. Two uncoupled rings, each on its own
+ * damper (evaluated as a pair), move exactly as each ring alone (its damper
+ * evaluated alone), bit for bit. */
+static void damper_pairs_equal_singles(void **state) {
+  (void)state;
+  rsfd_model *two, *one;
+  rsfd_model_create(&two);
+  rsfd_model_create(&one);
+  add_ring(two, 2e-5);
+  add_ring(two, 3e-5);
+  add_ring(one, 2e-5);
+  rsfd_sim *a = sim_of(two), *b = sim_of(one);
+  for (int k = 0; k < 2; ++k) {
+    rsfd_sim *s = k ? b : a;
+    rsfd_sim_set(s, RSFD_SIM_TRANSIENT_REVS, 5);
+    rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 5);
+    assert_int_equal(rsfd_sim_run(s), RSFD_OK);
+  }
+  const double *xa, *xb;
+  size_t na, nb;
+  rsfd_sim_record_data(a, 0, RSFD_CHANNEL_X, &xa, &na);
+  rsfd_sim_record_data(b, 0, RSFD_CHANNEL_X, &xb, &nb);
+  assert_true(na == nb && na > 0);
+  double ea;
+  assert_int_equal(rsfd_sim_max_eccentricity(a, 0, &ea), RSFD_OK);
+  assert_true(ea > 0.05 && ea < 0.9); /* the damper's regular regime */
+  for (size_t i = 0; i < na; ++i)
+    if (xa[i] != xb[i]) fail_msg("sample %zu: %.17g paired, %.17g alone", i, xa[i], xb[i]);
+  rsfd_sim_destroy(a);
+  rsfd_sim_destroy(b);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(options),          cmocka_unit_test(oscillator_steady_state),
       cmocka_unit_test(callbacks),        cmocka_unit_test(user_elements),
       cmocka_unit_test(divergence_and_touch), cmocka_unit_test(start_states),
       cmocka_unit_test(own_model),
+      cmocka_unit_test(damper_pairs_equal_singles),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
