@@ -23,6 +23,7 @@ void rsfd_system_free(rsfd_system *sys) {
     free(sys->kb[j]);
     free(sys->cb[j]);
   }
+  free(sys->kbl);
   free(sys->kdd);
   free(sys->cdd);
   free(sys->minvd);
@@ -248,6 +249,14 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
       if (sys->spc[i] != 0) sys->band_damped = 1;
     }
     sys->band = band;
+    /* the first band seen from the other end, for the one-pass chain */
+    sys->kbl = calloc(2 * nn, sizeof *sys->kbl);
+    if (!sys->kbl) {
+      rsfd_system_free(sys);
+      return RSFD_ENOMEM;
+    }
+    if (band >= 1)
+      for (int d = 2; d < 2 * n; ++d) sys->kbl[d] = sys->kb[0][d - 2];
   }
   for (int i = 0; i < 2 * n; ++i) {
     sys->kdd[i] = sys->kd[i / 2];
@@ -405,6 +414,20 @@ static void linear_forces(const rsfd_system *sys, const double *restrict q,
                           const double *restrict v, double *restrict F) {
   const int nd = sys->ndof;
   const double *restrict f0 = sys->f0, *restrict kd = sys->kdd, *restrict cd = sys->cdd;
+  if (sys->band == 1 && !sys->band_damped && nd >= 4) {
+    /* a chain without dashpots between stations (the common shaft): one pass,
+     * both neighbours from the band shifted either way (zero at the ends) */
+    const double *restrict ku = sys->kb[0], *restrict kl = sys->kbl;
+    F[0] = f0[0] - kd[0] * q[0] - cd[0] * v[0] + ku[0] * q[2];
+    F[1] = f0[1] - kd[1] * q[1] - cd[1] * v[1] + ku[1] * q[3];
+    for (int d = 2; d < nd - 2; ++d)
+      F[d] = f0[d] - kd[d] * q[d] - cd[d] * v[d] + ku[d] * q[d + 2] + kl[d] * q[d - 2];
+    F[nd - 2] = f0[nd - 2] - kd[nd - 2] * q[nd - 2] - cd[nd - 2] * v[nd - 2] +
+                kl[nd - 2] * q[nd - 4];
+    F[nd - 1] = f0[nd - 1] - kd[nd - 1] * q[nd - 1] - cd[nd - 1] * v[nd - 1] +
+                kl[nd - 1] * q[nd - 3];
+    return;
+  }
   for (int d = 0; d < nd; ++d) F[d] = f0[d] - kd[d] * q[d] - cd[d] * v[d];
   for (int j = 0; j < sys->band; ++j) {
     const int o = 2 * (j + 1);

@@ -259,8 +259,18 @@ static int check_state(run *r, double t) {
   /* displacements only: a non-finite slope in a step reaches q in that step
    * (through the stage velocities) or, from the last stage, in the next */
   const double *y = r->y, bound = r->maxdisp;
+  /* quick test: if the sum of squares is within bound^2, so is every
+   * component (a NaN or an overflow fails it); otherwise look closer */
+  double s0 = 0, s1 = 0;
+  int k = 0;
+  for (; k + 1 < r->nd; k += 2) {
+    s0 += y[k] * y[k];
+    s1 += y[k + 1] * y[k + 1];
+  }
+  if (k < r->nd) s0 += y[k] * y[k];
+  if (s0 + s1 <= bound * bound) return RSFD_OK;
   int bad = 0;
-  for (int i = 0; i < r->nd; ++i) bad |= !(fabs(y[i]) <= bound);
+  for (int j = 0; j < r->nd; ++j) bad |= !(fabs(y[j]) <= bound);
   if (!bad) return RSFD_OK;
   for (int i = 0; i < r->nd; ++i)
     if (!isfinite(y[i])) {

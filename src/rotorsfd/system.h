@@ -68,6 +68,7 @@ typedef struct rsfd_system {
   int band; /* 0: use the rows above */
   int band_damped; /* 0: every cb is zero */
   double *kb[4], *cb[4];
+  double *kbl; /* kbl[d] = kb[0][d - 2] (0 for d < 2), for the one-pass chain */
   int nub;
   int *ubd;                 /* first dof of the unbalanced station */
   double *uba, *ubc, *ubs;  /* m e w^2 and cos, sin of the phase */

@@ -169,11 +169,68 @@ static void adaptive_match_exact(void **state) {
   }
 }
 
+/* The shaft chain alone (stations 0..7 of MODEL.md) on two bearing springs
+ * to ground, with or without dashpots between the stations: its springs join
+ * neighbours only, so the simulator takes its banded path (one pass without
+ * dashpots, two with them) instead of the rows the model above needs. Exact
+ * steady state by zgesv as above. */
+static void chain_case(double shaft_damping) {
+  enum { N = 8 };
+  const double mass[N] = {1, 15, 1, 1, 1, 1, 12, 1};
+  const double damp[N] = {2100, 1500, 2100, 0, 0, 2100, 1500, 2100};
+  rsfd_model *m;
+  assert_int_equal(rsfd_model_create(&m), RSFD_OK);
+  for (int i = 0; i < N; ++i) rsfd_model_add_station(m, mass[i], damp[i], NULL);
+  for (int i = 0; i + 1 < N; ++i) rsfd_model_add_spring(m, i, i + 1, 2.5e7, shaft_damping, NULL);
+  rsfd_model_add_spring(m, 0, RSFD_GROUND, KB, 800, NULL);
+  rsfd_model_add_spring(m, N - 1, RSFD_GROUND, KB, 800, NULL);
+  rsfd_model_add_unbalance(m, 1, 15, 1e-5, 0.0, NULL);
+  rsfd_model_add_unbalance(m, 6, 12, 5e-6, 1.0, NULL);
+  rsfd_model_set(m, RSFD_MODEL_RESPONSE_STATION, 6);
+  rsfd_sim *s;
+  assert_int_equal(rsfd_sim_create(&s, m), RSFD_OK);
+  rsfd_model_destroy(m);
+  rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 5);
+  assert_int_equal(rsfd_sim_run(s), RSFD_OK);
+
+  double K[N][N] = {{0}}, C[N][N] = {{0}};
+  for (int i = 0; i + 1 < N; ++i) {
+    K[i][i] += 2.5e7, K[i + 1][i + 1] += 2.5e7, K[i][i + 1] -= 2.5e7, K[i + 1][i] -= 2.5e7;
+    C[i][i] += shaft_damping, C[i + 1][i + 1] += shaft_damping;
+    C[i][i + 1] -= shaft_damping, C[i + 1][i] -= shaft_damping;
+  }
+  K[0][0] += KB, K[N - 1][N - 1] += KB, C[0][0] += 800, C[N - 1][N - 1] += 800;
+  lapack_complex_double A[N * N], X[N];
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j)
+      A[j * N + i] = lapack_make_complex_double(K[i][j] - (i == j ? W * W * mass[i] : 0.0),
+                                                W * (C[i][j] + (i == j ? damp[i] : 0.0)));
+  for (int i = 0; i < N; ++i) X[i] = lapack_make_complex_double(0, 0);
+  X[1] = lapack_make_complex_double(15 * 1e-5 * W * W, 0);
+  X[6] = lapack_make_complex_double(12 * 5e-6 * W * W * cos(1.0), 12 * 5e-6 * W * W * sin(1.0));
+  lapack_int ipiv[N];
+  assert_int_equal(LAPACKE_zgesv(LAPACK_COL_MAJOR, N, 1, A, N, ipiv, X, N), 0);
+  lapack_complex_double Xp[NS];
+  for (int i = 0; i < NS; ++i) Xp[i] = i < N ? X[i] : lapack_make_complex_double(0, 0);
+  const double e = record_error(s, 0, 6, Xp);
+  print_message("chain, shaft dashpots %g N s/m: relative error at disk 2 %.2e\n", shaft_damping,
+                e);
+  assert_true(e < 1e-6);
+  rsfd_sim_destroy(s);
+}
+
+static void banded_chain_matches_exact(void **state) {
+  (void)state;
+  chain_case(0.0);
+  chain_case(300.0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(rk4_matches_exact_steady_state),
       cmocka_unit_test(rk4_fourth_order),
       cmocka_unit_test(adaptive_match_exact),
+      cmocka_unit_test(banded_chain_matches_exact),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
