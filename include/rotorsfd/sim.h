@@ -45,8 +45,10 @@ typedef enum rsfd_integrator {
 typedef enum rsfd_start {
   RSFD_START_STATIC = 0, /* the static equilibrium, zero velocity (default): the
                             static problem is solved at the start of each run */
-  RSFD_START_REST = 1,   /* q = 0, zero velocity (preloads still solved for) */
-  RSFD_START_GIVEN = 2   /* the state given to rsfd_sim_set_initial_state */
+  RSFD_START_REST = 1,   /* q = 0, zero velocity */
+  RSFD_START_GIVEN = 2   /* the state given to rsfd_sim_set_initial_state; with
+                            REST and GIVEN the static problem is solved only when
+                            centred stations (preloads) or rubs (centres) need it */
 } rsfd_start;
 
 typedef enum rsfd_sim_param {

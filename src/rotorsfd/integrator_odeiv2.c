@@ -79,8 +79,12 @@ int rsfd_adaptive_advance(rsfd_adaptive *a, double *t, double t1, double *y) {
     a->status = RSFD_OK;
     int s = gsl_odeiv2_evolve_apply(a->evolve, a->control, a->step, &a->gsys, t, t1, &a->h, y);
     if (s != GSL_SUCCESS) {
-      /* GSL_FAILURE: the tolerance cannot be met with a step above round-off */
-      return a->status != RSFD_OK ? a->status : RSFD_ENOCONVERGE;
+      /* GSL_EDOM / GSL_EBADFUNC: an evaluation failed and the step could not
+       * shrink past it, or a callback failed: its status. GSL_FAILURE: the
+       * tolerance cannot be met with a step above round-off (any failed
+       * trial stage before it was recovered from). */
+      if ((s == GSL_EDOM || s == GSL_EBADFUNC) && a->status != RSFD_OK) return a->status;
+      return RSFD_ENOCONVERGE;
     }
   }
   return RSFD_OK;

@@ -268,7 +268,7 @@ static int check_state(run *r, double t) {
     s1 += y[k + 1] * y[k + 1];
   }
   if (k < r->nd) s0 += y[k] * y[k];
-  if (s0 + s1 <= bound * bound) return RSFD_OK;
+  if (s0 + s1 <= bound * bound && isfinite(s0 + s1)) return RSFD_OK;
   int bad = 0;
   for (int j = 0; j < r->nd; ++j) bad |= !(fabs(y[j]) <= bound);
   if (!bad) return RSFD_OK;
@@ -406,8 +406,14 @@ int rsfd_sim_run(rsfd_sim *s) {
     }
   if (rc != RSFD_OK) return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
   s->rec[0].station = resp;
-  /* the static problem gives the preloads, the start and the rub centres */
-  if ((rc = rsfd_model_solve_static(m)) != RSFD_OK) {
+  /* the static problem gives the start, the preloads of centred stations and
+   * the rubs' centres; a run from rest or a given state needs it only for
+   * the last two */
+  int need_static = (int)s->v[RSFD_SIM_START] == RSFD_START_STATIC;
+  for (int i = 0; !need_static && i < m->nst; ++i) need_static = m->st[i].centred;
+  for (int i = 0; !need_static && i < m->nel; ++i)
+    need_static = m->el[i].enabled && m->el[i].kind == RSFD_ELEMENT_RUB;
+  if (need_static && (rc = rsfd_model_solve_static(m)) != RSFD_OK) {
     rsfd_errmsg_set(s->msg, "rsfd_sim_run: %s", rsfd_model_errmsg(m));
     return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
   }
@@ -428,7 +434,8 @@ int rsfd_sim_run(rsfd_sim *s) {
     if (rc == RSFD_OK) rc = RSFD_ENOMEM;
   }
   if (rc == RSFD_OK) {
-    for (int i = 0; i < m->nel; ++i) s->maxeps[i] = m->el[i].kind == RSFD_ELEMENT_SFD ? 0.0 : NAN;
+    /* NaN until the record window measures it (enabled dampers only) */
+    for (int i = 0; i < m->nel; ++i) s->maxeps[i] = NAN;
     if ((rc = start_state(&r)) == RSFD_OK) rc = integrate(&r);
     s->stat[RSFD_SIM_STAT_RHS_EVALUATIONS] = (double)r.sys.nrhs;
   }

@@ -23,7 +23,7 @@
 typedef struct workspace {
   int nd, nf;
   int *free;      /* the free dofs */
-  double *q, *qt, *R, *Rt, *Jfull, *J, *dx, *Fp, *Fm, *zero;
+  double *q, *qt, *R, *Rt, *Jfull, *J, *dx, *Fp, *Fm, *zero, *qn, *Rn;
   lapack_int *ipiv;
 } workspace;
 
@@ -39,6 +39,8 @@ static void ws_free(workspace *w) {
   free(w->Fp);
   free(w->Fm);
   free(w->zero);
+  free(w->qn);
+  free(w->Rn);
   free(w->ipiv);
 }
 
@@ -60,9 +62,11 @@ static int ws_alloc(workspace *w, const rsfd_model *m) {
   w->Fp = malloc(n * sizeof *w->Fp);
   w->Fm = malloc(n * sizeof *w->Fm);
   w->zero = calloc(n, sizeof *w->zero);
+  w->qn = malloc(n * sizeof *w->qn);
+  w->Rn = malloc(n * sizeof *w->Rn);
   w->ipiv = malloc(nf * sizeof *w->ipiv);
   if (!w->free || !w->q || !w->qt || !w->R || !w->Rt || !w->Jfull || !w->J || !w->dx ||
-      !w->Fp || !w->Fm || !w->zero || !w->ipiv) {
+      !w->Fp || !w->Fm || !w->zero || !w->qn || !w->Rn || !w->ipiv) {
     ws_free(w);
     return RSFD_ENOMEM;
   }
@@ -205,6 +209,38 @@ static int newton_step(workspace *w, int *singular, int *pivot) {
   return RSFD_ESINGULAR;
 }
 
+/* A Levenberg–Marquardt step: (J^T J + lambda diag(J^T J)) dx = -J^T R over
+ * the free dofs, a descent direction for |R|^2 whatever J's conditioning
+ * (a bearing with one ball touching leaves J nearly singular sideways, and
+ * its Newton step is then rounding noise). J_ff is read from w->Jfull, the
+ * normal matrix built in w->J. */
+static int lm_step(workspace *w, double lambda) {
+  const int nf = w->nf, nd = w->nd;
+  double *N = w->J;
+  for (int a = 0; a < nf; ++a) {
+    double g = 0;
+    for (int r = 0; r < nf; ++r) g += w->Jfull[(size_t)w->free[a] * nd + w->free[r]] * w->R[w->free[r]];
+    w->dx[a] = -g;
+    for (int b = 0; b < nf; ++b) {
+      double sum = 0;
+      for (int r = 0; r < nf; ++r)
+        sum += w->Jfull[(size_t)w->free[a] * nd + w->free[r]] *
+               w->Jfull[(size_t)w->free[b] * nd + w->free[r]];
+      N[(size_t)b * nf + a] = sum;
+    }
+  }
+  double dmax = 0;
+  for (int a = 0; a < nf; ++a) dmax = fmax(dmax, N[(size_t)a * nf + a]);
+  if (!(dmax > 0)) return RSFD_ESINGULAR;
+  for (int a = 0; a < nf; ++a)
+    N[(size_t)a * nf + a] += lambda * fmax(N[(size_t)a * nf + a], 1e-12 * dmax);
+  lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, nf, 1, N, nf, w->ipiv, w->dx, nf);
+  if (info != 0) return RSFD_ESINGULAR;
+  for (int a = 0; a < nf; ++a)
+    if (!isfinite(w->dx[a])) return RSFD_ESINGULAR;
+  return RSFD_OK;
+}
+
 static double max_abs(const double *x, int n) {
   double s = 0;
   for (int i = 0; i < n; ++i)
@@ -220,6 +256,86 @@ static int fail(rsfd_model *m, int rc, const char *why, int dof) {
   else
     rsfd_errmsg_set(m->msg, "rsfd_model_solve_static: %s", why);
   return rc;
+}
+
+/* The static load at q = 0 is not finite: name the constant forces or the
+ * element that make it so. */
+static int nonfinite_static(rsfd_model *m, rsfd_system *sys, workspace *w) {
+  for (int i = 0; i < w->nd; ++i)
+    if (!isfinite(sys->f0[i])) {
+      rsfd_errmsg_set(m->msg,
+                      "rsfd_model_solve_static: the constant load on station %d (gravity and "
+                      "forces) is not finite",
+                      i / 2);
+      return RSFD_ENONFINITE;
+    }
+  for (int e = 0; e < sys->nel; ++e) {
+    memset(w->Fp, 0, (size_t)w->nd * sizeof *w->Fp);
+    if (rsfd_system_element_force(sys, e, 0.0, w->q, w->zero, w->Fp) != RSFD_OK) continue;
+    for (int i = 0; i < w->nd; ++i)
+      if (!isfinite(w->Fp[i])) {
+        rsfd_errmsg_set(m->msg, "rsfd_model_solve_static: element %d gives a non-finite force",
+                        sys->el[e].index);
+        return RSFD_ENONFINITE;
+      }
+  }
+  rsfd_errmsg_set(m->msg, "rsfd_model_solve_static: the static load is not finite");
+  return RSFD_ENONFINITE;
+}
+
+/* |R| at q + alpha dx (into w->qt, w->Rt); infinity if an element fails
+ * there (e.g. a damper pushed out of its clearance) or R is not finite. */
+static double trial(rsfd_system *sys, workspace *w, double alpha) {
+  memcpy(w->qt, w->q, (size_t)w->nd * sizeof *w->qt);
+  for (int a = 0; a < w->nf; ++a) w->qt[w->free[a]] += alpha * w->dx[a];
+  if (rsfd_system_forces(sys, 0.0, w->qt, w->zero, w->Rt) != RSFD_OK) return INFINITY;
+  const double r = free_norm(w, w->Rt);
+  return isfinite(r) ? r : INFINITY;
+}
+
+/* A step length along dx that lowers |R| (Armijo), into *alpha and *rnt;
+ * 0 if there is none. Halving from the full step, as usual; but a ball
+ * bearing with clearance makes |R| flat (no ball touching) for short steps
+ * and large (balls pressed far in) for long ones, with the decrease only in
+ * a band between — under a light load narrower than a factor of 2, which
+ * halving can jump over. So once a step has overshot and a shorter one is
+ * flat, the band is bracketed and found by bisection. */
+static int line_search(rsfd_system *sys, workspace *w, double rn, double *alpha,
+                       double *rnt) {
+  const double flat = 1e-12 * rn;
+  double a = 1.0, hi = -1.0;
+  for (int k = 0; k < 200 && a > 1e-300; ++k) {
+    double r = trial(sys, w, a);
+    if (r <= (1.0 - 1e-4 * a) * rn && r < rn) {
+      *alpha = a, *rnt = r;
+      return 1;
+    }
+    if (r > rn + flat) { /* overshot: shorter */
+      hi = a;
+      a *= 0.5;
+      continue;
+    }
+    if (hi < 0) { /* flat, with nothing longer that overshot: shorter still */
+      a *= 0.5;
+      continue;
+    }
+    /* flat here, overshooting at hi: bisect the bracket */
+    double lo = a;
+    for (int j = 0; j < 100; ++j) {
+      const double mid = 0.5 * (lo + hi);
+      r = trial(sys, w, mid);
+      if (r <= (1.0 - 1e-4 * mid) * rn && r < rn) {
+        *alpha = mid, *rnt = r;
+        return 1;
+      }
+      if (r > rn + flat)
+        hi = mid;
+      else
+        lo = mid;
+    }
+    return 0;
+  }
+  return 0;
 }
 
 int rsfd_model_solve_static(rsfd_model *m) {
@@ -244,6 +360,7 @@ int rsfd_model_solve_static(rsfd_model *m) {
   const double ftol = 1e-12 * (load > 0 ? load : 1.0);
 
   rc = rsfd_system_forces(&sys, 0.0, w.q, w.zero, w.R);
+  if (rc == RSFD_OK && !isfinite(free_norm(&w, w.R))) rc = nonfinite_static(m, &sys, &w);
   int converged = 0, iter = 0, singular = 0, pivot = 0;
   while (rc == RSFD_OK && iter++ < MAX_ITER) {
     double rn = free_norm(&w, w.R);
@@ -256,23 +373,40 @@ int rsfd_model_solve_static(rsfd_model *m) {
       rc = fail(m, RSFD_ESINGULAR, "singular static problem", w.free[pivot]);
       break;
     }
-    /* backtracking line search on |R| */
-    double alpha = 1.0, rnt = INFINITY;
-    int trc = RSFD_OK;
-    for (int k = 0; k < 80; ++k, alpha *= 0.5) {
-      memcpy(w.qt, w.q, (size_t)w.nd * sizeof *w.qt);
-      for (int a = 0; a < w.nf; ++a) w.qt[w.free[a]] += alpha * w.dx[a];
-      trc = rsfd_system_forces(&sys, 0.0, w.qt, w.zero, w.Rt);
-      if (trc != RSFD_OK) continue; /* e.g. a damper pushed out of its clearance */
-      rnt = free_norm(&w, w.Rt);
-      if (rnt <= (1.0 - 1e-4 * alpha) * rn && rnt < rn) break;
+    double alpha = 0.0, rnt = INFINITY, newton_size = 0;
+    for (int a = 0; a < w.nf; ++a) newton_size = fmax(newton_size, fabs(w.dx[a]));
+    int accepted = line_search(&sys, &w, rn, &alpha, &rnt);
+    if (!accepted || alpha < 1e-3) {
+      /* the Newton direction gave little or nothing (an ill-conditioned J:
+       * balls at the edge of contact): Levenberg–Marquardt steps, from nearly
+       * Gauss–Newton to nearly steepest descent, and the best of them */
+      double best = accepted ? rnt : rn;
+      if (accepted) {
+        memcpy(w.qn, w.qt, (size_t)w.nd * sizeof *w.qn);
+        memcpy(w.Rn, w.Rt, (size_t)w.nd * sizeof *w.Rn);
+      }
+      int from_lm = 0;
+      for (double lambda = 1e-10; lambda < 1e10; lambda *= 10) {
+        double al, rl;
+        if (lm_step(&w, lambda) != RSFD_OK || !line_search(&sys, &w, rn, &al, &rl)) continue;
+        if (rl < best) {
+          best = rl, rnt = rl, alpha = al, from_lm = 1;
+          memcpy(w.qn, w.qt, (size_t)w.nd * sizeof *w.qn);
+          memcpy(w.Rn, w.Rt, (size_t)w.nd * sizeof *w.Rn);
+          if (al == 1.0) break; /* a full step that worked: good enough */
+        }
+      }
+      if (from_lm || accepted) {
+        memcpy(w.qt, w.qn, (size_t)w.nd * sizeof *w.qt);
+        memcpy(w.Rt, w.Rn, (size_t)w.nd * sizeof *w.Rt);
+        accepted = 1;
+        if (from_lm) singular = 1; /* not a Newton step: no convergence test on it */
+      }
     }
-    if (!(rnt <= (1.0 - 1e-4 * alpha) * rn && rnt < rn)) {
+    if (!accepted) {
       /* no decrease along the Newton direction: converged to round-off if the
        * step was negligible, otherwise stuck */
-      double step = 0, qs = max_abs(w.q, w.nd);
-      for (int a = 0; a < w.nf; ++a) step = fmax(step, fabs(w.dx[a]));
-      if (step <= 1e-13 * qs + 1e-18) {
+      if (newton_size <= 1e-13 * max_abs(w.q, w.nd) + 1e-18) {
         converged = 1;
         break;
       }
@@ -293,11 +427,12 @@ int rsfd_model_solve_static(rsfd_model *m) {
   }
   if (rc == RSFD_OK && !converged)
     rc = fail(m, RSFD_ENOCONVERGE, "Newton iteration did not converge", -1);
-  else if (rc != RSFD_OK && rc != RSFD_ESINGULAR && rc != RSFD_ENOCONVERGE)
+  else if (rc != RSFD_OK && rc != RSFD_ESINGULAR && rc != RSFD_ENOCONVERGE &&
+           rc != RSFD_ENONFINITE)
     rsfd_errmsg_set(m->msg, "rsfd_model_solve_static: element %d failed: %s",
                     sys.failed_element, rsfd_strerror(rc));
   if (rc == RSFD_OK) {
-    memcpy(m->qstatic, w.q, (size_t)w.nd * sizeof *w.q);
+    if (w.nd > 0) memcpy(m->qstatic, w.q, (size_t)w.nd * sizeof *w.q);
     for (int i = 0; i < m->nst; ++i) {
       rsfd_station *s = &m->st[i];
       s->preload[0] = s->centred ? -w.R[2 * i] : 0.0;
@@ -312,7 +447,7 @@ int rsfd_model_solve_static(rsfd_model *m) {
 
 int rsfd_model_get_static(const rsfd_model *m, double *q, int n) {
   if (!m || !q || n != 2 * m->nst) return RSFD_EINVAL;
-  memcpy(q, m->qstatic, (size_t)n * sizeof *q);
+  if (n > 0) memcpy(q, m->qstatic, (size_t)n * sizeof *q);
   return RSFD_OK;
 }
 

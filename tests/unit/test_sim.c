@@ -396,6 +396,31 @@ static void damper_pairs_equal_singles(void **state) {
   rsfd_sim_destroy(b);
 }
 
+/* A damper's largest eccentricity exists only once the record window was
+ * reached: not after a run cancelled in the transient, not for a disabled
+ * damper, not for an element that is not a damper. */
+static void eccentricity_only_when_measured(void **state) {
+  (void)state;
+  rsfd_model *m;
+  assert_int_equal(rsfd_reference_create(&m, RSFD_STATE_NORMAL, NULL), RSFD_OK);
+  rsfd_model_set_element_enabled(m, 3, 0); /* sfd2 off */
+  rsfd_sim *s = sim_of(m);
+  rsfd_sim_set(s, RSFD_SIM_TRANSIENT_REVS, 5);
+  rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 5);
+  counter cp = {0, 0, 2};
+  rsfd_sim_set_progress_callback(s, count_progress, &cp);
+  double eps;
+  assert_int_equal(rsfd_sim_run(s), RSFD_ECANCELLED);
+  assert_int_equal(rsfd_sim_max_eccentricity(s, 2, &eps), RSFD_EINVAL);
+  rsfd_sim_set_progress_callback(s, NULL, NULL);
+  assert_int_equal(rsfd_sim_run(s), RSFD_OK);
+  assert_int_equal(rsfd_sim_max_eccentricity(s, 2, &eps), RSFD_OK);
+  assert_true(eps > 0 && eps < 1);
+  assert_int_equal(rsfd_sim_max_eccentricity(s, 3, &eps), RSFD_EINVAL); /* disabled */
+  assert_int_equal(rsfd_sim_max_eccentricity(s, 0, &eps), RSFD_EINVAL); /* a bearing */
+  rsfd_sim_destroy(s);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(options),          cmocka_unit_test(oscillator_steady_state),
@@ -403,6 +428,7 @@ int main(void) {
       cmocka_unit_test(divergence_and_touch), cmocka_unit_test(start_states),
       cmocka_unit_test(own_model),
       cmocka_unit_test(damper_pairs_equal_singles),
+      cmocka_unit_test(eccentricity_only_when_measured),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

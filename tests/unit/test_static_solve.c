@@ -131,6 +131,73 @@ static void reference_equilibrium(void **state) {
   rsfd_model_destroy(m);
 }
 
+/* Light loads on bearings with clearance (found by review: the decrease of
+ * |R| then lies in a band narrower than a factor of 2 of the step, and with
+ * one ball touching the Jacobian is nearly singular sideways). A ring of
+ * 0.1 .. 40 kg on the default 7-ball bearing, and the reference model at a
+ * tenth and a twentieth of gravity, all reach equilibrium: the bearing
+ * carries the weight, the cages carry all 35 kg. */
+static void light_loads_converge(void **state) {
+  (void)state;
+  for (double mass = 0.1; mass < 40; mass *= 1.7) {
+    rsfd_model *m;
+    rsfd_bearing *b;
+    int e;
+    rsfd_model_create(&m);
+    rsfd_model_set(m, RSFD_MODEL_GRAVITY, G);
+    rsfd_model_add_station(m, mass, 0, NULL);
+    rsfd_bearing_create(&b);
+    rsfd_model_add_bearing(m, b, 0, RSFD_GROUND, &e);
+    rsfd_bearing_destroy(b);
+    if (rsfd_model_solve_static(m) != RSFD_OK)
+      fail_msg("mass %g: %s", mass, rsfd_model_errmsg(m));
+    double f[2];
+    rsfd_model_get_static_element_force(m, e, f);
+    assert_close(f[1], mass * G, 1e-10, 0);
+    assert_true(fabs(f[0]) < 1e-10 * mass * G);
+    rsfd_model_destroy(m);
+  }
+  const double gs[2] = {0.05 * G, 0.1 * G};
+  for (int i = 0; i < 2; ++i) {
+    rsfd_model *m;
+    rsfd_reference_create(&m, RSFD_STATE_NORMAL, NULL);
+    rsfd_model_set(m, RSFD_MODEL_GRAVITY, gs[i]);
+    if (rsfd_model_solve_static(m) != RSFD_OK)
+      fail_msg("reference at g = %g: %s", gs[i], rsfd_model_errmsg(m));
+    double p1[2], p2[2];
+    rsfd_model_get_preload(m, 8, p1);
+    rsfd_model_get_preload(m, 9, p2);
+    assert_close(p1[1] + p2[1], 35.0 * gs[i], 1e-10, 0);
+    rsfd_model_destroy(m);
+  }
+}
+
+/* A non-finite load is named, not mistaken for a singular problem. */
+static int nan_force(void *ud, double t, double angle, int n, const double *x, const double *v,
+                     double *f) {
+  (void)ud, (void)t, (void)angle, (void)n, (void)x, (void)v;
+  f[1] = NAN;
+  return 0;
+}
+
+static void nonfinite_load_named(void **state) {
+  (void)state;
+  rsfd_model *m;
+  rsfd_model_create(&m);
+  rsfd_model_add_station(m, 1.0, 0.0, NULL);
+  rsfd_model_add_spring(m, 0, RSFD_GROUND, 1e6, 0, NULL);
+  const int st[1] = {0};
+  int e;
+  rsfd_model_add_user_force(m, st, 1, nan_force, NULL, &e);
+  assert_int_equal(rsfd_model_solve_static(m), RSFD_ENONFINITE);
+  assert_contains(rsfd_model_errmsg(m), "element 0");
+  rsfd_model_destroy(m);
+  /* and an empty model is at rest at once */
+  rsfd_model_create(&m);
+  assert_int_equal(rsfd_model_solve_static(m), RSFD_OK);
+  rsfd_model_destroy(m);
+}
+
 /* A free mass under gravity has no equilibrium: RSFD_ESINGULAR, with a
  * message, and the stored solution untouched. */
 static void free_body_is_singular(void **state) {
@@ -169,7 +236,8 @@ int main(void) {
       cmocka_unit_test(spring_under_gravity),      cmocka_unit_test(chain_with_force),
       cmocka_unit_test(centred_preload),           cmocka_unit_test(hertz_contact_closed_form),
       cmocka_unit_test(reference_equilibrium),     cmocka_unit_test(free_body_is_singular),
-      cmocka_unit_test(static_arguments),
+      cmocka_unit_test(static_arguments),   cmocka_unit_test(light_loads_converge),
+      cmocka_unit_test(nonfinite_load_named),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
