@@ -180,7 +180,7 @@ static int phase_files(const cli_report *r, const char *dir, const double *const
         "set xlabel \"x (µm)\"\n"
         "set ylabel \"y (µm)\"\n"
         "set grid lc rgb \"#dddddd\"\n"
-        "set key below horizontal\n"
+        "set key tmargin right horizontal\n"
         "plot 'phase.dat' using ($2*1e6):($3*1e6) with lines lc rgb \"#1f4e9c\" title \"orbit\", \\\n"
         "     '' every rev using ($2*1e6):($3*1e6) with points pt 7 ps 0.8 lc rgb \"#c03020\" "
         "title \"once per revolution\"\n"
