@@ -304,7 +304,7 @@ static int line_search(rsfd_system *sys, workspace *w, double rn, double *alpha,
                        double *rnt) {
   const double flat = 1e-12 * rn;
   double a = 1.0, hi = -1.0;
-  for (int k = 0; k < 200 && a > 1e-300; ++k) {
+  for (int k = 0; k < 100; ++k) {
     double r = trial(sys, w, a);
     if (r <= (1.0 - 1e-4 * a) * rn && r < rn) {
       *alpha = a, *rnt = r;
@@ -321,7 +321,7 @@ static int line_search(rsfd_system *sys, workspace *w, double rn, double *alpha,
     }
     /* flat here, overshooting at hi: bisect the bracket */
     double lo = a;
-    for (int j = 0; j < 100; ++j) {
+    for (int j = 0; j < 60; ++j) {
       const double mid = 0.5 * (lo + hi);
       r = trial(sys, w, mid);
       if (r <= (1.0 - 1e-4 * mid) * rn && r < rn) {
@@ -393,7 +393,7 @@ int rsfd_model_solve_static(rsfd_model *m) {
           best = rl, rnt = rl, alpha = al, from_lm = 1;
           memcpy(w.qn, w.qt, (size_t)w.nd * sizeof *w.qn);
           memcpy(w.Rn, w.Rt, (size_t)w.nd * sizeof *w.Rn);
-          if (al == 1.0) break; /* a full step that worked: good enough */
+          if (al == 1.0) break; /* a full step that helps: good enough */
         }
       }
       if (from_lm || accepted) {
