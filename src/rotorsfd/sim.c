@@ -21,7 +21,7 @@ typedef struct record {
   int station; /* -1 for record 0 until a run resolves the response station */
   int every;
   double *ch[4];
-  size_t n;
+  size_t n, cap; /* samples held, and room for (kept across runs) */
   double t0, dt;
 } record;
 
@@ -55,11 +55,13 @@ static const rsfd_param_spec SPEC[NPARAM] = {
 };
 
 static void records_free(rsfd_sim *s) {
-  for (int i = 0; i < s->nrec; ++i)
+  for (int i = 0; i < s->nrec; ++i) {
     for (int c = 0; c < 4; ++c) {
       free(s->rec[i].ch[c]);
       s->rec[i].ch[c] = NULL;
     }
+    s->rec[i].cap = 0;
+  }
 }
 
 static int add_record(rsfd_sim *s, int station, int every, int *index) {
@@ -206,11 +208,22 @@ static int records_alloc(rsfd_sim *s, long long npts, double t0, double dt) {
     r->n = 0;
     r->t0 = t0;
     r->dt = dt * r->every;
-    const size_t cap = (size_t)((npts + r->every - 1) / r->every);
+    size_t cap = (size_t)((npts + r->every - 1) / r->every);
+    if (cap < 1) cap = 1;
+    if (r->ch[0] && r->cap >= cap) continue; /* the last run's buffers will do */
     for (int c = 0; c < 4; ++c) {
-      r->ch[c] = malloc((cap ? cap : 1) * sizeof *r->ch[c]);
-      if (!r->ch[c]) return RSFD_ENOMEM;
+      free(r->ch[c]);
+      r->ch[c] = malloc(cap * sizeof *r->ch[c]);
+      if (!r->ch[c]) {
+        for (int k = 0; k < 4; ++k) {
+          free(r->ch[k]);
+          r->ch[k] = NULL;
+        }
+        r->cap = 0;
+        return RSFD_ENOMEM;
+      }
     }
+    r->cap = cap;
   }
   return RSFD_OK;
 }
@@ -380,8 +393,7 @@ static int start_state(run *r) {
 int rsfd_sim_run(rsfd_sim *s) {
   if (!s) return RSFD_EINVAL;
   rsfd_model *m = s->m;
-  records_free(s);
-  for (int i = 0; i < s->nrec; ++i) s->rec[i].n = 0;
+  for (int i = 0; i < s->nrec; ++i) s->rec[i].n = 0; /* buffers kept for reuse */
   for (int i = 1; i <= NSTAT; ++i) s->stat[i] = 0;
   s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
   s->msg[0] = 0;
