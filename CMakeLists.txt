@@ -111,6 +111,7 @@ rsfd_add_library(rotorsfd RSFD_BUILDING ${PROJECT_SOURCE_DIR}/src/rotorsfd/rotor
   src/rotorsfd/coupling.c
   src/rotorsfd/misalign2x.c
   src/rotorsfd/rub.c
+  src/rotorsfd/element_kinds.c
   src/rotorsfd/model.c
   src/rotorsfd/model_forces.c
   src/rotorsfd/static_solve.c

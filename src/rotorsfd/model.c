@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "element_kinds.h"
 #include "model_internal.h"
 #include "rotorsfd/status.h"
 
@@ -30,41 +31,8 @@ int rsfd_model_create(rsfd_model **out) {
   return RSFD_OK;
 }
 
-/* Copying and freeing each kind's handle, so that elements are handled
- * alike whatever their kind. */
-#define HANDLE_OPS(T)                                                   \
-  static int clone_##T(const void *h, void **out) {                     \
-    rsfd_##T *c = NULL;                                                 \
-    int rc = rsfd_##T##_clone(h, &c);                                   \
-    *out = c;                                                           \
-    return rc;                                                          \
-  }                                                                     \
-  static void destroy_##T(void *h) { rsfd_##T##_destroy(h); }
-HANDLE_OPS(bearing)
-HANDLE_OPS(sfd)
-HANDLE_OPS(coupling)
-HANDLE_OPS(rub)
-HANDLE_OPS(misalign2x)
-#undef HANDLE_OPS
-
-typedef struct kind_ops {
-  int (*clone)(const void *h, void **out);
-  void (*destroy)(void *h);
-} kind_ops;
-
-/* indexed by rsfd_element_kind; user elements have no handle */
-static const kind_ops OPS[RSFD_ELEMENT_USER + 1] = {
-    {NULL, NULL},
-    {clone_bearing, destroy_bearing},
-    {clone_sfd, destroy_sfd},
-    {clone_coupling, destroy_coupling},
-    {clone_rub, destroy_rub},
-    {clone_misalign2x, destroy_misalign2x},
-    {NULL, NULL},
-};
-
 static void element_free(rsfd_element *e) {
-  if (e->h && OPS[e->kind].destroy) OPS[e->kind].destroy(e->h);
+  if (e->h) rsfd_kind_ops_of(e->kind)->destroy(e->h);
   free(e->ust);
   e->h = NULL;
   e->ust = NULL;
@@ -86,7 +54,7 @@ static int element_copy(const rsfd_element *e, rsfd_element *out) {
   *out = *e;
   out->h = NULL;
   out->ust = NULL;
-  int rc = e->h && OPS[e->kind].clone ? OPS[e->kind].clone(e->h, &out->h) : RSFD_OK;
+  int rc = e->h ? rsfd_kind_ops_of(e->kind)->clone(e->h, &out->h) : RSFD_OK;
   if (rc == RSFD_OK && e->ust) {
     out->ust = rsfd_memdup(e->ust, (size_t)e->un * sizeof *e->ust);
     if (!out->ust) rc = RSFD_ENOMEM;
@@ -418,10 +386,11 @@ static int add_handle(rsfd_model *m, int kind, const void *h, const char *func, 
                       int a, const char *wb, int b, int *index) {
   if (!m) return RSFD_EINVAL;
   if (check_pair(m, func, wa, a, wb, b, 1, h)) return RSFD_EINVAL;
+  const rsfd_kind_ops *ops = rsfd_kind_ops_of(kind);
   void *copy = NULL;
-  if (OPS[kind].clone(h, &copy) != RSFD_OK) return RSFD_ENOMEM;
+  if (ops->clone(h, &copy) != RSFD_OK) return RSFD_ENOMEM;
   int rc = add_element(m, kind, copy, a, b, index);
-  if (rc != RSFD_OK) OPS[kind].destroy(copy);
+  if (rc != RSFD_OK) ops->destroy(copy);
   return rc;
 }
 

@@ -13,6 +13,7 @@
 
 #include <jansson.h>
 
+#include "element_kinds.h"
 #include "param_access.h"
 #include "rotorsfd/status.h"
 
@@ -109,90 +110,16 @@ static const char *enum_name(const enum_value *e, double v) {
 
 /* ---- the force-model handles, by kind ------------------------------------- */
 
-static int h_create(int kind, void **h) {
-  int rc = RSFD_EINVAL;
-  *h = NULL;
-  switch (kind) {
-    case RSFD_ELEMENT_BEARING: {
-      rsfd_bearing *p = NULL;
-      rc = rsfd_bearing_create(&p);
-      *h = p;
-      break;
-    }
-    case RSFD_ELEMENT_SFD: {
-      rsfd_sfd *p = NULL;
-      rc = rsfd_sfd_create(&p);
-      *h = p;
-      break;
-    }
-    case RSFD_ELEMENT_COUPLING: {
-      rsfd_coupling *p = NULL;
-      rc = rsfd_coupling_create(&p);
-      *h = p;
-      break;
-    }
-    case RSFD_ELEMENT_RUB: {
-      rsfd_rub *p = NULL;
-      rc = rsfd_rub_create(&p);
-      *h = p;
-      break;
-    }
-    case RSFD_ELEMENT_MISALIGN2X: {
-      rsfd_misalign2x *p = NULL;
-      rc = rsfd_misalign2x_create(&p);
-      *h = p;
-      break;
-    }
-    default:
-      break;
-  }
-  return rc;
-}
-
-static void h_destroy(int kind, void *h) {
-  switch (kind) {
-    case RSFD_ELEMENT_BEARING: rsfd_bearing_destroy(h); break;
-    case RSFD_ELEMENT_SFD: rsfd_sfd_destroy(h); break;
-    case RSFD_ELEMENT_COUPLING: rsfd_coupling_destroy(h); break;
-    case RSFD_ELEMENT_RUB: rsfd_rub_destroy(h); break;
-    case RSFD_ELEMENT_MISALIGN2X: rsfd_misalign2x_destroy(h); break;
-    default: break;
-  }
-}
-
+static int h_create(int kind, void **h) { return rsfd_kind_ops_of(kind)->create(h); }
+static void h_destroy(int kind, void *h) { rsfd_kind_ops_of(kind)->destroy(h); }
 static int h_set(int kind, void *h, int id, double v) {
-  switch (kind) {
-    case RSFD_ELEMENT_BEARING: return rsfd_bearing_set(h, (rsfd_bearing_param)id, v);
-    case RSFD_ELEMENT_SFD: return rsfd_sfd_set(h, (rsfd_sfd_param)id, v);
-    case RSFD_ELEMENT_COUPLING: return rsfd_coupling_set(h, (rsfd_coupling_param)id, v);
-    case RSFD_ELEMENT_RUB: return rsfd_rub_set(h, (rsfd_rub_param)id, v);
-    case RSFD_ELEMENT_MISALIGN2X:
-      return rsfd_misalign2x_set(h, (rsfd_misalign2x_param)id, v);
-    default: return RSFD_EINVAL;
-  }
+  return rsfd_kind_ops_of(kind)->set(h, id, v);
 }
-
 static int h_get(int kind, const void *h, int id, double *v) {
-  switch (kind) {
-    case RSFD_ELEMENT_BEARING: return rsfd_bearing_get(h, (rsfd_bearing_param)id, v);
-    case RSFD_ELEMENT_SFD: return rsfd_sfd_get(h, (rsfd_sfd_param)id, v);
-    case RSFD_ELEMENT_COUPLING: return rsfd_coupling_get(h, (rsfd_coupling_param)id, v);
-    case RSFD_ELEMENT_RUB: return rsfd_rub_get(h, (rsfd_rub_param)id, v);
-    case RSFD_ELEMENT_MISALIGN2X:
-      return rsfd_misalign2x_get(h, (rsfd_misalign2x_param)id, v);
-    default: return RSFD_EINVAL;
-  }
+  return rsfd_kind_ops_of(kind)->get(h, id, v);
 }
-
 static const char *h_errmsg(int kind, const void *h) {
-  switch (kind) {
-    case RSFD_ELEMENT_BEARING: return rsfd_bearing_errmsg(h);
-    case RSFD_ELEMENT_SFD: return rsfd_sfd_errmsg(h);
-    case RSFD_ELEMENT_COUPLING: return rsfd_coupling_errmsg(h);
-    case RSFD_ELEMENT_RUB: return rsfd_rub_errmsg(h);
-    case RSFD_ELEMENT_MISALIGN2X: return rsfd_misalign2x_errmsg(h);
-    default: return "";
-  }
+  return rsfd_kind_ops_of(kind)->errmsg(h);
 }
 
 static int h_add(rsfd_model *m, int kind, const void *h, int st0, int st1, int *index) {
