@@ -10,15 +10,11 @@
 
 void rsfd_system_free(rsfd_system *sys) {
   if (!sys) return;
-  free(sys->minv);
-  free(sys->cdamp);
   free(sys->f0);
   free(sys->spa);
   free(sys->spb);
   free(sys->spk);
   free(sys->spc);
-  free(sys->kd);
-  free(sys->cd);
   for (int j = 0; j < RSFD_SYS_MAX_BAND; ++j) {
     free(sys->kb[j]);
     free(sys->cb[j]);
@@ -127,8 +123,6 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
   sys->failed_element = -1;
   const size_t nn = (size_t)(n > 0 ? n : 1), nsp = (size_t)(m->nsp > 0 ? m->nsp : 1);
   const size_t nub = (size_t)(m->nub > 0 ? m->nub : 1), nel = (size_t)(m->nel > 0 ? m->nel : 1);
-  sys->minv = malloc(nn * sizeof *sys->minv);
-  sys->cdamp = malloc(nn * sizeof *sys->cdamp);
   sys->f0 = calloc(2 * nn, sizeof *sys->f0);
   sys->spa = malloc(nsp * sizeof *sys->spa);
   sys->spb = malloc(nsp * sizeof *sys->spb);
@@ -139,10 +133,8 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
   sys->ubc = malloc(nub * sizeof *sys->ubc);
   sys->ubs = malloc(nub * sizeof *sys->ubs);
   sys->el = calloc(nel, sizeof *sys->el);
-  sys->kd = calloc(nn, sizeof *sys->kd);
-  sys->cd = calloc(nn, sizeof *sys->cd);
-  sys->kdd = malloc(2 * nn * sizeof *sys->kdd);
-  sys->cdd = malloc(2 * nn * sizeof *sys->cdd);
+  sys->kdd = calloc(2 * nn, sizeof *sys->kdd);
+  sys->cdd = calloc(2 * nn, sizeof *sys->cdd);
   sys->minvd = malloc(2 * nn * sizeof *sys->minvd);
   sys->rowp = calloc(nn + 1, sizeof *sys->rowp);
   sys->col = malloc(2 * nsp * sizeof *sys->col);
@@ -152,18 +144,17 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
   for (int i = 0; i < m->nel; ++i)
     if (m->el[i].kind == RSFD_ELEMENT_USER && m->el[i].un > maxun) maxun = m->el[i].un;
   sys->ubuf = malloc((size_t)maxun * 6 * sizeof *sys->ubuf);
-  if (!sys->minv || !sys->cdamp || !sys->f0 || !sys->spa || !sys->spb || !sys->spk ||
-      !sys->spc || !sys->ubd || !sys->uba || !sys->ubc || !sys->ubs || !sys->el || !sys->ubuf ||
-      !sys->kd || !sys->cd || !sys->rowp || !sys->col || !sys->ko || !sys->co || !sys->kdd ||
-      !sys->cdd || !sys->minvd) {
+  if (!sys->f0 || !sys->spa || !sys->spb || !sys->spk || !sys->spc || !sys->ubd || !sys->uba ||
+      !sys->ubc || !sys->ubs || !sys->el || !sys->ubuf || !sys->rowp || !sys->col || !sys->ko ||
+      !sys->co || !sys->kdd || !sys->cdd || !sys->minvd) {
     rsfd_system_free(sys);
     return RSFD_ENOMEM;
   }
   const double g = m->v[RSFD_MODEL_GRAVITY], w = sys->omega;
   for (int i = 0; i < n; ++i) {
     const rsfd_station *s = &m->st[i];
-    sys->minv[i] = 1.0 / s->mass;
-    sys->cdamp[i] = mode == RSFD_SYS_DYNAMIC ? s->damping : 0.0;
+    sys->minvd[2 * i] = sys->minvd[2 * i + 1] = 1.0 / s->mass;
+    sys->cdd[2 * i] = sys->cdd[2 * i + 1] = mode == RSFD_SYS_DYNAMIC ? s->damping : 0.0;
     sys->f0[2 * i] = s->force[0];
     sys->f0[2 * i + 1] = s->force[1] - s->mass * g;
     if (mode == RSFD_SYS_DYNAMIC && s->centred) {
@@ -172,7 +163,6 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
     }
   }
   sys->nsp = m->nsp;
-  for (int i = 0; i < n; ++i) sys->cd[i] = sys->cdamp[i];
   for (int i = 0; i < m->nsp; ++i) {
     const rsfd_spring *sp = &m->sp[i];
     const double c = mode == RSFD_SYS_DYNAMIC ? sp->c : 0.0;
@@ -180,14 +170,16 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
     sys->spb[i] = dof_of(sp->b);
     sys->spk[i] = sp->k;
     sys->spc[i] = c;
-    sys->kd[sp->a] += sp->k;
-    sys->cd[sp->a] += c;
-    sys->rowp[sp->a + 1]++;
-    if (sp->b >= 0) {
-      sys->kd[sp->b] += sp->k;
-      sys->cd[sp->b] += c;
-      sys->rowp[sp->b + 1]++;
+    for (int d = 0; d < 2; ++d) {
+      sys->kdd[2 * sp->a + d] += sp->k;
+      sys->cdd[2 * sp->a + d] += c;
+      if (sp->b >= 0) {
+        sys->kdd[2 * sp->b + d] += sp->k;
+        sys->cdd[2 * sp->b + d] += c;
+      }
     }
+    sys->rowp[sp->a + 1]++;
+    if (sp->b >= 0) sys->rowp[sp->b + 1]++;
   }
   for (int i = 0; i < n; ++i) sys->rowp[i + 1] += sys->rowp[i];
   {
@@ -257,11 +249,6 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
     }
     if (band >= 1)
       for (int d = 2; d < 2 * n; ++d) sys->kbl[d] = sys->kb[0][d - 2];
-  }
-  for (int i = 0; i < 2 * n; ++i) {
-    sys->kdd[i] = sys->kd[i / 2];
-    sys->cdd[i] = sys->cd[i / 2];
-    sys->minvd[i] = sys->minv[i / 2];
   }
   sys->nub = mode == RSFD_SYS_DYNAMIC ? m->nub : 0;
   for (int i = 0; i < sys->nub; ++i) {

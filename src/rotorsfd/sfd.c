@@ -297,9 +297,6 @@ static int eps_status(double eps) {
   return eps < 0 ? RSFD_EINVAL : eps >= 1 ? RSFD_ETOUCH : RSFD_OK;
 }
 
-/* K = mu Rs L^3 / c^2 of eq. 14 */
-static double film_constant(const rsfd_sfd *s) { return s->k; }
-
 int rsfd_sfd_integrals(const rsfd_sfd *s, double eps, double theta1, double I[3]) {
   if (!s || !I) return RSFD_EINVAL;
   if (!isfinite(eps) || !isfinite(theta1)) return RSFD_ENONFINITE;
@@ -400,7 +397,7 @@ void rsfd_sfd_eval_pair(const rsfd_sfd *s0, const rsfd_sfd *s1, const double in[
 
 static int sfd_eval_general(const rsfd_sfd *s, double x, double y, double vx, double vy,
                             double f[2]) {
-  const double c = s->v[RSFD_SFD_CLEARANCE], k = film_constant(s);
+  const double c = s->v[RSFD_SFD_CLEARANCE], k = s->k;
   double e2 = x * x + y * y;
   /* hypot's care only where the squares over- or underflow */
   const double e = e2 < 1e300 && e2 > 1e-300 ? sqrt(e2) : hypot(x, y);
@@ -451,7 +448,7 @@ int rsfd_sfd_linear_coefficients(const rsfd_sfd *s, double eps, double whirl,
   if (!isfinite(eps) || !isfinite(whirl)) return RSFD_ENONFINITE;
   int rc = eps_status(eps);
   if (rc != RSFD_OK) return rc;
-  const double c = s->v[RSFD_SFD_CLEARANCE], k = film_constant(s);
+  const double c = s->v[RSFD_SFD_CLEARANCE], k = s->k;
   /* circular centred orbit: epsdot = 0, theta1 = pi, Fr = -K eps whirl I2,
    * Ft = -K eps whirl I3 */
   double I[3];

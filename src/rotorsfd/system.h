@@ -47,18 +47,16 @@ typedef struct rsfd_system {
   long long nprep; /* RK4 steps prepared */
   int nst, ndof;
   double omega;
-  double *minv;  /* 1 / mass per station */
-  double *cdamp; /* damping to ground per station */
   double *f0;    /* constant forces per dof: gravity, caller's forces, preloads */
   /* The linear part by rows (one per station; x and y share it, the springs
-   * being isotropic): F_i = f0_i - kd_i q_i - cd_i v_i + sum over the row's
+   * being isotropic): F_i = f0_i - kdd_i q_i - cdd_i v_i + sum over the row's
    * neighbours j of (k_ij q_j + c_ij v_j). Gathering by rows, rather than
    * scattering spring by spring, writes each force once. */
   int nsp;
   int *spa, *spb; /* first dof of each spring end, -1 for ground (static Jacobian) */
   double *spk, *spc;
-  double *kd, *cd;  /* diagonal per station: spring stiffness / damping sums, damping to ground */
-  double *kdd, *cdd, *minvd; /* the diagonal and 1 / mass per dof (x and y alike) */
+  double *kdd, *cdd; /* diagonal per dof: spring stiffness / damping sums, damping to ground */
+  double *minvd;     /* 1 / mass per dof (x and y alike) */
   int *rowp, *col;  /* row i's neighbours are col[rowp[i] .. rowp[i+1]) (stations) */
   double *ko, *co;  /* their stiffness and damping */
   /* Banded form of the same, used when every inter-station spring joins
