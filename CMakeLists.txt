@@ -122,9 +122,10 @@ rsfd_add_library(rotorsfd RSFD_BUILDING ${PROJECT_SOURCE_DIR}/src/rotorsfd/rotor
   src/rotorsfd/spectrum.c
   src/rotorsfd/model_file.c)
 
+# libsfdopt: every C file of src/sfdopt (one algorithm per file).
+file(GLOB SFDOPT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sfdopt/*.c)
 rsfd_add_library(sfdopt SFDOPT_BUILDING ${PROJECT_SOURCE_DIR}/src/sfdopt/sfdopt.map
-  src/sfdopt/version.c
-  src/sfdopt/status.c)
+  ${SFDOPT_SOURCES})
 
 # ---- install: headers, libraries, pkg-config, CMake package -------------
 install(DIRECTORY include/rotorsfd DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

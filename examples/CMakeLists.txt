@@ -10,3 +10,11 @@ set_target_properties(rotorsfd_cli PROPERTIES OUTPUT_NAME rotorsfd
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(rotorsfd_cli PRIVATE rotorsfd PkgConfig::JANSSON ${RSFD_LIBM})
 install(TARGETS rotorsfd_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# libsfdopt's benchmarks and examples: examples/sfdopt_*.c, linked to libsfdopt only
+file(GLOB SFDOPT_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sfdopt_*.c)
+foreach(src ${SFDOPT_EXAMPLES})
+  get_filename_component(ex ${src} NAME_WE)
+  add_executable(${ex} ${src})
+  target_link_libraries(${ex} PRIVATE sfdopt ${RSFD_LIBM})
+endforeach()

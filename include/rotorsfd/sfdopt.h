@@ -23,7 +23,9 @@ typedef enum sfdopt_status {
   SFDOPT_ENONFINITE = -3,   /* a callback returned NaN or infinity */
   SFDOPT_ECALLBACK = -4,    /* a user callback returned an error */
   SFDOPT_ELINALG = -5,      /* a linear solve failed (singular system) */
-  SFDOPT_STOPPED = -6       /* stopped by the user (force-stop or a callback) */
+  SFDOPT_STOPPED = -6,      /* stopped by the user (force-stop or a callback) */
+  SFDOPT_ENOCONVERGE = -7,  /* an iteration or evaluation limit was reached unconverged */
+  SFDOPT_EINFEASIBLE = -8   /* no point satisfying the constraints was found */
 } sfdopt_status;
 
 SFDOPT_API int sfdopt_version_number(void);

@@ -28,7 +28,7 @@ static void status_strings(void **state) {
   }
   assert_string_equal(rsfd_strerror(-999), "unknown status");
   assert_string_equal(sfdopt_strerror(-999), "unknown status");
-  for (int c = SFDOPT_OK; c >= SFDOPT_STOPPED; --c)
+  for (int c = SFDOPT_OK; c >= SFDOPT_EINFEASIBLE; --c)
     assert_string_not_equal(sfdopt_strerror(c), "unknown status");
 }
 
