@@ -1,0 +1,264 @@
+/* The SQP iteration (Powell 1978; Han 1977): at x_k solve the QP subproblem
+ * with the BFGS matrix B_k for the step d and multipliers lambda, stop when
+ * the KKT conditions hold, otherwise search along d on the L1 merit
+ * function, and update B_k with the change of the Lagrangian's gradient. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rotorsfd/sfdopt_status.h"
+#include "sqp_internal.h"
+
+/* Everything a run allocates, in one block of doubles plus the QP. */
+typedef struct run_work {
+  double *block;
+  sfdopt_sqp_point pt[2];
+  double *B;                   /* n x n BFGS matrix */
+  double *w;                   /* m: merit weights */
+  double *lambda, *mu_lo, *mu_hi; /* m, n, n: multipliers of the last QP */
+  double *gl, *y, *tmp;        /* n each */
+  sfdopt_sqp_eval ev;
+  sfdopt_sqp_sub sub;
+} run_work;
+
+static int work_alloc(run_work *r, sfdopt_sqp *s) {
+  const size_t n = s->n, m = s->n_eq + s->n_ineq;
+  const size_t per_point = 2 * n + m + m * n;
+  const size_t total = 2 * per_point + n * n + 2 * m + 6 * n + n + 2 * m;
+  memset(r, 0, sizeof *r);
+  r->block = malloc(total * sizeof *r->block);
+  if (!r->block) return SFDOPT_ENOMEM;
+  double *p = r->block;
+  for (int k = 0; k < 2; ++k) {
+    r->pt[k].x = p, p += n;
+    r->pt[k].g = p, p += n;
+    r->pt[k].c = p, p += m;
+    r->pt[k].J = p, p += m * n;
+  }
+  r->B = p, p += n * n;
+  r->w = p, p += m;
+  r->lambda = p, p += m;
+  r->mu_lo = p, p += n;
+  r->mu_hi = p, p += n;
+  r->gl = p, p += n;
+  r->y = p, p += n;
+  r->tmp = p, p += n;
+  r->ev.s = s;
+  r->ev.xt = p, p += n;
+  r->ev.c_plus = p, p += m;
+  r->ev.c_minus = p;
+  if (sfdopt_sqp_sub_init(&r->sub, n, m)) {
+    free(r->block);
+    return SFDOPT_ENOMEM;
+  }
+  return SFDOPT_OK;
+}
+
+static void work_free(run_work *r) {
+  free(r->block);
+  sfdopt_sqp_sub_free(&r->sub);
+}
+
+static int status_of(sfdopt_sqp_reason r) {
+  switch (r) {
+    case SFDOPT_SQP_CONVERGED_KKT:
+    case SFDOPT_SQP_CONVERGED_FTOL:
+    case SFDOPT_SQP_CONVERGED_XTOL: return SFDOPT_OK;
+    case SFDOPT_SQP_QP_INFEASIBLE: return SFDOPT_EINFEASIBLE;
+    case SFDOPT_SQP_QP_FAILED: return SFDOPT_ELINALG;
+    case SFDOPT_SQP_STOPPED: return SFDOPT_STOPPED;
+    case SFDOPT_SQP_CALLBACK_ERROR: return SFDOPT_ECALLBACK;
+    case SFDOPT_SQP_NONFINITE: return SFDOPT_ENONFINITE;
+    default: return SFDOPT_ENOCONVERGE;
+  }
+}
+
+
+static double norm_inf(size_t n, const double *a) {
+  double t = 0;
+  for (size_t i = 0; i < n; ++i) t = fmax(t, fabs(a[i]));
+  return t;
+}
+
+/* gl = grad f - J' lambda (the bound terms are constant, they cancel in y). */
+static void lagrangian_gradient(const sfdopt_sqp *s, const sfdopt_sqp_point *p,
+                                const double *lambda, double *gl) {
+  const size_t n = s->n, m = s->n_eq + s->n_ineq;
+  memcpy(gl, p->g, n * sizeof *gl);
+  for (size_t i = 0; i < m; ++i)
+    for (size_t j = 0; j < n; ++j) gl[j] -= lambda[i] * p->J[i * n + j];
+}
+
+/* The QP's measure of the KKT error: predicted change of f plus
+ * complementarity, |g'd| + sum |lambda_i c_i| + sum mu_j (slack of bound j). */
+static double kkt_error(const sfdopt_sqp *s, const run_work *r, const sfdopt_sqp_point *p,
+                        const double *d) {
+  const size_t n = s->n, m = s->n_eq + s->n_ineq;
+  double e = fabs(sfdopt_sqp_dot(n, p->g, d));
+  for (size_t i = 0; i < m; ++i) e += fabs(r->lambda[i] * p->c[i]);
+  for (size_t j = 0; j < n; ++j) {
+    if (r->mu_lo[j] != 0) e += r->mu_lo[j] * (p->x[j] - s->lo[j]);
+    if (r->mu_hi[j] != 0) e += r->mu_hi[j] * (s->hi[j] - p->x[j]);
+  }
+  return e;
+}
+
+/* Powell's (1978, eq. 4.4) weights: w = |lambda| first, then
+ * max(|lambda|, (w + |lambda|) / 2), so they never fall below |lambda|. */
+static void update_weights(size_t m, double *w, const double *lambda, int first) {
+  for (size_t i = 0; i < m; ++i) {
+    const double a = fabs(lambda[i]);
+    w[i] = first ? a : fmax(a, 0.5 * (w[i] + a));
+  }
+}
+
+/* The penalty part of phi's directional derivative along a QP step that
+ * reduces the linearised violation by the factor (1 - delta). */
+static double penalty_term(const sfdopt_sqp *s, const double *w, const double *c) {
+  return sfdopt_sqp_merit(s, w, 0, c);
+}
+
+static int check_start(sfdopt_sqp *s, const double *x) {
+  if (!s->obj) {
+    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: no objective (sfdopt_sqp_set_objective)");
+    return SFDOPT_EINVAL;
+  }
+  if (s->n_eq + s->n_ineq && !s->con) {
+    sfdopt_errmsg_set(s->errmsg,
+                      "sfdopt_sqp_run: %zu constraints but no constraint callback "
+                      "(sfdopt_sqp_set_constraints)",
+                      s->n_eq + s->n_ineq);
+    return SFDOPT_EINVAL;
+  }
+  for (size_t j = 0; j < s->n; ++j)
+    if (!isfinite(x[j])) {
+      sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: starting point x[%zu] = %g is not finite",
+                        j, x[j]);
+      return SFDOPT_EINVAL;
+    }
+  return SFDOPT_OK;
+}
+
+/* One QP solve at p; on a failed factorisation (B lost positive
+ * definiteness to round-off) B is reset to the identity once. */
+static int solve_subproblem(sfdopt_sqp *s, run_work *r, const sfdopt_sqp_point *p) {
+  const double rho = 1e4 * (1 + fabs(p->f) + norm_inf(s->n, p->g));
+  int st = sfdopt_sqp_sub_solve(&r->sub, s, r->B, p, rho);
+  if (st == SFDOPT_ELINALG) {
+    sfdopt_sqp_bfgs_reset(s->n, r->B, 1);
+    st = sfdopt_sqp_sub_solve(&r->sub, s, r->B, p, rho);
+  }
+  if (st) {
+    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: the QP subproblem failed (%s)",
+                      sfdopt_strerror(st));
+    s->reason = SFDOPT_SQP_QP_FAILED;
+    return SFDOPT_ELINALG;
+  }
+  sfdopt_sqp_sub_multipliers(&r->sub, r->lambda, r->mu_lo, r->mu_hi);
+  return SFDOPT_OK;
+}
+
+/* The iteration proper; the current point ends in *cur. */
+static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
+  const size_t n = s->n, m = s->n_eq + s->n_ineq;
+  const double ctol = s->opt[SFDOPT_SQP_CTOL];
+  sfdopt_sqp_point *cur = *cur_io, *trial = cur == &r->pt[0] ? &r->pt[1] : &r->pt[0];
+  sfdopt_sqp_bfgs_reset(n, r->B, 1);
+  for (size_t k = 0;; ++k) {
+    if (solve_subproblem(s, r, cur)) break;
+    const double *d = r->sub.sol;
+    const double viol = sfdopt_sqp_violation_of(s, cur->c);
+    if (!r->sub.relaxed && viol <= ctol &&
+        kkt_error(s, r, cur, d) <= s->opt[SFDOPT_SQP_KKT_TOL] * (1 + fabs(cur->f))) {
+      s->reason = SFDOPT_SQP_CONVERGED_KKT;
+      break;
+    }
+    const double delta = r->sub.delta;
+    if (r->sub.relaxed && delta >= 1 - 1e-8 &&
+        norm_inf(n, d) <= 1e-12 * (1 + norm_inf(n, cur->x))) {
+      sfdopt_errmsg_set(s->errmsg,
+                        "sfdopt_sqp_run: the linearised constraints are inconsistent and no "
+                        "step reduces their violation %g",
+                        viol);
+      s->reason = SFDOPT_SQP_QP_INFEASIBLE;
+      break;
+    }
+    if (k >= (size_t)s->opt[SFDOPT_SQP_MAX_ITER]) {
+      sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: SFDOPT_SQP_MAX_ITER = %g iterations reached",
+                        s->opt[SFDOPT_SQP_MAX_ITER]);
+      s->reason = SFDOPT_SQP_MAX_ITERATIONS;
+      break;
+    }
+    update_weights(m, r->w, r->lambda, k == 0);
+    const double D =
+        sfdopt_sqp_dot(n, cur->g, d) - (1 - delta) * penalty_term(s, r->w, cur->c);
+    double alpha;
+    if (sfdopt_sqp_line_search(&r->ev, cur, d, r->w, D, trial, &alpha)) break;
+    if (sfdopt_sqp_derivatives(&r->ev, trial)) break;
+    ++s->iters;
+
+    /* damped BFGS on the Lagrangian with the new multipliers */
+    double *sv = r->tmp;
+    for (size_t j = 0; j < n; ++j) sv[j] = trial->x[j] - cur->x[j];
+    lagrangian_gradient(s, trial, r->lambda, r->y);
+    lagrangian_gradient(s, cur, r->lambda, r->gl);
+    for (size_t j = 0; j < n; ++j) r->y[j] -= r->gl[j];
+    double *work = r->gl;
+    sfdopt_sqp_bfgs_update(n, r->B, sv, r->y, s->opt[SFDOPT_SQP_BFGS_DAMPING], work);
+
+    const double df = fabs(trial->f - cur->f), dx = norm_inf(n, sv);
+    sfdopt_sqp_point *t = cur;
+    cur = trial;
+    trial = t;
+    if (sfdopt_sqp_violation_of(s, cur->c) <= ctol) {
+      if (df < s->opt[SFDOPT_SQP_FTOL] * (1 + fabs(cur->f))) {
+        s->reason = SFDOPT_SQP_CONVERGED_FTOL;
+        break;
+      }
+      if (dx < s->opt[SFDOPT_SQP_XTOL] * (1 + norm_inf(n, cur->x))) {
+        s->reason = SFDOPT_SQP_CONVERGED_XTOL;
+        break;
+      }
+    }
+  }
+  *cur_io = cur;
+}
+
+int sfdopt_sqp_run(sfdopt_sqp *s, double *x, double *f) {
+  if (!s) return SFDOPT_EINVAL;
+  if (!x) {
+    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: x is NULL");
+    return SFDOPT_EINVAL;
+  }
+  int st = check_start(s, x);
+  if (st) return st;
+  run_work r;
+  if (work_alloc(&r, s)) {
+    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: out of memory");
+    return SFDOPT_ENOMEM;
+  }
+  const size_t n = s->n, m = s->n_eq + s->n_ineq;
+  s->stop = 0;
+  s->reason = SFDOPT_SQP_NOT_RUN;
+  s->iters = s->nfev = s->ngev = 0;
+  s->viol = NAN;
+  s->errmsg[0] = '\0';
+  sfdopt_sqp_point *cur = &r.pt[0];
+  for (size_t j = 0; j < n; ++j) cur->x[j] = fmin(s->hi[j], fmax(s->lo[j], x[j]));
+  st = sfdopt_sqp_evaluate(&r.ev, cur);
+  if (!st) st = sfdopt_sqp_derivatives(&r.ev, cur);
+  if (st) {
+    work_free(&r);
+    return st;
+  }
+  iterate(s, &r, &cur);
+  memcpy(x, cur->x, n * sizeof *x);
+  if (f) *f = cur->f;
+  s->viol = sfdopt_sqp_violation_of(s, cur->c);
+  if (m) memcpy(s->lambda, r.lambda, m * sizeof *s->lambda);
+  memcpy(s->mu_lo, r.mu_lo, n * sizeof *s->mu_lo);
+  memcpy(s->mu_hi, r.mu_hi, n * sizeof *s->mu_hi);
+  if (status_of(s->reason) == SFDOPT_OK) s->errmsg[0] = '\0';
+  work_free(&r);
+  return status_of(s->reason);
+}
