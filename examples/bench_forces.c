@@ -14,16 +14,7 @@
 
 #include <rotorsfd/rotorsfd.h>
 
-static double now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
+#include "bench_util.h"
 
 typedef double (*kernel)(void *h, long n);
 static volatile double sink;
@@ -86,18 +77,18 @@ static double k_baseline(void *h, long n) {
 static double time_ns(kernel k, void *h, double seconds) {
   long n = 1000;
   for (;;) { /* calibrate a batch to about a fifth of the budget */
-    double t0 = now();
+    double t0 = bench_now();
     sink = k(h, n);
-    if (now() - t0 > seconds / 5 || n > (1L << 30)) break;
+    if (bench_now() - t0 > seconds / 5 || n > (1L << 30)) break;
     n *= 2;
   }
   double t[5];
   for (int r = 0; r < 5; ++r) {
-    double t0 = now();
+    double t0 = bench_now();
     sink = k(h, n);
-    t[r] = (now() - t0) / n * 1e9;
+    t[r] = (bench_now() - t0) / n * 1e9;
   }
-  qsort(t, 5, sizeof *t, cmp);
+  qsort(t, 5, sizeof *t, bench_cmp_double);
   return t[2];
 }
 

@@ -19,16 +19,7 @@
 
 #include "rotorsfd/rotorsfd.h"
 
-static double now(void) {
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  const double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
+#include "bench_util.h"
 
 typedef struct variant {
   const char *name;
@@ -59,14 +50,14 @@ static int measure(const variant *v, int repeats, double *median, double *best, 
     return 1;
   }
   for (int i = 0; i < repeats && rc == RSFD_OK; ++i) {
-    const double t0 = now();
+    const double t0 = bench_now();
     rc = rsfd_sim_run(s);
-    t[i] = now() - t0;
+    t[i] = bench_now() - t0;
   }
   if (rc != RSFD_OK) {
     fprintf(stderr, "bench_simulate: %s: %s\n", v->name, rsfd_sim_errmsg(s));
   } else {
-    qsort(t, (size_t)repeats, sizeof *t, cmp);
+    qsort(t, (size_t)repeats, sizeof *t, bench_cmp_double);
     *median = t[repeats / 2];
     *best = t[0];
     rsfd_sim_get_stat(s, RSFD_SIM_STAT_RHS_EVALUATIONS, rhs);
@@ -185,7 +176,7 @@ static double naive_run(const naive *n, double *seconds) {
   double y[2 * ND], k1[2 * ND], k2[2 * ND], k3[2 * ND], k4[2 * ND], yt[2 * ND];
   memcpy(y, n->y0, sizeof y);
   double re = 0, im = 0;
-  const double t0 = now();
+  const double t0 = bench_now();
   for (int k = 0; k < revs * spr; ++k) {
     const double t = k * h;
     if (k >= rec0) {
@@ -201,7 +192,7 @@ static double naive_run(const naive *n, double *seconds) {
     naive_rhs(n, t + h, yt, k4);
     for (int i = 0; i < 2 * ND; ++i) y[i] += h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
   }
-  *seconds = now() - t0;
+  *seconds = bench_now() - t0;
   return 2 * hypot(re, im) / (revs * spr - rec0);
 }
 
