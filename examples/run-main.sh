@@ -8,7 +8,9 @@
 #   2. the example programs: the force models at the reference defaults, a
 #      host code's own RK4 integration through the library's forces, and the
 #      SFD quadrature error table of docs/model.md;
-#   3. the benchmarks, as JSON: force evaluation and the reference simulation.
+#   3. the benchmarks, as JSON: force evaluation and the reference simulation,
+#      then libsfdopt's optimal Latin hypercube, RBF surrogate (up to 2,000
+#      points), NSGA-II and SQP (their peers: examples/peers/*-compare.sh).
 #   sh examples/run-main.sh          build dir: ./build (or $RSFD_BUILD_DIR),
 #                                    figures: ./out (or $RSFD_OUT_DIR)
 set -eu
@@ -36,3 +38,8 @@ echo
 "$build/examples/bench_forces"
 echo
 "$build/examples/bench_simulate"
+for bench in sfdopt_bench_lhs "sfdopt_bench_rbf --quick" sfdopt_bench_nsga2 sfdopt_bench_sqp; do
+  echo
+  # shellcheck disable=SC2086
+  "$build/examples/"$bench
+done
