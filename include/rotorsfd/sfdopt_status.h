@@ -10,7 +10,7 @@ typedef enum sfdopt_status {
   SFDOPT_OK = 0,
   SFDOPT_EINVAL = -1,       /* invalid argument or option; the handle says which */
   SFDOPT_ENOMEM = -2,       /* allocation failed; nothing changed */
-  SFDOPT_ENONFINITE = -3,   /* a callback returned NaN or infinity */
+  SFDOPT_ENONFINITE = -3,   /* a callback returned, or a computation overflowed to, NaN or inf */
   SFDOPT_ECALLBACK = -4,    /* a user callback returned an error */
   SFDOPT_ELINALG = -5,      /* a linear solve failed (singular system) */
   SFDOPT_STOPPED = -6,      /* stopped by the user (force-stop or a callback) */

@@ -126,3 +126,36 @@ void *sfdopt_memdup(const void *p, size_t n) {
   if (d) memcpy(d, p, n);
   return d;
 }
+
+int sfdopt_mul_ok(size_t a, size_t b, size_t *out) {
+  if (a != 0 && b > SIZE_MAX / a) return 0;
+  *out = a * b;
+  return 1;
+}
+
+size_t sfdopt_bytes(size_t a, size_t b, size_t elem) {
+  size_t ab, bytes;
+  if (!sfdopt_mul_ok(a, b, &ab) || !sfdopt_mul_ok(ab, elem, &bytes)) return 0;
+  return bytes;
+}
+
+size_t sfdopt_first_nonfinite(const double *v, size_t n) {
+  size_t i = 0;
+  while (i < n && isfinite(v[i])) ++i;
+  return i;
+}
+
+double sfdopt_dist2(const double *a, const double *b, size_t d) {
+  double s = 0.0;
+  for (size_t k = 0; k < d; ++k) {
+    const double t = a[k] - b[k];
+    s += t * t;
+  }
+  return s;
+}
+
+double sfdopt_dot(const double *a, const double *b, size_t n) {
+  double s = 0.0;
+  for (size_t k = 0; k < n; ++k) s += a[k] * b[k];
+  return s;
+}

@@ -56,6 +56,21 @@ void sfdopt_rng_shuffle(sfdopt_rng *r, size_t *p, size_t n);
  * individual or per design), so results never depend on scheduling. */
 void sfdopt_rng_substream(sfdopt_rng *r, uint64_t seed, uint64_t k);
 
+/* *out = a * b when that fits in size_t (returns 1), else 0 and *out
+ * untouched. Every n x d size is computed through this. */
+int sfdopt_mul_ok(size_t a, size_t b, size_t *out);
+/* a * b * elem bytes, or 0 when that overflows (a caller treats 0 as an
+ * allocation that cannot be made when a * b > 0). */
+size_t sfdopt_bytes(size_t a, size_t b, size_t elem);
+
+/* Index of the first non-finite value of v[0 .. n) (NaN or +-inf), or n. */
+size_t sfdopt_first_nonfinite(const double *v, size_t n);
+
+/* Squared Euclidean distance of a[0 .. d) and b[0 .. d). */
+double sfdopt_dist2(const double *a, const double *b, size_t d);
+/* Dot product of a[0 .. n) and b[0 .. n). */
+double sfdopt_dot(const double *a, const double *b, size_t n);
+
 /* A malloc'ed copy of n bytes at p, or NULL (n == 0 gives NULL too). */
 void *sfdopt_memdup(const void *p, size_t n);
 

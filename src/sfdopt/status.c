@@ -5,7 +5,7 @@ const char *sfdopt_strerror(int status) {
     case SFDOPT_OK: return "success";
     case SFDOPT_EINVAL: return "invalid argument or option";
     case SFDOPT_ENOMEM: return "out of memory";
-    case SFDOPT_ENONFINITE: return "a callback returned a non-finite value";
+    case SFDOPT_ENONFINITE: return "a non-finite value (NaN or infinity) from a callback or an overflow";
     case SFDOPT_ECALLBACK: return "a user callback reported an error";
     case SFDOPT_ELINALG: return "linear solve failed (singular or ill-conditioned system)";
     case SFDOPT_STOPPED: return "stopped by the user";
