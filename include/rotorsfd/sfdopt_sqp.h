@@ -81,11 +81,15 @@ typedef enum sfdopt_sqp_reason {
   SFDOPT_SQP_QP_FAILED = 8,         /* the QP solver failed (SFDOPT_ELINALG) */
   SFDOPT_SQP_STOPPED = 9,           /* sfdopt_sqp_force_stop (SFDOPT_STOPPED) */
   SFDOPT_SQP_CALLBACK_ERROR = 10,   /* a callback returned non-zero (SFDOPT_ECALLBACK) */
-  SFDOPT_SQP_NONFINITE = 11         /* a callback gave NaN/Inf (SFDOPT_ENONFINITE) */
+  SFDOPT_SQP_NONFINITE = 11         /* a callback gave NaN/Inf, or the QP subproblem
+                                       overflowed from finite values (SFDOPT_ENONFINITE) */
 } sfdopt_sqp_reason;
 
-/* n_vars >= 1 variables, n_eq equalities, n_ineq inequalities. Defaults:
- * unbounded, no callbacks, the options' defaults above. */
+/* n_vars >= 1 variables, n_eq equalities, n_ineq inequalities, each at most
+ * 1e5 (else SFDOPT_EINVAL). SFDOPT_ENOMEM when the run's arrays (about
+ * (m + 2n) n doubles) would not fit in size_t, checked before anything is
+ * allocated, or when an allocation fails. Defaults: unbounded, no
+ * callbacks, the options' defaults above. */
 SFDOPT_API int sfdopt_sqp_create(sfdopt_sqp **out, size_t n_vars, size_t n_eq, size_t n_ineq);
 SFDOPT_API void sfdopt_sqp_destroy(sfdopt_sqp *s);
 /* Deep copy of settings (bounds, callbacks with their userdata, options);
@@ -95,32 +99,47 @@ SFDOPT_API int sfdopt_sqp_clone(const sfdopt_sqp *s, sfdopt_sqp **out);
 SFDOPT_API int sfdopt_sqp_set(sfdopt_sqp *s, sfdopt_sqp_param p, double value);
 SFDOPT_API int sfdopt_sqp_get(const sfdopt_sqp *s, sfdopt_sqp_param p, double *value);
 SFDOPT_API int sfdopt_sqp_param_bounds(sfdopt_sqp_param p, double *lo, double *hi);
-/* Message of the last failed call on s (setter or run); "" when none. */
+/* Message of the last call on s that failed (a setter or a run, whatever
+ * its status, SFDOPT_STOPPED and SFDOPT_ENOMEM included); a call that
+ * succeeds leaves it as it was, a run does not clear it when it starts;
+ * "" until a call fails. */
 SFDOPT_API const char *sfdopt_sqp_errmsg(const sfdopt_sqp *s);
 
 /* Bounds lo[0..n), hi[0..n); -HUGE_VAL / +HUGE_VAL mean unbounded, either
  * array may be NULL (unbounded on that side). lo_j > hi_j or a NaN gives
  * SFDOPT_EINVAL naming the index. */
 SFDOPT_API int sfdopt_sqp_set_bounds(sfdopt_sqp *s, const double *lo, const double *hi);
-/* has_gradient != 0: f supplies gradients; 0: forward/central differences. */
+/* has_gradient != 0: f supplies gradients; 0: forward/central differences.
+ * f == NULL clears the objective (a run then fails with SFDOPT_EINVAL). */
 SFDOPT_API int sfdopt_sqp_set_objective(sfdopt_sqp *s, sfdopt_sqp_objective_fn f,
                                         int has_gradient, void *userdata);
-/* Required when n_eq + n_ineq > 0. has_jacobian as for the objective. */
+/* Required when n_eq + n_ineq > 0. has_jacobian as for the objective;
+ * c == NULL clears the callback. */
 SFDOPT_API int sfdopt_sqp_set_constraints(sfdopt_sqp *s, sfdopt_sqp_constraints_fn c,
                                           int has_jacobian, void *userdata);
 
-/* Ask the running sfdopt_sqp_run to return SFDOPT_STOPPED at its next
- * evaluation (NLopt-style; meant to be called from a callback). Each run
- * clears the request when it starts. */
+/* Ask the running sfdopt_sqp_run to return SFDOPT_STOPPED (reason
+ * SFDOPT_SQP_STOPPED) at its next check, made before every callback call,
+ * with the results so far (the last accepted iterate). It only sets a
+ * volatile sig_atomic_t flag, so it may be called from one of the run's own
+ * callbacks or from a signal handler (Ctrl-C), not from another thread.
+ * Each run clears the request when it starts, so a request made between
+ * runs is dropped. */
 SFDOPT_API int sfdopt_sqp_force_stop(sfdopt_sqp *s);
 
 /* Minimise from x[0..n) (clipped into the bounds first). Returns SFDOPT_OK
- * on convergence, else the status listed with the reason. Unless the status
- * is SFDOPT_EINVAL / SFDOPT_ENOMEM or the starting point itself could not be
- * evaluated, x and *f (f may be NULL) receive the last accepted iterate. */
+ * on convergence, else the status listed with the reason. Once the starting
+ * point is evaluated (with its derivatives), the run ends with x and *f
+ * (f may be NULL) holding the last accepted iterate and the results below
+ * all describing this run. A run that fails before (SFDOPT_EINVAL,
+ * SFDOPT_ENOMEM, or a callback failure, non-finite value, stop or
+ * evaluation limit at the starting point) leaves x, *f and the previous
+ * run's results as they were; only the status and errmsg say why. */
 SFDOPT_API int sfdopt_sqp_run(sfdopt_sqp *s, double *x, double *f);
 
-/* Results of the last run. */
+/* Results of the last run that got past its starting point (see
+ * sfdopt_sqp_run); SFDOPT_SQP_NOT_RUN, zero counts, a NaN violation and zero
+ * multipliers before one. */
 SFDOPT_API sfdopt_sqp_reason sfdopt_sqp_termination(const sfdopt_sqp *s);
 /* Never NULL; static storage ("converged (KKT)", ...). */
 SFDOPT_API const char *sfdopt_sqp_reason_to_string(sfdopt_sqp_reason r);
@@ -131,12 +150,16 @@ SFDOPT_API size_t sfdopt_sqp_evaluations(const sfdopt_sqp *s);
 SFDOPT_API size_t sfdopt_sqp_gradient_evaluations(const sfdopt_sqp *s);
 /* Constraint violation at the returned point: max(|c_eq|, max(0, -c_ineq)). */
 SFDOPT_API double sfdopt_sqp_violation(const sfdopt_sqp *s);
-/* Lagrange multipliers at the returned point, m values in constraint order,
- * with grad f = sum_i lambda_i grad c_i + mu_lo - mu_hi; lambda_i >= 0 for
- * inequalities. */
+/* Lagrange multipliers of the last QP subproblem solved in that run, m
+ * values in constraint order, with grad f = sum_i lambda_i grad c_i + mu_lo
+ * - mu_hi at the QP's point; lambda_i >= 0 for inequalities. That point is
+ * the returned one, except after SFDOPT_SQP_CONVERGED_FTOL / _XTOL (the
+ * QP of the step that met the test, at the iterate before the returned
+ * one) and after a QP failure in a later iteration (the previous
+ * iteration's QP). Zero when the run's first QP failed. */
 SFDOPT_API int sfdopt_sqp_multipliers(const sfdopt_sqp *s, double *lambda);
-/* Multipliers of the lower and upper bounds (n values each, >= 0; either
- * pointer may be NULL). */
+/* Multipliers of the lower and upper bounds from the same QP (n values
+ * each, >= 0; either pointer may be NULL). */
 SFDOPT_API int sfdopt_sqp_bound_multipliers(const sfdopt_sqp *s, double *mu_lo, double *mu_hi);
 
 RSFD_EXTERN_C_END

@@ -144,18 +144,3 @@ size_t sfdopt_first_nonfinite(const double *v, size_t n) {
   while (i < n && isfinite(v[i])) ++i;
   return i;
 }
-
-double sfdopt_dist2(const double *a, const double *b, size_t d) {
-  double s = 0.0;
-  for (size_t k = 0; k < d; ++k) {
-    const double t = a[k] - b[k];
-    s += t * t;
-  }
-  return s;
-}
-
-double sfdopt_dot(const double *a, const double *b, size_t n) {
-  double s = 0.0;
-  for (size_t k = 0; k < n; ++k) s += a[k] * b[k];
-  return s;
-}

@@ -66,10 +66,22 @@ size_t sfdopt_bytes(size_t a, size_t b, size_t elem);
 /* Index of the first non-finite value of v[0 .. n) (NaN or +-inf), or n. */
 size_t sfdopt_first_nonfinite(const double *v, size_t n);
 
-/* Squared Euclidean distance of a[0 .. d) and b[0 .. d). */
-double sfdopt_dist2(const double *a, const double *b, size_t d);
+/* Squared Euclidean distance of a[0 .. d) and b[0 .. d); inline, as the
+ * RBF's predictions and the LHS criteria call it in their inner loops. */
+static inline double sfdopt_dist2(const double *a, const double *b, size_t d) {
+  double s = 0.0;
+  for (size_t k = 0; k < d; ++k) {
+    const double t = a[k] - b[k];
+    s += t * t;
+  }
+  return s;
+}
 /* Dot product of a[0 .. n) and b[0 .. n). */
-double sfdopt_dot(const double *a, const double *b, size_t n);
+static inline double sfdopt_dot(const double *a, const double *b, size_t n) {
+  double s = 0.0;
+  for (size_t k = 0; k < n; ++k) s += a[k] * b[k];
+  return s;
+}
 
 /* A malloc'ed copy of n bytes at p, or NULL (n == 0 gives NULL too). */
 void *sfdopt_memdup(const void *p, size_t n);

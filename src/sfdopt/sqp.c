@@ -60,6 +60,10 @@ int sfdopt_sqp_create(sfdopt_sqp **out, size_t n_vars, size_t n_eq, size_t n_ine
   *out = NULL;
   /* the QP works on n + 1 variables and m + 2n + 2 rows: keep those in range */
   if (n_vars == 0 || n_vars > 100000 || n_eq > 100000 || n_ineq > 100000) return SFDOPT_EINVAL;
+  /* every n x m array of a run fits in size_t (only in question where
+   * size_t has 32 bits): checked before anything is allocated */
+  size_t nv, rows;
+  if (!sfdopt_sqp_sub_size(n_vars, n_eq + n_ineq, &nv, &rows)) return SFDOPT_ENOMEM;
   sfdopt_sqp *s = calloc(1, sizeof *s);
   if (!s) return SFDOPT_ENOMEM;
   if (alloc_arrays(s, n_vars, n_eq + n_ineq)) {
@@ -141,29 +145,22 @@ int sfdopt_sqp_set_bounds(sfdopt_sqp *s, const double *lo, const double *hi) {
   return SFDOPT_OK;
 }
 
+/* f == NULL clears the objective (as NSGA-II's and LHS's setters do). */
 int sfdopt_sqp_set_objective(sfdopt_sqp *s, sfdopt_sqp_objective_fn f, int has_gradient,
                              void *userdata) {
   if (!s) return SFDOPT_EINVAL;
-  if (!f) {
-    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_set_objective: the objective is NULL");
-    return SFDOPT_EINVAL;
-  }
   s->obj = f;
-  s->obj_grad = has_gradient != 0;
-  s->obj_ud = userdata;
+  s->obj_grad = f && has_gradient != 0;
+  s->obj_ud = f ? userdata : NULL;
   return SFDOPT_OK;
 }
 
 int sfdopt_sqp_set_constraints(sfdopt_sqp *s, sfdopt_sqp_constraints_fn c, int has_jacobian,
                                void *userdata) {
   if (!s) return SFDOPT_EINVAL;
-  if (!c) {
-    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_set_constraints: the callback is NULL");
-    return SFDOPT_EINVAL;
-  }
   s->con = c;
-  s->con_jac = has_jacobian != 0;
-  s->con_ud = userdata;
+  s->con_jac = c && has_jacobian != 0;
+  s->con_ud = c ? userdata : NULL;
   return SFDOPT_OK;
 }
 

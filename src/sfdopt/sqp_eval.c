@@ -11,71 +11,69 @@
 
 static size_t m_of(const sfdopt_sqp *s) { return s->n_eq + s->n_ineq; }
 
-static int fail(sfdopt_sqp *s, sfdopt_sqp_reason why, int status) {
-  s->reason = why;
+static int fail(sfdopt_sqp_eval *e, sfdopt_sqp_reason why, int status) {
+  e->reason = why;
   return status;
 }
 
-static int first_nonfinite(size_t n, const double *v) {
-  for (size_t i = 0; i < n; ++i)
-    if (!isfinite(v[i])) return (int)i;
-  return -1;
-}
-
 /* SFDOPT_STOPPED if sfdopt_sqp_force_stop was called. */
-static int check_stop(sfdopt_sqp *s) {
-  if (!s->stop) return SFDOPT_OK;
-  sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: stopped by sfdopt_sqp_force_stop");
-  return fail(s, SFDOPT_SQP_STOPPED, SFDOPT_STOPPED);
+static int check_stop(sfdopt_sqp_eval *e) {
+  if (!e->s->stop) return SFDOPT_OK;
+  sfdopt_errmsg_set(e->s->errmsg, "sfdopt_sqp_run: stopped by sfdopt_sqp_force_stop");
+  return fail(e, SFDOPT_SQP_STOPPED, SFDOPT_STOPPED);
 }
 
 /* One objective call (grad may be NULL). */
-static int call_objective(sfdopt_sqp *s, const double *x, double *f, double *grad) {
-  if (check_stop(s)) return SFDOPT_STOPPED;
+static int call_objective(sfdopt_sqp_eval *e, const double *x, double *f, double *grad) {
+  sfdopt_sqp *s = e->s;
+  if (check_stop(e)) return SFDOPT_STOPPED;
   const double max_eval = s->opt[SFDOPT_SQP_MAX_EVAL];
-  if (max_eval > 0 && (double)s->nfev >= max_eval) {
+  if (max_eval > 0 && (double)e->nfev >= max_eval) {
     sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: SFDOPT_SQP_MAX_EVAL = %g evaluations reached",
                       max_eval);
-    return fail(s, SFDOPT_SQP_MAX_EVALUATIONS, SFDOPT_ENOCONVERGE);
+    return fail(e, SFDOPT_SQP_MAX_EVALUATIONS, SFDOPT_ENOCONVERGE);
   }
-  ++s->nfev;
-  if (grad) ++s->ngev;
+  ++e->nfev;
+  if (grad) ++e->ngev;
   if (s->obj(s->obj_ud, x, f, grad) != 0) {
     sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: the objective callback returned an error");
-    return fail(s, SFDOPT_SQP_CALLBACK_ERROR, SFDOPT_ECALLBACK);
+    return fail(e, SFDOPT_SQP_CALLBACK_ERROR, SFDOPT_ECALLBACK);
   }
   if (!isfinite(*f)) {
     sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: the objective returned %g (evaluation %zu)",
-                      *f, s->nfev);
-    return fail(s, SFDOPT_SQP_NONFINITE, SFDOPT_ENONFINITE);
+                      *f, e->nfev);
+    return fail(e, SFDOPT_SQP_NONFINITE, SFDOPT_ENONFINITE);
   }
-  const int j = grad ? first_nonfinite(s->n, grad) : -1;
-  if (j >= 0) {
-    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: gradient component %d of the objective is %g",
-                      j, grad[j]);
-    return fail(s, SFDOPT_SQP_NONFINITE, SFDOPT_ENONFINITE);
+  const size_t j = grad ? sfdopt_first_nonfinite(grad, s->n) : s->n;
+  if (j < s->n) {
+    sfdopt_errmsg_set(s->errmsg,
+                      "sfdopt_sqp_run: gradient component %zu of the objective is %g", j,
+                      grad[j]);
+    return fail(e, SFDOPT_SQP_NONFINITE, SFDOPT_ENONFINITE);
   }
   return SFDOPT_OK;
 }
 
 /* One constraint call (jac may be NULL). */
-static int call_constraints(sfdopt_sqp *s, const double *x, double *c, double *jac) {
+static int call_constraints(sfdopt_sqp_eval *e, const double *x, double *c, double *jac) {
+  sfdopt_sqp *s = e->s;
   const size_t m = m_of(s), n = s->n;
-  if (check_stop(s)) return SFDOPT_STOPPED;
+  if (check_stop(e)) return SFDOPT_STOPPED;
   if (s->con(s->con_ud, x, c, jac) != 0) {
     sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: the constraint callback returned an error");
-    return fail(s, SFDOPT_SQP_CALLBACK_ERROR, SFDOPT_ECALLBACK);
+    return fail(e, SFDOPT_SQP_CALLBACK_ERROR, SFDOPT_ECALLBACK);
   }
-  int i = first_nonfinite(m, c);
-  if (i >= 0) {
-    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: constraint %d returned %g", i, c[i]);
-    return fail(s, SFDOPT_SQP_NONFINITE, SFDOPT_ENONFINITE);
+  const size_t i = sfdopt_first_nonfinite(c, m);
+  if (i < m) {
+    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: constraint %zu returned %g", i, c[i]);
+    return fail(e, SFDOPT_SQP_NONFINITE, SFDOPT_ENONFINITE);
   }
-  i = jac ? first_nonfinite(m * n, jac) : -1;
-  if (i >= 0) {
-    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: Jacobian entry (%zu, %zu) is %g",
-                      (size_t)i / n, (size_t)i % n, jac[i]);
-    return fail(s, SFDOPT_SQP_NONFINITE, SFDOPT_ENONFINITE);
+  /* m x n fits in size_t (sfdopt_sqp_create checked it) */
+  const size_t k = jac ? sfdopt_first_nonfinite(jac, m * n) : m * n;
+  if (k < m * n) {
+    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: Jacobian entry (%zu, %zu) is %g", k / n,
+                      k % n, jac[k]);
+    return fail(e, SFDOPT_SQP_NONFINITE, SFDOPT_ENONFINITE);
   }
   return SFDOPT_OK;
 }
@@ -84,8 +82,8 @@ int sfdopt_sqp_evaluate(sfdopt_sqp_eval *e, sfdopt_sqp_point *p) {
   sfdopt_sqp *s = e->s;
   p->has_g = s->obj_grad;
   p->has_J = s->con_jac;
-  int st = call_objective(s, p->x, &p->f, p->has_g ? p->g : NULL);
-  if (!st && m_of(s)) st = call_constraints(s, p->x, p->c, p->has_J ? p->J : NULL);
+  int st = call_objective(e, p->x, &p->f, p->has_g ? p->g : NULL);
+  if (!st && m_of(s)) st = call_constraints(e, p->x, p->c, p->has_J ? p->J : NULL);
   return st;
 }
 
@@ -132,12 +130,12 @@ static int finite_differences(sfdopt_sqp_eval *e, sfdopt_sqp_point *p, int want_
       /* the step actually taken, exactly representable */
       xt[j] = p->x[j] + h;
       h = xt[j] - p->x[j];
-      int st = want_g ? call_objective(s, xt, &fp, NULL) : 0;
-      if (!st && want_J) st = call_constraints(s, xt, cp, NULL);
+      int st = want_g ? call_objective(e, xt, &fp, NULL) : 0;
+      if (!st && want_J) st = call_constraints(e, xt, cp, NULL);
       if (!st && sides == 2) {
         xt[j] = p->x[j] - h;
-        if (want_g) st = call_objective(s, xt, &fm, NULL);
-        if (!st && want_J) st = call_constraints(s, xt, cm, NULL);
+        if (want_g) st = call_objective(e, xt, &fm, NULL);
+        if (!st && want_J) st = call_constraints(e, xt, cm, NULL);
       } else if (want_J) {
         memcpy(cm, p->c, m * sizeof *cm);
       }
@@ -149,7 +147,7 @@ static int finite_differences(sfdopt_sqp_eval *e, sfdopt_sqp_point *p, int want_
     if (want_J)
       for (size_t i = 0; i < m; ++i) p->J[i * n + j] = (cp[i] - cm[i]) / div;
   }
-  if (want_g) ++s->ngev;
+  if (want_g) ++e->ngev;
   return SFDOPT_OK;
 }
 
@@ -159,11 +157,11 @@ int sfdopt_sqp_derivatives(sfdopt_sqp_eval *e, sfdopt_sqp_point *p) {
   int st = SFDOPT_OK;
   if (!p->has_g && s->obj_grad) {
     double f;
-    st = call_objective(s, p->x, &f, p->g);
+    st = call_objective(e, p->x, &f, p->g);
     p->has_g = !st;
   }
   if (!st && m && !p->has_J && s->con_jac) {
-    st = call_constraints(s, p->x, e->c_plus, p->J);
+    st = call_constraints(e, p->x, e->c_plus, p->J);
     p->has_J = !st;
   }
   if (st) return st;

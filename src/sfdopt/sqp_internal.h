@@ -4,16 +4,11 @@
 #ifndef SFDOPT_SQP_INTERNAL_H
 #define SFDOPT_SQP_INTERNAL_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "internal.h"
 #include "rotorsfd/sfdopt_sqp.h"
-
-static inline double sfdopt_sqp_dot(size_t n, const double *a, const double *b) {
-  double t = 0;
-  for (size_t i = 0; i < n; ++i) t += a[i] * b[i];
-  return t;
-}
 
 /* ---- the handle (sqp.c) --------------------------------------------------- */
 
@@ -29,8 +24,9 @@ struct sfdopt_sqp {
   int con_jac;
   void *con_ud;
   double opt[SFDOPT_SQP_N_PARAMS];
-  volatile int stop; /* force_stop request */
-  /* results of the last run */
+  volatile sig_atomic_t stop; /* force_stop request (also from a signal handler) */
+  /* results of the last run that got past its starting point, all from
+   * that one run (sqp_run.c publishes them together) */
   sfdopt_sqp_reason reason;
   size_t iters, nfev, ngev;
   double viol;
@@ -81,16 +77,20 @@ typedef struct sfdopt_sqp_point {
   int has_g, has_J;
 } sfdopt_sqp_point;
 
+/* The evaluation state of one run: its counts and, once it fails, why.
+ * They are published to the handle only when the run ends (sqp_run.c). */
 typedef struct sfdopt_sqp_eval {
   sfdopt_sqp *s;
   double *xt;               /* n: finite-difference point */
   double *c_plus, *c_minus; /* m each: constraints there */
+  size_t nfev, ngev;        /* objective values and gradients so far */
+  sfdopt_sqp_reason reason; /* set by a failure */
 } sfdopt_sqp_eval;
 
 /* Evaluate f and c at p->x, with the callbacks' own derivatives where they
  * supply them: they are requested with every value, so an accepted trial
  * point needs no second call. Returns SFDOPT_OK or the run's failure status,
- * with s->reason and s->errmsg set. */
+ * with e->reason and s->errmsg set. */
 int sfdopt_sqp_evaluate(sfdopt_sqp_eval *e, sfdopt_sqp_point *p);
 /* Complete the derivatives of an evaluated point (finite differences where
  * the callbacks give none); a no-op when it has them. */
@@ -112,6 +112,12 @@ typedef struct sfdopt_sqp_sub {
   sfdopt_qp *qp;
 } sfdopt_sqp_sub;
 
+/* The subproblem's sizes for n variables and m constraints: nv = n + 1
+ * variables and rows = m + 2n + 2 rows. Returns 0 when 8 rows x nv doubles
+ * would overflow size_t: every array of a run, the run's block of
+ * sqp_run.c included, is smaller than that, so sfdopt_sqp_create checks this
+ * once and the allocations need no further checks. */
+int sfdopt_sqp_sub_size(size_t n, size_t m, size_t *nv, size_t *rows);
 int sfdopt_sqp_sub_init(sfdopt_sqp_sub *q, size_t n, size_t m);
 void sfdopt_sqp_sub_free(sfdopt_sqp_sub *q);
 /* Solve the subproblem at p (which has derivatives) with the Hessian B;
@@ -131,7 +137,7 @@ double sfdopt_sqp_merit(const sfdopt_sqp *s, const double *w, double f, const do
 /* Backtrack from cur along d (directional derivative D < 0 of the merit
  * with weights w) until the Armijo test holds; the accepted point is left
  * evaluated in trial, its step length in *alpha. Returns SFDOPT_OK or a
- * failure status with s->reason set. */
+ * failure status with e->reason and s->errmsg set. */
 int sfdopt_sqp_line_search(sfdopt_sqp_eval *e, const sfdopt_sqp_point *cur, const double *d,
                            const double *w, double D, sfdopt_sqp_point *trial, double *alpha);
 

@@ -55,6 +55,6 @@ int sfdopt_sqp_line_search(sfdopt_sqp_eval *e, const sfdopt_sqp_point *cur, cons
                     "sfdopt_sqp_run: line search found no decrease of the merit function in "
                     "%d trials (directional derivative %g)",
                     MAX_TRIALS, D);
-  s->reason = SFDOPT_SQP_LINESEARCH_FAILED;
+  e->reason = SFDOPT_SQP_LINESEARCH_FAILED;
   return SFDOPT_ENOCONVERGE;
 }

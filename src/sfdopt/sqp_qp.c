@@ -29,15 +29,23 @@ struct sfdopt_qp {
 };
 
 sfdopt_qp *sfdopt_qp_create(size_t n, size_t m) {
+  /* sizes through sfdopt_bytes (0 on overflow); an n x n array of doubles
+   * that fits in size_t has n < 2^31, within any lapack_int. m x n (the
+   * caller's A) must fit too, for the checks of sfdopt_qp_solve. */
+  const size_t nn_bytes = sfdopt_bytes(n, n, sizeof(double));
+  const size_t d_bytes = sfdopt_bytes(3, n, sizeof(double));
+  size_t mn;
+  if (n == 0 || !nn_bytes || !d_bytes || m == SIZE_MAX || !sfdopt_mul_ok(m, n, &mn))
+    return NULL;
   sfdopt_qp *q = calloc(1, sizeof *q);
   if (!q) return NULL;
   q->n_cap = n;
   q->m_cap = m;
-  q->J = malloc(n * n * sizeof *q->J);
-  q->R = malloc(n * n * sizeof *q->R);
-  q->d = malloc(3 * n * sizeof *q->d);
-  q->ua = malloc((n + 1) * sizeof *q->ua);
-  q->act = malloc((n + 1) * sizeof *q->act);
+  q->J = malloc(nn_bytes);
+  q->R = malloc(nn_bytes);
+  q->d = malloc(d_bytes);
+  q->ua = calloc(n + 1, sizeof *q->ua);
+  q->act = calloc(n + 1, sizeof *q->act);
   q->active = malloc(m + 1);
   if (!q->J || !q->R || !q->d || !q->ua || !q->act || !q->active) {
     sfdopt_qp_destroy(q);
@@ -62,12 +70,6 @@ void sfdopt_qp_destroy(sfdopt_qp *q) {
 /* A normal with |z| <= DEP_TOL |d| lies in the span of the active normals. */
 #define DEP_TOL 1e-12
 
-
-static int all_finite(size_t n, const double *a) {
-  for (size_t i = 0; i < n; ++i)
-    if (!isfinite(a[i])) return 0;
-  return 1;
-}
 
 /* d = J' a; z = J[:, iq:] d[iq:] (the step in primal space); r = R^-1 d[:iq]
  * (the step in dual space); eqs. (4.4)–(4.5) of the paper. */
@@ -129,8 +131,8 @@ static void givens_apply_cols(size_t n, size_t rows_from, size_t rows_to, double
  * negligible: the constraint depends on the active ones. Tested before any
  * step, so add_constraint never meets a dependent column. */
 static int dependent(const sfdopt_qp *q, size_t n, size_t iq, double R_norm, double *zn) {
-  const double dn = sqrt(sfdopt_sqp_dot(n, q->d, q->d));
-  *zn = sqrt(sfdopt_sqp_dot(n - iq, q->d + iq, q->d + iq));
+  const double dn = sqrt(sfdopt_dot(q->d, q->d, n));
+  *zn = sqrt(sfdopt_dot(q->d + iq, q->d + iq, n - iq));
   return *zn <= DEP_TOL * dn || *zn <= 16 * DBL_EPSILON * R_norm;
 }
 
@@ -171,16 +173,22 @@ static void drop_constraint(sfdopt_qp *q, size_t n, size_t *iq, size_t l) {
   }
 }
 
-/* G = L L' (LAPACKE), J = L^-T; x = -G^-1 g. */
+/* G = L L' (LAPACKE), J = L^-T; x = -G^-1 g. G is symmetric, so its
+ * row-major array is also its column-major one: the column-major calls work
+ * in place (LAPACKE's row-major ones would allocate a transposed copy, and
+ * could fail for lack of memory), and the _work variants allocate nothing.
+ * Column-major, the factor's lower triangle L(i, j), i >= j, is at
+ * L[j * n + i], which is row-major L^T: J = L^-T is read off row by row. */
 static int factor(sfdopt_qp *q, size_t n, const double *G, const double *g, double *x) {
   double *L = q->R; /* R is free until the first constraint is added */
   memcpy(L, G, n * n * sizeof *L);
-  /* n >= 1 and lda = n were checked by the caller: xerbla cannot fire. */
+  /* 1 <= n <= n_cap < 2^31 (sfdopt_qp_create) and lda = n: xerbla cannot
+   * fire. */
   lapack_int nn = (lapack_int)n;
-  if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', nn, L, nn) != 0) return SFDOPT_ELINALG;
-  if (LAPACKE_dtrtri(LAPACK_ROW_MAJOR, 'L', 'N', nn, L, nn) != 0) return SFDOPT_ELINALG;
+  if (LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', nn, L, nn) != 0) return SFDOPT_ELINALG;
+  if (LAPACKE_dtrtri_work(LAPACK_COL_MAJOR, 'L', 'N', nn, L, nn) != 0) return SFDOPT_ELINALG;
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) q->J[i * n + j] = j >= i ? L[j * n + i] : 0;
+    for (size_t j = 0; j < n; ++j) q->J[i * n + j] = j >= i ? L[i * n + j] : 0;
   /* d = J' g, x = -J d */
   for (size_t k = 0; k < n; ++k) {
     double s = 0;
@@ -201,18 +209,23 @@ int sfdopt_qp_solve(sfdopt_qp *q, size_t n, const double *G, const double *g, si
   const size_t m = n_eq + n_ineq;
   if (!q || !G || !g || !x || n == 0 || n > q->n_cap || m > q->m_cap || (m && (!A || !b || !u)))
     return SFDOPT_EINVAL;
-  if (!all_finite(n * n, G) || !all_finite(n, g) || !all_finite(m * n, A) || !all_finite(m, b))
+  /* n <= n_cap and m <= m_cap: n * n and m * n fit (sfdopt_qp_create) */
+  if (sfdopt_first_nonfinite(G, n * n) < n * n || sfdopt_first_nonfinite(g, n) < n ||
+      (m && (sfdopt_first_nonfinite(A, m * n) < m * n || sfdopt_first_nonfinite(b, m) < m)))
     return SFDOPT_EINVAL;
   int st = factor(q, n, G, g, x);
   if (st) return st;
 
-  double R_norm = 1;
+  /* the largest |R_ii| so far: 0 while none is active, so that the first
+   * constraint is judged by the relative test alone whatever the scale of G
+   * (an elastic variable with a penalty of 1e150 has |z| ~ 1e-75) */
+  double R_norm = 0;
   size_t iq = 0, iq_eq;
   /* Equalities: each is added with the full step that satisfies it. */
   for (size_t i = 0; i < n_eq; ++i) {
     const double *a = A + i * n;
     directions(q, n, iq, a);
-    const double s_i = sfdopt_sqp_dot(n, a, x) + b[i];
+    const double s_i = sfdopt_dot(a, x, n) + b[i];
     double zn;
     if (dependent(q, n, iq, R_norm, &zn)) {
       /* dependent: consistent ones are redundant, others infeasible */
@@ -237,12 +250,12 @@ int sfdopt_qp_solve(sfdopt_qp *q, size_t n, const double *G, const double *g, si
     /* Step 1: the most violated inequality not yet active. */
     size_t p = m;
     double worst = 0, s_p = 0;
-    const double xs = 1 + sqrt(sfdopt_sqp_dot(n, x, x));
+    const double xs = 1 + sqrt(sfdopt_dot(x, x, n));
     for (size_t i = n_eq; i < m; ++i) {
       if (q->active[i]) continue;
       const double *a = A + i * n;
-      const double s_i = sfdopt_sqp_dot(n, a, x) + b[i];
-      const double tol = 1e-13 * (fabs(b[i]) + sqrt(sfdopt_sqp_dot(n, a, a)) * xs);
+      const double s_i = sfdopt_dot(a, x, n) + b[i];
+      const double tol = 1e-13 * (fabs(b[i]) + sqrt(sfdopt_dot(a, a, n)) * xs);
       if (s_i < -tol && s_i < worst) {
         worst = s_i;
         p = i;
@@ -287,7 +300,7 @@ int sfdopt_qp_solve(sfdopt_qp *q, size_t n, const double *G, const double *g, si
       /* partial step: drop the blocking constraint, continue with p */
       q->active[q->act[l]] = 0;
       drop_constraint(q, n, &iq, l);
-      s_p = sfdopt_sqp_dot(n, np, x) + b[p];
+      s_p = sfdopt_dot(np, x, n) + b[p];
     }
   }
   if (u) {

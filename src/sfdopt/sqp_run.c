@@ -9,24 +9,27 @@
 #include "rotorsfd/sfdopt_status.h"
 #include "sqp_internal.h"
 
-/* Everything a run allocates, in one block of doubles plus the QP. */
+/* Everything a run allocates, in one block of doubles plus the QP, and the
+ * run's results until it publishes them to the handle. */
 typedef struct run_work {
   double *block;
   sfdopt_sqp_point pt[2];
   double *B;                   /* n x n BFGS matrix */
   double *w;                   /* m: merit weights */
-  double *lambda, *mu_lo, *mu_hi; /* m, n, n: multipliers of the last QP */
+  double *lambda, *mu_lo, *mu_hi; /* m, n, n: multipliers of the last QP, 0 before it */
   double *gl, *y, *tmp;        /* n each */
-  sfdopt_sqp_eval ev;
+  size_t iters;
+  sfdopt_sqp_eval ev;          /* with the counts and the reason */
   sfdopt_sqp_sub sub;
 } run_work;
 
 static int work_alloc(run_work *r, sfdopt_sqp *s) {
   const size_t n = s->n, m = s->n_eq + s->n_ineq;
+  /* within the bound sfdopt_sqp_sub_size checked at create */
   const size_t per_point = 2 * n + m + m * n;
-  const size_t total = 2 * per_point + n * n + 2 * m + 6 * n + n + 2 * m;
+  const size_t total = 2 * per_point + n * n + 4 * m + 6 * n;
   memset(r, 0, sizeof *r);
-  r->block = malloc(total * sizeof *r->block);
+  r->block = calloc(total, sizeof *r->block); /* zero multipliers until a QP is solved */
   if (!r->block) return SFDOPT_ENOMEM;
   double *p = r->block;
   for (int k = 0; k < 2; ++k) {
@@ -94,7 +97,7 @@ static void lagrangian_gradient(const sfdopt_sqp *s, const sfdopt_sqp_point *p,
 static double kkt_error(const sfdopt_sqp *s, const run_work *r, const sfdopt_sqp_point *p,
                         const double *d) {
   const size_t n = s->n, m = s->n_eq + s->n_ineq;
-  double e = fabs(sfdopt_sqp_dot(n, p->g, d));
+  double e = fabs(sfdopt_dot(p->g, d, n));
   for (size_t i = 0; i < m; ++i) e += fabs(r->lambda[i] * p->c[i]);
   for (size_t j = 0; j < n; ++j) {
     if (r->mu_lo[j] != 0) e += r->mu_lo[j] * (p->x[j] - s->lo[j]);
@@ -139,20 +142,47 @@ static int check_start(sfdopt_sqp *s, const double *x) {
   return SFDOPT_OK;
 }
 
-/* One QP solve at p; on a failed factorisation (B lost positive
- * definiteness to round-off) B is reset to the identity once. */
-static int solve_subproblem(sfdopt_sqp *s, run_work *r, const sfdopt_sqp_point *p) {
-  const double rho = 1e4 * (1 + fabs(p->f) + norm_inf(s->n, p->g));
+/* The elastic penalty's cap, reached only when |f| or |g|_inf exceeds
+ * 1e146: it keeps rho (delta + delta^2 / 2) and the multipliers of order
+ * rho it brings finite (f = 1e305 would make 1e4 |f| overflow). */
+#define RHO_MAX 1e150
+
+/* Record why the QP at iteration k failed. The QP solver returns
+ * SFDOPT_EINVAL only for non-finite data (its sizes always fit), which
+ * finite callback values can only give by overflow: SFDOPT_ENONFINITE. */
+static void qp_failure(sfdopt_sqp *s, run_work *r, size_t k, int st) {
+  if (st == SFDOPT_EINVAL) {
+    sfdopt_errmsg_set(s->errmsg,
+                      "sfdopt_sqp_run: the QP subproblem at iteration %zu overflowed (a "
+                      "non-finite BFGS matrix entry, or a distance x - lo / hi - x to a bound)",
+                      k);
+    r->ev.reason = SFDOPT_SQP_NONFINITE;
+    return;
+  }
+  const char *why = st == SFDOPT_ELINALG     ? "its Hessian is not positive definite"
+                    : st == SFDOPT_ENOCONVERGE ? "the dual active-set method reached its "
+                                                 "iteration cap (round-off)"
+                    : st == SFDOPT_EINFEASIBLE ? "even its elastic form has no feasible "
+                                                 "point (round-off)"
+                                               : sfdopt_strerror(st);
+  sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: the QP subproblem at iteration %zu failed: %s",
+                    k, why);
+  r->ev.reason = SFDOPT_SQP_QP_FAILED;
+}
+
+/* The QP solve of iteration k at p; on a failed factorisation (B lost
+ * positive definiteness to round-off) B is reset to the identity once. */
+static int solve_subproblem(sfdopt_sqp *s, run_work *r, const sfdopt_sqp_point *p, size_t k) {
+  /* f and g are finite, their sum at worst +inf: fmin keeps rho finite */
+  const double rho = fmin(1e4 * (1 + fabs(p->f) + norm_inf(s->n, p->g)), RHO_MAX);
   int st = sfdopt_sqp_sub_solve(&r->sub, s, r->B, p, rho);
   if (st == SFDOPT_ELINALG) {
     sfdopt_sqp_bfgs_reset(s->n, r->B, 1);
     st = sfdopt_sqp_sub_solve(&r->sub, s, r->B, p, rho);
   }
   if (st) {
-    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: the QP subproblem failed (%s)",
-                      sfdopt_strerror(st));
-    s->reason = SFDOPT_SQP_QP_FAILED;
-    return SFDOPT_ELINALG;
+    qp_failure(s, r, k, st);
+    return st;
   }
   sfdopt_sqp_sub_multipliers(&r->sub, r->lambda, r->mu_lo, r->mu_hi);
   return SFDOPT_OK;
@@ -165,12 +195,12 @@ static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
   sfdopt_sqp_point *cur = *cur_io, *trial = cur == &r->pt[0] ? &r->pt[1] : &r->pt[0];
   sfdopt_sqp_bfgs_reset(n, r->B, 1);
   for (size_t k = 0;; ++k) {
-    if (solve_subproblem(s, r, cur)) break;
+    if (solve_subproblem(s, r, cur, k)) break;
     const double *d = r->sub.sol;
     const double viol = sfdopt_sqp_violation_of(s, cur->c);
     if (!r->sub.relaxed && viol <= ctol &&
         kkt_error(s, r, cur, d) <= s->opt[SFDOPT_SQP_KKT_TOL] * (1 + fabs(cur->f))) {
-      s->reason = SFDOPT_SQP_CONVERGED_KKT;
+      r->ev.reason = SFDOPT_SQP_CONVERGED_KKT;
       break;
     }
     const double delta = r->sub.delta;
@@ -180,22 +210,22 @@ static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
                         "sfdopt_sqp_run: the linearised constraints are inconsistent and no "
                         "step reduces their violation %g",
                         viol);
-      s->reason = SFDOPT_SQP_QP_INFEASIBLE;
+      r->ev.reason = SFDOPT_SQP_QP_INFEASIBLE;
       break;
     }
     if (k >= (size_t)s->opt[SFDOPT_SQP_MAX_ITER]) {
       sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: SFDOPT_SQP_MAX_ITER = %g iterations reached",
                         s->opt[SFDOPT_SQP_MAX_ITER]);
-      s->reason = SFDOPT_SQP_MAX_ITERATIONS;
+      r->ev.reason = SFDOPT_SQP_MAX_ITERATIONS;
       break;
     }
     update_weights(m, r->w, r->lambda, k == 0);
     const double D =
-        sfdopt_sqp_dot(n, cur->g, d) - (1 - delta) * penalty_term(s, r->w, cur->c);
+        sfdopt_dot(cur->g, d, n) - (1 - delta) * penalty_term(s, r->w, cur->c);
     double alpha;
     if (sfdopt_sqp_line_search(&r->ev, cur, d, r->w, D, trial, &alpha)) break;
     if (sfdopt_sqp_derivatives(&r->ev, trial)) break;
-    ++s->iters;
+    ++r->iters;
 
     /* damped BFGS on the Lagrangian with the new multipliers */
     double *sv = r->tmp;
@@ -212,16 +242,30 @@ static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
     trial = t;
     if (sfdopt_sqp_violation_of(s, cur->c) <= ctol) {
       if (df < s->opt[SFDOPT_SQP_FTOL] * (1 + fabs(cur->f))) {
-        s->reason = SFDOPT_SQP_CONVERGED_FTOL;
+        r->ev.reason = SFDOPT_SQP_CONVERGED_FTOL;
         break;
       }
       if (dx < s->opt[SFDOPT_SQP_XTOL] * (1 + norm_inf(n, cur->x))) {
-        s->reason = SFDOPT_SQP_CONVERGED_XTOL;
+        r->ev.reason = SFDOPT_SQP_CONVERGED_XTOL;
         break;
       }
     }
   }
   *cur_io = cur;
+}
+
+/* The results of a run that got past its starting point, all at once: the
+ * handle never holds a mix of two runs. */
+static void publish(sfdopt_sqp *s, const run_work *r, const sfdopt_sqp_point *cur) {
+  const size_t n = s->n, m = s->n_eq + s->n_ineq;
+  s->reason = r->ev.reason;
+  s->iters = r->iters;
+  s->nfev = r->ev.nfev;
+  s->ngev = r->ev.ngev;
+  s->viol = sfdopt_sqp_violation_of(s, cur->c);
+  if (m) memcpy(s->lambda, r->lambda, m * sizeof *s->lambda);
+  memcpy(s->mu_lo, r->mu_lo, n * sizeof *s->mu_lo);
+  memcpy(s->mu_hi, r->mu_hi, n * sizeof *s->mu_hi);
 }
 
 int sfdopt_sqp_run(sfdopt_sqp *s, double *x, double *f) {
@@ -237,28 +281,21 @@ int sfdopt_sqp_run(sfdopt_sqp *s, double *x, double *f) {
     sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: out of memory");
     return SFDOPT_ENOMEM;
   }
-  const size_t n = s->n, m = s->n_eq + s->n_ineq;
+  const size_t n = s->n;
   s->stop = 0;
-  s->reason = SFDOPT_SQP_NOT_RUN;
-  s->iters = s->nfev = s->ngev = 0;
-  s->viol = NAN;
-  s->errmsg[0] = '\0';
+  r.ev.reason = SFDOPT_SQP_NOT_RUN;
   sfdopt_sqp_point *cur = &r.pt[0];
   for (size_t j = 0; j < n; ++j) cur->x[j] = fmin(s->hi[j], fmax(s->lo[j], x[j]));
   st = sfdopt_sqp_evaluate(&r.ev, cur);
   if (!st) st = sfdopt_sqp_derivatives(&r.ev, cur);
-  if (st) {
+  if (st) { /* the start failed: x, f and the previous run's results stay */
     work_free(&r);
     return st;
   }
   iterate(s, &r, &cur);
   memcpy(x, cur->x, n * sizeof *x);
   if (f) *f = cur->f;
-  s->viol = sfdopt_sqp_violation_of(s, cur->c);
-  if (m) memcpy(s->lambda, r.lambda, m * sizeof *s->lambda);
-  memcpy(s->mu_lo, r.mu_lo, n * sizeof *s->mu_lo);
-  memcpy(s->mu_hi, r.mu_hi, n * sizeof *s->mu_hi);
-  if (status_of(s->reason) == SFDOPT_OK) s->errmsg[0] = '\0';
+  publish(s, &r, cur);
   work_free(&r);
   return status_of(s->reason);
 }

@@ -17,11 +17,21 @@
 #include "rotorsfd/sfdopt_status.h"
 #include "sqp_internal.h"
 
+int sfdopt_sqp_sub_size(size_t n, size_t m, size_t *nv, size_t *rows) {
+  size_t two_n;
+  if (!sfdopt_mul_ok(2, n, &two_n) || two_n > SIZE_MAX - 2 || m > SIZE_MAX - 2 - two_n) return 0;
+  *nv = n + 1;
+  *rows = m + two_n + 2;
+  return sfdopt_bytes(*rows, *nv, 8 * sizeof(double)) != 0;
+}
+
 int sfdopt_sqp_sub_init(sfdopt_sqp_sub *q, size_t n, size_t m) {
   memset(q, 0, sizeof *q);
-  const size_t nv = n + 1, rows = m + 2 * n + 2;
+  size_t nv, rows;
+  if (!sfdopt_sqp_sub_size(n, m, &nv, &rows)) return SFDOPT_ENOMEM;
   q->n = n;
   q->m = m;
+  /* sfdopt_sqp_sub_size checked rows * nv doubles, the largest array */
   q->G = malloc(nv * nv * sizeof *q->G);
   q->gq = malloc(nv * sizeof *q->gq);
   q->A = malloc(rows * nv * sizeof *q->A);

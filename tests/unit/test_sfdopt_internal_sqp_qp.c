@@ -3,9 +3,31 @@
  * and duplicated active constraints, infeasible and dependent systems, and
  * random QPs checked against the KKT conditions (which characterise the
  * optimum of a strictly convex QP). */
+#include <lapacke.h>
+
 #include "../../src/sfdopt/sqp_internal.h"
 #include "rotorsfd/sfdopt_status.h"
 #include "test_util.h"
+
+/* LAPACKE's high-level row-major entry points allocate a transposed copy and
+ * fail with LAPACK_TRANSPOSE_MEMORY_ERROR when that allocation fails; the
+ * solver must factor in place through the _work variants. These stand-ins
+ * take the high-level functions' place at link time (the executable's
+ * definitions win over liblapacke's) and fail as LAPACKE does out of
+ * memory, so every solve below fails if the solver calls them. */
+static int high_level_calls;
+lapack_int LAPACKE_dpotrf(int matrix_layout, char uplo, lapack_int n, double *a,
+                          lapack_int lda) {
+  (void)matrix_layout, (void)uplo, (void)n, (void)a, (void)lda;
+  ++high_level_calls;
+  return LAPACK_TRANSPOSE_MEMORY_ERROR;
+}
+lapack_int LAPACKE_dtrtri(int matrix_layout, char uplo, char diag, lapack_int n, double *a,
+                          lapack_int lda) {
+  (void)matrix_layout, (void)uplo, (void)diag, (void)n, (void)a, (void)lda;
+  ++high_level_calls;
+  return LAPACK_TRANSPOSE_MEMORY_ERROR;
+}
 
 static sfdopt_qp *q;
 
@@ -17,7 +39,7 @@ static int setup(void **state) {
 static int teardown(void **state) {
   (void)state;
   sfdopt_qp_destroy(q);
-  return 0;
+  return high_level_calls == 0 ? 0 : -1;
 }
 
 /* G = diag(2, 4), g = (-2, -8): x = -G^-1 g = (1, 2). */
@@ -78,6 +100,36 @@ static void degenerate_vertex(void **state) {
     r[1] -= u[i] * A[2 * i + 1];
   }
   assert_true(fabs(r[0]) < 1e-13 && fabs(r[1]) < 1e-13);
+}
+
+/* A full G = [4 2 1; 2 5 3; 1 3 6] (positive definite) and g = -G (1, 2, 3)':
+ * x = (1, 2, 3) exactly, through the in-place column-major factor (whose
+ * triangle lies transposed in the row-major array); no allocating LAPACKE
+ * call is made. */
+static void full_hessian_in_place(void **state) {
+  (void)state;
+  const double G[9] = {4, 2, 1, 2, 5, 3, 1, 3, 6};
+  const double g[3] = {-(4 + 4 + 3), -(2 + 10 + 9), -(1 + 6 + 18)};
+  double x[3];
+  high_level_calls = 0;
+  assert_int_equal(sfdopt_qp_solve(q, 3, G, g, 0, 0, NULL, NULL, x, NULL), SFDOPT_OK);
+  assert_int_equal(high_level_calls, 0);
+  for (int i = 0; i < 3; ++i) assert_close(x[i], i + 1, 1e-14, 1);
+}
+
+/* Scale invariance: min 1e150 x^2 / 2 s.t. x - 1 = 0 (then x - 1 >= 0) is
+ * x = 1 with u = 1e150 (G x + g = u a), although the normal's part in the
+ * metric of G, |z| = 1e-75, is below any absolute tolerance: with nothing
+ * active yet, only the relative dependence test may apply. */
+static void tiny_normal_in_metric(void **state) {
+  (void)state;
+  const double G[1] = {1e150}, g[1] = {0}, A[1] = {1}, b[1] = {-1};
+  double x[1], u[1];
+  for (size_t n_eq = 0; n_eq < 2; ++n_eq) { /* as an inequality, then an equality */
+    assert_int_equal(sfdopt_qp_solve(q, 1, G, g, n_eq, 1 - n_eq, A, b, x, u), SFDOPT_OK);
+    assert_close(x[0], 1, 1e-15, 1);
+    assert_close(u[0], 1e150, 1e-15, 1);
+  }
 }
 
 static void infeasible(void **state) {
@@ -170,6 +222,7 @@ int main(void) {
       cmocka_unit_test(quadprog_example),     cmocka_unit_test(degenerate_vertex),
       cmocka_unit_test(infeasible),           cmocka_unit_test(dependent_equalities),
       cmocka_unit_test(bad_input),            cmocka_unit_test(random_kkt),
+      cmocka_unit_test(full_hessian_in_place), cmocka_unit_test(tiny_normal_in_metric),
   };
   return cmocka_run_group_tests_name("sfdopt_sqp_qp", tests, setup, teardown);
 }

@@ -2,6 +2,7 @@
  * multipliers, finite differences, every termination reason, and bad input
  * as a status and a message. */
 #include <float.h>
+#include <signal.h>
 #include <stdlib.h>
 
 #include "../../examples/hs_problems.h"
@@ -328,6 +329,251 @@ static void nonfinite_constraint(void **state) {
   sfdopt_sqp_destroy(s);
 }
 
+/* NULL clears a callback, as in NSGA-II and LHS; a run then fails with
+ * SFDOPT_EINVAL and says which callback is missing. */
+static void null_clears_callbacks(void **state) {
+  (void)state;
+  sfdopt_sqp *s = NULL;
+  double x[1] = {-3}, f;
+  assert_int_equal(sfdopt_sqp_create(&s, 1, 0, 1), SFDOPT_OK);
+  assert_int_equal(sfdopt_sqp_set_objective(s, quad1_obj, 1, NULL), SFDOPT_OK);
+  assert_int_equal(sfdopt_sqp_set_constraints(s, one_minus_x, 1, NULL), SFDOPT_OK);
+  assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_OK);
+  assert_int_equal(sfdopt_sqp_set_constraints(s, NULL, 1, NULL), SFDOPT_OK);
+  x[0] = -3;
+  assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_EINVAL);
+  assert_contains(sfdopt_sqp_errmsg(s), "no constraint callback");
+  assert_int_equal(sfdopt_sqp_set_objective(s, NULL, 1, NULL), SFDOPT_OK);
+  assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_EINVAL);
+  assert_contains(sfdopt_sqp_errmsg(s), "no objective");
+  assert_true(x[0] == -3);
+  sfdopt_sqp_destroy(s);
+}
+
+/* ---- failed runs: what the handle and the message hold ------------------- */
+
+static int fail_first(void *ud, const double *x, double *f, double *g) {
+  (void)ud;
+  (void)x;
+  (void)g;
+  *f = 0;
+  return 1;
+}
+static int nan_con_first(void *ud, const double *x, double *c, double *J) {
+  (void)ud;
+  (void)x;
+  (void)J;
+  c[0] = NAN;
+  return 0;
+}
+
+/* A run whose starting point cannot be evaluated leaves x, f and every
+ * result of the previous run (reason, counts, violation, multipliers). */
+static void start_failure_keeps_previous_results(void **state) {
+  (void)state;
+  sfdopt_sqp *s = NULL;
+  double x[1] = {-3}, f, lam[1];
+  assert_int_equal(sfdopt_sqp_create(&s, 1, 0, 1), SFDOPT_OK);
+  sfdopt_sqp_set_objective(s, quad1_obj, 1, NULL);
+  sfdopt_sqp_set_constraints(s, one_minus_x, 1, NULL);
+  assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_OK);
+  const size_t iters = sfdopt_sqp_iterations(s), nfev = sfdopt_sqp_evaluations(s),
+               ngev = sfdopt_sqp_gradient_evaluations(s);
+  const double viol = sfdopt_sqp_violation(s);
+
+  for (int k = 0; k < 2; ++k) {
+    if (k == 0) sfdopt_sqp_set_objective(s, fail_first, 1, NULL);
+    else sfdopt_sqp_set_constraints(s, nan_con_first, 1, NULL);
+    x[0] = 0.25, f = 42;
+    assert_int_equal(sfdopt_sqp_run(s, x, &f), k == 0 ? SFDOPT_ECALLBACK : SFDOPT_ENONFINITE);
+    assert_contains(sfdopt_sqp_errmsg(s), k == 0 ? "objective" : "constraint 0");
+    assert_true(x[0] == 0.25 && f == 42);
+    assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_CONVERGED_KKT);
+    assert_int_equal(sfdopt_sqp_iterations(s), iters);
+    assert_int_equal(sfdopt_sqp_evaluations(s), nfev);
+    assert_int_equal(sfdopt_sqp_gradient_evaluations(s), ngev);
+    assert_true(sfdopt_sqp_violation(s) == viol);
+    assert_int_equal(sfdopt_sqp_multipliers(s, lam), SFDOPT_OK);
+    assert_close(lam[0], 2, 1e-10, 1);
+    sfdopt_sqp_set_objective(s, quad1_obj, 1, NULL);
+  }
+  sfdopt_sqp_destroy(s);
+}
+
+static int linear_obj(void *ud, const double *x, double *f, double *g) {
+  (void)ud;
+  *f = x[0];
+  if (g) g[0] = 1;
+  return 0;
+}
+
+/* The first QP of a run fails: min x over x >= -1.5e308 from x = 1e308,
+ * whose bound row x - lo overflows to inf. That is an overflow from finite
+ * inputs (SFDOPT_ENONFINITE, the message says where), the returned point
+ * is the start, and no QP was solved in this run: its multipliers are zero,
+ * not the previous run's lambda = 2 nor uninitialised memory. */
+static void first_qp_fails(void **state) {
+  (void)state;
+  sfdopt_sqp *s = NULL;
+  double x[1] = {-3}, f, lam[1] = {7}, mlo[1] = {7}, mhi[1] = {7};
+  assert_int_equal(sfdopt_sqp_create(&s, 1, 0, 1), SFDOPT_OK);
+  sfdopt_sqp_set_objective(s, quad1_obj, 1, NULL);
+  sfdopt_sqp_set_constraints(s, one_minus_x, 1, NULL);
+  assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_OK);
+  assert_int_equal(sfdopt_sqp_multipliers(s, lam), SFDOPT_OK);
+  assert_close(lam[0], 2, 1e-10, 1);
+
+  const double lo[1] = {-1.5e308};
+  assert_int_equal(sfdopt_sqp_set_bounds(s, lo, NULL), SFDOPT_OK);
+  sfdopt_sqp_set_objective(s, linear_obj, 1, NULL);
+  x[0] = 1e308;
+  assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_ENONFINITE);
+  assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_NONFINITE);
+  assert_contains(sfdopt_sqp_errmsg(s), "QP subproblem at iteration 0 overflowed");
+  assert_true(x[0] == 1e308 && f == 1e308);
+  assert_int_equal(sfdopt_sqp_iterations(s), 0);
+  assert_int_equal(sfdopt_sqp_evaluations(s), 1);
+  assert_true(sfdopt_sqp_violation(s) == 1e308 - 1);
+  assert_int_equal(sfdopt_sqp_multipliers(s, lam), SFDOPT_OK);
+  assert_int_equal(sfdopt_sqp_bound_multipliers(s, mlo, mhi), SFDOPT_OK);
+  assert_true(lam[0] == 0 && mlo[0] == 0 && mhi[0] == 0);
+  sfdopt_sqp_destroy(s);
+}
+
+/* The reviewer's case: f = 1e305 + x1^2 with x0^2 + 1 = 0 from (0, 0). The
+ * linearisation 1 + 0 d = 0 is inconsistent, so the elastic QP is solved,
+ * whose penalty 1e4 (1 + |f| + |g|) would overflow: capped, the QP is
+ * solved and the run reports the local infeasibility it is, with finite
+ * multipliers. */
+static int huge_obj(void *ud, const double *x, double *f, double *g) {
+  (void)ud;
+  *f = 1e305 + x[1] * x[1];
+  if (g) {
+    g[0] = 0;
+    g[1] = 2 * x[1];
+  }
+  return 0;
+}
+static int no_root_con(void *ud, const double *x, double *c, double *J) {
+  (void)ud;
+  c[0] = x[0] * x[0] + 1;
+  if (J) {
+    J[0] = 2 * x[0];
+    J[1] = 0;
+  }
+  return 0;
+}
+static void elastic_penalty_does_not_overflow(void **state) {
+  (void)state;
+  sfdopt_sqp *s = NULL;
+  double x[2] = {0, 0}, f, lam[1];
+  assert_int_equal(sfdopt_sqp_create(&s, 2, 1, 0), SFDOPT_OK);
+  sfdopt_sqp_set_objective(s, huge_obj, 1, NULL);
+  sfdopt_sqp_set_constraints(s, no_root_con, 1, NULL);
+  const int st = sfdopt_sqp_run(s, x, &f);
+  if (st != SFDOPT_EINFEASIBLE) fail_msg("status %d: %s", st, sfdopt_sqp_errmsg(s));
+  assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_QP_INFEASIBLE);
+  assert_contains(sfdopt_sqp_errmsg(s), "inconsistent");
+  assert_true(x[0] == 0 && x[1] == 0 && f == 1e305);
+  assert_true(sfdopt_sqp_violation(s) == 1);
+  assert_int_equal(sfdopt_sqp_multipliers(s, lam), SFDOPT_OK);
+  assert_true(isfinite(lam[0]));
+  sfdopt_sqp_destroy(s);
+}
+
+/* The message is that of the last call that failed: a successful run does
+ * not clear it (neither at its start nor at its end), a successful setter
+ * neither; the next failure replaces it. */
+static void errmsg_is_last_failure(void **state) {
+  (void)state;
+  sfdopt_sqp *s = NULL;
+  double x[1] = {-3}, f;
+  assert_int_equal(sfdopt_sqp_create(&s, 1, 0, 1), SFDOPT_OK);
+  assert_string_equal(sfdopt_sqp_errmsg(s), "");
+  sfdopt_sqp_set_objective(s, quad1_obj, 1, NULL);
+  sfdopt_sqp_set_constraints(s, one_minus_x, 1, NULL);
+  assert_int_equal(sfdopt_sqp_set(s, SFDOPT_SQP_CTOL, -1), SFDOPT_EINVAL);
+  assert_contains(sfdopt_sqp_errmsg(s), "SFDOPT_SQP_CTOL");
+  assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_OK);
+  assert_contains(sfdopt_sqp_errmsg(s), "SFDOPT_SQP_CTOL");
+  assert_int_equal(sfdopt_sqp_set(s, SFDOPT_SQP_MAX_EVAL, 1), SFDOPT_OK);
+  x[0] = -3;
+  assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_ENOCONVERGE);
+  assert_contains(sfdopt_sqp_errmsg(s), "SFDOPT_SQP_MAX_EVAL");
+  assert_int_equal(sfdopt_sqp_set(s, SFDOPT_SQP_MAX_EVAL, 0), SFDOPT_OK);
+  assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_OK);
+  assert_contains(sfdopt_sqp_errmsg(s), "SFDOPT_SQP_MAX_EVAL");
+  sfdopt_sqp_destroy(s);
+}
+
+/* A NaN in the Jacobian is named by its row and column. */
+static int three_obj(void *ud, const double *x, double *f, double *g) {
+  (void)ud;
+  *f = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+  if (g)
+    for (int j = 0; j < 3; ++j) g[j] = 2 * x[j];
+  return 0;
+}
+static int nan_jacobian(void *ud, const double *x, double *c, double *J) {
+  (void)ud;
+  c[0] = x[0];
+  c[1] = x[1];
+  if (J) {
+    for (int k = 0; k < 6; ++k) J[k] = 0;
+    J[0] = 1;
+    J[1 * 3 + 2] = NAN;
+  }
+  return 0;
+}
+static void nonfinite_jacobian(void **state) {
+  (void)state;
+  sfdopt_sqp *s = NULL;
+  assert_int_equal(sfdopt_sqp_create(&s, 3, 0, 2), SFDOPT_OK);
+  sfdopt_sqp_set_objective(s, three_obj, 1, NULL);
+  sfdopt_sqp_set_constraints(s, nan_jacobian, 1, NULL);
+  double x[3] = {1, 1, 1}, f;
+  assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_ENONFINITE);
+  assert_contains(sfdopt_sqp_errmsg(s), "Jacobian entry (1, 2) is nan");
+  sfdopt_sqp_destroy(s);
+}
+
+/* force_stop from a signal handler (the Ctrl-C case): the objective raises
+ * SIGUSR1 on its third call; the run stops at its next check with the
+ * results so far. */
+static sfdopt_sqp *volatile signalled;
+static void on_sigusr1(int sig) {
+  (void)sig;
+  sfdopt_sqp_force_stop(signalled);
+}
+static int raising_obj(void *ud, const double *x, double *f, double *g) {
+  int *calls = ud;
+  hs_rosenbrock(NULL, x, f, g);
+  if (++*calls == 3) raise(SIGUSR1);
+  return 0;
+}
+static void force_stop_from_signal_handler(void **state) {
+  (void)state;
+  sfdopt_sqp *s = NULL;
+  int calls = 0;
+  assert_int_equal(sfdopt_sqp_create(&s, 2, 0, 0), SFDOPT_OK);
+  sfdopt_sqp_set_objective(s, raising_obj, 1, &calls);
+  signalled = s;
+  void (*old)(int) = signal(SIGUSR1, on_sigusr1);
+  assert_true(old != SIG_ERR);
+  double x[2] = {-1.2, 1}, f;
+  const int st = sfdopt_sqp_run(s, x, &f);
+  signal(SIGUSR1, old);
+  assert_int_equal(st, SFDOPT_STOPPED);
+  assert_int_equal(calls, 3);
+  assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_STOPPED);
+  assert_int_equal(sfdopt_sqp_evaluations(s), 3);
+  assert_contains(sfdopt_sqp_errmsg(s), "force_stop");
+  double fx;
+  hs_rosenbrock(NULL, x, &fx, NULL);
+  assert_true(fx == f);
+  sfdopt_sqp_destroy(s);
+}
+
 /* ---- bad input, options, copies --------------------------------------------- */
 
 static void bad_input(void **state) {
@@ -365,11 +611,9 @@ static void bad_input(void **state) {
   double x[2] = {0, 0}, f;
   assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_EINVAL);
   assert_contains(sfdopt_sqp_errmsg(s), "objective");
-  assert_int_equal(sfdopt_sqp_set_objective(s, NULL, 1, NULL), SFDOPT_EINVAL);
   sfdopt_sqp_set_objective(s, hs_rosenbrock, 1, NULL);
   assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_EINVAL);
   assert_contains(sfdopt_sqp_errmsg(s), "constraint");
-  assert_int_equal(sfdopt_sqp_set_constraints(s, NULL, 1, NULL), SFDOPT_EINVAL);
   sfdopt_sqp_set_constraints(s, hs014_c, 1, NULL);
   assert_int_equal(sfdopt_sqp_run(s, NULL, &f), SFDOPT_EINVAL);
   x[1] = NAN;
@@ -412,6 +656,13 @@ int main(void) {
       cmocka_unit_test(reason_infeasible),
       cmocka_unit_test(reason_callbacks),
       cmocka_unit_test(nonfinite_constraint),
+      cmocka_unit_test(null_clears_callbacks),
+      cmocka_unit_test(start_failure_keeps_previous_results),
+      cmocka_unit_test(first_qp_fails),
+      cmocka_unit_test(elastic_penalty_does_not_overflow),
+      cmocka_unit_test(errmsg_is_last_failure),
+      cmocka_unit_test(nonfinite_jacobian),
+      cmocka_unit_test(force_stop_from_signal_handler),
       cmocka_unit_test(bad_input),
       cmocka_unit_test(clone_is_independent),
   };
