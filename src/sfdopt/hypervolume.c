@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "internal.h"
 #include "pareto_internal.h"
 #include "rotorsfd/sfdopt_pareto.h"
 
@@ -128,8 +129,8 @@ static int hv_points(const double *Q, size_t n, size_t m, const double *ref, dou
 int sfdopt_pareto_hypervolume(const double *F, size_t n, size_t m, const double *ref,
                               double *hv) {
   size_t nm;
-  if (m == 0 || !ref || !hv || (n > 0 && !F) || !sfdopt_pareto_mul_ok(n, m, &nm) ||
-      !sfdopt_pareto_all_finite(ref, m) || (n > 0 && !sfdopt_pareto_all_finite(F, nm)))
+  if (m == 0 || !ref || !hv || (n > 0 && !F) || !sfdopt_mul_ok(n, m, &nm) ||
+      sfdopt_first_nonfinite(ref, m) < m || (n > 0 && sfdopt_first_nonfinite(F, nm) < nm))
     return SFDOPT_EINVAL;
   /* Keep the points strictly inside the reference box; the others bound a
    * box of zero volume. */

@@ -1,12 +1,10 @@
 /* The NSGA-II handle: creation, options, callbacks and result getters (the
  * algorithm itself is nsga2_run.c). */
-#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "nsga2_internal.h"
-#include "pareto_internal.h"
 
 #define NSGA2_MAX_DIM 1000000 /* n_vars, n_objs, n_constraints */
 
@@ -16,6 +14,9 @@ static const sfdopt_param_spec nsga2_params[] = {
     {SFDOPT_NSGA2_CROSSOVER_PROB, "SFDOPT_NSGA2_CROSSOVER_PROB", "SBX crossover probability", 0,
      1, 0},
     {SFDOPT_NSGA2_ETA_C, "SFDOPT_NSGA2_ETA_C", "SBX distribution index", 0, 1000, 0},
+    /* [-1, 1] encloses the accepted values: [0, 1] and the sentinel -1
+     * (1/n_vars); sfdopt_nsga2_set rejects (-1, 0), as it rejects an odd
+     * population. */
     {SFDOPT_NSGA2_MUTATION_PROB, "SFDOPT_NSGA2_MUTATION_PROB",
      "mutation probability per variable, -1 = 1/n_vars", -1, 1, 0},
     {SFDOPT_NSGA2_ETA_M, "SFDOPT_NSGA2_ETA_M", "mutation distribution index", 0, 1000, 0},
@@ -25,8 +26,9 @@ static const sfdopt_param_spec nsga2_params[] = {
 int sfdopt_nsga2_pop_alloc(const sfdopt_nsga2 *h, size_t n, nsga2_pop *p) {
   memset(p, 0, sizeof *p);
   size_t nx, nf, ng;
-  if (!sfdopt_pareto_mul_ok(n, h->nv, &nx) || !sfdopt_pareto_mul_ok(n, h->no, &nf) ||
-      !sfdopt_pareto_mul_ok(n, h->nc, &ng) || nx > SIZE_MAX / sizeof(double))
+  /* calloc checks count x sizeof itself */
+  if (!sfdopt_mul_ok(n, h->nv, &nx) || !sfdopt_mul_ok(n, h->no, &nf) ||
+      !sfdopt_mul_ok(n, h->nc, &ng))
     return SFDOPT_ENOMEM;
   p->n = n;
   p->X = calloc(nx, sizeof *p->X);
@@ -139,7 +141,9 @@ int sfdopt_nsga2_set(sfdopt_nsga2 *h, sfdopt_nsga2_param p, double value) {
   /* Pairs of parents make pairs of children, so N is even; the mutation
    * probability's only negative value is the 1/n_vars sentinel. */
   if (p == SFDOPT_NSGA2_POPULATION && fmod(value, 2.0) != 0.0) {
-    sfdopt_errmsg_set(h->errmsg, "sfdopt_nsga2_set: SFDOPT_NSGA2_POPULATION (population size) = %g is odd",
+    sfdopt_errmsg_set(h->errmsg,
+                      "sfdopt_nsga2_set: SFDOPT_NSGA2_POPULATION (population size) = %g is odd "
+                      "(it must be even, in [4, 1e5])",
                       value);
     return SFDOPT_EINVAL;
   }
@@ -183,6 +187,8 @@ int sfdopt_nsga2_set_bounds(sfdopt_nsga2 *h, const double *lo, const double *hi)
   if (!l || !u) {
     free(l);
     free(u);
+    sfdopt_errmsg_set(h->errmsg, "sfdopt_nsga2_set_bounds: out of memory copying %zu bounds",
+                      h->nv);
     return SFDOPT_ENOMEM;
   }
   free(h->lo);
@@ -195,6 +201,12 @@ int sfdopt_nsga2_set_bounds(sfdopt_nsga2 *h, const double *lo, const double *hi)
 int sfdopt_nsga2_set_seed(sfdopt_nsga2 *h, uint64_t seed) {
   if (!h) return SFDOPT_EINVAL;
   h->seed = seed;
+  return SFDOPT_OK;
+}
+
+int sfdopt_nsga2_get_seed(const sfdopt_nsga2 *h, uint64_t *seed) {
+  if (!h || !seed) return SFDOPT_EINVAL;
+  *seed = h->seed;
   return SFDOPT_OK;
 }
 
@@ -227,23 +239,29 @@ int sfdopt_nsga2_set_generation_callback(sfdopt_nsga2 *h, sfdopt_nsga2_generatio
 
 int sfdopt_nsga2_set_initial_population(sfdopt_nsga2 *h, size_t n, const double *X) {
   if (!h) return SFDOPT_EINVAL;
-  size_t nx;
-  if (n > 0 && (!X || !sfdopt_pareto_mul_ok(n, h->nv, &nx) || nx > SIZE_MAX / sizeof *X)) {
-    sfdopt_errmsg_set(h->errmsg, "sfdopt_nsga2_set_initial_population: X is NULL or too large");
-    return SFDOPT_EINVAL;
-  }
   double *copy = NULL;
   if (n > 0) {
-    for (size_t i = 0; i < nx; ++i)
-      if (!isfinite(X[i])) {
-        sfdopt_errmsg_set(h->errmsg,
-                          "sfdopt_nsga2_set_initial_population: row %zu, x[%zu] = %g is not "
-                          "finite",
-                          i / h->nv, i % h->nv, X[i]);
-        return SFDOPT_EINVAL;
-      }
-    copy = sfdopt_memdup(X, nx * sizeof *X);
-    if (!copy) return SFDOPT_ENOMEM;
+    const size_t bytes = sfdopt_bytes(n, h->nv, sizeof *X), nx = bytes / sizeof *X;
+    if (!X || !bytes) {
+      sfdopt_errmsg_set(h->errmsg, "sfdopt_nsga2_set_initial_population: X is NULL or %zu x %zu "
+                        "is too large", n, h->nv);
+      return SFDOPT_EINVAL;
+    }
+    const size_t i = sfdopt_first_nonfinite(X, nx);
+    if (i < nx) {
+      sfdopt_errmsg_set(h->errmsg,
+                        "sfdopt_nsga2_set_initial_population: row %zu, x[%zu] = %g is not "
+                        "finite",
+                        i / h->nv, i % h->nv, X[i]);
+      return SFDOPT_EINVAL;
+    }
+    copy = sfdopt_memdup(X, bytes);
+    if (!copy) {
+      sfdopt_errmsg_set(h->errmsg,
+                        "sfdopt_nsga2_set_initial_population: out of memory copying %zu x %zu",
+                        n, h->nv);
+      return SFDOPT_ENOMEM;
+    }
   }
   free(h->init);
   h->init = copy;
@@ -251,6 +269,7 @@ int sfdopt_nsga2_set_initial_population(sfdopt_nsga2 *h, size_t n, const double 
   return SFDOPT_OK;
 }
 
+/* Only writes the sig_atomic_t flag, so it is safe in a signal handler. */
 int sfdopt_nsga2_force_stop(sfdopt_nsga2 *h) {
   if (!h) return SFDOPT_EINVAL;
   h->stop = 1;

@@ -3,6 +3,7 @@
 #ifndef SFDOPT_NSGA2_INTERNAL_H
 #define SFDOPT_NSGA2_INTERNAL_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -32,10 +33,11 @@ struct sfdopt_nsga2 {
   void *on_gen_data;
   double *init; /* n_init x nv, or NULL */
   size_t n_init;
-  volatile int stop;
+  volatile sig_atomic_t stop; /* set by force_stop (a callback or a signal handler) */
   char errmsg[SFDOPT_ERRMSG_LEN];
   /* the result: the current population (pop.n == 0 before a run has ranked
-   * one) and its first front */
+   * one), its first front and the evaluations that made it, always of the
+   * same complete generation */
   nsga2_pop pop;
   size_t *front, n_front;
   uint64_t evals;

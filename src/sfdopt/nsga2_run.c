@@ -45,17 +45,15 @@ static int work_alloc(const sfdopt_nsga2 *h, size_t n, nsga2_work *w) {
   return SFDOPT_OK;
 }
 
-/* First nonfinite entry of v[0 .. n), or n. */
-static size_t first_nonfinite(const double *v, size_t n) {
-  size_t i = 0;
-  while (i < n && isfinite(v[i])) ++i;
-  return i;
+static int out_of_memory(sfdopt_nsga2 *h, const char *what, size_t gen) {
+  sfdopt_errmsg_set(h->errmsg, "sfdopt_nsga2_run: out of memory %s generation %zu", what, gen);
+  return SFDOPT_ENOMEM;
 }
 
 /* Checks row i's objectives and constraints and sets its violation. */
 static int finish_row(sfdopt_nsga2 *h, nsga2_pop *p, size_t i, size_t gen) {
   const double *f = p->F + i * h->no, *g = p->G ? p->G + i * h->nc : NULL;
-  size_t kf = first_nonfinite(f, h->no), kg = g ? first_nonfinite(g, h->nc) : 0;
+  size_t kf = sfdopt_first_nonfinite(f, h->no), kg = g ? sfdopt_first_nonfinite(g, h->nc) : 0;
   if (kf < h->no || (g && kg < h->nc)) {
     int is_f = kf < h->no;
     sfdopt_errmsg_set(h->errmsg,
@@ -67,30 +65,47 @@ static int finish_row(sfdopt_nsga2 *h, nsga2_pop *p, size_t i, size_t gen) {
   double v = 0.0;
   for (size_t j = 0; g && j < h->nc; ++j)
     if (g[j] > 0) v += g[j];
+  if (isinf(v)) { /* finite g_j whose sum overflows */
+    sfdopt_errmsg_set(h->errmsg,
+                      "sfdopt_nsga2_run: the constraint violation of individual %zu of "
+                      "generation %zu overflows (sum of its g_j > 0 exceeds DBL_MAX)",
+                      i, gen);
+    return SFDOPT_ENONFINITE;
+  }
   p->cv[i] = v;
   return SFDOPT_OK;
 }
 
 static int callback_failed(sfdopt_nsga2 *h, int rc, size_t gen) {
-  sfdopt_errmsg_set(h->errmsg, "sfdopt_nsga2_run: the objective callback returned %d in generation %zu",
-                    rc, gen);
+  sfdopt_errmsg_set(h->errmsg,
+                    "sfdopt_nsga2_run: the objective callback returned %d in generation %zu", rc,
+                    gen);
   return SFDOPT_ECALLBACK;
 }
 
-/* Evaluates rows first .. first+count of p. */
-static int evaluate(sfdopt_nsga2 *h, nsga2_pop *p, size_t first, size_t count, size_t gen) {
+/* Evaluates rows first .. first+count of p, counting them into *evals
+ * (published with the population they make, so that a failed generation
+ * is not counted). */
+static int evaluate(sfdopt_nsga2 *h, nsga2_pop *p, size_t first, size_t count, size_t gen,
+                    uint64_t *evals) {
   const size_t nv = h->nv, no = h->no, nc = h->nc;
   if (h->batch) {
     int rc = h->batch(h->batch_data, count, p->X + first * nv, p->F + first * no,
                       p->G ? p->G + first * nc : NULL);
-    h->evals += count;
+    *evals += count;
     if (rc) return callback_failed(h, rc, gen);
   }
   for (size_t i = first; i < first + count; ++i) {
     if (!h->batch) {
-      if (h->stop) return SFDOPT_STOPPED;
+      if (h->stop) {
+        sfdopt_errmsg_set(h->errmsg,
+                          "sfdopt_nsga2_run: stopped by sfdopt_nsga2_force_stop during "
+                          "generation %zu",
+                          gen);
+        return SFDOPT_STOPPED;
+      }
       int rc = h->fn(h->fn_data, p->X + i * nv, p->F + i * no, p->G ? p->G + i * nc : NULL);
-      ++h->evals;
+      ++*evals;
       if (rc) return callback_failed(h, rc, gen);
     }
     int st = finish_row(h, p, i, gen);
@@ -99,10 +114,12 @@ static int evaluate(sfdopt_nsga2 *h, nsga2_pop *p, size_t first, size_t count, s
   return SFDOPT_OK;
 }
 
-/* Ranks and crowding of p's n individuals. */
-static int rank_and_crowd(const sfdopt_nsga2 *h, nsga2_pop *p, size_t n) {
+/* Ranks and crowding of p's n individuals (n <= w's N); only the ranking
+ * allocates (and can fail, with SFDOPT_ENOMEM). */
+static int rank_and_crowd(const sfdopt_nsga2 *h, nsga2_pop *p, size_t n, nsga2_work *w) {
   int st = sfdopt_pareto_rank(p->F, n, h->no, h->nc ? p->cv : NULL, p->rank);
-  return st ? st : sfdopt_pareto_crowding(p->F, n, h->no, p->rank, p->crowd);
+  if (!st) sfdopt_pareto_crowding_work(p->F, n, h->no, p->rank, p->crowd, w->order, w->tmp);
+  return st;
 }
 
 /* The first front of the published population. */
@@ -143,7 +160,8 @@ static void make_offspring(const sfdopt_nsga2 *h, sfdopt_rng *r, const nsga2_pop
 
 /* P_{t+1}: whole fronts of R_t while they fit, then the members of the
  * front that does not fit by descending crowding distance (ties: lower
- * index first, so the cut is deterministic). */
+ * index first, so the cut is deterministic). Only the ranking of R_t can
+ * fail (SFDOPT_ENOMEM), before P is touched: a failure leaves P_t whole. */
 static int select_survivors(const sfdopt_nsga2 *h, nsga2_work *w, nsga2_pop *P) {
   nsga2_pop *R = &w->R;
   const size_t n2 = R->n, n = P->n;
@@ -167,9 +185,11 @@ static int select_survivors(const sfdopt_nsga2 *h, nsga2_work *w, nsga2_pop *P) 
   }
   for (size_t j = 0; j < n; ++j) sfdopt_nsga2_pop_copy_row(h, R, order[j], P, j);
   /* The survivors keep their ranks (whatever dominates one of them
-   * survives too); crowding is recomputed among the survivors, as pagmo
-   * does. */
-  return sfdopt_pareto_crowding(P->F, n, h->no, P->rank, P->crowd);
+   * survives too; they are whole fronts, so ranks stay below n); crowding
+   * is recomputed among the survivors, as pagmo does, in the work buffers
+   * (order is free again). */
+  sfdopt_pareto_crowding_work(P->F, n, h->no, P->rank, P->crowd, order, w->tmp);
+  return SFDOPT_OK;
 }
 
 /* Checks what a run needs; fills the initial population's variables. */
@@ -215,14 +235,19 @@ static int check_setup(sfdopt_nsga2 *h, size_t n) {
 
 /* The generation boundary: the user's callback and the stop request. */
 static int generation_done(sfdopt_nsga2 *h, size_t gen) {
-  if (h->on_gen && h->on_gen(h->on_gen_data, h, gen)) return SFDOPT_STOPPED;
-  return h->stop ? SFDOPT_STOPPED : SFDOPT_OK;
+  const char *by = NULL;
+  if (h->on_gen && h->on_gen(h->on_gen_data, h, gen))
+    by = "the generation callback";
+  else if (h->stop)
+    by = "sfdopt_nsga2_force_stop";
+  if (!by) return SFDOPT_OK;
+  sfdopt_errmsg_set(h->errmsg, "sfdopt_nsga2_run: stopped by %s after generation %zu", by, gen);
+  return SFDOPT_STOPPED;
 }
 
 int sfdopt_nsga2_run(sfdopt_nsga2 *h) {
   if (!h) return SFDOPT_EINVAL;
-  h->stop = 0;
-  h->errmsg[0] = '\0';
+  h->stop = 0; /* errmsg stays: it is the last failed call's */
   const size_t n = (size_t)h->opt[SFDOPT_NSGA2_POPULATION];
   const size_t gens = (size_t)h->opt[SFDOPT_NSGA2_GENERATIONS];
   const double pm = h->opt[SFDOPT_NSGA2_MUTATION_PROB] < 0 ? 1.0 / (double)h->nv
@@ -234,20 +259,20 @@ int sfdopt_nsga2_run(sfdopt_nsga2 *h) {
   size_t *front = malloc(n * sizeof *front);
   if (!front || sfdopt_nsga2_pop_alloc(h, n, &P)) {
     free(front);
-    return SFDOPT_ENOMEM;
+    return out_of_memory(h, "allocating", 0);
   }
   if (work_alloc(h, n, &w)) {
     free(front);
     sfdopt_nsga2_pop_free(&P);
-    return SFDOPT_ENOMEM;
+    return out_of_memory(h, "allocating", 0);
   }
   sfdopt_rng r;
   sfdopt_rng_seed(&r, h->seed);
-  h->evals = 0;
+  uint64_t evals = 0;
   st = initial_population(h, &r, &P);
-  if (!st) st = evaluate(h, &P, 0, n, 0);
-  if (!st) st = rank_and_crowd(h, &P, n);
-  if (st) { /* the previous results stay */
+  if (!st) st = evaluate(h, &P, 0, n, 0, &evals);
+  if (!st && rank_and_crowd(h, &P, n, &w)) st = out_of_memory(h, "ranking", 0);
+  if (st) { /* the previous results stay, with their evaluation count */
     free(front);
     sfdopt_nsga2_pop_free(&P);
     work_free(&w);
@@ -258,15 +283,19 @@ int sfdopt_nsga2_run(sfdopt_nsga2 *h) {
   free(h->front);
   h->pop = P;
   h->front = front;
+  h->evals = evals;
   record_front(h);
   st = generation_done(h, 0);
   for (size_t t = 1; t <= gens && !st; ++t) {
     make_offspring(h, &r, &h->pop, pm, &w);
-    st = evaluate(h, &w.R, n, n, t);
+    st = evaluate(h, &w.R, n, n, t, &evals);
     if (st) break;
     for (size_t i = 0; i < n; ++i) sfdopt_nsga2_pop_copy_row(h, &h->pop, i, &w.R, i);
-    st = select_survivors(h, &w, &h->pop);
-    if (st) break;
+    if (select_survivors(h, &w, &h->pop)) {
+      st = out_of_memory(h, "ranking", t);
+      break;
+    }
+    h->evals = evals;
     record_front(h);
     st = generation_done(h, t);
   }

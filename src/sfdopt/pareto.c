@@ -9,6 +9,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include "internal.h"
 #include "pareto_internal.h"
 
 /* +1: a dominates b, -1: b dominates a, 0: neither (incl. equal). */
@@ -24,11 +25,12 @@ static int pareto_compare(const double *a, const double *b, size_t m) {
   return a_better - b_better;
 }
 
-
+/* F is a valid set of n points in m objectives: m > 0, n x m does not
+ * overflow, every coordinate finite. */
 static int set_ok(const double *F, size_t n, size_t m) {
   size_t nm;
-  return m > 0 && (n == 0 || F) && sfdopt_pareto_mul_ok(n, m, &nm) &&
-         sfdopt_pareto_all_finite(F, nm);
+  return m > 0 && (n == 0 || F) && sfdopt_mul_ok(n, m, &nm) &&
+         sfdopt_first_nonfinite(F, nm) == nm;
 }
 
 int sfdopt_pareto_nondominated(const double *F, size_t n, size_t m, size_t *idx,
@@ -160,14 +162,19 @@ int sfdopt_pareto_crowding(const double *F, size_t n, size_t m, const int *rank,
     free(tmp);
     return SFDOPT_ENOMEM;
   }
+  sfdopt_pareto_crowding_work(F, n, m, rank, crowding, order, tmp);
+  free(order);
+  free(tmp);
+  return SFDOPT_OK;
+}
+
+void sfdopt_pareto_crowding_work(const double *F, size_t n, size_t m, const int *rank,
+                                 double *crowding, size_t *order, size_t *tmp) {
   sfdopt_pareto_group_by_rank(rank, n, order, tmp);
   for (size_t lo = 0, hi; lo < n; lo = hi) {
     for (hi = lo + 1; hi < n && rank[order[hi]] == rank[order[lo]];) ++hi;
     sfdopt_pareto_front_crowding(F, m, order + lo, hi - lo, crowding, tmp);
   }
-  free(order);
-  free(tmp);
-  return SFDOPT_OK;
 }
 
 int sfdopt_pareto_igd(const double *F, size_t n, const double *R, size_t nr, size_t m,
@@ -177,11 +184,7 @@ int sfdopt_pareto_igd(const double *F, size_t n, const double *R, size_t nr, siz
   for (size_t r = 0; r < nr; ++r) {
     double best = INFINITY;
     for (size_t i = 0; i < n; ++i) {
-      double d2 = 0.0;
-      for (size_t k = 0; k < m; ++k) {
-        double d = F[i * m + k] - R[r * m + k];
-        d2 += d * d;
-      }
+      double d2 = sfdopt_dist2(F + i * m, R + r * m, m);
       if (d2 < best) best = d2;
     }
     sum += sqrt(best);

@@ -1,7 +1,5 @@
 #include "pareto_internal.h"
 
-#include <math.h>
-#include <stdint.h>
 #include <string.h>
 
 /* Bottom-up merge sort with insertion-sorted runs: O(n log n), stable. */
@@ -43,16 +41,4 @@ void sfdopt_pareto_group_by_rank(const int *rank, size_t n, size_t *order, size_
   for (size_t i = 0; i < n; ++i) ++count[rank[i] + 1];
   for (size_t r = 1; r <= n; ++r) count[r] += count[r - 1];
   for (size_t i = 0; i < n; ++i) order[count[rank[i]]++] = i;
-}
-
-int sfdopt_pareto_all_finite(const double *v, size_t n) {
-  for (size_t i = 0; i < n; ++i)
-    if (!isfinite(v[i])) return 0;
-  return 1;
-}
-
-int sfdopt_pareto_mul_ok(size_t a, size_t b, size_t *out) {
-  if (a != 0 && b > SIZE_MAX / a) return 0;
-  *out = a * b;
-  return 1;
 }

@@ -21,10 +21,10 @@ void sfdopt_pareto_group_by_rank(const int *rank, size_t n, size_t *order, size_
 void sfdopt_pareto_front_crowding(const double *F, size_t m, size_t *idx, size_t len,
                                   double *crowding, size_t *tmp);
 
-/* 1 when v[0 .. n) are all finite. */
-int sfdopt_pareto_all_finite(const double *v, size_t n);
-
-/* *out = a * b and 1, or 0 when that overflows size_t. */
-int sfdopt_pareto_mul_ok(size_t a, size_t b, size_t *out);
+/* Crowding distance of every point of F (n x m) within its front, as
+ * sfdopt_pareto_crowding, in caller-provided scratch so it cannot fail:
+ * ranks in [0, n), order n entries, tmp n+1 entries. */
+void sfdopt_pareto_crowding_work(const double *F, size_t n, size_t m, const int *rank,
+                                 double *crowding, size_t *order, size_t *tmp);
 
 #endif /* SFDOPT_PARETO_INTERNAL_H */
