@@ -20,6 +20,7 @@
 #include <time.h>
 
 #include "rotorsfd/sfdopt_rbf.h"
+#include "rotorsfd/sfdopt_version.h"
 
 #include "bench_util.h"
 

@@ -59,8 +59,12 @@ typedef enum sfdopt_lhs_param {
   SFDOPT_LHS_ALPHA3 = 10,          /* fast increase while exploring, [0.01, 0.99] [0.7] */
   SFDOPT_LHS_TOLERANCE = 11,       /* relative decrease of the best phi_p that counts as
                                       an improvement of an outer iteration, [0, 1] [1e-6] */
-  SFDOPT_LHS_TIME_LIMIT = 12       /* CPU seconds for the search, 0: none, [0, 1e9] [0];
-                                      a limit makes the result depend on the machine */
+  SFDOPT_LHS_TIME_LIMIT = 12       /* CPU seconds of the calling thread for the search
+                                      (POSIX CLOCK_THREAD_CPUTIME_ID; the process's
+                                      clock() where that is missing), 0: none, [0, 1e9]
+                                      [0]; checked every inner iteration and every 256
+                                      candidate exchanges; ends the search normally.
+                                      A limit makes the result depend on the machine */
 } sfdopt_lhs_param;
 
 /* What sfdopt_lhs_result reports about the last generated design. Distances
@@ -90,7 +94,9 @@ SFDOPT_API size_t sfdopt_lhs_n_dims(const sfdopt_lhs *h);
 SFDOPT_API int sfdopt_lhs_set(sfdopt_lhs *h, sfdopt_lhs_param p, double value);
 SFDOPT_API int sfdopt_lhs_get(const sfdopt_lhs *h, sfdopt_lhs_param p, double *value);
 SFDOPT_API int sfdopt_lhs_param_bounds(sfdopt_lhs_param p, double *lo, double *hi);
-/* The message of the last failed call on h ("" when none); never NULL. */
+/* The message of the last call on h that failed, whatever its status
+ * (SFDOPT_STOPPED and SFDOPT_ENOMEM included); a call that succeeds leaves it
+ * as it was; "" until a call fails; never NULL. */
 SFDOPT_API const char *sfdopt_lhs_errmsg(const sfdopt_lhs *h);
 
 /* Seed of the generator [1]. */
@@ -107,17 +113,25 @@ SFDOPT_API int sfdopt_lhs_get_bounds(const sfdopt_lhs *h, size_t j, double *lo, 
 /* fn NULL removes the callback. */
 SFDOPT_API int sfdopt_lhs_set_progress(sfdopt_lhs *h, sfdopt_lhs_progress_fn fn,
                                        void *userdata);
-/* Ask a running sfdopt_lhs_generate to stop (as NLopt's force_stop): meant for
- * the progress callback; each generate call starts with the request cleared. */
+/* Ask a running sfdopt_lhs_generate to stop (as NLopt's force_stop). It only
+ * sets a volatile sig_atomic_t flag, so it may be called from the progress
+ * callback or from a signal handler (Ctrl-C), not from another thread. The
+ * search sees it at its next check (every inner iteration and every 256
+ * candidate exchanges) and generate returns SFDOPT_STOPPED with the best
+ * design so far written. Each generate call starts with the request cleared,
+ * so a request made while no search runs has no effect. */
 SFDOPT_API int sfdopt_lhs_force_stop(sfdopt_lhs *h);
 
 /* Writes the design, n_points x n_dims row-major in [0, 1]^d, to unit.
  * SFDOPT_OK, or SFDOPT_STOPPED (callback / force stop) with the best design
- * found so far written, or SFDOPT_EINVAL / SFDOPT_ENOMEM with unit untouched.
- * Memory: two n x n matrices of doubles while it runs. */
+ * found so far written and its sfdopt_lhs_result values, or SFDOPT_EINVAL /
+ * SFDOPT_ENOMEM with unit untouched and the previous results still readable
+ * (all of one earlier run). Memory: two n x n matrices of doubles while it
+ * runs (SFDOPT_ENOMEM also when their size overflows). */
 SFDOPT_API int sfdopt_lhs_generate(sfdopt_lhs *h, double *unit);
 /* Maps n_rows x n_dims unit-cube points (each in [0, 1]) to the variables'
- * bounds; x may be unit itself. */
+ * bounds; x may be unit itself. SFDOPT_EINVAL (x untouched): NULLs, a value
+ * outside [0, 1] or NaN, or n_rows x n_dims doubles overflowing a size. */
 SFDOPT_API int sfdopt_lhs_scale(sfdopt_lhs *h, size_t n_rows, const double *unit, double *x);
 /* SFDOPT_EINVAL before the first successful (or stopped) generate. */
 SFDOPT_API int sfdopt_lhs_result(const sfdopt_lhs *h, sfdopt_lhs_result_id what,
@@ -127,8 +141,10 @@ SFDOPT_API int sfdopt_lhs_result(const sfdopt_lhs *h, sfdopt_lhs_result_id what,
  * d_min, and phi_p = (sum_{i<j} d_ij^-p)^(1/p) for p > 0 (computed relative
  * to d_min, so p = 50 neither overflows nor underflows). One point gives
  * d_min = +inf and phi_p = 0; coincident points d_min = 0 and phi_p = +inf.
- * SFDOPT_EINVAL for n = 0, d = 0, NULL pointers, p <= 0 or a non-finite
- * coordinate. */
+ * SFDOPT_EINVAL for n = 0, d = 0, n x d doubles overflowing a size, NULL
+ * pointers, p <= 0 or a non-finite coordinate; SFDOPT_ENONFINITE when every
+ * squared distance of finite points overflows (coordinates beyond ~1e154).
+ * On failure *out is untouched. */
 SFDOPT_API int sfdopt_lhs_min_distance(size_t n, size_t d, const double *x, double *out);
 SFDOPT_API int sfdopt_lhs_phi_p(size_t n, size_t d, const double *x, double p, double *out);
 

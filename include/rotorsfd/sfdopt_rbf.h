@@ -52,7 +52,9 @@ typedef enum sfdopt_rbf_param {
   SFDOPT_RBF_EPSILON_TOL = 9    /* Brent tolerance on ln(eps); default 1e-3 */
 } sfdopt_rbf_param;
 
-/* A surrogate of n_outputs functions of n_dims inputs (both >= 1). */
+/* A surrogate of n_outputs functions of n_dims inputs, both in [1, INT_MAX / 2]
+ * (LAPACK counts in int) with n_dims x n_outputs doubles addressable; else
+ * SFDOPT_EINVAL and *out = NULL. */
 SFDOPT_API int sfdopt_rbf_create(sfdopt_rbf **out, size_t n_dims, size_t n_outputs);
 SFDOPT_API void sfdopt_rbf_destroy(sfdopt_rbf *h);
 /* Deep copy, including the fitted model. */
@@ -63,7 +65,11 @@ SFDOPT_API int sfdopt_rbf_clone(const sfdopt_rbf *h, sfdopt_rbf **out);
 SFDOPT_API int sfdopt_rbf_set(sfdopt_rbf *h, sfdopt_rbf_param p, double value);
 SFDOPT_API int sfdopt_rbf_get(const sfdopt_rbf *h, sfdopt_rbf_param p, double *value);
 SFDOPT_API int sfdopt_rbf_param_bounds(sfdopt_rbf_param p, double *lo, double *hi);
-/* The message of the last failed non-const call on h ("" when none). */
+/* The message of the last call on h that failed (a setter, sfdopt_rbf_fit or
+ * sfdopt_rbf_select_epsilon), whatever its status, SFDOPT_ENOMEM included; a
+ * call that succeeds leaves it as it was; "" until a call fails; never NULL.
+ * The const calls (predictions, gradients, LOO errors, getters) report
+ * through their status alone. */
 SFDOPT_API const char *sfdopt_rbf_errmsg(const sfdopt_rbf *h);
 
 /* Box of the unit-cube scaling, u_k = (x_k - lo_k) / (hi_k - lo_k), with
@@ -72,33 +78,50 @@ SFDOPT_API const char *sfdopt_rbf_errmsg(const sfdopt_rbf *h);
 SFDOPT_API int sfdopt_rbf_set_bounds(sfdopt_rbf *h, const double *lo, const double *hi);
 
 /* Fit to n points: x is n x n_dims and y n x n_outputs, both row-major.
- * SFDOPT_EINVAL: NULLs, n below the number of polynomial terms, NaN or
- * infinity in x or y; SFDOPT_ELINALG: the system is (numerically) singular,
- * e.g. coincident points without smoothing or collinear points with degree 1.
- * On failure the previous fit is kept; the message says why. */
+ * SFDOPT_EINVAL: NULLs, n below the number of polynomial terms, n so large
+ * that a size (n + q rows in int, (n + q)^2, n x n_dims, (n + q) x n_outputs
+ * doubles) would overflow, NaN or infinity in x or y; SFDOPT_ELINALG: the
+ * system is (numerically) singular, e.g. coincident points without smoothing
+ * or collinear points with degree 1, or its solution overflows;
+ * SFDOPT_ENOMEM. On failure the previous fit is kept whole (model, options in
+ * effect and n_points); the message says why. */
 SFDOPT_API int sfdopt_rbf_fit(sfdopt_rbf *h, size_t n, const double *x, const double *y);
 
 /* Choose epsilon in [SFDOPT_RBF_EPSILON_MIN, SFDOPT_RBF_EPSILON_MAX] minimising
  * the leave-one-out RMS over points and outputs (log grid, then Brent), set
  * SFDOPT_RBF_EPSILON to it and fit with it. Values whose system is singular
  * count as infinitely bad. epsilon and loo_rms (either may be NULL) receive
- * the choice and its LOO RMS. A shape-free kernel is fitted once and reports
- * epsilon = 1, the value in effect. */
+ * the choice and its LOO RMS.
+ * A shape-free kernel (thin-plate, cubic, linear) has nothing to choose: it
+ * is fitted once, exactly as sfdopt_rbf_fit would, *epsilon receives 1 (the
+ * value in effect) and SFDOPT_RBF_EPSILON is left as it was (it takes effect
+ * only once a kernel with a shape is selected).
+ * Errors as sfdopt_rbf_fit, plus SFDOPT_ELINALG when every epsilon tried is
+ * singular; on failure the previous fit, SFDOPT_RBF_EPSILON, *epsilon and
+ * *loo_rms are all left as they were. */
 SFDOPT_API int sfdopt_rbf_select_epsilon(sfdopt_rbf *h, size_t n, const double *x,
                                          const double *y, double *epsilon, double *loo_rms);
 
 /* Number of points of the fitted model (0 before the first fit). */
 SFDOPT_API size_t sfdopt_rbf_n_points(const sfdopt_rbf *h);
 
-/* y[n_outputs] at one point x[n_dims]. SFDOPT_EINVAL: NULLs or no fit yet;
- * SFDOPT_ENONFINITE: x holds NaN or infinity. */
+/* y[n_outputs] at one point x[n_dims]. SFDOPT_EINVAL: NULLs, no fit yet, or
+ * x holds NaN or infinity; SFDOPT_ENONFINITE: the surrogate overflows at this
+ * finite x (far outside the data, e.g. a cubic kernel at |x| = 1e150).
+ * On any failure y is left untouched. */
 SFDOPT_API int sfdopt_rbf_predict(const sfdopt_rbf *h, const double *x, double *y);
-/* y (n x n_outputs) at the n points x (n x n_dims), row-major. */
+/* y (n x n_outputs) at the n points x (n x n_dims), row-major; n = 0 does
+ * nothing. Errors as sfdopt_rbf_predict (any point), plus SFDOPT_EINVAL when
+ * n x n_dims or n x n_outputs doubles overflow a size_t, and SFDOPT_ENOMEM:
+ * the values are computed into a scratch of n x n_outputs doubles and copied
+ * to y only when all are finite, so y is untouched on failure. */
 SFDOPT_API int sfdopt_rbf_predict_many(const sfdopt_rbf *h, size_t n, const double *x,
                                        double *y);
 /* g[k * n_outputs + j] = d s_j / d x_k at x (n_dims x n_outputs, row-major),
  * in the caller's units. The linear kernel's cone has no gradient at a
- * centre; the centre's own term is taken as 0 there. */
+ * centre; the centre's own term is taken as 0 there. Errors as
+ * sfdopt_rbf_predict (and SFDOPT_ENOMEM beyond 256 doubles of scratch); g is
+ * untouched on failure. */
 SFDOPT_API int sfdopt_rbf_gradient(const sfdopt_rbf *h, const double *x, double *g);
 
 /* e[i * n_outputs + j] = y_ij - s_j^(-i)(x_i), the error at point i of the fit

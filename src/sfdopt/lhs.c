@@ -3,6 +3,7 @@
  * lhs_criteria.c. */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -51,8 +52,8 @@ static const sfdopt_param_spec lhs_params[] = {
      0},
     {SFDOPT_LHS_TOLERANCE, "SFDOPT_LHS_TOLERANCE",
      "relative phi_p decrease counted as an improvement", 0, 1, 0},
-    {SFDOPT_LHS_TIME_LIMIT, "SFDOPT_LHS_TIME_LIMIT", "CPU time limit (s), 0 for none", 0, 1e9,
-     0},
+    {SFDOPT_LHS_TIME_LIMIT, "SFDOPT_LHS_TIME_LIMIT",
+     "CPU time limit of the calling thread (s), 0 for none", 0, 1e9, 0},
 };
 #define N_PARAMS (sizeof lhs_params / sizeof lhs_params[0])
 
@@ -76,8 +77,9 @@ static void set_defaults(sfdopt_lhs *h) {
 int sfdopt_lhs_create(sfdopt_lhs **out, size_t n_points, size_t n_dims) {
   if (!out) return SFDOPT_EINVAL;
   *out = NULL;
-  if (n_points == 0 || n_dims == 0 || n_dims > SIZE_MAX / sizeof(lhs_var) ||
-      n_points > SIZE_MAX / n_dims / sizeof(double))
+  /* A design is n_points x n_dims doubles. */
+  if (n_points == 0 || n_dims == 0 || sfdopt_bytes(n_dims, 1, sizeof(lhs_var)) == 0 ||
+      sfdopt_bytes(n_points, n_dims, sizeof(double)) == 0)
     return SFDOPT_EINVAL;
   sfdopt_lhs *h = calloc(1, sizeof *h);
   if (!h) return SFDOPT_ENOMEM;
@@ -245,7 +247,8 @@ int sfdopt_lhs_generate(sfdopt_lhs *h, double *unit) {
     sfdopt_errmsg_set(h->errmsg, "sfdopt_lhs_generate: unit (the output design) is NULL");
     return SFDOPT_EINVAL;
   }
-  double *cols = malloc(h->n * h->d * sizeof *cols), *start = malloc(h->n * h->d * sizeof *start);
+  const size_t bytes = sfdopt_bytes(h->n, h->d, sizeof(double)); /* fits: create checked */
+  double *cols = malloc(bytes), *start = malloc(bytes);
   if (!cols || !start) {
     free(cols);
     free(start);
@@ -280,6 +283,8 @@ int sfdopt_lhs_generate(sfdopt_lhs *h, double *unit) {
   else if (st == SFDOPT_ENOMEM)
     sfdopt_errmsg_set(h->errmsg, "sfdopt_lhs_generate: out of memory for the %zu x %zu "
                       "distance matrices", h->n, h->n);
+  else if (st != SFDOPT_OK) /* not reached: the criteria of a finite design */
+    sfdopt_errmsg_set(h->errmsg, "sfdopt_lhs_generate: %s", sfdopt_strerror(st));
   free(cols);
   free(start);
   return st;
@@ -303,13 +308,19 @@ int sfdopt_lhs_scale(sfdopt_lhs *h, size_t n_rows, const double *unit, double *x
     return SFDOPT_EINVAL;
   }
   const size_t d = h->d;
-  for (size_t i = 0; i < n_rows * d; ++i)
+  size_t len; /* n_rows x d doubles, which must be addressable */
+  if (!sfdopt_mul_ok(n_rows, d, &len) || len > SIZE_MAX / sizeof(double)) {
+    sfdopt_errmsg_set(h->errmsg, "%s: n_rows = %zu rows of %zu variables overflow a size", fn,
+                      n_rows, d);
+    return SFDOPT_EINVAL;
+  }
+  for (size_t i = 0; i < len; ++i)
     if (!(unit[i] >= 0.0 && unit[i] <= 1.0)) {
       sfdopt_errmsg_set(h->errmsg, "%s: unit[%zu][%zu] = %g is outside [0, 1]", fn, i / d,
                         i % d, unit[i]);
       return SFDOPT_EINVAL;
     }
-  for (size_t i = 0; i < n_rows * d; ++i) x[i] = scale_one(&h->var[i % d], unit[i]);
+  for (size_t i = 0; i < len; ++i) x[i] = scale_one(&h->var[i % d], unit[i]);
   return SFDOPT_OK;
 }
 

@@ -2,20 +2,18 @@
  * distance (maximin, Johnson, Moore & Ylvisaker 1990) and phi_p of Morris &
  * Mitchell (1995, eq. 4). */
 #include <math.h>
+#include <stdint.h>
 
+#include "internal.h"
 #include "rotorsfd/sfdopt_lhs.h"
 
-static double dist2(const double *a, const double *b, size_t d) {
-  double s = 0;
-  for (size_t c = 0; c < d; ++c) s += (a[c] - b[c]) * (a[c] - b[c]);
-  return s;
-}
-
+/* n x d finite coordinates, the size addressable. */
 static int check_design(size_t n, size_t d, const double *x, const double *out) {
-  if (n == 0 || d == 0 || !x || !out) return SFDOPT_EINVAL;
-  for (size_t i = 0; i < n * d; ++i)
-    if (!isfinite(x[i])) return SFDOPT_EINVAL;
-  return SFDOPT_OK;
+  size_t len;
+  if (n == 0 || d == 0 || !x || !out || !sfdopt_mul_ok(n, d, &len) ||
+      len > SIZE_MAX / sizeof(double))
+    return SFDOPT_EINVAL;
+  return sfdopt_first_nonfinite(x, len) == len ? SFDOPT_OK : SFDOPT_EINVAL;
 }
 
 /* Smallest squared distance; +inf for one point. */
@@ -23,7 +21,7 @@ static double min_dist2(size_t n, size_t d, const double *x) {
   double m = INFINITY;
   for (size_t i = 0; i < n; ++i)
     for (size_t j = i + 1; j < n; ++j) {
-      double s = dist2(x + i * d, x + j * d, d);
+      double s = sfdopt_dist2(x + i * d, x + j * d, d);
       if (s < m) m = s;
     }
   return m;
@@ -32,7 +30,9 @@ static double min_dist2(size_t n, size_t d, const double *x) {
 int sfdopt_lhs_min_distance(size_t n, size_t d, const double *x, double *out) {
   int st = check_design(n, d, x, out);
   if (st) return st;
-  *out = sqrt(min_dist2(n, d, x));
+  const double m2 = min_dist2(n, d, x);
+  if (n > 1 && isinf(m2)) return SFDOPT_ENONFINITE; /* finite points, distances overflow */
+  *out = sqrt(m2);
   return SFDOPT_OK;
 }
 
@@ -44,7 +44,8 @@ int sfdopt_lhs_phi_p(size_t n, size_t d, const double *x, double p, double *out)
   if (st) return st;
   if (!(p > 0) || !isfinite(p)) return SFDOPT_EINVAL;
   double m2 = min_dist2(n, d, x);
-  if (isinf(m2)) {
+  if (n > 1 && isinf(m2)) return SFDOPT_ENONFINITE;
+  if (n == 1) {
     *out = 0;
     return SFDOPT_OK;
   }
@@ -54,7 +55,8 @@ int sfdopt_lhs_phi_p(size_t n, size_t d, const double *x, double p, double *out)
   }
   double sum = 0;
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n; ++j) sum += pow(m2 / dist2(x + i * d, x + j * d, d), 0.5 * p);
+    for (size_t j = i + 1; j < n; ++j)
+      sum += pow(m2 / sfdopt_dist2(x + i * d, x + j * d, d), 0.5 * p);
   *out = pow(sum, 1.0 / p) / sqrt(m2);
   return SFDOPT_OK;
 }

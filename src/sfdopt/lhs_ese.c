@@ -17,11 +17,16 @@
  * by a factor of two), so the O(n) updates never accumulate error. Accepted
  * rows are recomputed from the coordinates, so D is exact (with centred
  * points, coordinates differ by integers and D is exact in any case). */
+#define _POSIX_C_SOURCE 200112L /* clock_gettime, CLOCK_THREAD_CPUTIME_ID */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h> /* _POSIX_THREAD_CPUTIME */
+#endif
 
 #include "lhs_internal.h"
 
@@ -151,7 +156,7 @@ static int ese_init(ese *e, const sfdopt_lhs_search *s, double *cols) {
   e->col = cols;
   e->p = s->p;
   e->pw = make_powplan(s->p);
-  if (n > SIZE_MAX / sizeof(double) / n / 2) return SFDOPT_ENOMEM;
+  if (sfdopt_bytes(n, n, 2 * sizeof(double)) == 0) return SFDOPT_ENOMEM; /* D and T */
   e->D = malloc(n * n * sizeof *e->D);
   e->T = malloc(n * n * sizeof *e->T);
   e->rowmin = malloc(n * sizeof *e->rowmin);
@@ -246,8 +251,37 @@ static void exchange(ese *e, size_t c, size_t i1, size_t i2) {
   if (!(e->sum > 1e-6 * before)) rescale(e);
 }
 
-/* J distinct random pairs (i1 != i2) of [0, n) into pairs[2 J]. */
-static void pick_pairs(sfdopt_rng *rng, size_t n, size_t J, size_t *pairs) {
+/* The pairs drawn in one inner iteration: a set of keys i1 n + i2 + 1 (i1 <
+ * i2; 0 marks a free slot), open addressing with linear probing in at least
+ * 2 J slots, so that each draw is checked in O(1) expected time instead of
+ * against every pair drawn before it (J may be 1e6). */
+typedef struct pair_set {
+  uint64_t *slot;
+  size_t cap;     /* a power of two >= 2 J */
+  unsigned shift; /* 64 - log2(cap): a Fibonacci hash keeps the top bits */
+} pair_set;
+
+static int pair_set_init(pair_set *ps, size_t J) {
+  ps->cap = 2;
+  ps->shift = 63;
+  while (ps->cap < 2 * J) ps->cap *= 2, --ps->shift;
+  ps->slot = malloc(ps->cap * sizeof *ps->slot);
+  return ps->slot ? SFDOPT_OK : SFDOPT_ENOMEM;
+}
+
+/* 1 if key was new (now inserted), 0 if already present. */
+static int pair_set_insert(pair_set *ps, uint64_t key) {
+  size_t i = (size_t)((key * UINT64_C(0x9E3779B97F4A7C15)) >> ps->shift);
+  for (; ps->slot[i] != 0; i = (i + 1) & (ps->cap - 1))
+    if (ps->slot[i] == key) return 0;
+  ps->slot[i] = key;
+  return 1;
+}
+
+/* J distinct random pairs (i1 < i2) of [0, n) into pairs[2 J], J <= n (n - 1)
+ * / 2: uniform draws, a repeat drawn again. */
+static void pick_pairs(sfdopt_rng *rng, size_t n, size_t J, pair_set *seen, size_t *pairs) {
+  memset(seen->slot, 0, seen->cap * sizeof *seen->slot);
   for (size_t j = 0; j < J;) {
     size_t a = (size_t)sfdopt_rng_below(rng, n), b = (size_t)sfdopt_rng_below(rng, n - 1);
     if (b >= a) ++b;
@@ -256,13 +290,53 @@ static void pick_pairs(sfdopt_rng *rng, size_t n, size_t J, size_t *pairs) {
       a = b;
       b = t;
     }
-    int seen = 0;
-    for (size_t q = 0; q < j && !seen; ++q) seen = pairs[2 * q] == a && pairs[2 * q + 1] == b;
-    if (seen) continue;
+    if (!pair_set_insert(seen, (uint64_t)a * n + b + 1)) continue;
     pairs[2 * j] = a;
     pairs[2 * j + 1] = b;
     ++j;
   }
+}
+
+/* The budget of SFDOPT_LHS_TIME_LIMIT: CPU seconds of the calling thread
+ * (POSIX CLOCK_THREAD_CPUTIME_ID), so that searches running on other threads
+ * do not use it up; clock() (CPU time of the whole process) where that clock
+ * is missing. */
+typedef struct cpu_clock {
+  int thread; /* 1: CLOCK_THREAD_CPUTIME_ID works */
+  double t0;
+} cpu_clock;
+
+static double cpu_now(const cpu_clock *c) {
+#if defined(_POSIX_THREAD_CPUTIME) && _POSIX_THREAD_CPUTIME >= 0
+  struct timespec ts;
+  if (c->thread && clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) == 0)
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+#endif
+  (void)c;
+  return (double)clock() / CLOCKS_PER_SEC;
+}
+
+static cpu_clock cpu_start(void) {
+  cpu_clock c = {0, 0.0};
+#if defined(_POSIX_THREAD_CPUTIME) && _POSIX_THREAD_CPUTIME >= 0
+  struct timespec ts;
+  c.thread = clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) == 0;
+#endif
+  c.t0 = cpu_now(&c);
+  return c;
+}
+
+/* Candidates evaluated between checks of the stop flag and the budget inside
+ * one inner iteration (each costs O(n)), so that a large J cannot hold them
+ * off. */
+#define CHECK_EVERY 256
+
+enum { GO_ON = 0, END_STOP, END_TIME };
+
+static int run_ends(const sfdopt_lhs_search *s, const cpu_clock *clk) {
+  if (*s->stop) return END_STOP;
+  if (s->time_limit > 0 && cpu_now(clk) - clk->t0 > s->time_limit) return END_TIME;
+  return GO_ON;
 }
 
 void sfdopt_lhs_ese_sizes(size_t n, size_t d, size_t want_inner, size_t want_candidates,
@@ -300,13 +374,17 @@ int sfdopt_lhs_ese(const sfdopt_lhs_search *s, sfdopt_rng *rng, double *cols,
   stats->tried = 0;
 
   ese e;
+  pair_set seen = {NULL, 0, 0};
   kept best = {malloc(n * d * sizeof(double)), 0, 0};
   size_t *pairs = malloc(2 * J * sizeof *pairs);
-  int status = best.col && pairs ? ese_init(&e, s, cols) : SFDOPT_ENOMEM;
+  int status = best.col && pairs && pair_set_init(&seen, J) == SFDOPT_OK
+                   ? ese_init(&e, s, cols)
+                   : SFDOPT_ENOMEM;
   if (status) {
-    if (best.col && pairs) ese_free(&e);
+    if (best.col && pairs && seen.slot) ese_free(&e);
     free(best.col);
     free(pairs);
+    free(seen.slot);
     return status;
   }
   double phi = phi_cell(&e, e.sum);
@@ -316,33 +394,28 @@ int sfdopt_lhs_ese(const sfdopt_lhs_search *s, sfdopt_rng *rng, double *cols,
   double phi_best = phi, th = s->threshold_init * phi;
   int explore_up = 0;
   size_t column = 0;
-  const clock_t t0 = clock();
+  const cpu_clock clk = cpu_start();
 
-  int out_of_time = 0;
-  for (size_t outer = 0; outer < s->outer && !out_of_time && status == SFDOPT_OK; ++outer) {
+  int end = GO_ON;
+  for (size_t outer = 0; outer < s->outer && end == GO_ON && status == SFDOPT_OK; ++outer) {
     const double phi_oldbest = phi_best;
     size_t n_acpt = 0, n_imp = 0;
-    for (size_t it = 0; it < M; ++it) {
-      if (*s->stop) {
-        status = SFDOPT_STOPPED;
-        break;
-      }
-      if (s->time_limit > 0 && (double)(clock() - t0) / CLOCKS_PER_SEC > s->time_limit) {
-        out_of_time = 1; /* a budget: ends the search normally */
-        break;
-      }
+    for (size_t it = 0; it < M && end == GO_ON; ++it) {
+      if ((end = run_ends(s, &clk)) != GO_ON) break;
       const size_t c = column++ % d;
-      pick_pairs(rng, n, J, pairs);
-      size_t jbest = 0;
+      pick_pairs(rng, n, J, &seen, pairs);
+      size_t jbest = 0, j;
       double dbest = INFINITY;
-      for (size_t j = 0; j < J; ++j) {
+      for (j = 0; j < J; ++j) {
+        if (j % CHECK_EVERY == CHECK_EVERY - 1 && (end = run_ends(s, &clk)) != GO_ON) break;
         double dl = exchange_delta(&e, c, pairs[2 * j], pairs[2 * j + 1]);
         if (dl < dbest) {
           dbest = dl;
           jbest = j;
         }
       }
-      stats->tried += (double)J;
+      stats->tried += (double)j;
+      if (end != GO_ON) break; /* the iteration unfinished: no exchange */
       double phi_try = phi_cell(&e, e.sum + dbest);
       if (!(phi_try - phi <= th * sfdopt_rng_uniform(rng))) continue;
       exchange(&e, c, pairs[2 * jbest], pairs[2 * jbest + 1]);
@@ -354,6 +427,9 @@ int sfdopt_lhs_ese(const sfdopt_lhs_search *s, sfdopt_rng *rng, double *cols,
       }
       keep_if_better(&e, s, phi, &best);
     }
+    /* A stop request ends the run as SFDOPT_STOPPED; the time budget ends it
+     * normally, after this outer iteration's bookkeeping. */
+    if (end == END_STOP) status = SFDOPT_STOPPED;
     if (status) break;
     ++stats->outer_done;
 
@@ -390,5 +466,6 @@ int sfdopt_lhs_ese(const sfdopt_lhs_search *s, sfdopt_rng *rng, double *cols,
   ese_free(&e);
   free(best.col);
   free(pairs);
+  free(seen.slot);
   return status;
 }

@@ -2,6 +2,7 @@
  * The fit is in rbf_fit.c, evaluation in rbf_predict.c, leave-one-out errors
  * in rbf_loo.c and the shape-parameter search in rbf_shape.c. */
 #include <float.h>
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -25,6 +26,8 @@ static const sfdopt_param_spec rbf_params[] = {
      1e-10, 1, 0},
 };
 #define RBF_NPARAMS (sizeof rbf_params / sizeof rbf_params[0])
+
+#define RBF_MAX_COUNT ((size_t)INT_MAX / 2) /* of n_dims and of n_outputs */
 
 int sfdopt_rbf_kernel_shape_free(int kernel) {
   return kernel == SFDOPT_RBF_THIN_PLATE_SPLINE || kernel == SFDOPT_RBF_CUBIC ||
@@ -77,7 +80,11 @@ int sfdopt_rbf_model_copy(rbf_model *dst, const rbf_model *src, size_t d, size_t
 int sfdopt_rbf_create(sfdopt_rbf **out, size_t n_dims, size_t n_outputs) {
   if (!out) return SFDOPT_EINVAL;
   *out = NULL;
-  if (n_dims == 0 || n_outputs == 0) return SFDOPT_EINVAL;
+  /* LAPACK counts rows (n + 1 + n_dims) and right-hand sides (n_outputs) in
+   * int, and a gradient holds n_dims x n_outputs doubles. */
+  if (n_dims == 0 || n_outputs == 0 || n_dims > RBF_MAX_COUNT || n_outputs > RBF_MAX_COUNT ||
+      sfdopt_bytes(n_dims, n_outputs, sizeof(double)) == 0)
+    return SFDOPT_EINVAL;
   sfdopt_rbf *h = calloc(1, sizeof *h);
   if (!h) return SFDOPT_ENOMEM;
   h->d = n_dims;

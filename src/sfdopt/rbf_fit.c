@@ -79,7 +79,7 @@ static void phi_in_place(int kernel, double e2, double *v, size_t len) {
 /* Lower triangle of M (column-major, leading dimension N = n + q). ut holds
  * the centres transposed (d x n), so that the squared distances of column j
  * accumulate one coordinate at a time over contiguous memory (vectorised; the
- * same order of additions as sfdopt_rbf_dist2, so the same bits). p is a
+ * same order of additions as sfdopt_dist2, so the same bits). p is a
  * scratch of q doubles, colsum of N. *anorm is M's 1-norm (what dlansy would
  * compute, for the condition estimate, without reading M again). Returns 0,
  * or 1 + the index of a column holding a non-finite kernel value; *dup_j > 0
@@ -143,23 +143,28 @@ int sfdopt_rbf_check_data(sfdopt_rbf *h, size_t n, const double *x, const double
                       func, n, h->degree, h->d, q);
     return SFDOPT_EINVAL;
   }
+  /* Every size a fit forms from n: N = n + q rows for LAPACK's int, the
+   * N x N matrix, the n x d centres and the N x m coefficients (and the
+   * scratch, at most the largest of these plus N). */
   const size_t N = n + q;
-  if (N > (size_t)INT_MAX || N > SIZE_MAX / sizeof(double) / N) {
+  size_t nd, nm;
+  if (n > (size_t)INT_MAX - q || sfdopt_bytes(N, N, sizeof(double)) == 0 ||
+      sfdopt_bytes(N, h->m, sizeof(double)) == 0 || !sfdopt_mul_ok(n, h->d, &nd) ||
+      !sfdopt_mul_ok(n, h->m, &nm) || nd > SIZE_MAX / sizeof(double) - N) {
     sfdopt_errmsg_set(h->errmsg, "%s: n = %zu points is too many for one system", func, n);
     return SFDOPT_EINVAL;
   }
-  for (size_t i = 0; i < n * h->d; ++i)
-    if (!isfinite(x[i])) {
-      sfdopt_errmsg_set(h->errmsg, "%s: x[%zu][%zu] = %g is not finite", func, i / h->d,
-                        i % h->d, x[i]);
-      return SFDOPT_EINVAL;
-    }
-  for (size_t i = 0; i < n * h->m; ++i)
-    if (!isfinite(y[i])) {
-      sfdopt_errmsg_set(h->errmsg, "%s: y[%zu][%zu] = %g is not finite", func, i / h->m,
-                        i % h->m, y[i]);
-      return SFDOPT_EINVAL;
-    }
+  size_t bad = sfdopt_first_nonfinite(x, nd);
+  if (bad < nd) {
+    sfdopt_errmsg_set(h->errmsg, "%s: x[%zu][%zu] = %g is not finite", func, bad / h->d,
+                      bad % h->d, x[bad]);
+    return SFDOPT_EINVAL;
+  }
+  if ((bad = sfdopt_first_nonfinite(y, nm)) < nm) {
+    sfdopt_errmsg_set(h->errmsg, "%s: y[%zu][%zu] = %g is not finite", func, bad / h->m,
+                      bad % h->m, y[bad]);
+    return SFDOPT_EINVAL;
+  }
   return SFDOPT_OK;
 }
 
@@ -210,8 +215,10 @@ static int factor_and_solve(rbf_model *mo, size_t m, const double *y, double *M,
     for (size_t i = n; i < N; ++i) B[j * N + i] = 0.0;
   }
   if (LAPACKE_dsytrs_3_work(LAPACK_COL_MAJOR, 'L', LN, LM, M, LN, mo->dsub, mo->ipiv, B,
-                            LN) != 0)
+                            LN) != 0) {
+    sfdopt_errmsg_set(msg, "%s: LAPACK dsytrs_3 rejected the factored system", func);
     return st;
+  }
   for (size_t i = 0; i < N; ++i)
     for (size_t j = 0; j < m; ++j) {
       mo->coef[i * m + j] = B[j * N + i];

@@ -82,16 +82,6 @@ static inline double sfdopt_rbf_psi(int kernel, double s) {
   }
 }
 
-/* Squared distance of two points of dimension d. */
-static inline double sfdopt_rbf_dist2(const double *a, const double *b, size_t d) {
-  double s = 0.0;
-  for (size_t k = 0; k < d; ++k) {
-    double t = a[k] - b[k];
-    s += t * t;
-  }
-  return s;
-}
-
 /* Input map of a fitted model: u = (x - xlo) / xw. */
 static inline void sfdopt_rbf_map(const rbf_model *mo, const double *x, size_t d, double *u) {
   for (size_t k = 0; k < d; ++k) u[k] = (x[k] - mo->xlo[k]) / mo->xw[k];

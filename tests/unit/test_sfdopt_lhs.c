@@ -1,7 +1,18 @@
 /* The Latin hypercube handle: options, bad input, the Latin property,
  * reproducibility, scaling, callbacks and the reported criteria. */
+#define _POSIX_C_SOURCE 200112L /* pthreads, clock_gettime */
 #include <float.h>
+#include <signal.h>
 #include <stdlib.h>
+#include <time.h>
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
+#if defined(_POSIX_THREADS) && _POSIX_THREADS > 0 && defined(_POSIX_THREAD_CPUTIME) && \
+    _POSIX_THREAD_CPUTIME >= 0
+#include <pthread.h>
+#define HAVE_THREAD_CPUTIME 1
+#endif
 
 #include "rotorsfd/sfdopt_lhs.h"
 #include "test_util.h"
@@ -256,25 +267,55 @@ static void scaling_at_cell_centres(void **state) {
   bad[2] = NAN;
   assert_int_equal(sfdopt_lhs_scale(h, 2, bad, out), SFDOPT_EINVAL);
   assert_contains(sfdopt_lhs_errmsg(h), "unit[1][0] = nan");
+  /* n_rows x d wrapping around to 0 would scale nothing and say OK */
+  assert_int_equal(sfdopt_lhs_scale(h, SIZE_MAX / 2 + 1, e, out), SFDOPT_EINVAL);
+  assert_contains(sfdopt_lhs_errmsg(h), "overflow");
+  assert_true(out[0] == 9 && out[3] == 9);
   sfdopt_lhs_destroy(h);
 }
 
-/* The reported criteria are those of the design written (recomputed by the
- * public functions), and the start's are those of the random design the
- * same seed gives without a search. */
+/* Straightforward references for the reported criteria, written out here
+ * rather than through the library's functions: the smallest pairwise distance
+ * over all O(n^2 d) pairs, and phi_p = (sum_{i<j} d_ij^-p)^(1/p) as Morris &
+ * Mitchell (1995, eq. 4) write it (in the unit cube with n = 30, d_ij >=
+ * 1/30, so d^-50 <= 30^50 ~ 7e73 cannot overflow). */
+static double ref_min_distance(size_t n, size_t d, const double *x) {
+  double m = INFINITY;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      double s = 0;
+      for (size_t c = 0; c < d; ++c) s += pow(x[i * d + c] - x[j * d + c], 2);
+      m = fmin(m, sqrt(s));
+    }
+  return m;
+}
+
+static double ref_phi_p(size_t n, size_t d, const double *x, double p) {
+  double sum = 0;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j) {
+      double s = 0;
+      for (size_t c = 0; c < d; ++c) s += pow(x[i * d + c] - x[j * d + c], 2);
+      sum += pow(sqrt(s), -p);
+    }
+  return pow(sum, 1 / p);
+}
+
+/* The reported criteria are those of the design written, and the start's
+ * those of the random design the same seed gives without a search, both
+ * against the references above. */
 static void reported_criteria(void **state) {
   (void)state;
   const size_t n = 30, d = 3;
-  double x[90], r[90], v, w;
+  double x[90], r[90], v;
   sfdopt_lhs *h = make(n, d);
   sfdopt_lhs_set_seed(h, 9);
   assert_int_equal(sfdopt_lhs_generate(h, x), SFDOPT_OK);
   assert_int_equal(sfdopt_lhs_result(h, SFDOPT_LHS_RESULT_MIN_DISTANCE, &v), SFDOPT_OK);
-  assert_int_equal(sfdopt_lhs_min_distance(n, d, x, &w), SFDOPT_OK);
-  assert_true(v == w);
+  assert_close(v, ref_min_distance(n, d, x), 1e-15, 0);
   assert_int_equal(sfdopt_lhs_result(h, SFDOPT_LHS_RESULT_PHI_P, &v), SFDOPT_OK);
-  assert_int_equal(sfdopt_lhs_phi_p(n, d, x, 50, &w), SFDOPT_OK);
-  assert_true(v == w);
+  assert_close(v, ref_phi_p(n, d, x, 50), 1e-13, 0);
   assert_int_equal(sfdopt_lhs_result(h, SFDOPT_LHS_RESULT_OUTER_ITERATIONS, &v), SFDOPT_OK);
   assert_true(v == 20);
   assert_int_equal(sfdopt_lhs_result(h, SFDOPT_LHS_RESULT_EXCHANGES_TRIED, &v), SFDOPT_OK);
@@ -285,16 +326,29 @@ static void reported_criteria(void **state) {
   sfdopt_lhs_set_seed(k, 9);
   sfdopt_lhs_set(k, SFDOPT_LHS_CRITERION, SFDOPT_LHS_CRITERION_NONE);
   assert_int_equal(sfdopt_lhs_generate(k, r), SFDOPT_OK);
-  assert_int_equal(sfdopt_lhs_min_distance(n, d, r, &w), SFDOPT_OK);
   assert_int_equal(sfdopt_lhs_result(h, SFDOPT_LHS_RESULT_START_MIN_DISTANCE, &v), SFDOPT_OK);
-  assert_true(v == w);
-  assert_int_equal(sfdopt_lhs_phi_p(n, d, r, 50, &w), SFDOPT_OK);
+  assert_close(v, ref_min_distance(n, d, r), 1e-15, 0);
   assert_int_equal(sfdopt_lhs_result(h, SFDOPT_LHS_RESULT_START_PHI_P, &v), SFDOPT_OK);
-  assert_true(v == w);
+  assert_close(v, ref_phi_p(n, d, r, 50), 1e-13, 0);
   /* without a search the design is its start */
-  assert_int_equal(sfdopt_lhs_result(k, SFDOPT_LHS_RESULT_START_PHI_P, &v), SFDOPT_OK);
-  assert_int_equal(sfdopt_lhs_result(k, SFDOPT_LHS_RESULT_PHI_P, &w), SFDOPT_OK);
-  assert_true(v == w);
+  assert_int_equal(sfdopt_lhs_result(k, SFDOPT_LHS_RESULT_PHI_P, &v), SFDOPT_OK);
+  assert_close(v, ref_phi_p(n, d, r, 50), 1e-13, 0);
+  assert_int_equal(sfdopt_lhs_result(k, SFDOPT_LHS_RESULT_MIN_DISTANCE, &v), SFDOPT_OK);
+  assert_close(v, ref_min_distance(n, d, r), 1e-15, 0);
+
+  /* a failed generate leaves the design and the results of the last run */
+  double before[6], after;
+  for (int id = 1; id <= 6; ++id)
+    assert_int_equal(sfdopt_lhs_result(h, (sfdopt_lhs_result_id)id, &before[id - 1]),
+                     SFDOPT_OK);
+  assert_int_equal(sfdopt_lhs_generate(h, NULL), SFDOPT_EINVAL);
+  for (int id = 1; id <= 6; ++id) {
+    assert_int_equal(sfdopt_lhs_result(h, (sfdopt_lhs_result_id)id, &after), SFDOPT_OK);
+    assert_true(after == before[id - 1]);
+  }
+  /* and its message stays through later successes */
+  assert_int_equal(sfdopt_lhs_generate(h, x), SFDOPT_OK);
+  assert_contains(sfdopt_lhs_errmsg(h), "unit (the output design) is NULL");
   sfdopt_lhs_destroy(h);
   sfdopt_lhs_destroy(k);
 }
@@ -391,6 +445,120 @@ static void time_limit_ends_search(void **state) {
   sfdopt_lhs_destroy(h);
 }
 
+#ifdef HAVE_THREAD_CPUTIME
+static double thread_cpu(void) {
+  struct timespec ts;
+  assert_int_equal(clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts), 0);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Burns 0.4 s of its own CPU time. */
+static void *spin(void *arg) {
+  volatile double s = 0;
+  while (thread_cpu() < 0.4)
+    for (int i = 0; i < 10000; ++i) s += 1e-9;
+  return arg;
+}
+#endif
+
+/* The budget is the CPU time of the thread running the search: another
+ * thread burning CPU alongside does not use it up. With the process's CPU
+ * time (clock()) the search would stop once both threads together had used
+ * it, after about half of it on two cores. */
+static void time_limit_is_per_thread(void **state) {
+  (void)state;
+#ifdef HAVE_THREAD_CPUTIME
+  double x[40 * 3];
+  sfdopt_lhs *h = make(40, 3);
+  sfdopt_lhs_set(h, SFDOPT_LHS_OUTER_ITERATIONS, 1e9);
+  sfdopt_lhs_set(h, SFDOPT_LHS_TIME_LIMIT, 0.15);
+  pthread_t other;
+  assert_int_equal(pthread_create(&other, NULL, spin, NULL), 0);
+  const double t0 = thread_cpu();
+  assert_int_equal(sfdopt_lhs_generate(h, x), SFDOPT_OK);
+  const double used = thread_cpu() - t0;
+  assert_int_equal(pthread_join(other, NULL), 0);
+  print_message("search used %.3f s of this thread's CPU (limit 0.15 s)\n", used);
+  assert_true(used >= 0.15);
+  assert_latin(40, 3, x, 1);
+  sfdopt_lhs_destroy(h);
+#else
+  print_message("no CLOCK_THREAD_CPUTIME_ID, skipped\n");
+#endif
+}
+
+/* J = 1e6 candidates per inner iteration (n = 1500: 1.1e6 pairs): drawing
+ * them distinct is O(J) and the budget is checked inside the iteration, so a
+ * 0.05 s limit ends the search within its first inner iteration, with fewer
+ * than J exchanges tried (drawing them by comparing each with all before it,
+ * 5e11 comparisons, took hours). */
+static void time_limit_inside_large_inner_iteration(void **state) {
+  (void)state;
+  const size_t n = 1500, d = 2;
+  double *x = malloc(n * d * sizeof *x), v;
+  sfdopt_lhs *h = make(n, d);
+  sfdopt_lhs_set(h, SFDOPT_LHS_CANDIDATES, 1e6);
+  sfdopt_lhs_set(h, SFDOPT_LHS_TIME_LIMIT, 0.05);
+  assert_int_equal(sfdopt_lhs_generate(h, x), SFDOPT_OK);
+  assert_int_equal(sfdopt_lhs_result(h, SFDOPT_LHS_RESULT_EXCHANGES_TRIED, &v), SFDOPT_OK);
+  print_message("%.0f exchanges tried before the limit\n", v);
+  assert_true(v > 0 && v < 1e6);
+  assert_int_equal(sfdopt_lhs_result(h, SFDOPT_LHS_RESULT_OUTER_ITERATIONS, &v), SFDOPT_OK);
+  assert_true(v == 1);
+  assert_latin(n, d, x, 1);
+  free(x);
+  sfdopt_lhs_destroy(h);
+}
+
+/* J is capped at the number of pairs ne = n (n - 1) / 2: with n = 5 (ne =
+ * 10) a request of 1e6 tries all 10 in each of M = min(2 ne d / J, 100) = 4
+ * inner iterations (d = 2). */
+static void candidates_capped_at_pairs(void **state) {
+  (void)state;
+  double x[10], v;
+  sfdopt_lhs *h = make(5, 2);
+  sfdopt_lhs_set(h, SFDOPT_LHS_CANDIDATES, 1e6);
+  sfdopt_lhs_set(h, SFDOPT_LHS_OUTER_ITERATIONS, 3);
+  assert_int_equal(sfdopt_lhs_generate(h, x), SFDOPT_OK);
+  assert_int_equal(sfdopt_lhs_result(h, SFDOPT_LHS_RESULT_EXCHANGES_TRIED, &v), SFDOPT_OK);
+  assert_true(v == 3.0 * 4 * 10);
+  assert_latin(5, 2, x, 1);
+  sfdopt_lhs_destroy(h);
+}
+
+/* force_stop from a signal handler (as for Ctrl-C): the handler only sets
+ * the handle's sig_atomic_t flag; the search returns SFDOPT_STOPPED. */
+static sfdopt_lhs *signalled;
+
+static void on_signal(int sig) {
+  (void)sig;
+  sfdopt_lhs_force_stop(signalled);
+}
+
+static int raise_at_2(void *userdata, size_t it, double dmin, double phi) {
+  (void)userdata, (void)dmin, (void)phi;
+  if (it == 2) raise(SIGINT);
+  return 0;
+}
+
+static void force_stop_from_signal_handler(void **state) {
+  (void)state;
+  double x[20 * 3], v;
+  signalled = make(20, 3);
+  void (*old)(int) = signal(SIGINT, on_signal);
+  assert_true(old != SIG_ERR);
+  sfdopt_lhs_set_progress(signalled, raise_at_2, NULL);
+  assert_int_equal(sfdopt_lhs_generate(signalled, x), SFDOPT_STOPPED);
+  signal(SIGINT, old);
+  assert_contains(sfdopt_lhs_errmsg(signalled), "stopped after 2 outer iterations");
+  assert_int_equal(sfdopt_lhs_result(signalled, SFDOPT_LHS_RESULT_OUTER_ITERATIONS, &v),
+                   SFDOPT_OK);
+  assert_true(v == 2);
+  assert_latin(20, 3, x, 1);
+  sfdopt_lhs_destroy(signalled);
+  signalled = NULL;
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(defaults_and_bounds),
@@ -405,6 +573,10 @@ int main(void) {
       cmocka_unit_test(progress_stops),
       cmocka_unit_test(updates_match_direct_phi_p),
       cmocka_unit_test(time_limit_ends_search),
+      cmocka_unit_test(time_limit_is_per_thread),
+      cmocka_unit_test(time_limit_inside_large_inner_iteration),
+      cmocka_unit_test(candidates_capped_at_pairs),
+      cmocka_unit_test(force_stop_from_signal_handler),
   };
   return cmocka_run_group_tests_name("sfdopt_lhs", tests, NULL, NULL);
 }

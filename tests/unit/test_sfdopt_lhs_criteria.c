@@ -76,6 +76,14 @@ static void bad_input(void **state) {
   const double nan_x[] = {0, 0, NAN, 0, 0, 2}, inf_x[] = {0, 0, 1, INFINITY, 0, 2};
   assert_int_equal(sfdopt_lhs_min_distance(3, 2, nan_x, &v), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_lhs_phi_p(3, 2, inf_x, 2, &v), SFDOPT_EINVAL);
+  /* n x d wrapping around to 0 */
+  assert_int_equal(sfdopt_lhs_min_distance(SIZE_MAX / 2 + 1, 2, tri, &v), SFDOPT_EINVAL);
+  assert_int_equal(sfdopt_lhs_phi_p(SIZE_MAX / 2 + 1, 2, tri, 2, &v), SFDOPT_EINVAL);
+  /* finite points whose every squared distance overflows (4e400): neither
+   * "one point" (+inf, 0) nor a number */
+  const double far[] = {-1e200, 1e200};
+  assert_int_equal(sfdopt_lhs_min_distance(2, 1, far, &v), SFDOPT_ENONFINITE);
+  assert_int_equal(sfdopt_lhs_phi_p(2, 1, far, 50, &v), SFDOPT_ENONFINITE);
   assert_true(v == 42); /* untouched on failure */
 }
 

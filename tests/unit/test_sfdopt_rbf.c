@@ -3,6 +3,8 @@
  * central differences and a closed form, and bad input. (scipy agreement:
  * test_sfdopt_rbf_scipy.c; leave-one-out: test_sfdopt_rbf_loo.c.) */
 #include <float.h>
+#include <limits.h>
+#include <stdint.h>
 #include <stdlib.h>
 
 #include "test_sfdopt_rbf_util.h"
@@ -101,6 +103,12 @@ static void defaults_and_bounds(void **state) {
   assert_null(h);
   assert_int_equal(sfdopt_rbf_create(&h, 1, 0), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_rbf_create(NULL, 1, 1), SFDOPT_EINVAL);
+  /* counts LAPACK's int cannot hold, or a gradient that overflows a size */
+  h = (sfdopt_rbf *)&h;
+  assert_int_equal(sfdopt_rbf_create(&h, SIZE_MAX, 1), SFDOPT_EINVAL);
+  assert_null(h);
+  assert_int_equal(sfdopt_rbf_create(&h, 1, SIZE_MAX / 2), SFDOPT_EINVAL);
+  assert_int_equal(sfdopt_rbf_create(&h, (size_t)INT_MAX, 1), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_rbf_set(NULL, SFDOPT_RBF_EPSILON, 1), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_rbf_clone(NULL, &h), SFDOPT_EINVAL);
   assert_null(h);
@@ -309,6 +317,9 @@ static void bad_input(void **state) {
   /* every failure kept the previous fit */
   assert_int_equal(sfdopt_rbf_predict(h, t, &after), SFDOPT_OK);
   assert_true(before == after);
+  /* the message is that of the last failure: a success leaves it */
+  assert_int_equal(sfdopt_rbf_fit(h, N, x, y), SFDOPT_OK);
+  assert_contains(sfdopt_rbf_errmsg(h), "singular");
   /* smoothing makes coincident points fine */
   assert_int_equal(sfdopt_rbf_set(h, SFDOPT_RBF_SMOOTHING, 1e-3), SFDOPT_OK);
   assert_int_equal(sfdopt_rbf_fit(h, N, xb, y), SFDOPT_OK);
@@ -321,18 +332,72 @@ static void bad_input(void **state) {
   assert_int_equal(sfdopt_rbf_set_bounds(h, lo, NULL), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_rbf_set_bounds(h, NULL, NULL), SFDOPT_OK);
 
-  /* evaluation: non-finite points, NULLs; outputs untouched */
-  double tn[2] = {NAN, 0};
+  /* evaluation: the caller's NaN / inf is SFDOPT_EINVAL, NULLs; outputs
+   * untouched */
+  double tn[2] = {NAN, 0}, ti[2] = {0, -INFINITY};
   after = 7.0;
-  assert_int_equal(sfdopt_rbf_predict(h, tn, &after), SFDOPT_ENONFINITE);
+  assert_int_equal(sfdopt_rbf_predict(h, tn, &after), SFDOPT_EINVAL);
+  assert_int_equal(sfdopt_rbf_predict(h, ti, &after), SFDOPT_EINVAL);
   assert_true(after == 7.0);
-  assert_int_equal(sfdopt_rbf_gradient(h, tn, g), SFDOPT_ENONFINITE);
+  assert_int_equal(sfdopt_rbf_gradient(h, tn, g), SFDOPT_EINVAL);
+  assert_int_equal(sfdopt_rbf_gradient(h, ti, g), SFDOPT_EINVAL);
   assert_true(g[0] == 5 && g[1] == 6);
+  /* n x n_dims wrapping around to 0: rejected, nothing read or written */
+  assert_int_equal(sfdopt_rbf_predict_many(h, SIZE_MAX / 2 + 1, t, &after), SFDOPT_EINVAL);
+  assert_true(after == 7.0);
+  assert_int_equal(sfdopt_rbf_predict_many(h, 0, t, &after), SFDOPT_OK);
+  assert_true(after == 7.0);
   assert_int_equal(sfdopt_rbf_predict(h, NULL, &after), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_rbf_predict(NULL, t, &after), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_rbf_gradient(h, t, NULL), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_rbf_loo_errors(h, NULL), SFDOPT_EINVAL);
   sfdopt_rbf_destroy(h);
+}
+
+/* Far outside the data a finite point can overflow the kernel sum: at
+ * |x| = 1e300 (r^2 ~ 1e600 after unit scaling) every unbounded kernel's
+ * value is +-inf, so the surrogate is inf or NaN there; the reviewer's case
+ * is the cubic at 1e150 (r^3 ~ 1e450). That is SFDOPT_ENONFINITE with the
+ * outputs untouched, for a batch whose first point is fine too; the bounded
+ * kernels (Gaussian, inverse multiquadric) leave only the finite tail. */
+static void overflow_far_outside(void **state) {
+  (void)state;
+  enum { N = 12, D = 2, M = 2 };
+  double x[N * D], y[N * M];
+  fill(N, D, M, x, y);
+  const double far[D] = {1e300, 0}, batch[2 * D] = {0.3, 0.4, 1e300, 0};
+  for (int k = 0; k < NKERNELS; ++k) {
+    const int bounded =
+        kernels[k] == SFDOPT_RBF_GAUSSIAN || kernels[k] == SFDOPT_RBF_INVERSE_MULTIQUADRIC;
+    sfdopt_rbf *h = rbf_make(D, M, kernels[k], 1.0, 1, 0.0);
+    assert_int_equal(sfdopt_rbf_fit(h, N, x, y), SFDOPT_OK);
+    double out[2 * M] = {7, 7, 7, 7};
+    if (bounded) {
+      assert_int_equal(sfdopt_rbf_predict(h, far, out), SFDOPT_OK);
+      assert_true(isfinite(out[0]) && isfinite(out[1]));
+    } else {
+      assert_int_equal(sfdopt_rbf_predict(h, far, out), SFDOPT_ENONFINITE);
+      assert_int_equal(sfdopt_rbf_predict_many(h, 2, batch, out), SFDOPT_ENONFINITE);
+      for (int i = 0; i < 2 * M; ++i) assert_true(out[i] == 7);
+    }
+    sfdopt_rbf_destroy(h);
+  }
+  /* gradients: psi grows like r for the cubic and like log r for the
+   * thin-plate spline, times r: infinite at 1e300 */
+  const int grows[] = {SFDOPT_RBF_CUBIC, SFDOPT_RBF_THIN_PLATE_SPLINE};
+  for (int k = 0; k < 2; ++k) {
+    sfdopt_rbf *h = rbf_make(D, M, grows[k], 1.0, 1, 0.0);
+    assert_int_equal(sfdopt_rbf_fit(h, N, x, y), SFDOPT_OK);
+    double g[D * M] = {5, 5, 5, 5}, out[M] = {7, 7};
+    assert_int_equal(sfdopt_rbf_gradient(h, far, g), SFDOPT_ENONFINITE);
+    for (int i = 0; i < D * M; ++i) assert_true(g[i] == 5);
+    if (grows[k] == SFDOPT_RBF_CUBIC) {
+      const double reviewer[D] = {1e150, -1e150};
+      assert_int_equal(sfdopt_rbf_predict(h, reviewer, out), SFDOPT_ENONFINITE);
+      assert_true(out[0] == 7 && out[1] == 7);
+    }
+    sfdopt_rbf_destroy(h);
+  }
 }
 
 int main(void) {
@@ -345,6 +410,7 @@ int main(void) {
       cmocka_unit_test(outputs_share_one_fit),
       cmocka_unit_test(clone_and_option_timing),
       cmocka_unit_test(bad_input),
+      cmocka_unit_test(overflow_far_outside),
   };
   return cmocka_run_group_tests_name("sfdopt_rbf", tests, NULL, NULL);
 }

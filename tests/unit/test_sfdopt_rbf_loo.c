@@ -67,12 +67,20 @@ static void rippa_equals_refits(void **state) {
   print_message("worst |Rippa - refit| / 5 = %.3g\n", worst);
 }
 
-static double loo_at(int kernel, double eps, const double *x, const double *y) {
+/* The LOO RMS of a fit at eps into *rms; the fit's status, which may only be
+ * SFDOPT_OK or SFDOPT_ELINALG (a singular system, too small an eps). */
+static int loo_at(int kernel, double eps, const double *x, const double *y, double *rms) {
   sfdopt_rbf *h = make(kernel, eps, 0, 0.0);
-  double rms = HUGE_VAL;
-  if (sfdopt_rbf_fit(h, N, x, y) == SFDOPT_OK) assert_int_equal(sfdopt_rbf_loo_rms(h, &rms), 0);
+  int st = sfdopt_rbf_fit(h, N, x, y);
+  if (st == SFDOPT_OK) {
+    assert_int_equal(sfdopt_rbf_loo_rms(h, rms), SFDOPT_OK);
+    assert_true(isfinite(*rms));
+  } else {
+    assert_int_equal(st, SFDOPT_ELINALG);
+    assert_contains(sfdopt_rbf_errmsg(h), "singular");
+  }
   sfdopt_rbf_destroy(h);
-  return rms;
+  return st;
 }
 
 /* The chosen epsilon is no worse than the best of a 400-point scan of the
@@ -95,14 +103,27 @@ static void select_epsilon_finds_minimum(void **state) {
     assert_true(v == eps);
     assert_int_equal(sfdopt_rbf_loo_rms(h, &rms), SFDOPT_OK);
     assert_true(rms == loo);
-    assert_close(loo_at(kernels[k], eps, x, y), loo, 1e-12, 0);
+    double f;
+    assert_int_equal(loo_at(kernels[k], eps, x, y, &f), SFDOPT_OK);
+    assert_close(f, loo, 1e-12, 0);
+    /* The scan: singular fits only at the small-eps end (a prefix of the
+     * scan), which the search counts as infinitely bad too. */
     double best = HUGE_VAL, best_eps = 0;
+    int singular = 0, ok_seen = 0;
     for (int i = 0; i < 400; ++i) {
-      double e = 0.05 * pow(20 / 0.05, i / 399.0), f = loo_at(kernels[k], e, x, y);
+      const double e = 0.05 * pow(20 / 0.05, i / 399.0);
+      if (loo_at(kernels[k], e, x, y, &f) != SFDOPT_OK) {
+        assert_false(ok_seen);
+        ++singular;
+        continue;
+      }
+      ok_seen = 1;
       if (f < best) best = f, best_eps = e;
     }
-    print_message("kernel %d: chosen eps %.6g (LOO %.6g), scan best eps %.6g (LOO %.6g)\n",
-                  kernels[k], eps, loo, best_eps, best);
+    assert_true(singular < 200);
+    print_message("kernel %d: chosen eps %.6g (LOO %.6g), scan best eps %.6g (LOO %.6g), "
+                  "%d of 400 singular\n",
+                  kernels[k], eps, loo, best_eps, best, singular);
     assert_true(loo <= best * (1 + 1e-6));
     sfdopt_rbf_destroy(h);
   }
@@ -128,6 +149,21 @@ static void select_epsilon_special_cases(void **state) {
   assert_int_equal(sfdopt_rbf_select_epsilon(h, N, x, y, &eps, &loo), SFDOPT_ELINALG);
   assert_contains(sfdopt_rbf_errmsg(h), "every epsilon");
   assert_true(eps == -1 && loo == -1 && sfdopt_rbf_n_points(h) == 0);
+  /* after a fit, a failed search leaves that fit and its epsilon whole */
+  double xg[N * D], yg[N * M], p0[M], p1[M], v;
+  data(xg, yg);
+  assert_int_equal(sfdopt_rbf_set(h, SFDOPT_RBF_EPSILON, 1.5), SFDOPT_OK);
+  assert_int_equal(sfdopt_rbf_fit(h, N, xg, yg), SFDOPT_OK);
+  assert_int_equal(sfdopt_rbf_predict(h, xg + 5 * D, p0), SFDOPT_OK);
+  assert_int_equal(sfdopt_rbf_loo_rms(h, &rms), SFDOPT_OK);
+  assert_int_equal(sfdopt_rbf_select_epsilon(h, N, x, y, &eps, &loo), SFDOPT_ELINALG);
+  assert_true(eps == -1 && loo == -1 && sfdopt_rbf_n_points(h) == N);
+  assert_int_equal(sfdopt_rbf_get(h, SFDOPT_RBF_EPSILON, &v), SFDOPT_OK);
+  assert_true(v == 1.5);
+  assert_int_equal(sfdopt_rbf_predict(h, xg + 5 * D, p1), SFDOPT_OK);
+  assert_memory_equal(p0, p1, sizeof p0);
+  assert_int_equal(sfdopt_rbf_loo_rms(h, &v), SFDOPT_OK);
+  assert_true(v == rms);
   assert_int_equal(sfdopt_rbf_select_epsilon(h, N, NULL, y, &eps, &loo), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_rbf_select_epsilon(NULL, N, x, y, &eps, &loo), SFDOPT_EINVAL);
   sfdopt_rbf_destroy(h);
