@@ -7,6 +7,7 @@
  *   sfdopt_bench_nsga2 [seeds [generations]]
  */
 #define _POSIX_C_SOURCE 199309L
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -44,6 +45,24 @@ static int run_one(const moo_problem *p, uint64_t seed, int gens, double *ratio,
   return st;
 }
 
+/* What 100-odd points can reach on DTLZ2 at all: the HV ratio of the
+ * Das-Dennis simplex lattice with H = 13 divisions (105 points, evenly spread
+ * by construction) projected onto the front, the unit sphere's octant. */
+static double dtlz2_lattice_ratio(size_t *npoints) {
+  enum { H = 13 };
+  double F[(H + 1) * (H + 2) / 2 * 3], ref[3] = {1.1, 1.1, 1.1}, hv = NAN;
+  size_t n = 0;
+  for (int i = 0; i <= H; ++i)
+    for (int j = 0; i + j <= H; ++j) {
+      const double a = i, b = j, c = H - i - j, r = sqrt(a * a + b * b + c * c);
+      F[3 * n] = a / r, F[3 * n + 1] = b / r, F[3 * n + 2] = c / r;
+      ++n;
+    }
+  *npoints = n;
+  if (sfdopt_pareto_hypervolume(F, n, 3, ref, &hv)) return NAN;
+  return hv / moo_dtlz2_hv();
+}
+
 int main(int argc, char **argv) {
   int seeds = argc > 1 ? atoi(argv[1]) : 11, gens = argc > 2 ? atoi(argv[2]) : 250;
   if (seeds < 1 || seeds > 64 || gens < 0) {
@@ -74,6 +93,11 @@ int main(int argc, char **argv) {
     printf("],\n   \"median\": %.5f, \"worst\": %.5f, \"seconds_per_run_median\": %.5f}",
            bench_median(ratio, (size_t)seeds), worst, bench_median(sec, (size_t)seeds));
   }
-  printf("\n]}\n");
+  size_t nlat;
+  const double lat = dtlz2_lattice_ratio(&nlat);
+  printf("\n],\n \"dtlz2_lattice\": {\"points\": %zu, \"hv_ratio\": %.5f, \"note\": "
+         "\"Das-Dennis lattice (H = 13) on the DTLZ2 front: what an evenly spread set of "
+         "that size reaches\"}}\n",
+         nlat, lat);
   return 0;
 }
