@@ -3,6 +3,10 @@ foreach(ex forces host_integrator bench_forces sfd_quadrature_error bench_simula
   target_link_libraries(${ex} PRIVATE rotorsfd ${RSFD_LIBM})
 endforeach()
 
+# the paper's study in one readable program, on both libraries
+add_executable(study_example study_example.c)
+target_link_libraries(study_example PRIVATE rotorsfd sfdopt ${RSFD_LIBM})
+
 # the command-line program, installed as `rotorsfd` (docs/cli.md)
 add_executable(rotorsfd_cli rotorsfd.c rotorsfd_output.c rotorsfd_plot.c)
 # installed next to its library under any prefix: find it relative to bin/

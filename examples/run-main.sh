@@ -5,10 +5,13 @@
 #      with the `rotorsfd` command, its JSON result on stdout and the
 #      spectrum and phase-diagram figures (like the paper's Figures 6, 10, 14)
 #      in out/<state>/;
-#   2. the example programs: the force models at the reference defaults, a
+#   2. the paper's optimisation study in one readable program
+#      (examples/study_example.c: optimal LHS, simulations, RBF surrogates,
+#      validation, SQP / NSGA-II, verification, for the three chained states);
+#   3. the example programs: the force models at the reference defaults, a
 #      host code's own RK4 integration through the library's forces, and the
 #      SFD quadrature error table of docs/model.md;
-#   3. the benchmarks, as JSON: force evaluation and the reference simulation,
+#   4. the benchmarks, as JSON: force evaluation and the reference simulation,
 #      then libsfdopt's optimal Latin hypercube, RBF surrogate (up to 2,000
 #      points), NSGA-II and SQP (their peers: examples/peers/*-compare.sh).
 #   sh examples/run-main.sh          build dir: ./build (or $RSFD_BUILD_DIR),
@@ -28,6 +31,8 @@ for state in normal misalignment misalignment-rubbing; do
   "$build/examples/rotorsfd" simulate --state "$state" --json --plot "$out/$state"
 done
 echo "figures: $out/<state>/spectrum.png, phase.png"
+echo
+"$build/examples/study_example"
 echo
 "$build/examples/forces"
 echo

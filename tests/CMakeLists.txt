@@ -69,5 +69,11 @@ if(NOT RSFD_SANITIZE)
             ${CMAKE_COMMAND})
 endif()
 
+# ---- the study example runs end to end on both libraries (a small study:
+# 8 designs and 2 validation designs per state) ------------------------------
+if(TARGET study_example)
+  add_test(NAME example_study COMMAND study_example 8 2)
+endif()
+
 # ---- the rotorsfd command ---------------------------------------------------
 add_subdirectory(cli)
