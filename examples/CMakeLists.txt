@@ -4,8 +4,9 @@ foreach(ex forces host_integrator bench_forces sfd_quadrature_error bench_simula
 endforeach()
 
 # the paper's study in one readable program, on both libraries
+find_package(Threads REQUIRED)
 add_executable(study_example study_example.c)
-target_link_libraries(study_example PRIVATE rotorsfd sfdopt ${RSFD_LIBM})
+target_link_libraries(study_example PRIVATE rotorsfd sfdopt Threads::Threads ${RSFD_LIBM})
 
 # the command-line program, installed as `rotorsfd` (docs/cli.md)
 add_executable(rotorsfd_cli rotorsfd.c rotorsfd_output.c rotorsfd_plot.c)

@@ -13,12 +13,18 @@
  *      (1X, 2X, 3X) otherwise, with the design nearest the ideal point of
  *      the normalised Pareto front chosen;
  *   6. verification: the chosen design simulated, before beside after.
- * Serial and without a report; `rotorsfd study` is the full command.
+ * The simulations of a batch run on THREADS threads (default: one per core);
+ * each thread owns its model and simulation and writes only its designs'
+ * results, so the output is the same for any thread count. Without a report;
+ * `rotorsfd study` is the full command.
  *
- *   study_example [DESIGNS (80) [VALIDATION (10) [SEED (1)]]] */
+ *   study_example [DESIGNS (80) [VALIDATION (10) [SEED (1) [THREADS]]]] */
+#define _POSIX_C_SOURCE 200809L /* sysconf */
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include "rotorsfd/rotorsfd.h"
 #include "rotorsfd/sfdopt.h"
@@ -42,9 +48,10 @@ static void unit_of(const rsfd_sfd_design *d, double u[NV]) {
 }
 
 /* The reference model in state st with design u: disk 1's 1X, 2X, 3X (m).
- * A design that fails (divergence, a damper touching) returns its status,
- * and the example leaves it out. */
-static int simulate(rsfd_fault_state st, const double u[NV], double amp[NH]) {
+ * A design that fails (divergence, a damper touching) returns its status and
+ * says why in why[0 .. RSFD_WHY); the study leaves it out. */
+enum { RSFD_WHY = 256 };
+static int simulate(rsfd_fault_state st, const double u[NV], double amp[NH], char *why) {
   const rsfd_sfd_design d = design_at(u);
   rsfd_model *m = NULL;
   rsfd_sim *s = NULL;
@@ -54,11 +61,58 @@ static int simulate(rsfd_fault_state st, const double u[NV], double amp[NH]) {
   for (int k = 0; rc == RSFD_OK && k < NH; ++k)
     rc = rsfd_sim_harmonic(s, k + 1.0, RSFD_WINDOW_RECTANGULAR, &amp[k]);
   if (rc != RSFD_OK)
-    fprintf(stderr, "  design (%g m, %g N/m, %g Pa s): %s\n", d.clearance, d.cage_stiffness,
-            d.viscosity, s ? rsfd_sim_errmsg(s) : rsfd_strerror(rc));
+    snprintf(why, RSFD_WHY, "design (%g m, %g N/m, %g Pa s): %s", d.clearance,
+             d.cage_stiffness, d.viscosity, s ? rsfd_sim_errmsg(s) : rsfd_strerror(rc));
   rsfd_sim_destroy(s);
   rsfd_model_destroy(m);
   return rc;
+}
+
+/* A batch of simulations: thread t of T takes designs t, t + T, ... and
+ * writes only their rows of amp, rc and why. */
+typedef struct batch {
+  rsfd_fault_state st;
+  size_t n, first, step;
+  const double *u;
+  double *amp;
+  int *rc;
+  char *why;
+} batch;
+
+static void *batch_worker(void *arg) {
+  const batch *b = arg;
+  for (size_t i = b->first; i < b->n; i += b->step)
+    b->rc[i] = simulate(b->st, &b->u[NV * i], &b->amp[NH * i], &b->why[RSFD_WHY * i]);
+  return NULL;
+}
+
+/* Simulates the n designs u on `threads` threads; amp (n x NH) and rc (n)
+ * receive the results, failures are reported on stderr in design order.
+ * Returns the number of designs that succeeded, or -1 if memory or threads
+ * ran out. */
+static long simulate_batch(rsfd_fault_state st, size_t n, const double *u, double *amp, int *rc,
+                           int threads) {
+  enum { MAXT = 64 };
+  char *why = malloc(RSFD_WHY * (n ? n : 1));
+  if (!why) return -1;
+  pthread_t tid[MAXT];
+  batch b[MAXT];
+  const size_t T = threads < 1 ? 1 : threads > MAXT ? MAXT : (size_t)threads;
+  size_t started = 0;
+  for (size_t t = 0; t < T; ++t) {
+    b[t] = (batch){st, n, t, T, u, amp, rc, why};
+    if (t > 0 && pthread_create(&tid[t], NULL, batch_worker, &b[t]) != 0) break;
+    started = t + 1;
+  }
+  if (started == T) batch_worker(&b[0]);
+  for (size_t t = 1; t < started; ++t) pthread_join(tid[t], NULL);
+  long ok = started == T ? 0 : -1;
+  for (size_t i = 0; ok >= 0 && i < n; ++i) {
+    if (rc[i] == RSFD_OK) ++ok;
+    else fprintf(stderr, "  %s\n", &why[RSFD_WHY * i]);
+  }
+  free(why);
+  return ok;
 }
 
 /* n designs of an optimal Latin hypercube in the unit cube. */
@@ -74,16 +128,25 @@ static int latin_hypercube(size_t n, uint64_t seed, double *u) {
 
 /* Simulates the n designs u; the ones that succeed are packed into ok_u and
  * ln(amplitude) into ln_amp; their count into *n_ok. */
-static void sample(rsfd_fault_state st, size_t n, const double *u, double *ok_u,
-                   double *ln_amp, size_t *n_ok) {
+static int sample(rsfd_fault_state st, size_t n, const double *u, int threads, double *ok_u,
+                  double *ln_amp, size_t *n_ok) {
+  double *amp = malloc(sizeof(double) * NH * n);
+  int *rc = malloc(sizeof(int) * n);
+  if (!amp || !rc || simulate_batch(st, n, u, amp, rc, threads) < 0) {
+    free(amp);
+    free(rc);
+    return -1;
+  }
   *n_ok = 0;
   for (size_t i = 0; i < n; ++i) {
-    double a[NH];
-    if (simulate(st, &u[NV * i], a) != RSFD_OK) continue;
+    if (rc[i] != RSFD_OK) continue;
     for (int j = 0; j < NV; ++j) ok_u[NV * *n_ok + j] = u[NV * i + j];
-    for (int k = 0; k < NH; ++k) ln_amp[NH * *n_ok + k] = log(a[k]);
+    for (int k = 0; k < NH; ++k) ln_amp[NH * *n_ok + k] = log(amp[NH * i + k]);
     ++*n_ok;
   }
+  free(amp);
+  free(rc);
+  return 0;
 }
 
 /* Surrogate objectives on the unit cube: ln 1X (SQP, with its gradient)... */
@@ -171,30 +234,35 @@ static int optimise_all(const sfdopt_rbf *rbf, uint64_t seed, double u[NV]) {
   return SFDOPT_OK;
 }
 
-/* Step 4: the surrogate against simulations of the validation designs V. */
-static void validate(rsfd_fault_state st, const sfdopt_rbf *rbf, size_t nval, const double *V) {
+/* Step 4: the surrogate against simulations of the validation designs V
+ * (okV, lnA: scratch for nval designs). */
+static int validate(rsfd_fault_state st, const sfdopt_rbf *rbf, size_t nval, const double *V,
+                    int threads, double *okV, double *lnA) {
+  size_t nv;
+  if (sample(st, nval, V, threads, okV, lnA, &nv) != 0) return -1;
   double emean[NH] = {0}, emax[NH] = {0};
-  size_t nv = 0;
-  for (size_t i = 0; i < nval; ++i) {
-    double a[NH], y[NH];
-    if (simulate(st, &V[NV * i], a) != RSFD_OK) continue;
-    if (sfdopt_rbf_predict(rbf, &V[NV * i], y) != SFDOPT_OK) continue;
+  for (size_t i = 0; i < nv; ++i) {
+    double y[NH];
+    if (sfdopt_rbf_predict(rbf, &okV[NV * i], y) != SFDOPT_OK) return -1;
     for (int k = 0; k < NH; ++k) {
-      const double e = fabs(exp(y[k]) - a[k]) / a[k];
+      const double a = exp(lnA[NH * i + k]), e = fabs(exp(y[k]) - a) / a;
       emean[k] += e;
       emax[k] = e > emax[k] ? e : emax[k];
     }
-    ++nv;
   }
   for (int k = 0; k < NH; ++k)
     printf("  surrogate %dX on %zu validation designs: mean error %.2f%%, max %.2f%%\n", k + 1,
            nv, nv ? 100 * emean[k] / (double)nv : NAN, 100 * emax[k]);
+  return 0;
 }
 
 /* Step 6: the design u0 the state started from beside its optimum u. */
-static int verify(rsfd_fault_state st, const double u0[NV], const double u[NV]) {
-  double before[NH], after[NH];
-  if (simulate(st, u0, before) != RSFD_OK || simulate(st, u, after) != RSFD_OK) return 1;
+static int verify(rsfd_fault_state st, const double u0[NV], const double u[NV], int threads) {
+  const double both[2 * NV] = {u0[0], u0[1], u0[2], u[0], u[1], u[2]};
+  double amp[2 * NH];
+  int rc[2];
+  if (simulate_batch(st, 2, both, amp, rc, threads) != 2) return 1;
+  const double *before = amp, *after = amp + NH;
   const rsfd_sfd_design d0 = design_at(u0), d1 = design_at(u);
   printf("  before: CS %.3g m, Ka %.3g N/m, mu_s %.3g Pa s\n", d0.clearance, d0.cage_stiffness,
          d0.viscosity);
@@ -207,11 +275,13 @@ static int verify(rsfd_fault_state st, const double u0[NV], const double u[NV]) 
 }
 
 /* Steps 2-6 for one fault state, on the designs U (n) and V (nval); u holds
- * the design the state starts from and receives its optimum. */
+ * the design the state starts from and receives its optimum. okU, Y:
+ * scratch for n designs. */
 static int study_designs(rsfd_fault_state st, size_t n, const double *U, size_t nval,
-                         const double *V, uint64_t seed, double *okU, double *Y, double u[NV]) {
+                         const double *V, uint64_t seed, int threads, double *okU, double *Y,
+                         double u[NV]) {
   size_t nok;
-  sample(st, n, U, okU, Y, &nok);
+  if (sample(st, n, U, threads, okU, Y, &nok) != 0) return -1;
   printf("  %zu of %zu designs simulated\n", nok, n);
   const double ulo[NV] = {0, 0, 0}, uhi[NV] = {1, 1, 1};
   sfdopt_rbf *rbf;
@@ -219,20 +289,18 @@ static int study_designs(rsfd_fault_state st, size_t n, const double *U, size_t 
   if (rc != SFDOPT_OK) return rc;
   rc = sfdopt_rbf_set_bounds(rbf, ulo, uhi);
   if (rc == SFDOPT_OK) rc = sfdopt_rbf_fit(rbf, nok, okU, Y);
-  if (rc != SFDOPT_OK) {
-    fprintf(stderr, "RBF: %s\n", sfdopt_rbf_errmsg(rbf));
-    sfdopt_rbf_destroy(rbf);
-    return rc;
-  }
-  validate(st, rbf, nval, V);
+  if (rc != SFDOPT_OK) fprintf(stderr, "RBF: %s\n", sfdopt_rbf_errmsg(rbf));
+  /* the fit is done with okU and Y: validation reuses them as scratch */
+  if (rc == SFDOPT_OK && nval <= n) rc = validate(st, rbf, nval, V, threads, okU, Y);
   const double u0[NV] = {u[0], u[1], u[2]};
-  rc = st == RSFD_STATE_NORMAL ? optimise_1x(rbf, u) : optimise_all(rbf, seed, u);
+  if (rc == SFDOPT_OK)
+    rc = st == RSFD_STATE_NORMAL ? optimise_1x(rbf, u) : optimise_all(rbf, seed, u);
   sfdopt_rbf_destroy(rbf);
-  return rc != SFDOPT_OK ? rc : verify(st, u0, u);
+  return rc != SFDOPT_OK ? rc : verify(st, u0, u, threads);
 }
 
 /* One fault state: its designs (step 1), then the rest. */
-static int study_state(rsfd_fault_state st, size_t n, size_t nval, uint64_t seed,
+static int study_state(rsfd_fault_state st, size_t n, size_t nval, uint64_t seed, int threads,
                        double u[NV]) {
   printf("%s\n", rsfd_fault_state_name(st));
   double *U = malloc(sizeof(double) * NV * (n + nval)), *okU = malloc(sizeof(double) * NV * n);
@@ -240,7 +308,8 @@ static int study_state(rsfd_fault_state st, size_t n, size_t nval, uint64_t seed
   int rc = (U && okU && Y) ? SFDOPT_OK : SFDOPT_ENOMEM;
   if (rc == SFDOPT_OK) rc = latin_hypercube(n, seed, U);
   if (rc == SFDOPT_OK) rc = latin_hypercube(nval, seed + 1000, U + NV * n);
-  if (rc == SFDOPT_OK) rc = study_designs(st, n, U, nval, U + NV * n, seed, okU, Y, u);
+  if (rc == SFDOPT_OK)
+    rc = study_designs(st, n, U, nval, U + NV * n, seed, threads, okU, Y, u);
   free(U);
   free(okU);
   free(Y);
@@ -250,8 +319,11 @@ static int study_state(rsfd_fault_state st, size_t n, size_t nval, uint64_t seed
 int main(int argc, char **argv) {
   const long n = argc > 1 ? atol(argv[1]) : 80, nval = argc > 2 ? atol(argv[2]) : 10;
   const long long seed = argc > 3 ? atoll(argv[3]) : 1;
-  if (n < 8 || nval < 1 || seed < 0) {
-    fprintf(stderr, "usage: study_example [DESIGNS >= 8 [VALIDATION >= 1 [SEED >= 0]]]\n");
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  const long threads = argc > 4 ? atol(argv[4]) : (cores > 0 ? cores : 1);
+  if (n < 8 || nval < 1 || nval > n || seed < 0 || threads < 1 || threads > 64) {
+    fprintf(stderr, "usage: study_example [DESIGNS >= 8 [VALIDATION 1..DESIGNS [SEED >= 0 "
+                    "[THREADS 1..64]]]]\n");
     return 2;
   }
   const rsfd_sfd_design d = rsfd_reference_initial_design();
@@ -260,6 +332,7 @@ int main(int argc, char **argv) {
   const rsfd_fault_state states[] = {RSFD_STATE_NORMAL, RSFD_STATE_MISALIGNMENT,
                                      RSFD_STATE_MISALIGNMENT_RUBBING};
   for (int i = 0; i < 3; ++i)
-    if (study_state(states[i], (size_t)n, (size_t)nval, (uint64_t)seed, u) != 0) return 1;
+    if (study_state(states[i], (size_t)n, (size_t)nval, (uint64_t)seed, (int)threads, u) != 0)
+      return 1;
   return 0;
 }

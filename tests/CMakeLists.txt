@@ -73,6 +73,9 @@ endif()
 # 8 designs and 2 validation designs per state) ------------------------------
 if(TARGET study_example)
   add_test(NAME example_study COMMAND study_example 8 2)
+  # ... with the same output on one thread and on three
+  add_test(NAME example_study_threads
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/examples/study_threads.sh $<TARGET_FILE:study_example>)
 endif()
 
 # ---- the rotorsfd command ---------------------------------------------------
