@@ -503,6 +503,25 @@ static void elements_are_copies(void **state) {
   assert_int_equal(rsfd_model_element_count(m), 6);
 }
 
+/* One handle of each built-in force model, at its defaults. */
+static void forces_create(rsfd_bearing **b, rsfd_sfd **s, rsfd_coupling **c, rsfd_rub **r,
+                          rsfd_misalign2x **x) {
+  assert_int_equal(rsfd_bearing_create(b), RSFD_OK);
+  assert_int_equal(rsfd_sfd_create(s), RSFD_OK);
+  assert_int_equal(rsfd_coupling_create(c), RSFD_OK);
+  assert_int_equal(rsfd_rub_create(r), RSFD_OK);
+  assert_int_equal(rsfd_misalign2x_create(x), RSFD_OK);
+}
+
+static void forces_destroy(rsfd_bearing *b, rsfd_sfd *s, rsfd_coupling *c, rsfd_rub *r,
+                           rsfd_misalign2x *x) {
+  rsfd_bearing_destroy(b);
+  rsfd_sfd_destroy(s);
+  rsfd_coupling_destroy(c);
+  rsfd_rub_destroy(r);
+  rsfd_misalign2x_destroy(x);
+}
+
 /* Kind, stations (ground as RSFD_GROUND), enabled and static flags of every
  * kind, with model.h's defaults: enabled on add; static 1 for bearing, sfd,
  * coupling and user elements, 0 for rubs and 2X models, which refuse 1. The
@@ -515,11 +534,7 @@ static void element_kinds_and_flags(void **state) {
   rsfd_coupling *c;
   rsfd_rub *r;
   rsfd_misalign2x *x;
-  rsfd_bearing_create(&b);
-  rsfd_sfd_create(&s);
-  rsfd_coupling_create(&c);
-  rsfd_rub_create(&r);
-  rsfd_misalign2x_create(&x);
+  forces_create(&b, &s, &c, &r, &x);
   const int us[3] = {3, 1, RSFD_GROUND}, us1[1] = {2};
   assert_int_equal(rsfd_model_add_bearing(m, b, 0, 1, NULL), RSFD_OK);
   assert_int_equal(rsfd_model_add_sfd(m, s, 1, RSFD_GROUND, NULL), RSFD_OK);
@@ -529,11 +544,7 @@ static void element_kinds_and_flags(void **state) {
   assert_int_equal(rsfd_model_add_user_force(m, us, 3, zero_force, NULL, NULL), RSFD_OK);
   assert_int_equal(rsfd_model_add_user_force(m, us1, 1, zero_force, NULL, NULL), RSFD_OK);
   assert_int_equal(rsfd_model_add_bearing(m, b, 2, RSFD_GROUND, NULL), RSFD_OK);
-  rsfd_bearing_destroy(b);
-  rsfd_sfd_destroy(s);
-  rsfd_coupling_destroy(c);
-  rsfd_rub_destroy(r);
-  rsfd_misalign2x_destroy(x);
+  forces_destroy(b, s, c, r, x);
   const struct {
     int kind, s0, s1, in_static;
   } E[8] = {
@@ -631,11 +642,7 @@ static void element_rejects(void **state) {
   rsfd_coupling *c;
   rsfd_rub *r;
   rsfd_misalign2x *x;
-  rsfd_bearing_create(&b);
-  rsfd_sfd_create(&s);
-  rsfd_coupling_create(&c);
-  rsfd_rub_create(&r);
-  rsfd_misalign2x_create(&x);
+  forces_create(&b, &s, &c, &r, &x);
   int idx = 33;
 
   assert_int_equal(rsfd_model_add_bearing(m, NULL, 0, 1, &idx), RSFD_EINVAL);
@@ -686,11 +693,7 @@ static void element_rejects(void **state) {
   assert_int_equal(rsfd_model_add_rub(NULL, r, 0, &idx), RSFD_EINVAL);
   assert_int_equal(idx, 33);
   assert_int_equal(rsfd_model_element_count(m), 0);
-  rsfd_bearing_destroy(b);
-  rsfd_sfd_destroy(s);
-  rsfd_coupling_destroy(c);
-  rsfd_rub_destroy(r);
-  rsfd_misalign2x_destroy(x);
+  forces_destroy(b, s, c, r, x);
 }
 
 /* User elements: fn non-NULL, n >= 1, stations non-NULL and every entry a
@@ -1192,11 +1195,7 @@ static void grows_past_capacity(void **state) {
   rsfd_coupling *c;
   rsfd_rub *r;
   rsfd_misalign2x *x;
-  rsfd_bearing_create(&b);
-  rsfd_sfd_create(&s);
-  rsfd_coupling_create(&c);
-  rsfd_rub_create(&r);
-  rsfd_misalign2x_create(&x);
+  forces_create(&b, &s, &c, &r, &x);
   int calls = 0;
   for (int i = 0; i < NE; ++i) {
     const int st = i % NS, st2 = (i + 1) % NS;
@@ -1218,11 +1217,7 @@ static void grows_past_capacity(void **state) {
     snprintf(name, sizeof name, "e%d", i);
     assert_int_equal(rsfd_model_set_name(m, RSFD_ITEM_ELEMENT, i, name), RSFD_OK);
   }
-  rsfd_bearing_destroy(b);
-  rsfd_sfd_destroy(s);
-  rsfd_coupling_destroy(c);
-  rsfd_rub_destroy(r);
-  rsfd_misalign2x_destroy(x);
+  forces_destroy(b, s, c, r, x);
   assert_int_equal(rsfd_model_station_count(m), NS);
   assert_int_equal(rsfd_model_spring_count(m), NSP);
   assert_int_equal(rsfd_model_unbalance_count(m), 20);
