@@ -33,6 +33,10 @@ static void usage_main(FILE *f) {
         "  simulate     run one simulation of the reference model or a model file and\n"
         "               report the 1X, 2X, 3X and VC amplitudes of the response\n"
         "               ('rotorsfd simulate --help' lists its options)\n"
+        "  study        the paper's optimisation study (optimal LHS, simulations, RBF\n"
+        "               surrogates, SQP / NSGA-II, verification) on the reference model\n"
+        "               or a model file, with a report directory\n"
+        "               ('rotorsfd study --help' lists its options)\n"
         "\n"
         "Options:\n"
         "  -h, --help     show this help and exit\n"
@@ -93,12 +97,10 @@ static void usage_simulate(FILE *f) {
 /* A one-line usage error on stderr; returns CLI_EXIT_USAGE. */
 static int usage_error(const char *fmt, ...) {
   va_list ap;
-  fputs("rotorsfd: ", stderr);
   va_start(ap, fmt);
-  vfprintf(stderr, fmt, ap);
+  int rc = cli_vusage_error("simulate", fmt, ap);
   va_end(ap);
-  fputs(" (see 'rotorsfd simulate --help')\n", stderr);
-  return CLI_EXIT_USAGE;
+  return rc;
 }
 
 /* A one-line error about the model (no hint: the fix is in the file or the
@@ -131,13 +133,6 @@ const char *cli_element_label(const rsfd_model *m, int i, char *buf) {
   if (nm && nm[0]) return nm;
   snprintf(buf, CLI_NAME_LEN, "element%d", i);
   return buf;
-}
-
-/* Index of s in names[0..n), or -1. */
-static int lookup(const char *s, const char *const *names, int n) {
-  for (int i = 0; i < n; ++i)
-    if (strcmp(s, names[i]) == 0) return i;
-  return -1;
 }
 
 /* ---- values ---------------------------------------------------------------- */
@@ -183,17 +178,7 @@ static int parse_tolerance(const char *opt, const char *s, rsfd_sim_param p, dou
 
 static int parse_choice(const char *opt, const char *s, const char *const *names, int n,
                         int *out) {
-  int i = lookup(s, names, n);
-  if (i < 0) {
-    char list[160] = "";
-    for (int k = 0; k < n; ++k) {
-      if (k) strcat(list, ", ");
-      strcat(list, names[k]);
-    }
-    return usage_error("%s: '%s' is not one of %s", opt, s, list);
-  }
-  *out = i;
-  return 0;
+  return cli_parse_choice("simulate", opt, s, names, n, out);
 }
 
 /* ---- the command line of `simulate` ------------------------------------------- */
@@ -203,10 +188,7 @@ enum {
   O_INTEGRATOR, O_RTOL, O_ATOL, O_STATION, O_DIRECTION, O_WINDOW, O_JSON, O_CSV, O_PLOT, O_QUIET
 };
 
-static const struct {
-  const char *name;
-  int id, has_value;
-} OPTIONS[] = {
+static const cli_option OPTIONS[] = {
     {"--help", O_HELP, 0},          {"-h", O_HELP, 0},
     {"--model", O_MODEL, 1},        {"--state", O_STATE, 1},
     {"--cs", O_CS, 1},              {"--ka", O_KA, 1},
@@ -230,30 +212,11 @@ static int parse_simulate(int argc, char **argv, cli_options *o) {
   o->state = RSFD_STATE_NORMAL;
   o->window = RSFD_WINDOW_RECTANGULAR;
   for (int i = 0; i < argc; ++i) {
-    const char *arg = argv[i];
-    if (arg[0] != '-') return usage_error("simulate: unexpected argument '%s'", arg);
-    /* --name=value */
-    const char *eq = strncmp(arg, "--", 2) == 0 ? strchr(arg, '=') : NULL;
-    size_t len = eq ? (size_t)(eq - arg) : strlen(arg);
-    int k = 0;
-    while (k < NOPTIONS && !(strlen(OPTIONS[k].name) == len && strncmp(OPTIONS[k].name, arg, len) == 0))
-      ++k;
-    if (k == NOPTIONS) return usage_error("simulate: unknown option '%.*s'", (int)len, arg);
-    const char *opt = OPTIONS[k].name, *val = NULL;
-    if (OPTIONS[k].has_value) {
-      if (eq) {
-        val = eq + 1;
-      } else if (i + 1 < argc && strncmp(argv[i + 1], "--", 2) != 0) {
-        val = argv[++i];
-      } else {
-        return usage_error("%s needs a value", opt);
-      }
-      if (!val[0]) return usage_error("%s: empty value", opt);
-    } else if (eq) {
-      return usage_error("%s takes no value", opt);
-    }
+    const char *opt, *val;
+    const int id = cli_next_option("simulate", OPTIONS, NOPTIONS, argc, argv, &i, &opt, &val);
+    if (id < 0) return CLI_EXIT_USAGE;
     int rc = 0, choice = 0;
-    switch (OPTIONS[k].id) {
+    switch (id) {
       case O_HELP: usage_simulate(stdout); return CLI_EXIT_OK;
       case O_MODEL: o->model_path = val; break;
       case O_STATE:
@@ -635,6 +598,7 @@ int main(int argc, char **argv) {
     return fflush(stdout) == 0 ? CLI_EXIT_OK : CLI_EXIT_FAILURE;
   }
   if (strcmp(cmd, "simulate") == 0) return cmd_simulate(argc - 2, argv + 2);
+  if (strcmp(cmd, "study") == 0) return cli_study(argc - 2, argv + 2);
   if (cmd[0] == '-')
     fprintf(stderr, "rotorsfd: unknown option '%s' (see 'rotorsfd --help')\n", cmd);
   else

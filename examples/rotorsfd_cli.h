@@ -6,6 +6,9 @@
 #ifndef ROTORSFD_CLI_H
 #define ROTORSFD_CLI_H
 
+#include <stdarg.h>
+#include <stddef.h>
+
 #include <rotorsfd/rotorsfd.h>
 
 /* Exit statuses. */
@@ -74,6 +77,29 @@ const char *cli_element_label(const rsfd_model *m, int i, char *buf);
 int cli_make_dir(const char *path, const char *option);
 /* DIR/NAME into buf (size n); -1 (and a message on stderr) if too long. */
 int cli_join_path(char *buf, size_t n, const char *dir, const char *name);
+
+/* ---- command-line parsing (rotorsfd_args.c); cmd names the command for the
+ * "see 'rotorsfd CMD --help'" hint. Errors go to stderr as one line and
+ * return CLI_EXIT_USAGE. */
+typedef struct cli_option {
+  const char *name;
+  int id, has_value;
+} cli_option;
+int cli_usage_error(const char *cmd, const char *fmt, ...);
+int cli_vusage_error(const char *cmd, const char *fmt, va_list ap);
+/* The option argv[*i] (its value in *val, *i advanced past a separate value):
+ * its id, or -1 after printing the error. */
+int cli_next_option(const char *cmd, const cli_option *table, int n, int argc, char **argv,
+                    int *i, const char **name, const char **val);
+int cli_parse_double(const char *cmd, const char *opt, const char *s, double *out);
+int cli_parse_long(const char *cmd, const char *opt, const char *s, long lo, long hi, long *out);
+int cli_parse_choice(const char *cmd, const char *opt, const char *s, const char *const *names,
+                     int n, int *out);
+/* n comma-separated numbers. */
+int cli_parse_list(const char *cmd, const char *opt, const char *s, size_t n, double *out);
+
+/* `rotorsfd study` (rotorsfd_study.c). */
+int cli_study(int argc, char **argv);
 
 /* Print the JSON object to stdout; 0 or -1 (message on stderr). */
 int cli_write_json(const cli_report *r);

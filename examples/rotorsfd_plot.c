@@ -15,24 +15,14 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "gnuplot_util.h"
 #include "rotorsfd_cli.h"
 
 /* Highest order in the spectrum figure. */
 #define PLOT_MAX_ORDER 6.25
 
-int cli_have_gnuplot(void) { return system("gnuplot --version >/dev/null 2>&1") == 0; }
+int cli_have_gnuplot(void) { return gnuplot_available(); }
 
-/* gnuplot's terminal: pngcairo when it has it, else libgd's png. */
-static void terminal(FILE *f, int width, int height) {
-  fprintf(f,
-          "set encoding utf8\n"
-          "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
-          "  set terminal pngcairo enhanced size %d,%d font \"sans,11\"\n"
-          "} else {\n"
-          "  set terminal png enhanced size %d,%d\n"
-          "}\n",
-          width, height, width, height);
-}
 
 /* A gnuplot double-quoted string literal of s (backslashes and quotes escaped). */
 static void gp_string(FILE *f, const char *s) {
@@ -106,7 +96,7 @@ static int spectrum_files(const cli_report *r, const char *dir, const double *y,
   fputs("# Amplitude spectrum of the response, written by `rotorsfd simulate --plot`.\n"
         "# Data: spectrum.dat (order, amplitude in m). Rerun: gnuplot spectrum.gp\n",
         f);
-  terminal(f, 1000, 600);
+  gnuplot_terminal(f, 1000, 600);
   fputs("set output 'spectrum.png'\n", f);
   title(f, r, "Amplitude spectrum");
   fprintf(f,
@@ -169,7 +159,7 @@ static int phase_files(const cli_report *r, const char *dir, const double *const
         "# `rotorsfd simulate --plot`. Data: phase.dat (t, x, y, vx, vy in s, m, m/s).\n"
         "# Rerun: gnuplot phase.gp\n",
         f);
-  terminal(f, 1200, 600);
+  gnuplot_terminal(f, 1200, 600);
   fputs("set output 'phase.png'\n", f);
   fprintf(f, "# points once per revolution (a Poincare section): every %ld samples\n"
              "rev = %ld\n",

@@ -1,21 +1,23 @@
 #!/bin/sh
 # The main job: install what is missing, build rotorsfd, and run it.
-#   1. the paper's reference model (MODEL.md) in its three fault states: one
-#      simulation each (200 + 200 revolutions, RK4, 256 steps per revolution)
-#      with the `rotorsfd` command, its JSON result on stdout and the
-#      spectrum and phase-diagram figures (like the paper's Figures 6, 10, 14)
+#   1. the paper's optimisation study (docs/study.md) on the reference model:
+#      `rotorsfd study` with the paper's settings, for the three chained fault
+#      states (optimal LHS of 80 designs, simulations on all cores, RBF
+#      surrogates, 10 validation designs, SQP / NSGA-II, verification), its
+#      report in out/study/ (report.md, report.json, CSVs, figures);
+#   2. one simulation of the reference model in each fault state (200 + 200
+#      revolutions, RK4, 256 steps per revolution) with `rotorsfd simulate`,
+#      its JSON result on stdout and the spectrum and phase-diagram figures
 #      in out/<state>/;
-#   2. the paper's optimisation study in one readable program
-#      (examples/study_example.c: optimal LHS, simulations, RBF surrogates,
-#      validation, SQP / NSGA-II, verification, for the three chained states);
-#   3. the example programs: the force models at the reference defaults, a
-#      host code's own RK4 integration through the library's forces, and the
-#      SFD quadrature error table of docs/model.md;
-#   4. the benchmarks, as JSON: force evaluation and the reference simulation,
-#      then libsfdopt's optimal Latin hypercube, RBF surrogate (up to 2,000
-#      points), NSGA-II and SQP (their peers: examples/peers/*-compare.sh).
+#   3. the example programs: the study pipeline from C, the force models at
+#      the reference defaults, a host code's own RK4 integration through the
+#      library's forces, and the SFD quadrature error table of docs/model.md;
+#   4. the benchmarks, as JSON: the study and its parts, force evaluation and
+#      the reference simulation, then libsfdopt's optimal Latin hypercube, RBF
+#      surrogate (up to 2,000 points), NSGA-II and SQP (their peers:
+#      examples/peers/*-compare.sh).
 #   sh examples/run-main.sh          build dir: ./build (or $RSFD_BUILD_DIR),
-#                                    figures: ./out (or $RSFD_OUT_DIR)
+#                                    outputs: ./out (or $RSFD_OUT_DIR)
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${RSFD_BUILD_DIR:-$root/build}
@@ -27,18 +29,22 @@ export OPENBLAS_NUM_THREADS
 sh "$root/cmake/install-deps.sh"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" -j "$(nproc)" >/dev/null
+"$build/examples/rotorsfd" study --out "$out/study"
+echo
 for state in normal misalignment misalignment-rubbing; do
   "$build/examples/rotorsfd" simulate --state "$state" --json --plot "$out/$state"
 done
 echo "figures: $out/<state>/spectrum.png, phase.png"
 echo
-"$build/examples/study_example"
+"$build/examples/study_example" 16 4
 echo
 "$build/examples/forces"
 echo
 "$build/examples/host_integrator"
 echo
 "$build/examples/sfd_quadrature_error"
+echo
+"$build/examples/bench_study"
 echo
 "$build/examples/bench_forces"
 echo

@@ -70,12 +70,16 @@ if(NOT RSFD_SANITIZE)
 endif()
 
 # ---- the study example runs end to end on both libraries (a small study:
-# 8 designs and 2 validation designs per state) ------------------------------
+# 8 designs and 2 validation designs per state; `rotorsfd study`'s tests,
+# tests/cli/study.sh, check the same pipeline's report in depth) -------------
 if(TARGET study_example)
   add_test(NAME example_study COMMAND study_example 8 2)
-  # ... with the same output on one thread and on three
-  add_test(NAME example_study_threads
-    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/examples/study_threads.sh $<TARGET_FILE:study_example>)
+endif()
+# the pipeline's parts (tests/examples/test_study_pipeline.c)
+if(TARGET study_pipeline)
+  add_executable(test_study_pipeline examples/test_study_pipeline.c)
+  target_link_libraries(test_study_pipeline PRIVATE study_pipeline PkgConfig::CMOCKA)
+  add_test(NAME unit_study_pipeline COMMAND test_study_pipeline)
 endif()
 
 # ---- the rotorsfd command ---------------------------------------------------

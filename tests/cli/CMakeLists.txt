@@ -2,3 +2,8 @@
 if(TARGET rotorsfd_cli)
   add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run.sh $<TARGET_FILE:rotorsfd_cli> ${PROJECT_SOURCE_DIR})
 endif()
+# `rotorsfd study` (docs/study.md): small studies, bad input, thread
+# independence of report.json, failing designs, Ctrl-C
+if(TARGET rotorsfd_cli)
+  add_test(NAME cli_study COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/study.sh $<TARGET_FILE:rotorsfd_cli> ${PROJECT_SOURCE_DIR})
+endif()

@@ -1,0 +1,45 @@
+/* The study pipeline's parts (study.h): what its files share. */
+#ifndef ROTORSFD_STUDY_INTERNAL_H
+#define ROTORSFD_STUDY_INTERNAL_H
+
+#include "study.h"
+
+/* The built-in simulator of a batch of designs, in one fault state. */
+typedef struct study_sim_ctx {
+  const study_settings *s;
+  int state;               /* rsfd_fault_state */
+  const char *phase;       /* for the progress callback */
+  study_design *designs;   /* if non-NULL: n entries receive status and why */
+} study_sim_ctx;
+
+/* A sfdopt_nsga2_batch_fn: X is n x 3 designs (CS, Ka, mu_s), F receives
+ * n x 3 amplitudes (1X, 2X, 3X, m), NaN for a design that failed; G unused.
+ * The simulations run on s->threads threads; results are kept by design
+ * index, so they do not depend on the thread count. Returns 0, or
+ * SFDOPT_ENOMEM / SFDOPT_ECALLBACK if memory or threads ran out. */
+int study_simulate_batch(void *ctx, size_t n, const double *X, double *F, double *G);
+
+/* Simulate one design in state st and keep its record (verification). */
+int study_simulate_record(const study_settings *s, int st, study_design *d, study_record *rec);
+void study_record_free(study_record *rec);
+
+
+/* Surrogates: fit candidates for output k to the designs that succeeded and
+ * keep the one with the least mean LOO relative error (or the one the
+ * settings fix). x: n x 3 physical designs, amp: n x 3. */
+int study_surrogate_fit(const study_settings *s, size_t n, const double *x, const double *amp,
+                        int k, study_surrogate *sur, char *msg, size_t msgn);
+/* Predicted amplitude at a physical design, and optionally its gradient in
+ * the unit coordinates u_j = (x_j - lo_j) / (hi_j - lo_j). */
+int study_surrogate_predict(const study_settings *s, const study_surrogate *sur,
+                            const double x[STUDY_NV], double *amp, double grad_u[STUDY_NV]);
+/* The LOO predictions of the fitted designs, in amplitude (n of them). */
+int study_surrogate_loo(const study_surrogate *sur, size_t n, const double *amp, int k,
+                        double *pred);
+void study_surrogate_free(study_surrogate *sur);
+
+/* Unit coordinates <-> physical designs (linear in each variable). */
+void study_to_physical(const study_settings *s, const double u[STUDY_NV], double x[STUDY_NV]);
+void study_to_unit(const study_settings *s, const double x[STUDY_NV], double u[STUDY_NV]);
+
+#endif /* ROTORSFD_STUDY_INTERNAL_H */

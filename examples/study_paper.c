@@ -1,0 +1,29 @@
+/* The paper's figures, as STUDY.md transcribes them (its Tables 4-7 and the
+ * text of its Section 4). */
+#include <math.h>
+#include <stddef.h>
+
+#include "study_paper.h"
+
+const double study_paper_initial[STUDY_NV] = {8e-5, 3e6, 0.02};
+
+static const study_paper_state PAPER[] = {
+    {RSFD_STATE_NORMAL,
+     {0.8913, NAN, NAN}, {0.6858, NAN, NAN}, {-23, NAN, NAN},
+     {4e-5, 8008000, 0.038},
+     {0.9, NAN, NAN}, {2.7, NAN, NAN}},
+    {RSFD_STATE_MISALIGNMENT,
+     {0.6916, 0.0766, 0.2591}, {0.3913, 0.0555, 0.0863}, {-43.4, -27.5, -66.7},
+     {2e-4, 6e5, 5e-3},
+     {1.2, 1.8, 0.6}, {6.8, 8.4, 2.1}},
+    {RSFD_STATE_MISALIGNMENT_RUBBING,
+     {1.116, 0.099, 0.214}, {1.033, 0.048, 0.178}, {-7.4, -51.5, -16.8},
+     {8e-5, 6e5, 5e-2},
+     {0.56, 1.47, 0.47}, {1.44, 4.10, 1.2}},
+};
+
+const study_paper_state *study_paper(int st) {
+  for (size_t i = 0; i < sizeof PAPER / sizeof PAPER[0]; ++i)
+    if (PAPER[i].state == st) return &PAPER[i];
+  return NULL;
+}

@@ -1,0 +1,21 @@
+/* The gnuplot figures of one state of the study report: spectra, orbits and
+ * phase portraits, surrogate vs simulation, sensitivity and (faulted states)
+ * the Pareto front, drawn from the state's CSVs. Each figure's script stays
+ * beside its PNG so `cd DIR && gnuplot spectra.gp` redraws it. */
+#ifndef ROTORSFD_STUDY_PLOT_H
+#define ROTORSFD_STUDY_PLOT_H
+
+typedef struct study_plot_info {
+  const char *dir;      /* a state's report directory, holding the CSVs below */
+  const char *title;    /* e.g. "misalignment, reference model" (plain text, may contain quotes) */
+  int has_pareto;       /* pareto.csv exists (the faulted states) */
+  double vc_order;      /* order of the VC line to mark on the spectra; <= 0: none */
+  int direction;        /* response direction: 0 x, 1 y */
+  long steps_per_rev;   /* samples per revolution in the time series (once-per-rev points) */
+} study_plot_info;
+/* Draw the state's figures into info->dir (see below); 0, or -1 with a message on stderr. */
+int study_plot_state(const study_plot_info *info);
+/* Whether `gnuplot` can be run. */
+int study_plot_have_gnuplot(void);
+
+#endif

@@ -1,0 +1,34 @@
+/* The study's report directory (docs/study.md):
+ *   report.md      readable on its own: method, settings, the paper's tables
+ *                  beside ours, failures, figures;
+ *   report.json    every number, deterministic for a seed (no timings);
+ *   timings.json   wall times of the parts, the machine, the thread count;
+ *   <state>/       designs.csv, validation.csv, pareto.csv, sensitivity_*.csv,
+ *                  optimum.csv, spectrum_{before,after}.csv,
+ *                  timeseries_{before,after}.csv and the figures. */
+#ifndef ROTORSFD_STUDY_REPORT_H
+#define ROTORSFD_STUDY_REPORT_H
+
+#include "study.h"
+
+typedef struct study_report_info {
+  const char *command; /* the command line that made it */
+  int plots;           /* draw the figures (gnuplot) */
+  double wall_seconds; /* of the whole command */
+} study_report_info;
+
+/* Each writes into dir (which exists); 0, or -1 with a message on stderr. */
+int study_report_csv(const char *dir, const study_result *r);
+int study_report_json(const char *dir, const study_result *r, const study_report_info *info);
+int study_report_timings(const char *dir, const study_result *r, const study_report_info *info);
+int study_report_markdown(const char *dir, const study_result *r, const study_report_info *info);
+/* The spectrum of a record's response direction, up to max_order: n_out
+ * points (order, amplitude) into *out (malloc'd). */
+int study_report_spectrum(const study_record *rec, int direction, double max_order, double **out,
+                          size_t *n_out);
+/* The machine, for the timings: CPU model, cores, OS (buf of n bytes). */
+void study_report_machine(char *buf, size_t n);
+/* DIR/NAME; -1 if too long. */
+int study_report_path(char *buf, size_t n, const char *dir, const char *name);
+
+#endif /* ROTORSFD_STUDY_REPORT_H */

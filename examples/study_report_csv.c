@@ -1,0 +1,167 @@
+/* The study report's CSV files, one directory per state (study_report.h);
+ * the figures (study_plot.c) are drawn from them. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "rotorsfd/rotorsfd.h"
+#include "study_report.h"
+
+int study_report_path(char *buf, size_t n, const char *dir, const char *name) {
+  const int w = snprintf(buf, n, "%s/%s", dir, name);
+  if (w < 0 || (size_t)w >= n) {
+    fprintf(stderr, "rotorsfd study: path too long: %s/%s\n", dir, name);
+    return -1;
+  }
+  return 0;
+}
+
+static FILE *open_csv(const char *dir, const char *name, const char *header, char *path,
+                      size_t n) {
+  if (study_report_path(path, n, dir, name)) return NULL;
+  FILE *f = fopen(path, "w");
+  if (!f) fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));
+  else fprintf(f, "%s\n", header);
+  return f;
+}
+
+static int close_csv(FILE *f, const char *path) {
+  int bad = ferror(f);
+  if (fclose(f) != 0) bad = 1;
+  if (bad) fprintf(stderr, "rotorsfd study: error writing %s\n", path);
+  return bad ? -1 : 0;
+}
+
+/* A number, or an empty field for NaN (a failed design). */
+static void num(FILE *f, double v) {
+  if (isfinite(v)) fprintf(f, ",%.10g", v);
+  else fputc(',', f);
+}
+
+static int designs_csv(const char *dir, const char *name, const char *pred, size_t n,
+                       const study_design *d) {
+  char path[4300], header[256];
+  snprintf(header, sizeof header,
+           "index,cs_m,ka_n_per_m,mu_pa_s,status,sim_1x_m,sim_2x_m,sim_3x_m,%s_1x_m,%s_2x_m,"
+           "%s_3x_m",
+           pred, pred, pred);
+  FILE *f = open_csv(dir, name, header, path, sizeof path);
+  if (!f) return -1;
+  for (size_t i = 0; i < n; ++i) {
+    fprintf(f, "%zu,%.10g,%.10g,%.10g,%s", i, d[i].x[0], d[i].x[1], d[i].x[2],
+            d[i].status == RSFD_OK ? "ok" : d[i].status == RSFD_ECANCELLED ? "not-run" : "failed");
+    for (int k = 0; k < STUDY_NH; ++k) num(f, d[i].status == RSFD_OK ? d[i].amp[k] : NAN);
+    for (int k = 0; k < STUDY_NH; ++k) num(f, d[i].status == RSFD_OK ? d[i].pred[k] : NAN);
+    fputc('\n', f);
+  }
+  return close_csv(f, path);
+}
+
+int study_report_spectrum(const study_record *rec, int direction, double max_order, double **out,
+                          size_t *n_out) {
+  const size_t n = rec->n, nb = n / 2 + 1;
+  double *amp = malloc(sizeof(double) * nb), *o = malloc(sizeof(double) * 2 * nb);
+  if (!amp || !o || rsfd_spectrum_amplitudes(rec->ch[direction], n, RSFD_WINDOW_RECTANGULAR,
+                                             amp) != RSFD_OK) {
+    free(amp);
+    free(o);
+    return -1;
+  }
+  size_t m = 0;
+  for (size_t k = 1; k < nb; ++k) {
+    const double order = rsfd_spectrum_bin_frequency(k, n, rec->dt) / rec->speed;
+    if (order > max_order) break;
+    o[2 * m] = order;
+    o[2 * m + 1] = amp[k];
+    ++m;
+  }
+  free(amp);
+  *out = o;
+  *n_out = m;
+  return 0;
+}
+
+static int record_csvs(const char *dir, const char *which, const study_record *rec) {
+  char path[4300], name[64];
+  double *sp;
+  size_t ns;
+  snprintf(name, sizeof name, "spectrum_%s.csv", which);
+  if (study_report_spectrum(rec, rec->direction, 6.25, &sp, &ns)) {
+    fprintf(stderr, "rotorsfd study: the %s spectrum could not be computed\n", which);
+    return -1;
+  }
+  FILE *f = open_csv(dir, name, "order,amplitude_m", path, sizeof path);
+  for (size_t i = 0; f && i < ns; ++i) fprintf(f, "%.10g,%.10g\n", sp[2 * i], sp[2 * i + 1]);
+  free(sp);
+  if (!f || close_csv(f, path)) return -1;
+  snprintf(name, sizeof name, "timeseries_%s.csv", which);
+  if (!(f = open_csv(dir, name, "t_s,x_m,y_m,vx_m_per_s,vy_m_per_s", path, sizeof path)))
+    return -1;
+  for (size_t i = 0; i < rec->n; ++i)
+    fprintf(f, "%.12g,%.10g,%.10g,%.10g,%.10g\n", rec->t0 + (double)i * rec->dt, rec->ch[0][i],
+            rec->ch[1][i], rec->ch[2][i], rec->ch[3][i]);
+  return close_csv(f, path);
+}
+
+static int state_csvs(const char *dir, const study_state_result *R) {
+  char path[4300];
+  if (designs_csv(dir, "designs.csv", "loo", R->n_designs, R->designs) ||
+      designs_csv(dir, "validation.csv", "pred", R->n_validation, R->validation))
+    return -1;
+  if (!R->complete) return 0;
+  static const char *const SENS[STUDY_NV] = {"sensitivity_cs.csv", "sensitivity_ka.csv",
+                                             "sensitivity_mu.csv"};
+  for (int j = 0; j < STUDY_NV; ++j) {
+    FILE *f = open_csv(dir, SENS[j], "value,pred_1x_m,pred_2x_m,pred_3x_m", path, sizeof path);
+    if (!f) return -1;
+    for (size_t i = 0; i < R->n_sens; ++i) {
+      const double *row = &R->sens[j][4 * i];
+      fprintf(f, "%.10g", row[0]);
+      for (int k = 0; k < STUDY_NH; ++k) num(f, row[1 + k]);
+      fputc('\n', f);
+    }
+    if (close_csv(f, path)) return -1;
+  }
+  FILE *f = open_csv(dir, "optimum.csv",
+                     "cs_m,ka_n_per_m,mu_pa_s,pred_1x_m,pred_2x_m,pred_3x_m,sim_1x_m,sim_2x_m,"
+                     "sim_3x_m",
+                     path, sizeof path);
+  if (!f) return -1;
+  fprintf(f, "%.10g,%.10g,%.10g", R->optimum[0], R->optimum[1], R->optimum[2]);
+  for (int k = 0; k < STUDY_NH; ++k) num(f, R->optimum_pred[k]);
+  for (int k = 0; k < STUDY_NH; ++k) num(f, R->after.status == RSFD_OK ? R->after.amp[k] : NAN);
+  fputc('\n', f);
+  if (close_csv(f, path)) return -1;
+  if (R->n_front) {
+    if (!(f = open_csv(dir, "pareto.csv", "cs_m,ka_n_per_m,mu_pa_s,pred_1x_m,pred_2x_m,pred_3x_m,chosen",
+                       path, sizeof path)))
+      return -1;
+    for (size_t i = 0; i < R->n_front; ++i) {
+      const double *x = &R->front_x[STUDY_NV * i], *p = &R->front_pred[STUDY_NH * i];
+      fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d\n", x[0], x[1], x[2], p[0], p[1], p[2],
+              i == R->chosen);
+    }
+    if (close_csv(f, path)) return -1;
+  }
+  if (R->before.status == RSFD_OK && record_csvs(dir, "before", &R->before_rec)) return -1;
+  if (R->after.status == RSFD_OK && record_csvs(dir, "after", &R->after_rec)) return -1;
+  return 0;
+}
+
+int study_report_csv(const char *dir, const study_result *r) {
+  for (size_t i = 0; i < r->n_states; ++i) {
+    const study_state_result *R = &r->st[i];
+    char sub[4200];
+    if (study_report_path(sub, sizeof sub, dir, rsfd_fault_state_name(R->state))) return -1;
+    if (mkdir(sub, 0777) != 0 && errno != EEXIST) {
+      fprintf(stderr, "rotorsfd study: cannot create %s: %s\n", sub, strerror(errno));
+      return -1;
+    }
+    if (state_csvs(sub, R)) return -1;
+  }
+  return 0;
+}

@@ -1,0 +1,244 @@
+/* report.json (every number of the study, the same bytes for the same seed
+ * and settings whatever the thread count) and timings.json (what varies from
+ * run to run: wall times, threads, the command line, the machine). */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include "study_paper.h"
+#include "study_report.h"
+
+static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
+
+/* A number; NaN and infinities (which JSON lacks) become null. */
+static json_t *num(double v) { return isfinite(v) ? json_real(v) : json_null(); }
+
+static json_t *nums(const double *v, size_t n) {
+  json_t *a = json_array();
+  for (size_t i = 0; i < n; ++i) json_array_append_new(a, num(v[i]));
+  return a;
+}
+
+static json_t *design_obj(const double x[STUDY_NV]) {
+  return json_pack("{s:o, s:o, s:o}", "cs_m", num(x[0]), "ka_n_per_m", num(x[1]), "mu_pa_s",
+                   num(x[2]));
+}
+
+static json_t *harmonics(const double a[STUDY_NH]) {
+  return json_pack("{s:o, s:o, s:o}", H[0], num(a[0]), H[1], num(a[1]), H[2], num(a[2]));
+}
+
+static const char *status_word(int status) {
+  return status == RSFD_OK ? "ok" : status == RSFD_ECANCELLED ? "not-run" : "failed";
+}
+
+static json_t *designs(size_t n, const study_design *d, const char *pred) {
+  json_t *a = json_array();
+  for (size_t i = 0; i < n; ++i) {
+    json_t *o = json_object();
+    json_object_set_new(o, "design", nums(d[i].x, STUDY_NV));
+    json_object_set_new(o, "status", json_string(status_word(d[i].status)));
+    if (d[i].status == RSFD_OK) {
+      json_object_set_new(o, "simulated_m", nums(d[i].amp, STUDY_NH));
+      json_object_set_new(o, pred, nums(d[i].pred, STUDY_NH));
+    } else {
+      json_object_set_new(o, "reason", json_string(d[i].why));
+    }
+    json_array_append_new(a, o);
+  }
+  return a;
+}
+
+static json_t *verification(const study_design *d, const study_record *rec) {
+  json_t *o = json_pack("{s:o, s:s}", "design", design_obj(d->x), "status", status_word(d->status));
+  if (d->status == RSFD_OK) {
+    json_object_set_new(o, "simulated_m", harmonics(d->amp));
+    json_object_set_new(o, "surrogate_m", harmonics(d->pred));
+    json_object_set_new(o, "simulation",
+                        json_pack("{s:I, s:I, s:I}", "steps_per_rev", (json_int_t)rec->steps_per_rev,
+                                  "transient_revs", (json_int_t)rec->transient_revs,
+                                  "record_revs", (json_int_t)rec->record_revs));
+    json_object_set_new(o, "max_eccentricity_ratio", json_pack("{s:o, s:o}", "sfd1",
+                                                              num(rec->max_eps[0]), "sfd2",
+                                                              num(rec->max_eps[1])));
+  } else {
+    json_object_set_new(o, "reason", json_string(d->why));
+  }
+  return o;
+}
+
+static json_t *paper(int st) {
+  const study_paper_state *p = study_paper(st);
+  if (!p) return json_null();
+  return json_pack("{s:o, s:o, s:o, s:o, s:o, s:o}", "before", harmonics(p->before), "after",
+                   harmonics(p->after), "change_percent", harmonics(p->change), "optimum",
+                   design_obj(p->optimum), "surrogate_mean_error_percent",
+                   harmonics(p->err_mean), "surrogate_max_error_percent", harmonics(p->err_max));
+}
+
+static json_t *state_obj(const study_settings *s, const study_state_result *R) {
+  json_t *o = json_object();
+  json_object_set_new(o, "state", json_string(rsfd_fault_state_name(R->state)));
+  json_object_set_new(o, "complete", json_boolean(R->complete));
+  json_object_set_new(o, "start", design_obj(R->start));
+  json_object_set_new(o, "designs", json_pack("{s:I, s:I, s:I, s:o, s:o}", "count",
+                                              (json_int_t)R->n_designs, "failed",
+                                              (json_int_t)R->n_failed, "not_run",
+                                              (json_int_t)R->n_cancelled, "min_distance_unit",
+                                              num(R->lhs_min_distance), "list",
+                                              designs(R->n_designs, R->designs, "loo_m")));
+  json_t *sur = json_array();
+  for (int k = 0; R->complete && k < STUDY_NH; ++k) {
+    const study_surrogate *u = &R->sur[k];
+    json_array_append_new(
+        sur, json_pack("{s:s, s:s, s:s, s:s, s:o, s:I, s:o, s:o}", "output", H[k], "kernel",
+                       study_kernel_name(u->kernel), "output_transform",
+                       u->output_log ? "log" : "linear", "input_map",
+                       u->input_log ? "log" : "linear", "epsilon", num(u->epsilon), "candidates",
+                       (json_int_t)u->candidates, "loo_mean_error", num(u->loo_mean),
+                       "loo_max_error", num(u->loo_max)));
+  }
+  json_object_set_new(o, "surrogates", sur);
+  json_object_set_new(
+      o, "validation",
+      json_pack("{s:I, s:I, s:o, s:o, s:o, s:o}", "count", (json_int_t)R->n_validation, "failed",
+                (json_int_t)R->n_validation_failed, "min_distance_unit",
+                num(R->validation_min_distance), "mean_error", harmonics(R->val_mean),
+                "max_error", harmonics(R->val_max), "list",
+                designs(R->n_validation, R->validation, "surrogate_m")));
+  if (!R->complete) return o;
+  json_t *opt = json_pack("{s:s, s:s, s:I, s:I, s:o, s:o}", "method", R->optimiser,
+                          "termination", R->termination, "iterations", (json_int_t)R->iterations,
+                          "surrogate_evaluations", (json_int_t)R->evaluations, "optimum",
+                          design_obj(R->optimum), "surrogate_m", harmonics(R->optimum_pred));
+  if (R->n_front) {
+    json_t *f = json_array();
+    for (size_t i = 0; i < R->n_front; ++i)
+      json_array_append_new(f, json_pack("{s:o, s:o}", "design",
+                                         nums(&R->front_x[STUDY_NV * i], STUDY_NV), "surrogate_m",
+                                         nums(&R->front_pred[STUDY_NH * i], STUDY_NH)));
+    json_object_set_new(opt, "front", f);
+    json_object_set_new(opt, "chosen", json_integer((json_int_t)R->chosen));
+    json_object_set_new(opt, "choice", json_string(study_choice_name(s->choice)));
+  }
+  json_object_set_new(o, "optimisation", opt);
+  json_t *ver = json_pack("{s:o, s:o}", "before", verification(&R->before, &R->before_rec),
+                          "after", verification(&R->after, &R->after_rec));
+  if (R->before.status == RSFD_OK && R->after.status == RSFD_OK) {
+    double ch[STUDY_NH];
+    for (int k = 0; k < STUDY_NH; ++k)
+      ch[k] = 100 * (R->after.amp[k] - R->before.amp[k]) / R->before.amp[k];
+    json_object_set_new(ver, "change_percent", harmonics(ch));
+  }
+  json_object_set_new(o, "verification", ver);
+  static const char *const VAR[STUDY_NV] = {"cs_m", "ka_n_per_m", "mu_pa_s"};
+  json_t *sens = json_object();
+  for (int j = 0; j < STUDY_NV; ++j) {
+    json_t *rows = json_array();
+    for (size_t i = 0; i < R->n_sens; ++i) json_array_append_new(rows, nums(&R->sens[j][4 * i], 4));
+    json_object_set_new(sens, VAR[j], rows);
+  }
+  json_object_set_new(o, "sensitivity_value_1x_2x_3x", sens);
+  json_object_set_new(o, "paper", paper(R->state));
+  return o;
+}
+
+static json_t *settings_obj(const study_settings *s) {
+  json_t *st = json_array();
+  for (size_t i = 0; i < s->n_states; ++i)
+    json_array_append_new(st, json_string(rsfd_fault_state_name(s->states[i])));
+  json_t *lhs_log = json_array();
+  for (int j = 0; j < STUDY_NV; ++j) json_array_append_new(lhs_log, json_boolean(s->lhs_log[j]));
+  const char *tri[3] = {"auto", "linear", "log"};
+  /* no thread count: the results do not depend on it (timings.json has it);
+   * simulation settings -1: the simulation's default (each verification
+   * gives the values run) */
+  return json_pack(
+      "{s:s, s:o, s:b, s:o, s:I, s:I, s:I, s:o, s:o, s:o, s:s, s:s, s:s, s:I, s:I, s:o, s:o, "
+      "s:o, s:s, s:o, s:I, s:I, s:I, s:I}",
+      "model", s->model_label, "states", st, "chain", s->chain, "start", design_obj(s->start),
+      "samples", (json_int_t)s->samples, "validation", (json_int_t)s->validation, "seed",
+      (json_int_t)s->seed, "low", design_obj(s->lo), "high", design_obj(s->hi), "log_layout",
+      lhs_log, "kernel", s->kernel == STUDY_AUTO ? "auto" : study_kernel_name(s->kernel),
+      "output_transform", tri[s->output_transform + 1], "input_map", tri[s->input_map + 1],
+      "population", (json_int_t)s->population, "generations", (json_int_t)s->generations,
+      "crossover_prob", num(s->crossover_prob), "eta_c", num(s->eta_c), "eta_m", num(s->eta_m),
+      "choice", study_choice_name(s->choice), "weights", nums(s->weights, STUDY_NH),
+      "sensitivity_points", (json_int_t)s->sensitivity_points, "steps_per_rev",
+      (json_int_t)s->steps_per_rev, "transient_revs", (json_int_t)s->transient_revs,
+      "record_revs", (json_int_t)s->record_revs);
+}
+
+static int dump(json_t *root, const char *dir, const char *name) {
+  char path[4300];
+  if (!root) {
+    fprintf(stderr, "rotorsfd study: could not build %s (out of memory?)\n", name);
+    return -1;
+  }
+  if (study_report_path(path, sizeof path, dir, name)) return -1;
+  const int rc = json_dump_file(root, path, JSON_INDENT(1) | JSON_REAL_PRECISION(12) | JSON_PRESERVE_ORDER);
+  json_decref(root);
+  if (rc != 0) fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));
+  return rc ? -1 : 0;
+}
+
+int study_report_json(const char *dir, const study_result *r, const study_report_info *info) {
+  (void)info;
+  json_t *states = json_array();
+  for (size_t i = 0; i < r->n_states; ++i)
+    json_array_append_new(states, state_obj(&r->settings, &r->st[i]));
+  json_t *root = json_pack("{s:s, s:s, s:s, s:o, s:b, s:o, s:o}", "report", "rotorsfd study",
+                           "rotorsfd_version", rsfd_version_string(), "sfdopt_version",
+                           sfdopt_version_string(), "settings", settings_obj(&r->settings),
+                           "stopped", r->stopped, "error",
+                           r->msg[0] ? json_string(r->msg) : json_null(), "states", states);
+  return dump(root, dir, "report.json");
+}
+
+void study_report_machine(char *buf, size_t n) {
+  char cpu[256] = "unknown CPU", line[512];
+  FILE *f = fopen("/proc/cpuinfo", "r");
+  while (f && fgets(line, sizeof line, f))
+    if (strncmp(line, "model name", 10) == 0) {
+      const char *c = strchr(line, ':');
+      if (c) snprintf(cpu, sizeof cpu, "%s", c + 2 + (c[1] != ' ' ? -1 : 0));
+      cpu[strcspn(cpu, "\n")] = '\0';
+      break;
+    }
+  if (f) fclose(f);
+  struct utsname u;
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  if (uname(&u) == 0)
+    snprintf(buf, n, "%s, %ld cores, %s %s %s", cpu, cores, u.sysname, u.release, u.machine);
+  else
+    snprintf(buf, n, "%s, %ld cores", cpu, cores);
+}
+
+int study_report_timings(const char *dir, const study_result *r, const study_report_info *info) {
+  char machine[1024];
+  study_report_machine(machine, sizeof machine);
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  json_t *st = json_array();
+  double sim = 0, sur = 0, opt = 0;
+  for (size_t i = 0; i < r->n_states; ++i) {
+    const study_state_result *R = &r->st[i];
+    sim += R->t_simulation;
+    sur += R->t_surrogate;
+    opt += R->t_optimisation;
+    json_array_append_new(st, json_pack("{s:s, s:f, s:f, s:f}", "state",
+                                        rsfd_fault_state_name(R->state), "simulation_s",
+                                        R->t_simulation, "surrogate_s", R->t_surrogate,
+                                        "optimisation_s", R->t_optimisation));
+  }
+  json_t *root = json_pack("{s:s, s:s, s:i, s:I, s:f, s:f, s:f, s:f, s:f, s:o}", "command",
+                           info->command, "machine", machine, "threads", r->settings.threads,
+                           "cores", (json_int_t)cores, "study_s", r->t_total, "simulation_s", sim,
+                           "surrogate_s", sur, "optimisation_s", opt, "command_s",
+                           info->wall_seconds, "states", st);
+  return dump(root, dir, "timings.json");
+}

@@ -1,0 +1,293 @@
+/* report.md: the study's report, readable on its own (study_report.h). */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "study_paper.h"
+#include "study_report.h"
+
+static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
+
+/* A percentage cell, "–" for none. */
+static void pct(FILE *f, double v, int sign) {
+  if (!isfinite(v)) fputs(" – |", f);
+  else fprintf(f, sign ? " %+.1f%% |" : " %.2f%% |", v);
+}
+
+static void design_cells(FILE *f, const double x[STUDY_NV]) {
+  fprintf(f, " %.3g | %.4g | %.3g |", x[0], x[1], x[2]);
+}
+
+/* Harmonic k's cells: ours before -> after, our change, the paper's. */
+static void change_cells(FILE *f, const study_state_result *R, const study_paper_state *p,
+                         int k) {
+  fprintf(f, " %.4g → %.4g |", R->before.amp[k], R->after.amp[k]);
+  pct(f, 100 * (R->after.amp[k] - R->before.amp[k]) / R->before.amp[k], 1);
+  if (p && isfinite(p->before[k]))
+    fprintf(f, " %.4g → %.4g |", p->before[k], p->after[k]);
+  else
+    fputs(" – (not optimised) |", f);
+  pct(f, p ? p->change[k] : NAN, 1);
+}
+
+static void settings_md(FILE *f, const study_result *r, const study_report_info *info) {
+  const study_settings *s = &r->settings;
+  static const char *const TRI[3] = {"auto (leave-one-out)", "linear", "log"};
+  fprintf(f, "## Settings\n\n| setting | value |\n|---|---|\n");
+  fprintf(f, "| model | %s |\n| states | ", s->model_label);
+  for (size_t i = 0; i < s->n_states; ++i)
+    fprintf(f, "%s%s", i ? ", " : "", rsfd_fault_state_name(s->states[i]));
+  fprintf(f, "%s |\n", s->chain ? " (chained: each starts from the previous optimum)" : "");
+  fprintf(f, "| start design | CS %g m, Ka %g N/m, μs %g Pa·s |\n", s->start[0], s->start[1],
+          s->start[2]);
+  fprintf(f, "| designs | %zu training + %zu validation per state, maximin Latin hypercubes "
+             "(seeds %llu and %llu) |\n",
+          s->samples, s->validation, (unsigned long long)s->seed,
+          (unsigned long long)s->seed + 1000);
+  fprintf(f, "| ranges | CS %g–%g m, Ka %g–%g N/m, μs %g–%g Pa·s |\n", s->lo[0], s->hi[0],
+          s->lo[1], s->hi[1], s->lo[2], s->hi[2]);
+  fprintf(f, "| layout | CS %s, Ka %s, μs %s |\n", s->lhs_log[0] ? "log" : "linear",
+          s->lhs_log[1] ? "log" : "linear", s->lhs_log[2] ? "log" : "linear");
+  fprintf(f, "| surrogate | kernel %s, output %s, inputs %s |\n",
+          s->kernel == STUDY_AUTO ? "auto (leave-one-out)" : study_kernel_name(s->kernel),
+          TRI[s->output_transform + 1], TRI[s->input_map + 1]);
+  fprintf(f, "| NSGA-II | population %zu, %zu generations, pc %g, ηc %g, ηm %g |\n", s->population,
+          s->generations, s->crossover_prob, s->eta_c, s->eta_m);
+  fprintf(f, "| choice from the front | %s, weights %g, %g, %g |\n", study_choice_name(s->choice),
+          s->weights[0], s->weights[1], s->weights[2]);
+  /* as run: -1 in the settings stands for the simulation's defaults */
+  const study_record *rec = NULL;
+  for (size_t i = 0; i < r->n_states && !rec; ++i)
+    if (r->st[i].after_rec.n) rec = &r->st[i].after_rec;
+  if (rec)
+    fprintf(f, "| simulation | RK4, %ld steps/rev, %ld + %ld revolutions |\n", rec->steps_per_rev,
+            rec->transient_revs, rec->record_revs);
+  char machine[1024];
+  study_report_machine(machine, sizeof machine);
+  fprintf(f, "| command | `%s` |\n| machine | %s |\n| wall time | %.1f s on %d threads "
+             "(timings.json) |\n\n",
+          info->command, machine, info->wall_seconds, s->threads);
+}
+
+/* How far each harmonic moves across the designs that were simulated. */
+static void span_md(FILE *f, const study_state_result *R) {
+  fputs("Across them", f);
+  for (int k = 0; k < STUDY_NH; ++k) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < R->n_designs; ++i)
+      if (R->designs[i].status == RSFD_OK) {
+        lo = fmin(lo, R->designs[i].amp[k]);
+        hi = fmax(hi, R->designs[i].amp[k]);
+      }
+    if (!(lo <= hi)) {
+      fputs(" nothing was simulated.\n", f);
+      return;
+    }
+    fprintf(f, "%s %s spans %.3g to %.3g m (a factor %.3g)", k ? (k == 2 ? " and" : ",") : "",
+            H[k], lo, hi, hi / lo);
+  }
+  fputs(".\n", f);
+}
+
+static void state_md(FILE *f, const study_result *r, const study_state_result *R) {
+  const char *name = rsfd_fault_state_name(R->state);
+  const study_paper_state *p = study_paper(R->state);
+  fprintf(f, "## %s\n\n", name);
+  fprintf(f, "%zu designs simulated, %zu failed, %zu not run (the Latin hypercube's minimum "
+             "distance in the unit cube: %.3f).\n",
+          R->n_designs - R->n_failed - R->n_cancelled, R->n_failed, R->n_cancelled,
+          R->lhs_min_distance);
+  for (size_t i = 0; i < R->n_designs; ++i)
+    if (R->designs[i].status != RSFD_OK && R->designs[i].status != RSFD_ECANCELLED)
+      fprintf(f, "- design %zu (%g m, %g N/m, %g Pa·s) failed: %s\n", i, R->designs[i].x[0],
+              R->designs[i].x[1], R->designs[i].x[2], R->designs[i].why);
+  span_md(f, R);
+  fputc('\n', f);
+  if (!R->complete) {
+    fprintf(f, "This state was not finished%s.\n\n", r->stopped ? " (the study was stopped)" : "");
+    return;
+  }
+  fprintf(f, "**Surrogates** (each chosen by leave-one-out error among %zu candidates) and their "
+             "errors on %zu validation designs (%zu failed):\n\n",
+          R->sur[0].candidates, R->n_validation, R->n_validation_failed);
+  fprintf(f, "| output | kernel | fitted | inputs | LOO mean | validation mean | validation max | "
+             "paper mean | paper max |\n|---|---|---|---|---|---|---|---|---|\n");
+  for (int k = 0; k < STUDY_NH; ++k) {
+    const study_surrogate *u = &R->sur[k];
+    fprintf(f, "| %s | %s | %s | %s |", H[k], study_kernel_name(u->kernel),
+            u->output_log ? "ln A" : "A", u->input_log ? "ln x" : "x");
+    pct(f, 100 * u->loo_mean, 0);
+    pct(f, 100 * R->val_mean[k], 0);
+    pct(f, 100 * R->val_max[k], 0);
+    pct(f, p ? p->err_mean[k] : NAN, 0);
+    pct(f, p ? p->err_max[k] : NAN, 0);
+    fputc('\n', f);
+  }
+  fprintf(f, "\n**Optimisation**: %s on the surrogate (%s; %zu surrogate evaluations)",
+          R->optimiser, R->termination, R->evaluations);
+  if (R->n_front)
+    fprintf(f, "; %zu designs on the first front, design %zu chosen (%s)", R->n_front, R->chosen,
+            study_choice_name(r->settings.choice));
+  fprintf(f, ".\n\n| design | CS (m) | Ka (N/m) | μs (Pa·s) |\n|---|---|---|---|\n| start |");
+  design_cells(f, R->start);
+  fprintf(f, "\n| optimum (ours) |");
+  design_cells(f, R->optimum);
+  if (p) {
+    fprintf(f, "\n| optimum (paper) |");
+    design_cells(f, p->optimum);
+  }
+  fprintf(f, "\n\n**Verification** by simulation (disk 1, single-sided peak amplitudes):\n\n");
+  if (R->before.status != RSFD_OK || R->after.status != RSFD_OK) {
+    fprintf(f, "The verification failed: %s\n\n",
+            R->before.status != RSFD_OK ? R->before.why : R->after.why);
+    return;
+  }
+  fprintf(f, "| harmonic | before → after (m) | change | paper: before → after | paper: change "
+             "| surrogate at the optimum (m) |\n|---|---|---|---|---|---|\n");
+  for (int k = 0; k < STUDY_NH; ++k) {
+    fprintf(f, "| %s |", H[k]);
+    change_cells(f, R, p, k);
+    fprintf(f, " %.4g |\n", R->optimum_pred[k]);
+  }
+  fprintf(f, "\nLargest damper eccentricity ratio: before %.3f / %.3f, after %.3f / %.3f "
+             "(sfd1 / sfd2).\n\n",
+          R->before_rec.max_eps[0], R->before_rec.max_eps[1], R->after_rec.max_eps[0],
+          R->after_rec.max_eps[1]);
+  if (r->settings.n_states && R->before_rec.n) {
+    fprintf(f, "![spectra](%s/spectra.png)\n![phase](%s/phase.png)\n", name, name);
+    fprintf(f, "![surrogate](%s/surrogate.png)\n![sensitivity](%s/sensitivity.png)\n", name, name);
+    if (R->n_front) fprintf(f, "![pareto](%s/pareto.png)\n", name);
+    fputc('\n', f);
+  }
+}
+
+static int verified(const study_state_result *R) {
+  return R->complete && R->before.status == RSFD_OK && R->after.status == RSFD_OK;
+}
+
+/* STUDY.md's three tables, ours beside the paper's: the changes, the optimum
+ * designs, the surrogate errors. */
+static void summary_md(FILE *f, const study_result *r) {
+  fprintf(f, "## Summary beside the paper\n\n"
+             "The paper's amplitudes carry no unit: compare the changes.\n\n"
+             "| state | quantity | ours: before → after (m) | ours: change | paper: before → after "
+             "| paper: change |\n|---|---|---|---|---|---|\n");
+  for (size_t i = 0; i < r->n_states; ++i) {
+    const study_state_result *R = &r->st[i];
+    const study_paper_state *p = study_paper(R->state);
+    if (!verified(R)) continue;
+    for (int k = 0; k < STUDY_NH; ++k) {
+      fprintf(f, "| %s | %s |", rsfd_fault_state_name(R->state), H[k]);
+      change_cells(f, R, p, k);
+      fputc('\n', f);
+    }
+  }
+  fprintf(f, "\n| state | optimum CS (m) ours / paper | Ka (N/m) ours / paper | μs (Pa·s) ours / paper "
+             "|\n|---|---|---|---|\n| before optimisation | %.3g / %.3g | %.4g / %.4g | %.3g / %.3g |\n",
+          r->settings.start[0], study_paper_initial[0], r->settings.start[1],
+          study_paper_initial[1], r->settings.start[2], study_paper_initial[2]);
+  for (size_t i = 0; i < r->n_states; ++i) {
+    const study_state_result *R = &r->st[i];
+    const study_paper_state *p = study_paper(R->state);
+    if (!R->complete || !p) continue;
+    fprintf(f, "| %s |", rsfd_fault_state_name(R->state));
+    for (int j = 0; j < STUDY_NV; ++j)
+      fprintf(f, j == 1 ? " %.4g / %.4g |" : " %.3g / %.3g |", R->optimum[j], p->optimum[j]);
+    fputc('\n', f);
+  }
+  fprintf(f, "\n| state | output | surrogate mean error ours / paper | max error ours / paper "
+             "|\n|---|---|---|---|\n");
+  for (size_t i = 0; i < r->n_states; ++i) {
+    const study_state_result *R = &r->st[i];
+    const study_paper_state *p = study_paper(R->state);
+    if (!R->complete) continue;
+    for (int k = 0; k < STUDY_NH; ++k) {
+      fprintf(f, "| %s | %s | %.2f%% / ", rsfd_fault_state_name(R->state), H[k],
+              100 * R->val_mean[k]);
+      if (p && isfinite(p->err_mean[k])) fprintf(f, "%.2f%%", p->err_mean[k]);
+      else fputs("–", f);
+      fprintf(f, " | %.2f%% / ", 100 * R->val_max[k]);
+      if (p && isfinite(p->err_max[k])) fprintf(f, "%.2f%%", p->err_max[k]);
+      else fputs("–", f);
+      fputs(" |\n", f);
+    }
+  }
+  fputc('\n', f);
+}
+
+/* Which variables of our optimum lie within 10% of their range of the paper's. */
+static void agreement(FILE *f, const study_result *r) {
+  static const char *const V[STUDY_NV] = {"CS", "Ka", "μs"};
+  for (size_t i = 0; i < r->n_states; ++i) {
+    const study_state_result *R = &r->st[i];
+    const study_paper_state *p = study_paper(R->state);
+    if (!R->complete || !p) continue;
+    char yes[64] = "", no[64] = "";
+    for (int j = 0; j < STUDY_NV; ++j) {
+      const int agree =
+          fabs(R->optimum[j] - p->optimum[j]) <= 0.1 * (r->settings.hi[j] - r->settings.lo[j]);
+      char *list = agree ? yes : no;
+      if (list[0]) strncat(list, ", ", 63 - strlen(list));
+      strncat(list, V[j], 63 - strlen(list));
+    }
+    fprintf(f, "- %s: %s%s%s%s%s.\n", rsfd_fault_state_name(R->state), yes[0] ? yes : "",
+            yes[0] ? " as the paper's (within 10% of the range)" : "",
+            yes[0] && no[0] ? "; " : "", no[0] ? no : "", no[0] ? " not" : "");
+  }
+}
+
+int study_report_markdown(const char *dir, const study_result *r, const study_report_info *info) {
+  char path[4300];
+  if (study_report_path(path, sizeof path, dir, "report.md")) return -1;
+  FILE *f = fopen(path, "w");
+  if (!f) {
+    fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));
+    return -1;
+  }
+  fprintf(f, "# The paper's optimisation study, reproduced by rotorsfd %s\n\n",
+          rsfd_version_string());
+  fprintf(f,
+          "The damper design (oil film gap CS, squirrel cage stiffness Ka, oil viscosity μs) of "
+          "the rotor–ball bearing–squeeze film damper system of Appl. Sci. 2019, 9, 3628, "
+          "optimised against its 1X, 2X and 3X vibration amplitudes in three fault states "
+          "(docs/study.md). For each state: an optimal (maximin) Latin hypercube of designs; one "
+          "RK4 simulation per design (disk 1, y, 200 + 200 revolutions, 256 steps per "
+          "revolution); an RBF surrogate of each amplitude, its kernel, output transform (ln A "
+          "or A) and input map (ln x or x) chosen by leave-one-out error; validation on a "
+          "second hypercube; SQP on the surrogate's 1X (normal state, from the start design and "
+          "from the best training design) or NSGA-II on (1X, 2X, 3X) with one design taken from "
+          "the front; the start design and the optimum simulated again. The states are chained "
+          "as in the paper.%s\n\n",
+          r->stopped ? " **This study was stopped before the end: the report keeps what was "
+                       "done.**"
+                     : "");
+  if (r->msg[0]) fprintf(f, "**The study ended with an error:** %s\n\n", r->msg);
+  settings_md(f, r, info);
+  summary_md(f, r);
+  fprintf(f, "### Why the numbers differ from the paper's\n\n"
+             "The paper's amplitudes carry no unit and its model leaves gaps (bearing and shaft "
+             "data, the fault forces' parameters, the measured station) that "
+             "../shared/spec/MODEL.md fills with stated assumptions; our model is that reading, "
+             "not tuned to the paper's numbers. So the changes (%%) are compared, and they can "
+             "differ because the two models respond to the damper design differently: each "
+             "state's section below gives how far 1X, 2X and 3X move across its designs. A "
+             "harmonic that is tiny at the start design (2X and 3X are orders of magnitude below "
+             "1X) can change by a large percentage while changing little in metres: read the "
+             "absolute amplitudes beside the percentages. The paper does not say how it picked "
+             "its design from the Pareto front; we take the design nearest the ideal point "
+             "(option --choice), which trades one harmonic against another. Where the optima "
+             "agree:\n\n");
+  agreement(f, r);
+  fputc('\n', f);
+  for (size_t i = 0; i < r->n_states; ++i) state_md(f, r, &r->st[i]);
+  fprintf(f, "## Files\n\n`report.json` holds every number (the same bytes for the same seed and "
+             "settings, on any number of threads); `timings.json` the wall times and the machine; "
+             "each state's directory the designs, validation, front, sensitivity curves, "
+             "spectra and time series as CSV, and the figures with their gnuplot scripts.\n");
+  int bad = ferror(f);
+  if (fclose(f) != 0) bad = 1;
+  if (bad) fprintf(stderr, "rotorsfd study: error writing %s\n", path);
+  return bad ? -1 : 0;
+}

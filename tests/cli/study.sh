@@ -1,0 +1,166 @@
+#!/bin/sh
+# Tests of `rotorsfd study` (docs/study.md) on small studies.
+#   sh tests/cli/study.sh BUILD/examples/rotorsfd [SOURCE_DIR]
+# (word splitting of $SMALL is intended)
+# shellcheck disable=SC2086
+set -u
+BIN=${1:?usage: study.sh PATH_TO_rotorsfd [SOURCE_DIR]}
+SRC=${2:-$(cd "$(dirname "$0")/../.." && pwd)}
+if [ -x /usr/bin/python3 ]; then PY=/usr/bin/python3; else PY=python3; fi
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/rotorsfd-study.XXXXXX") || exit 1
+trap 'rm -rf "$TMP"' EXIT HUP INT TERM
+FAILS=0
+PASSES=0
+pass() { PASSES=$((PASSES + 1)); }
+fail() { echo "FAIL: $*" >&2; FAILS=$((FAILS + 1)); }
+run() {
+  "$BIN" study "$@" >"$TMP/out" 2>"$TMP/err"
+  RC=$?
+}
+# 8 designs, 2 validation designs, a short NSGA-II and short simulations
+SMALL="--samples 8 --validation 2 --population 8 --generations 5 --transient-revs 20 --record-revs 20 --sensitivity-points 5 --seed 3"
+
+run --help
+if [ $RC -eq 0 ] && grep -q '^Usage: rotorsfd study' "$TMP/out" && grep -q -- '--choice' "$TMP/out"
+then pass; else fail "study --help (status $RC)"; fi
+
+# ---- bad input: status 2, the option named, nothing written -----------------
+bad() { # bad WORD ARGS...: status 2 and WORD in the message
+  word=$1; shift
+  run "$@" --out "$TMP/never"
+  if [ $RC -eq 2 ] && grep -q -- "$word" "$TMP/err" && [ ! -e "$TMP/never" ]; then pass
+  else fail "study $* gave status $RC, stderr: $(cat "$TMP/err")"; fi
+}
+bad --samples --samples 3
+bad --population --population 7
+bad --states --states normal,normal
+bad --states --states normal,bent
+bad --kernel --kernel spline
+bad --cs-range --cs-range 2e-4,4e-5
+bad --weights --weights 0,0,0
+bad --log --log cs,viscosity
+bad --bogus --bogus
+bad --model --model "$TMP/no-such-model.json"
+printf '{"stations": [' > "$TMP/broken.json"
+bad broken.json --model "$TMP/broken.json"
+
+# a model file without the names the study changes: refused, the name given
+"$PY" - "$SRC/examples/models/reference.json" "$TMP/norub.json" <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["elements"] = [e for e in d["elements"] if e.get("name") != "rub"]
+json.dump(d, open(sys.argv[2], "w"))
+EOF
+bad '"rub"' --model "$TMP/norub.json"
+
+# ---- a small study on 1 and on 3 threads: the same report.json, byte for byte
+run $SMALL --threads 1 --out "$TMP/one"
+if [ $RC -eq 0 ]; then pass; else fail "small study, 1 thread: status $RC: $(cat "$TMP/err")"; fi
+run $SMALL --threads 3 --no-plots --quiet --out "$TMP/three"
+if [ $RC -eq 0 ] && [ ! -s "$TMP/out" ]; then pass; else fail "small study, 3 threads, --quiet: status $RC"; fi
+if cmp -s "$TMP/one/report.json" "$TMP/three/report.json"; then pass
+else fail "report.json differs between 1 and 3 threads"; fi
+run $SMALL --seed 4 --threads 2 --no-plots --quiet --out "$TMP/seed4"
+if [ $RC -eq 0 ] && ! cmp -s "$TMP/one/report.json" "$TMP/seed4/report.json"; then pass
+else fail "another seed should give another report (status $RC)"; fi
+
+# the report: every state complete, every number where it belongs
+if "$PY" - "$TMP/one" <<'EOF'
+import json, math, os, sys
+d = sys.argv[1]
+r = json.load(open(os.path.join(d, "report.json")))
+t = json.load(open(os.path.join(d, "timings.json")))
+assert t["threads"] == 1 and t["study_s"] > 0 and "threads" not in r["settings"]
+assert [s["state"] for s in r["states"]] == ["normal", "misalignment", "misalignment-rubbing"]
+assert r["stopped"] is False and r["error"] is None
+prev = r["settings"]["start"]
+for s in r["states"]:
+    assert s["complete"], s["state"]
+    assert s["designs"]["count"] == 8 and len(s["designs"]["list"]) == 8
+    assert s["validation"]["count"] == 2
+    assert s["start"] == prev, "states are chained"
+    prev = s["optimisation"]["optimum"]
+    for k in ("1X", "2X", "3X"):
+        for e in (s["validation"]["mean_error"][k], s["validation"]["max_error"][k]):
+            assert e is not None and math.isfinite(e) and e >= 0
+        for w in ("before", "after"):
+            a = s["verification"][w]["simulated_m"][k]
+            assert 0 < a < 1e-3
+    assert len(s["surrogates"]) == 3
+    lo, hi = r["settings"]["low"], r["settings"]["high"]
+    for key in ("cs_m", "ka_n_per_m", "mu_pa_s"):
+        assert lo[key] <= s["optimisation"]["optimum"][key] <= hi[key]
+    if s["state"] == "normal":
+        assert s["optimisation"]["method"] == "SQP"
+    else:
+        o = s["optimisation"]
+        f = o["front"]
+        assert o["method"] == "NSGA-II" and 0 <= o["chosen"] < len(f)
+        assert [o["optimum"][k] for k in ("cs_m", "ka_n_per_m", "mu_pa_s")] == f[o["chosen"]]["design"]
+    assert s["paper"]["change_percent"]["1X"] < 0
+    sd = os.path.join(d, s["state"])
+    figs = ["spectra", "phase", "surrogate", "sensitivity"] + (["pareto"] if s["state"] != "normal" else [])
+    for fig in figs:
+        assert os.path.getsize(os.path.join(sd, fig + ".png")) > 1000, fig
+    rows = open(os.path.join(sd, "designs.csv")).read().splitlines()
+    assert len(rows) == 9 and rows[0].startswith("index,cs_m,")
+md = open(os.path.join(d, "report.md")).read()
+assert "## Summary beside the paper" in md and "-43.4%" in md
+EOF
+then pass; else fail "the report's contents"; fi
+
+# ---- a model file: the reference model's own file gives the reference model's report
+run $SMALL --threads 2 --no-plots --quiet --model "$SRC/examples/models/reference.json" --out "$TMP/file"
+if [ $RC -eq 0 ] && "$PY" - "$TMP/one/report.json" "$TMP/file/report.json" <<'EOF'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert b["settings"]["model"].endswith("reference.json")
+for s, t in zip(a["states"], b["states"]):
+    for k in ("1X", "2X", "3X"):
+        x, y = s["verification"]["after"]["simulated_m"][k], t["verification"]["after"]["simulated_m"][k]
+        assert abs(x - y) <= 1e-9 * abs(x), (k, x, y)
+EOF
+then pass; else fail "a study of examples/models/reference.json: status $RC: $(cat "$TMP/err")"; fi
+
+# ---- the progress line, on a terminal (script(1) gives the command one) -------
+if command -v script >/dev/null 2>&1; then
+  script -qec "'$BIN' study $SMALL --states normal --no-plots --out '$TMP/tty'" "$TMP/typescript" >/dev/null 2>&1
+  if grep -q 'simulations/s' "$TMP/typescript" && grep -q 'left' "$TMP/typescript"; then pass
+  else fail "no progress line on a terminal"; fi
+  script -qec "'$BIN' study $SMALL --states normal --no-plots --quiet --out '$TMP/tty2'" "$TMP/typescript2" >/dev/null 2>&1
+  if ! grep -q 'simulations/s' "$TMP/typescript2"; then pass; else fail "--quiet printed progress"; fi
+fi
+if grep -q 'simulations/s' "$TMP/one/report.md" 2>/dev/null; then fail "progress in the report"; else pass; fi
+
+# ---- failing designs are counted, with their reasons, and left out ---------------
+run --samples 12 --validation 2 --population 8 --generations 5 --transient-revs 20 \
+  --record-revs 20 --sensitivity-points 5 --cs-range 3e-6,1e-4 --states misalignment-rubbing \
+  --no-plots --quiet --out "$TMP/touch"
+if [ $RC -eq 0 ] && "$PY" - "$TMP/touch/report.json" <<'EOF'
+import json, sys
+s = json.load(open(sys.argv[1]))["states"][0]
+failed = [d for d in s["designs"]["list"] if d["status"] == "failed"]
+assert s["complete"] and s["designs"]["failed"] == len(failed) >= 1
+assert all("touches its housing" in d["reason"] for d in failed)
+EOF
+then pass; else fail "a study with touching dampers: status $RC: $(cat "$TMP/err")"; fi
+
+# ---- Ctrl-C: a clean stop, the report keeps what was done, status 130 --------
+"$BIN" study --samples 400 --threads 1 --no-plots --quiet --out "$TMP/stop" >"$TMP/out" 2>"$TMP/err" &
+pid=$!
+sleep 2
+kill -INT $pid
+wait $pid
+RC=$?
+if [ $RC -eq 130 ] && grep -q stopped "$TMP/err" && "$PY" - "$TMP/stop/report.json" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+s = r["states"][0]
+assert r["stopped"] is True and not s["complete"]
+ok = [d for d in s["designs"]["list"] if d["status"] == "ok"]
+assert s["designs"]["not_run"] > 0 and s["designs"]["not_run"] + len(ok) + s["designs"]["failed"] == 400
+EOF
+then pass; else fail "Ctrl-C: status $RC, stderr: $(cat "$TMP/err")"; fi
+
+echo "study: $PASSES passed, $FAILS failed"
+[ "$FAILS" -eq 0 ]

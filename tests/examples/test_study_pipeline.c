@@ -1,0 +1,212 @@
+/* Tests of the study pipeline (examples/study.h): the threaded simulator as
+ * libsfdopt's batch callback, its independence of the thread count, the
+ * surrogate choice on a response of known form, the design-choice rules,
+ * and the settings' checks. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "study_internal.h"
+
+/* Short simulations: the tests are about the pipeline, not the physics. */
+static void short_settings(study_settings *s) {
+  study_settings_default(s);
+  s->transient_revs = 10;
+  s->record_revs = 10;
+}
+
+/* The batch simulator drives NSGA-II directly (a sfdopt_nsga2_batch_fn), and
+ * what NSGA-II holds for each individual is that design's own simulation. */
+static void batch_drives_nsga2(void **state) {
+  (void)state;
+  study_settings s;
+  short_settings(&s);
+  s.threads = 2;
+  study_sim_ctx c = {&s, RSFD_STATE_MISALIGNMENT, "designs", NULL};
+  sfdopt_nsga2 *g;
+  assert_int_equal(sfdopt_nsga2_create(&g, STUDY_NV, STUDY_NH, 0), SFDOPT_OK);
+  assert_int_equal(sfdopt_nsga2_set(g, SFDOPT_NSGA2_POPULATION, 4), SFDOPT_OK);
+  assert_int_equal(sfdopt_nsga2_set(g, SFDOPT_NSGA2_GENERATIONS, 1), SFDOPT_OK);
+  assert_int_equal(sfdopt_nsga2_set_bounds(g, s.lo, s.hi), SFDOPT_OK);
+  assert_int_equal(sfdopt_nsga2_set_batch_objective(g, study_simulate_batch, &c), SFDOPT_OK);
+  assert_int_equal(sfdopt_nsga2_run(g), SFDOPT_OK);
+  assert_int_equal(sfdopt_nsga2_evaluations(g), 8);
+  const double *X = sfdopt_nsga2_population_x(g), *F = sfdopt_nsga2_population_f(g);
+  for (size_t i = 0; i < 4; ++i) {
+    study_design d;
+    study_record rec;
+    memcpy(d.x, &X[STUDY_NV * i], sizeof d.x);
+    assert_int_equal(study_simulate_record(&s, RSFD_STATE_MISALIGNMENT, &d, &rec), RSFD_OK);
+    for (int k = 0; k < STUDY_NH; ++k) {
+      assert_true(d.amp[k] > 0);
+      assert_true(F[STUDY_NH * i + k] == d.amp[k]); /* the same run, bit for bit */
+    }
+    study_record_free(&rec);
+  }
+  sfdopt_nsga2_destroy(g);
+}
+
+/* 1 and 3 threads give the same bits, a failing design included (its
+ * amplitudes NaN, its status and reason kept). */
+static void batch_independent_of_threads(void **state) {
+  (void)state;
+  enum { N = 5 };
+  study_settings s;
+  short_settings(&s);
+  const double X[N * STUDY_NV] = {8e-5, 3e6, 0.02, 4e-5, 6e5, 0.05, 2e-4, 1e7, 0.005,
+                                  3e-6, 6e5, 0.005, /* the damper touches its housing */
+                                  1.2e-4, 5e6, 0.03};
+  double F[2][N * STUDY_NH];
+  study_design d[2][N];
+  for (int t = 0; t < 2; ++t) {
+    s.threads = t ? 3 : 1;
+    study_sim_ctx c = {&s, RSFD_STATE_MISALIGNMENT_RUBBING, "designs", d[t]};
+    assert_int_equal(study_simulate_batch(&c, N, X, F[t], NULL), SFDOPT_OK);
+  }
+  assert_memory_equal(F[0], F[1], sizeof F[0]);
+  for (int i = 0; i < N; ++i) {
+    assert_int_equal(d[0][i].status, d[1][i].status);
+    assert_string_equal(d[0][i].why, d[1][i].why);
+    assert_int_equal(d[0][i].status == RSFD_OK, i != 3);
+    for (int k = 0; k < STUDY_NH; ++k) assert_int_equal(isnan(F[0][STUDY_NH * i + k]), i == 3);
+  }
+  assert_non_null(strstr(d[0][3].why, "touches its housing"));
+}
+
+/* A power law A = a CS^p Ka^q mu^r is linear in ln A and ln x: the candidate
+ * fitted to ln A on ln x reproduces it (linear tail) and must win, with
+ * leave-one-out and predictions exact to rounding. */
+static void surrogate_finds_power_law(void **state) {
+  (void)state;
+  enum { N = 20 };
+  study_settings s;
+  study_settings_default(&s);
+  double x[N * STUDY_NV], amp[N * STUDY_NH];
+  for (int i = 0; i < N; ++i) {
+    const double u[STUDY_NV] = {fmod(0.37 * i + 0.1, 1.0), fmod(0.61 * i + 0.3, 1.0),
+                                fmod(0.83 * i + 0.7, 1.0)};
+    study_to_physical(&s, u, &x[STUDY_NV * i]);
+    const double *xi = &x[STUDY_NV * i];
+    amp[STUDY_NH * i + 0] = 1e-5 * pow(xi[0] / 1e-4, -0.7) * pow(xi[1] / 3e6, 0.3) * pow(xi[2] / 0.02, 1.5);
+    amp[STUDY_NH * i + 1] = 1.0 + xi[0] * 1e3; /* linear in x: any output map fits it */
+    amp[STUDY_NH * i + 2] = 1e-8 * pow(xi[2] / 0.02, -2.0);
+  }
+  char msg[256];
+  for (int k = 0; k < STUDY_NH; ++k) {
+    study_surrogate sur;
+    assert_int_equal(study_surrogate_fit(&s, N, x, amp, k, &sur, msg, sizeof msg), SFDOPT_OK);
+    assert_int_equal(sur.candidates, 24);
+    assert_true(sur.loo_max < 1e-9);
+    if (k != 1) {
+      assert_int_equal(sur.output_log, 1);
+      assert_int_equal(sur.input_log, 1);
+    }
+    const double xt[STUDY_NV] = {1.3e-4, 2e6, 0.011};
+    const double want[STUDY_NH] = {1e-5 * pow(1.3, -0.7) * pow(2.0 / 3.0, 0.3) * pow(0.55, 1.5),
+                                   1.13, 1e-8 * pow(0.55, -2.0)};
+    double a, g[STUDY_NV];
+    assert_int_equal(study_surrogate_predict(&s, &sur, xt, &a, g), SFDOPT_OK);
+    assert_true(fabs(a - want[k]) <= 1e-9 * want[k]);
+    if (k == 2) { /* dA/du_mu = -2 A / mu (hi - lo); the others vanish */
+      assert_true(fabs(g[0]) <= 1e-9 * a && fabs(g[1]) <= 1e-9 * a);
+      assert_true(fabs(g[2] - (-2 * a / xt[2]) * (s.hi[2] - s.lo[2])) <= 1e-7 * fabs(g[2]));
+    }
+    study_surrogate_free(&sur);
+  }
+}
+
+/* The design taken from the front follows the documented rule. */
+static void choice_rules(void **state) {
+  (void)state;
+  static const study_choice RULES[] = {STUDY_CHOICE_IDEAL, STUDY_CHOICE_MIN_1X,
+                                       STUDY_CHOICE_MIN_3X};
+  for (size_t t = 0; t < sizeof RULES / sizeof RULES[0]; ++t) {
+    study_settings s;
+    short_settings(&s);
+    s.samples = 10;
+    s.validation = 2;
+    s.population = 12;
+    s.generations = 10;
+    s.sensitivity_points = 3;
+    s.states[0] = RSFD_STATE_MISALIGNMENT;
+    s.n_states = 1;
+    s.choice = RULES[t];
+    if (RULES[t] == STUDY_CHOICE_IDEAL) s.weights[0] = 4;
+    study_result r;
+    assert_int_equal(study_run(&s, &r), 0);
+    const study_state_result *R = &r.st[0];
+    assert_true(R->complete && R->n_front > 0 && R->chosen < R->n_front);
+    double lo[STUDY_NH], hi[STUDY_NH];
+    for (int k = 0; k < STUDY_NH; ++k) {
+      lo[k] = INFINITY;
+      hi[k] = -INFINITY;
+      for (size_t i = 0; i < R->n_front; ++i) {
+        lo[k] = fmin(lo[k], R->front_pred[STUDY_NH * i + k]);
+        hi[k] = fmax(hi[k], R->front_pred[STUDY_NH * i + k]);
+      }
+    }
+    for (size_t i = 0; i < R->n_front; ++i) {
+      const double *f = &R->front_pred[STUDY_NH * i], *c = &R->front_pred[STUDY_NH * R->chosen];
+      if (RULES[t] == STUDY_CHOICE_IDEAL) {
+        double di = 0, dc = 0;
+        for (int k = 0; k < STUDY_NH; ++k) {
+          const double span = hi[k] > lo[k] ? hi[k] - lo[k] : 1;
+          di += s.weights[k] * pow((f[k] - lo[k]) / span, 2);
+          dc += s.weights[k] * pow((c[k] - lo[k]) / span, 2);
+        }
+        assert_true(dc <= di);
+      } else {
+        const int k = RULES[t] == STUDY_CHOICE_MIN_1X ? 0 : 2;
+        assert_true(c[k] <= f[k]);
+      }
+    }
+    assert_memory_equal(R->optimum, &R->front_x[STUDY_NV * R->chosen], sizeof R->optimum);
+    study_result_free(&r);
+  }
+}
+
+static void settings_checked(void **state) {
+  (void)state;
+  char msg[256];
+  study_settings s;
+  study_settings_default(&s);
+  assert_int_equal(study_settings_check(&s, msg, sizeof msg), 0);
+  s.population = 41;
+  assert_int_equal(study_settings_check(&s, msg, sizeof msg), -1);
+  assert_non_null(strstr(msg, "population"));
+  study_settings_default(&s);
+  s.weights[0] = s.weights[1] = s.weights[2] = 0;
+  assert_int_equal(study_settings_check(&s, msg, sizeof msg), -1);
+  assert_non_null(strstr(msg, "weights"));
+  study_settings_default(&s);
+  s.states[1] = s.states[0];
+  assert_int_equal(study_settings_check(&s, msg, sizeof msg), -1);
+  assert_non_null(strstr(msg, "twice"));
+  study_settings_default(&s);
+  s.lo[1] = s.hi[1];
+  assert_int_equal(study_settings_check(&s, msg, sizeof msg), -1);
+  assert_non_null(strstr(msg, "Ka"));
+  study_settings_default(&s);
+  s.samples = 7;
+  study_result r;
+  assert_int_equal(study_run(&s, &r), -1); /* study_run checks them too */
+  assert_non_null(strstr(r.msg, "samples"));
+  study_result_free(&r);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(batch_drives_nsga2),
+      cmocka_unit_test(batch_independent_of_threads),
+      cmocka_unit_test(surrogate_finds_power_law),
+      cmocka_unit_test(choice_rules),
+      cmocka_unit_test(settings_checked),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
