@@ -64,6 +64,8 @@ static void usage(FILE *f) {
         "  --eta-m X              mutation distribution index (default 20)\n"
         "  --choice RULE          design taken from the front: ideal (nearest the ideal\n"
         "                         point, objectives scaled to [0, 1] over the front) |\n"
+        "                         improve (the same among the designs predicted no\n"
+        "                         worse than the start in 1X, 2X and 3X) |\n"
         "                         min-1x | min-2x | min-3x (default ideal)\n"
         "  --weights W1,W2,W3     weights of 1X, 2X, 3X in the ideal distance (default 1,1,1)\n"
         "  --sensitivity-points N points of the one-parameter curves (default 41)\n"
@@ -181,7 +183,7 @@ static int parse_tristate(const char *opt, const char *val, int *out) {
 
 /* -1 to go on, else the exit status. */
 static int parse(int argc, char **argv, study_cli *c) {
-  static const char *const CHOICES[] = {"ideal", "min-1x", "min-2x", "min-3x"};
+  static const char *const CHOICES[] = {"ideal", "min-1x", "min-2x", "min-3x", "improve"};
   static const char *const KERNELS[] = {"auto", "thin-plate", "cubic", "linear", "multiquadric",
                                         "inverse-multiquadric", "gaussian"};
   study_settings *s = &c->s;
@@ -242,7 +244,7 @@ static int parse(int argc, char **argv, study_cli *c) {
         break;
       }
       case S_CHOICE:
-        rc = cli_parse_choice(CMD, opt, val, CHOICES, 4, &v);
+        rc = cli_parse_choice(CMD, opt, val, CHOICES, 5, &v);
         s->choice = (study_choice)v;
         break;
       case S_WEIGHTS:
@@ -385,8 +387,7 @@ int cli_study(int argc, char **argv) {
     rsfd_model_destroy(m);
     return CLI_EXIT_FAILURE;
   }
-  progress p = {isatty(STDERR_FILENO) && !c.quiet, 0,
-                s->n_states * (s->samples + s->validation + 2), study_now(), 0};
+  progress p = {isatty(STDERR_FILENO) && !c.quiet, 0, study_simulation_count(s), study_now(), 0};
   s->progress = on_progress;
   s->progress_data = &p;
   g_stop = 0;

@@ -37,7 +37,9 @@ typedef enum study_choice {
   STUDY_CHOICE_IDEAL = 0, /* nearest the ideal point (weighted Euclidean distance) */
   STUDY_CHOICE_MIN_1X = 1, /* least predicted 1X (then 2X, 3X) */
   STUDY_CHOICE_MIN_2X = 2,
-  STUDY_CHOICE_MIN_3X = 3
+  STUDY_CHOICE_MIN_3X = 3,
+  STUDY_CHOICE_IMPROVE = 4 /* as IDEAL among the designs predicted no worse than the
+                              start design in every harmonic (all, if there are none) */
 } study_choice;
 
 /* Surrogate settings: STUDY_AUTO lets leave-one-out choose. */
@@ -99,6 +101,14 @@ typedef struct study_surrogate {
   sfdopt_rbf *rbf;      /* owned */
 } study_surrogate;
 
+/* What another rule would have taken from the front, simulated. */
+typedef struct study_alternative {
+  study_choice choice;
+  size_t index;          /* in the front */
+  study_design d;        /* its design, simulated and predicted amplitudes */
+} study_alternative;
+enum { STUDY_N_CHOICES = 5 };
+
 /* A steady-state record of the response station. */
 typedef struct study_record {
   size_t n;
@@ -127,6 +137,8 @@ typedef struct study_state_result {
   size_t n_front;
   double *front_x, *front_pred; /* n_front x 3 each, physical and amplitudes; owned */
   size_t chosen;        /* index in the front, or 0 for SQP */
+  size_t n_alt;         /* NSGA-II: every rule's choice (the settings' first) */
+  study_alternative alt[STUDY_N_CHOICES];
   double start[STUDY_NV], optimum[STUDY_NV];
   double optimum_pred[STUDY_NH];
   /* verification */
@@ -136,7 +148,7 @@ typedef struct study_state_result {
   size_t n_sens;
   double *sens[STUDY_NV];
   /* wall seconds of the parts (not in report.json: see timings.json) */
-  double t_simulation, t_surrogate, t_optimisation;
+  double t_design, t_simulation, t_surrogate, t_optimisation;
 } study_state_result;
 
 typedef struct study_result {
@@ -147,6 +159,9 @@ typedef struct study_result {
   double t_total;
   char msg[512];        /* why study_run failed */
 } study_result;
+
+/* Simulations a study with settings s runs (for progress totals). */
+size_t study_simulation_count(const study_settings *s);
 
 /* Run the study; r receives everything (free with study_result_free).
  * 0: done (or stopped: r->stopped); -1: an error (r->msg says what). */

@@ -226,8 +226,15 @@ static int optimise_sqp(const study_settings *s, study_state_result *R, char *ms
 }
 
 /* The front's design chosen by the settings' rule; objectives scaled to
- * [0, 1] over the front. */
-static size_t choose(const study_settings *s, size_t n, const double *F) {
+ * [0, 1] over the front. start: the predicted amplitudes of the start design
+ * (STUDY_CHOICE_IMPROVE keeps to the designs no worse in any of them, when
+ * there are such designs). */
+static size_t choose(const study_settings *s, size_t n, const double *F,
+                     const double start[STUDY_NH]) {
+  int any_better = 0;
+  for (size_t i = 0; i < n && s->choice == STUDY_CHOICE_IMPROVE; ++i)
+    any_better |= F[STUDY_NH * i] <= start[0] && F[STUDY_NH * i + 1] <= start[1] &&
+                  F[STUDY_NH * i + 2] <= start[2];
   double lo[STUDY_NH], span[STUDY_NH];
   for (int k = 0; k < STUDY_NH; ++k) {
     double a = INFINITY, b = -INFINITY;
@@ -243,7 +250,10 @@ static size_t choose(const study_settings *s, size_t n, const double *F) {
   for (size_t i = 0; i < n; ++i) {
     double z[STUDY_NH], v[STUDY_NH];
     for (int k = 0; k < STUDY_NH; ++k) z[k] = (F[STUDY_NH * i + k] - lo[k]) / span[k];
-    if (s->choice == STUDY_CHOICE_IDEAL) {
+    if (any_better && !(F[STUDY_NH * i] <= start[0] && F[STUDY_NH * i + 1] <= start[1] &&
+                        F[STUDY_NH * i + 2] <= start[2]))
+      continue;
+    if (s->choice == STUDY_CHOICE_IDEAL || s->choice == STUDY_CHOICE_IMPROVE) {
       v[0] = 0;
       for (int k = 0; k < STUDY_NH; ++k) v[0] += s->weights[k] * z[k] * z[k];
       v[1] = v[2] = 0;
@@ -308,7 +318,24 @@ static int optimise_nsga2(const study_settings *s, study_state_result *R, char *
     study_to_physical(s, &X[STUDY_NV * front[i]], &R->front_x[STUDY_NV * i]);
     memcpy(&R->front_pred[STUDY_NH * i], &F[STUDY_NH * front[i]], sizeof(double) * STUDY_NH);
   }
-  R->chosen = choose(s, nf, R->front_pred);
+  double start[STUDY_NH];
+  if (predict_all(s, R, R->start, start) != SFDOPT_OK)
+    return FAIL("the surrogate cannot be evaluated at the start design");
+  R->chosen = choose(s, nf, R->front_pred, start);
+  /* every rule's pick, the settings' own first, to be simulated beside it */
+  R->n_alt = 0;
+  for (int c = -1; c < STUDY_N_CHOICES; ++c) {
+    if (c == (int)s->choice) continue;
+    study_settings t = *s;
+    t.choice = c < 0 ? s->choice : (study_choice)c;
+    study_alternative *a = &R->alt[R->n_alt++];
+    memset(a, 0, sizeof *a);
+    a->choice = t.choice;
+    a->index = c < 0 ? R->chosen : choose(&t, nf, R->front_pred, start);
+    memcpy(a->d.x, &R->front_x[STUDY_NV * a->index], sizeof a->d.x);
+    memcpy(a->d.pred, &R->front_pred[STUDY_NH * a->index], sizeof a->d.pred);
+    a->d.status = RSFD_ECANCELLED;
+  }
   memcpy(R->optimum, &R->front_x[STUDY_NV * R->chosen], sizeof R->optimum);
   snprintf(R->termination, sizeof R->termination, "%zu generations", s->generations);
   R->iterations = s->generations;
@@ -371,6 +398,39 @@ static void verify(const study_settings *s, study_state_result *R) {
     s->progress(s->progress_data, rsfd_fault_state_name(R->state), "verification", i, 2);
 }
 
+/* The other rules' picks from the front, simulated in one batch; a design
+ * picked twice is simulated once, the settings' own pick is the verified one. */
+static int alternatives(const study_settings *s, study_state_result *R, char *msg, size_t msgn) {
+  study_design d[STUDY_N_CHOICES];
+  size_t first[STUDY_N_CHOICES], n = 0, failed, cancelled;
+  for (size_t i = 1; i < R->n_alt; ++i) { /* first[i]: i's row in d, or n_alt if the chosen */
+    first[i] = R->alt[i].index == R->alt[0].index ? R->n_alt : n;
+    for (size_t j = 1; j < i && first[i] == n; ++j)
+      if (R->alt[j].index == R->alt[i].index) first[i] = first[j];
+    if (first[i] == n) d[n++] = R->alt[i].d;
+  }
+  if (n && simulate(s, R->state, "alternatives", n, d, &failed, &cancelled, msg, msgn)) return -1;
+  if (R->n_alt) {
+    memcpy(R->alt[0].d.amp, R->after.amp, sizeof R->after.amp);
+    R->alt[0].d.status = R->after.status;
+    memcpy(R->alt[0].d.why, R->after.why, sizeof R->after.why);
+  }
+  for (size_t i = 1; i < R->n_alt; ++i) {
+    const study_design *src = first[i] == R->n_alt ? &R->alt[0].d : &d[first[i]];
+    memcpy(R->alt[i].d.amp, src->amp, sizeof src->amp);
+    R->alt[i].d.status = src->status;
+    memcpy(R->alt[i].d.why, src->why, sizeof src->why);
+  }
+  return 0;
+}
+
+size_t study_simulation_count(const study_settings *s) {
+  size_t n = 0;
+  for (size_t i = 0; i < s->n_states; ++i)
+    n += s->samples + s->validation + 2 + (s->states[i] != RSFD_STATE_NORMAL ? STUDY_N_CHOICES : 0);
+  return n;
+}
+
 static int run_state(const study_settings *s, study_state_result *R, char *msg, size_t msgn) {
   double t0;
   const size_t n = s->samples, nv = s->validation;
@@ -385,6 +445,8 @@ static int run_state(const study_settings *s, study_state_result *R, char *msg, 
       latin_hypercube(s, nv, s->seed + 1000, R->validation, &R->validation_min_distance, msg,
                       msgn))
     return -1;
+  R->t_design = study_now() - t0;
+  t0 = study_now();
   if (simulate(s, R->state, "designs", n, R->designs, &R->n_failed, &R->n_cancelled, msg, msgn))
     return -1;
   R->t_simulation = study_now() - t0;
@@ -405,6 +467,7 @@ static int run_state(const study_settings *s, study_state_result *R, char *msg, 
   R->t_optimisation = study_now() - t0;
   t0 = study_now();
   verify(s, R);
+  if (alternatives(s, R, msg, msgn)) return -1;
   R->t_simulation += study_now() - t0;
   R->complete = !stopped(s);
   return 0;

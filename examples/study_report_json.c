@@ -125,6 +125,17 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
     json_object_set_new(opt, "front", f);
     json_object_set_new(opt, "chosen", json_integer((json_int_t)R->chosen));
     json_object_set_new(opt, "choice", json_string(study_choice_name(s->choice)));
+    json_t *alt = json_array();
+    for (size_t i = 0; i < R->n_alt; ++i) {
+      const study_design *d = &R->alt[i].d;
+      json_t *a = json_pack("{s:s, s:I, s:o, s:s, s:o}", "rule", study_choice_name(R->alt[i].choice),
+                            "front_index", (json_int_t)R->alt[i].index, "design", design_obj(d->x),
+                            "status", status_word(d->status), "surrogate_m", harmonics(d->pred));
+      if (d->status == RSFD_OK) json_object_set_new(a, "simulated_m", harmonics(d->amp));
+      else json_object_set_new(a, "reason", json_string(d->why));
+      json_array_append_new(alt, a);
+    }
+    json_object_set_new(opt, "rules", alt);
   }
   json_object_set_new(o, "optimisation", opt);
   json_t *ver = json_pack("{s:o, s:o}", "before", verification(&R->before, &R->before_rec),
@@ -224,20 +235,23 @@ int study_report_timings(const char *dir, const study_result *r, const study_rep
   study_report_machine(machine, sizeof machine);
   const long cores = sysconf(_SC_NPROCESSORS_ONLN);
   json_t *st = json_array();
-  double sim = 0, sur = 0, opt = 0;
+  double doe = 0, sim = 0, sur = 0, opt = 0;
   for (size_t i = 0; i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
+    doe += R->t_design;
     sim += R->t_simulation;
     sur += R->t_surrogate;
     opt += R->t_optimisation;
-    json_array_append_new(st, json_pack("{s:s, s:f, s:f, s:f}", "state",
-                                        rsfd_fault_state_name(R->state), "simulation_s",
+    json_array_append_new(st, json_pack("{s:s, s:f, s:f, s:f, s:f}", "state",
+                                        rsfd_fault_state_name(R->state), "design_s", R->t_design,
+                                        "simulation_s",
                                         R->t_simulation, "surrogate_s", R->t_surrogate,
                                         "optimisation_s", R->t_optimisation));
   }
-  json_t *root = json_pack("{s:s, s:s, s:i, s:I, s:f, s:f, s:f, s:f, s:f, s:o}", "command",
+  json_t *root = json_pack("{s:s, s:s, s:i, s:I, s:f, s:f, s:f, s:f, s:f, s:f, s:o}", "command",
                            info->command, "machine", machine, "threads", r->settings.threads,
-                           "cores", (json_int_t)cores, "study_s", r->t_total, "simulation_s", sim,
+                           "cores", (json_int_t)cores, "study_s", r->t_total, "design_s", doe,
+                           "simulation_s", sim,
                            "surrogate_s", sur, "optimisation_s", opt, "command_s",
                            info->wall_seconds, "states", st);
   return dump(root, dir, "timings.json");

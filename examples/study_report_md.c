@@ -151,6 +151,25 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
     change_cells(f, R, p, k);
     fprintf(f, " %.4g |\n", R->optimum_pred[k]);
   }
+  if (R->n_alt) {
+    fprintf(f, "\nWhat each rule takes from the front, simulated (the first is the one verified above):"
+               "\n\n| rule | CS (m) | Ka (N/m) | μs (Pa·s) | 1X (m) | 2X (m) | 3X (m) |\n"
+               "|---|---|---|---|---|---|---|\n");
+    for (size_t i = 0; i < R->n_alt; ++i) {
+      const study_design *d = &R->alt[i].d;
+      fprintf(f, "| %s |", study_choice_name(R->alt[i].choice));
+      design_cells(f, d->x);
+      for (int k = 0; k < STUDY_NH; ++k) {
+        if (d->status != RSFD_OK) {
+          fputs(" failed |", f);
+          continue;
+        }
+        fprintf(f, " %.4g (%+.1f%%) |", d->amp[k],
+                100 * (d->amp[k] - R->before.amp[k]) / R->before.amp[k]);
+      }
+      fputc('\n', f);
+    }
+  }
   fprintf(f, "\nLargest damper eccentricity ratio: before %.3f / %.3f, after %.3f / %.3f "
              "(sfd1 / sfd2).\n\n",
           R->before_rec.max_eps[0], R->before_rec.max_eps[1], R->after_rec.max_eps[0],

@@ -123,6 +123,7 @@ const char *study_choice_name(study_choice c) {
   case STUDY_CHOICE_MIN_1X: return "min-1x";
   case STUDY_CHOICE_MIN_2X: return "min-2x";
   case STUDY_CHOICE_MIN_3X: return "min-3x";
+  case STUDY_CHOICE_IMPROVE: return "improve";
   }
   return NULL;
 }

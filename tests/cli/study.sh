@@ -97,6 +97,10 @@ for s in r["states"]:
         f = o["front"]
         assert o["method"] == "NSGA-II" and 0 <= o["chosen"] < len(f)
         assert [o["optimum"][k] for k in ("cs_m", "ka_n_per_m", "mu_pa_s")] == f[o["chosen"]]["design"]
+        rules = o["rules"]
+        assert [x["rule"] for x in rules] == ["ideal", "min-1x", "min-2x", "min-3x", "improve"]
+        assert rules[0]["front_index"] == o["chosen"]
+        assert rules[0]["simulated_m"] == s["verification"]["after"]["simulated_m"]
     assert s["paper"]["change_percent"]["1X"] < 0
     sd = os.path.join(d, s["state"])
     figs = ["spectra", "phase", "surrogate", "sensitivity"] + (["pareto"] if s["state"] != "normal" else [])

@@ -125,7 +125,7 @@ static void surrogate_finds_power_law(void **state) {
 static void choice_rules(void **state) {
   (void)state;
   static const study_choice RULES[] = {STUDY_CHOICE_IDEAL, STUDY_CHOICE_MIN_1X,
-                                       STUDY_CHOICE_MIN_3X};
+                                       STUDY_CHOICE_MIN_3X, STUDY_CHOICE_IMPROVE};
   for (size_t t = 0; t < sizeof RULES / sizeof RULES[0]; ++t) {
     study_settings s;
     short_settings(&s);
@@ -151,9 +151,24 @@ static void choice_rules(void **state) {
         hi[k] = fmax(hi[k], R->front_pred[STUDY_NH * i + k]);
       }
     }
+    /* improve: the designs predicted no worse than the start, if any */
+    double a0[STUDY_NH];
+    for (int k = 0; k < STUDY_NH; ++k)
+      assert_int_equal(study_surrogate_predict(&s, &R->sur[k], R->start, &a0[k], NULL), SFDOPT_OK);
+    int any = 0;
+    for (size_t i = 0; i < R->n_front; ++i) {
+      const double *f = &R->front_pred[STUDY_NH * i];
+      any |= f[0] <= a0[0] && f[1] <= a0[1] && f[2] <= a0[2];
+    }
+    if (RULES[t] == STUDY_CHOICE_IMPROVE && any) {
+      const double *c = &R->front_pred[STUDY_NH * R->chosen];
+      assert_true(c[0] <= a0[0] && c[1] <= a0[1] && c[2] <= a0[2]);
+    }
     for (size_t i = 0; i < R->n_front; ++i) {
       const double *f = &R->front_pred[STUDY_NH * i], *c = &R->front_pred[STUDY_NH * R->chosen];
-      if (RULES[t] == STUDY_CHOICE_IDEAL) {
+      if (RULES[t] == STUDY_CHOICE_IMPROVE && any && !(f[0] <= a0[0] && f[1] <= a0[1] && f[2] <= a0[2]))
+        continue;
+      if (RULES[t] == STUDY_CHOICE_IDEAL || RULES[t] == STUDY_CHOICE_IMPROVE) {
         double di = 0, dc = 0;
         for (int k = 0; k < STUDY_NH; ++k) {
           const double span = hi[k] > lo[k] ? hi[k] - lo[k] : 1;
@@ -167,6 +182,19 @@ static void choice_rules(void **state) {
       }
     }
     assert_memory_equal(R->optimum, &R->front_x[STUDY_NV * R->chosen], sizeof R->optimum);
+    /* every rule's pick, simulated: the settings' own is the verified design */
+    assert_int_equal(R->n_alt, STUDY_N_CHOICES);
+    assert_int_equal(R->alt[0].choice, RULES[t]);
+    assert_int_equal(R->alt[0].index, R->chosen);
+    assert_memory_equal(R->alt[0].d.amp, R->after.amp, sizeof R->after.amp);
+    for (size_t i = 0; i < R->n_alt; ++i) {
+      for (size_t j = 0; j < i; ++j) assert_int_not_equal(R->alt[i].choice, R->alt[j].choice);
+      assert_int_equal(R->alt[i].d.status, RSFD_OK);
+      assert_memory_equal(R->alt[i].d.x, &R->front_x[STUDY_NV * R->alt[i].index], sizeof R->optimum);
+      if (R->alt[i].choice == STUDY_CHOICE_MIN_2X)
+        for (size_t j = 0; j < R->n_front; ++j)
+          assert_true(R->front_pred[STUDY_NH * R->alt[i].index + 1] <= R->front_pred[STUDY_NH * j + 1]);
+    }
     study_result_free(&r);
   }
 }
