@@ -129,6 +129,7 @@ typedef struct study_state_result {
   size_t n_validation, n_validation_failed;
   study_design *validation;
   double val_mean[STUDY_NH], val_max[STUDY_NH]; /* relative errors */
+  double val_worst[STUDY_NH]; /* the simulated amplitude where the error is largest (m) */
   study_surrogate sur[STUDY_NH];
   /* optimisation */
   char optimiser[64];   /* "SQP" or "NSGA-II" */

@@ -115,7 +115,7 @@ static int validate(const study_settings *s, study_state_result *R, char *msg, s
     return -1;
   if (cancelled) return 0;
   size_t m = 0;
-  for (int k = 0; k < STUDY_NH; ++k) R->val_mean[k] = R->val_max[k] = 0;
+  for (int k = 0; k < STUDY_NH; ++k) R->val_mean[k] = R->val_max[k] = 0, R->val_worst[k] = NAN;
   for (size_t i = 0; i < R->n_validation; ++i) {
     study_design *d = &R->validation[i];
     if (d->status != RSFD_OK) continue;
@@ -124,7 +124,10 @@ static int validate(const study_settings *s, study_state_result *R, char *msg, s
     for (int k = 0; k < STUDY_NH; ++k) {
       const double e = fabs(d->pred[k] - d->amp[k]) / d->amp[k];
       R->val_mean[k] += e;
-      R->val_max[k] = e > R->val_max[k] ? e : R->val_max[k];
+      if (e >= R->val_max[k]) {
+        R->val_max[k] = e;
+        R->val_worst[k] = d->amp[k];
+      }
     }
     ++m;
   }

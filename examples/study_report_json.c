@@ -106,10 +106,10 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
   json_object_set_new(o, "surrogates", sur);
   json_object_set_new(
       o, "validation",
-      json_pack("{s:I, s:I, s:o, s:o, s:o, s:o}", "count", (json_int_t)R->n_validation, "failed",
+      json_pack("{s:I, s:I, s:o, s:o, s:o, s:o, s:o}", "count", (json_int_t)R->n_validation, "failed",
                 (json_int_t)R->n_validation_failed, "min_distance_unit",
                 num(R->validation_min_distance), "mean_error", harmonics(R->val_mean),
-                "max_error", harmonics(R->val_max), "list",
+                "max_error", harmonics(R->val_max), "max_error_at_m", harmonics(R->val_worst), "list",
                 designs(R->n_validation, R->validation, "surrogate_m")));
   if (!R->complete) return o;
   json_t *opt = json_pack("{s:s, s:s, s:I, s:I, s:o, s:o}", "method", R->optimiser,

@@ -113,7 +113,8 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
              "errors on %zu validation designs (%zu failed):\n\n",
           R->sur[0].candidates, R->n_validation, R->n_validation_failed);
   fprintf(f, "| output | kernel | fitted | inputs | LOO mean | validation mean | validation max | "
-             "paper mean | paper max |\n|---|---|---|---|---|---|---|---|---|\n");
+             "where the max is (m) | paper mean | paper max |\n"
+             "|---|---|---|---|---|---|---|---|---|---|\n");
   for (int k = 0; k < STUDY_NH; ++k) {
     const study_surrogate *u = &R->sur[k];
     fprintf(f, "| %s | %s | %s | %s |", H[k], study_kernel_name(u->kernel),
@@ -121,6 +122,7 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
     pct(f, 100 * u->loo_mean, 0);
     pct(f, 100 * R->val_mean[k], 0);
     pct(f, 100 * R->val_max[k], 0);
+    fprintf(f, " %.3g |", R->val_worst[k]);
     pct(f, p ? p->err_mean[k] : NAN, 0);
     pct(f, p ? p->err_max[k] : NAN, 0);
     fputc('\n', f);
