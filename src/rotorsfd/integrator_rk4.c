@@ -78,13 +78,13 @@ int rsfd_rk4_step(rsfd_rk4 *w, rsfd_system *sys, double t, double t1, double *y,
   const double h = t1 - t, h2 = 0.5 * h, tm = t + h2;
   int rc;
   rsfd_system_prepare_step(sys, t, tm, t1);
-  if ((rc = rsfd_system_forces(sys, t, q, v, F)) != RSFD_OK) goto fail_t;
+  if ((rc = rsfd_system_forces_step(sys, 0, t, q, v, F)) != RSFD_OK) goto fail_t;
   stage_update(nd, 1, h2, F, minv, q, v, accq, accv, qt, vt);
-  if ((rc = rsfd_system_forces(sys, tm, qt, vt, F)) != RSFD_OK) goto fail_mid;
+  if ((rc = rsfd_system_forces_step(sys, 1, tm, qt, vt, F)) != RSFD_OK) goto fail_mid;
   stage_update(nd, 0, h2, F, minv, q, v, accq, accv, qt, vt);
-  if ((rc = rsfd_system_forces(sys, tm, qt, vt, F)) != RSFD_OK) goto fail_mid;
+  if ((rc = rsfd_system_forces_step(sys, 1, tm, qt, vt, F)) != RSFD_OK) goto fail_mid;
   stage_update(nd, 0, h, F, minv, q, v, accq, accv, qt, vt);
-  if ((rc = rsfd_system_forces(sys, t1, qt, vt, F)) != RSFD_OK) {
+  if ((rc = rsfd_system_forces_step(sys, 2, t1, qt, vt, F)) != RSFD_OK) {
     *tfail = t1;
     return rc;
   }

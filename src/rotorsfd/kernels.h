@@ -11,10 +11,23 @@
 #include "rotorsfd/misalign2x.h"
 #include "rotorsfd/rub.h"
 #include "rotorsfd/sfd.h"
+#include "simd2.h"
 
 /* cc, sc: cosine and sine of the cage angle (shaft angle * cage ratio). */
 void rsfd_bearing_eval(const rsfd_bearing *b, double x, double y, double cc, double sc,
                        double f[2]);
+/* The ball count; two bearings of one count and one cage ratio can be
+ * evaluated as a pair. */
+int rsfd_bearing_balls(const rsfd_bearing *b);
+#if RSFD_HAVE_V2
+/* The pair's table of ball directions (2 n entries: cos, sin of each ball's
+ * angle in both lanes), filled once per simulation. */
+void rsfd_bearing_pair_table(const rsfd_bearing *b, rsfd_v2 *tab);
+/* Two bearings of one ball count and cage angle (r: x, y of each; f: fx, fy
+ * of each), bit for bit two rsfd_bearing_eval calls. */
+void rsfd_bearing_eval_pair(const rsfd_bearing *b0, const rsfd_bearing *b1, const rsfd_v2 *tab,
+                            const double r[4], double cc, double sc, double f[4]);
+#endif
 /* RSFD_ETOUCH for e >= c; inputs are assumed finite. */
 int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, double f[2]);
 /* Two dampers at once (in: x, y, vx, vy of each; f: fx, fy of each; rc:

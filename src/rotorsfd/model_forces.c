@@ -1,6 +1,7 @@
 /* The equations of motion's force vector: the model's linear part plus its
  * force elements, evaluated on a compiled rsfd_system. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -31,7 +32,12 @@ void rsfd_system_free(rsfd_system *sys) {
   free(sys->uba);
   free(sys->ubc);
   free(sys->ubs);
+  for (int i = 0; sys->el && i < sys->nel; ++i) free(sys->el[i].tabmem);
   free(sys->el);
+  free(sys->bpair);
+  free(sys->spair);
+  free(sys->single);
+  free(sys->chainmem);
   free(sys->ubuf);
   memset(sys, 0, sizeof *sys);
 }
@@ -111,6 +117,51 @@ void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1) 
     a->t[2] = t1, a->c[2] = c1, a->s[2] = s1;
     a->next = 0;
   }
+}
+
+/* n doubles at a 16-byte boundary (two-lane vectors); *mem the allocation */
+static double *alloc16(size_t n, void **mem) {
+  unsigned char *p = malloc(n * sizeof(double) + 15);
+  *mem = p;
+  return p ? (double *)(void *)(p + (16 - (uintptr_t)p % 16) % 16) : NULL;
+}
+
+/* The evaluation order (rsfd_system.bpair, spair, single) and the chain's
+ * coefficients, once the elements are paired. */
+static int build_plan(rsfd_system *sys) {
+  const size_t nel = (size_t)(sys->nel > 0 ? sys->nel : 1);
+  sys->bpair = malloc(nel * sizeof *sys->bpair);
+  sys->spair = malloc(nel * sizeof *sys->spair);
+  sys->single = malloc(nel * sizeof *sys->single);
+  if (!sys->bpair || !sys->spair || !sys->single) return RSFD_ENOMEM;
+  for (int i = 0; i < sys->nel; ++i) {
+    const rsfd_sys_element *e = &sys->el[i];
+    if (e->follower) continue;
+    if (e->partner < 0)
+      sys->single[sys->nsingle++] = i;
+    else if (e->kind == RSFD_ELEMENT_BEARING)
+      sys->bpair[sys->nbpair++] = i;
+    else
+      sys->spair[sys->nspair++] = i;
+  }
+#if RSFD_HAVE_V2
+  const int nd = sys->ndof;
+  if (sys->band == 1 && !sys->band_damped && nd >= 4) {
+    double *c = alloc16((size_t)(5 * nd), &sys->chainmem);
+    if (!c) return RSFD_ENOMEM;
+    for (int i = 0; i < sys->nst; ++i)
+      for (int d = 0; d < 2; ++d) {
+        const int k = 2 * i + d;
+        c[10 * i + d] = sys->f0[k];
+        c[10 * i + 2 + d] = sys->kdd[k];
+        c[10 * i + 4 + d] = sys->cdd[k];
+        c[10 * i + 6 + d] = sys->kb[0][k];
+        c[10 * i + 8 + d] = sys->kbl[k];
+      }
+    sys->chain = c;
+  }
+#endif
+  return RSFD_OK;
 }
 
 int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
@@ -291,6 +342,38 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
       open_ = -1;
     }
   }
+#if RSFD_HAVE_V2
+  /* pair the bearings of one ball count and cage angle: their ball sums run
+   * in the two lanes of one vector */
+  for (int i = 0; i < sys->nel; ++i) {
+    rsfd_sys_element *a = &sys->el[i];
+    if (a->kind != RSFD_ELEMENT_BEARING || a->slot < 0 || a->follower || a->partner >= 0)
+      continue;
+    const int nb = rsfd_bearing_balls(a->h);
+    for (int j = i + 1; j < sys->nel; ++j) {
+      rsfd_sys_element *b = &sys->el[j];
+      if (b->kind != RSFD_ELEMENT_BEARING || b->slot != a->slot || b->follower ||
+          rsfd_bearing_balls(b->h) != nb)
+        continue;
+      unsigned char *mem = malloc((size_t)(2 * nb) * sizeof(rsfd_v2) + 15);
+      if (!mem) {
+        rsfd_system_free(sys);
+        return RSFD_ENOMEM;
+      }
+      rsfd_v2 *tab = (rsfd_v2 *)(void *)(mem + (16 - (uintptr_t)mem % 16) % 16);
+      rsfd_bearing_pair_table(a->h, tab);
+      a->tabmem = mem;
+      a->tab = tab;
+      a->partner = j;
+      b->follower = 1;
+      break;
+    }
+  }
+#endif
+  if (build_plan(sys) != RSFD_OK) {
+    rsfd_system_free(sys);
+    return RSFD_ENOMEM;
+  }
   return RSFD_OK;
 }
 
@@ -401,6 +484,26 @@ static void linear_forces(const rsfd_system *sys, const double *restrict q,
                           const double *restrict v, double *restrict F) {
   const int nd = sys->ndof;
   const double *restrict f0 = sys->f0, *restrict kd = sys->kdd, *restrict cd = sys->cdd;
+#if RSFD_HAVE_V2
+  if (sys->chain) {
+    /* the chain below, a station's x and y in the two lanes: each station's
+     * coefficients are five aligned vectors, its neighbours' displacements
+     * the ones just loaded (the ends add k * 0 = +0, which changes nothing) */
+    const rsfd_v2 *c = (const rsfd_v2 *)(const void *)sys->chain;
+    const rsfd_v2 zero = rsfd_v2_dup(0.0);
+    rsfd_v2 qp = zero, qc = rsfd_v2_load(q);
+    const int n = sys->nst;
+    for (int i = 0; i < n; ++i, c += 5) {
+      const rsfd_v2 qn = i + 1 < n ? rsfd_v2_load(q + 2 * i + 2) : zero;
+      const rsfd_v2 f =
+          c[0] - c[1] * qc - c[2] * rsfd_v2_load(v + 2 * i) + c[3] * qn + c[4] * qp;
+      rsfd_v2_store(F + 2 * i, f);
+      qp = qc;
+      qc = qn;
+    }
+    return;
+  }
+#endif
   if (sys->band == 1 && !sys->band_damped && nd >= 4) {
     /* a chain without dashpots between stations (the common shaft): one pass,
      * both neighbours from the band shifted either way (zero at the ends) */
@@ -442,12 +545,11 @@ static void linear_forces(const rsfd_system *sys, const double *restrict q,
   }
 }
 
-int rsfd_system_forces(rsfd_system *sys, double t, const double *restrict q,
-                       const double *restrict v, double *restrict F) {
+/* The forces at t, the slots' cosines and sines given. */
+static int forces_at(rsfd_system *sys, double t, const double *sc, const double *ss,
+                     const double *restrict q, const double *restrict v, double *restrict F) {
   sys->nrhs++;
   linear_forces(sys, q, v, F);
-  double sc[RSFD_SYS_MAX_SLOTS], ss[RSFD_SYS_MAX_SLOTS];
-  all_slots(sys, t, sc, ss);
   if (sys->nub) {
     const double c = sc[0], s = ss[0];
     for (int i = 0; i < sys->nub; ++i) {
@@ -457,33 +559,58 @@ int rsfd_system_forces(rsfd_system *sys, double t, const double *restrict q,
       F[d + 1] += sys->uba[i] * (s * sys->ubc[i] + c * sys->ubs[i]);
     }
   }
-  for (int i = 0; i < sys->nel; ++i) {
-    const rsfd_sys_element *e = &sys->el[i];
-    if (e->follower) continue;
-    if (e->partner >= 0) {
-      const rsfd_sys_element *p = &sys->el[e->partner];
-      double in[8], f[4], r[2];
-      int rc[2];
-      relative(q, e->d0, e->d1, in);
-      relative(v, e->d0, e->d1, r);
-      in[2] = r[0], in[3] = r[1];
-      relative(q, p->d0, p->d1, in + 4);
-      relative(v, p->d0, p->d1, r);
-      in[6] = r[0], in[7] = r[1];
-      rsfd_sfd_eval_pair(e->h, p->h, in, f, rc);
-      for (int l = 0; l < 2; ++l)
-        if (rc[l] != RSFD_OK) {
-          sys->failed_element = (l ? p : e)->index;
-          return rc[l];
-        }
-      apply_pair(F, e->d0, e->d1, f);
-      apply_pair(F, p->d0, p->d1, f + 2);
-      continue;
-    }
-    int rc = element_force(sys, i, t, q, v, F, sc, ss);
+#if RSFD_HAVE_V2
+  for (int j = 0; j < sys->nbpair; ++j) {
+    const rsfd_sys_element *e = &sys->el[sys->bpair[j]], *p = &sys->el[e->partner];
+    double r[4], f[4];
+    relative(q, e->d0, e->d1, r);
+    relative(q, p->d0, p->d1, r + 2);
+    rsfd_bearing_eval_pair(e->h, p->h, e->tab, r, sc[e->slot], ss[e->slot], f);
+    apply_pair(F, e->d0, e->d1, f);
+    apply_pair(F, p->d0, p->d1, f + 2);
+  }
+#endif
+  for (int j = 0; j < sys->nspair; ++j) {
+    const rsfd_sys_element *e = &sys->el[sys->spair[j]], *p = &sys->el[e->partner];
+    double in[8], f[4], r[2];
+    int rc[2];
+    relative(q, e->d0, e->d1, in);
+    relative(v, e->d0, e->d1, r);
+    in[2] = r[0], in[3] = r[1];
+    relative(q, p->d0, p->d1, in + 4);
+    relative(v, p->d0, p->d1, r);
+    in[6] = r[0], in[7] = r[1];
+    rsfd_sfd_eval_pair(e->h, p->h, in, f, rc);
+    for (int l = 0; l < 2; ++l)
+      if (rc[l] != RSFD_OK) {
+        sys->failed_element = (l ? p : e)->index;
+        return rc[l];
+      }
+    apply_pair(F, e->d0, e->d1, f);
+    apply_pair(F, p->d0, p->d1, f + 2);
+  }
+  for (int j = 0; j < sys->nsingle; ++j) {
+    const int rc = element_force(sys, sys->single[j], t, q, v, F, sc, ss);
     if (rc != RSFD_OK) return rc;
   }
   return RSFD_OK;
+}
+
+int rsfd_system_forces(rsfd_system *sys, double t, const double *restrict q,
+                       const double *restrict v, double *restrict F) {
+  double sc[RSFD_SYS_MAX_SLOTS], ss[RSFD_SYS_MAX_SLOTS];
+  all_slots(sys, t, sc, ss);
+  return forces_at(sys, t, sc, ss, q, v, F);
+}
+
+int rsfd_system_forces_step(rsfd_system *sys, int k, double t, const double *restrict q,
+                            const double *restrict v, double *restrict F) {
+  double sc[RSFD_SYS_MAX_SLOTS], ss[RSFD_SYS_MAX_SLOTS];
+  for (int i = 0; i < sys->nslot; ++i) {
+    sc[i] = sys->ang[i].c[k];
+    ss[i] = sys->ang[i].s[k];
+  }
+  return forces_at(sys, t, sc, ss, q, v, F);
 }
 
 int rsfd_system_rhs(rsfd_system *sys, double t, const double *restrict y, double *restrict dy) {

@@ -14,9 +14,12 @@ typedef struct rsfd_sys_element {
   double centre[2]; /* rub: the stator centre */
   double clearance; /* sfd: c, for the eccentricity ratio */
   int slot;         /* bearings: their cage angle's slot in rsfd_system.ang */
-  int partner;      /* dampers: the next damper, evaluated together with this one
-                       by the right-hand side (-1: none) */
+  int partner;      /* dampers, bearings: the next one of its kind (bearings: of
+                       its ball count and cage angle), evaluated together with
+                       this one by the right-hand side (-1: none) */
   int follower;     /* 1: evaluated with its partner, skipped on its own */
+  const void *tab;  /* a bearing pair's table (rsfd_bearing_pair_table), 16-byte aligned */
+  void *tabmem;     /* its allocation */
   /* user elements */
   const int *ust;
   int un;
@@ -72,6 +75,16 @@ typedef struct rsfd_system {
   double *uba, *ubc, *ubs;  /* m e w^2 and cos, sin of the phase */
   int nel;
   rsfd_sys_element *el;
+  /* The evaluation order: the bearing pairs, the damper pairs, then every
+   * other element one by one (indices into el), so that the right-hand side
+   * runs one loop per kind rather than a switch per element. */
+  int nbpair, nspair, nsingle;
+  int *bpair, *spair, *single;
+  /* The chain's linear part (band 1, no dashpots between stations), per
+   * station the (x, y) pairs of f0, kdd, cdd, kb[0] and kbl, 16-byte aligned
+   * for two-lane vectors; NULL when the chain pass does not apply. */
+  const double *chain;
+  void *chainmem;
   double *ubuf;             /* scratch for user elements: x, v, f of the largest */
   int failed_element;       /* model index of the element whose error ended an evaluation */
   long long nrhs;           /* evaluations counted */
@@ -98,6 +111,11 @@ int rsfd_system_element_force(rsfd_system *sys, int i, double t, const double *q
 
 /* Fill the angle caches for an RK4 step's three times (t, tm, t1). */
 void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1);
+
+/* rsfd_system_forces at the prepared step's time k (0: t, 1: tm, 2: t1),
+ * whose angles are then taken from the caches without a search. */
+int rsfd_system_forces_step(rsfd_system *sys, int k, double t, const double *restrict q,
+                            const double *restrict v, double *restrict F);
 
 /* The first-order right-hand side: y = (q, v), dy = (v, M^-1 F). */
 int rsfd_system_rhs(rsfd_system *sys, double t, const double *restrict y, double *restrict dy);

@@ -1,0 +1,67 @@
+/* Internal: two-lane double vectors for kernels that evaluate two like
+ * elements side by side (lane l is element l). GCC and Clang vector
+ * extensions: on x86-64 one SSE2 register per value, elsewhere whatever the
+ * target has, and the arithmetic is IEEE lane by lane, so a lane gives the
+ * bits the scalar code gives. RSFD_HAVE_V2 is 0 for other compilers, whose
+ * callers keep their scalar code. */
+#ifndef RSFD_SIMD2_H
+#define RSFD_SIMD2_H
+
+#include <math.h>
+#include <string.h>
+
+#if defined(__GNUC__) || defined(__clang__)
+#define RSFD_HAVE_V2 1
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+typedef double rsfd_v2 __attribute__((vector_size(16)));
+typedef long long rsfd_v2i __attribute__((vector_size(16))); /* comparison results */
+
+static inline rsfd_v2 rsfd_v2_set(double a, double b) {
+  const rsfd_v2 r = {a, b};
+  return r;
+}
+
+static inline rsfd_v2 rsfd_v2_dup(double a) {
+  const rsfd_v2 r = {a, a};
+  return r;
+}
+
+static inline rsfd_v2 rsfd_v2_sqrt(rsfd_v2 x) {
+#if defined(__SSE2__)
+  return (rsfd_v2)_mm_sqrt_pd((__m128d)x);
+#else
+  const rsfd_v2 r = {sqrt(x[0]), sqrt(x[1])};
+  return r;
+#endif
+}
+
+/* unaligned loads and stores of two doubles */
+static inline rsfd_v2 rsfd_v2_load(const double *p) {
+  rsfd_v2 r;
+  memcpy(&r, p, sizeof r);
+  return r;
+}
+
+static inline void rsfd_v2_store(double *p, rsfd_v2 x) { memcpy(p, &x, sizeof x); }
+
+/* x where m is set (all ones), else +0 */
+static inline rsfd_v2 rsfd_v2_and(rsfd_v2i m, rsfd_v2 x) { return (rsfd_v2)(m & (rsfd_v2i)x); }
+
+/* x > 0 ? x : +0 (NaN: +0), lane by lane */
+static inline rsfd_v2 rsfd_v2_max0(rsfd_v2 x) {
+  const rsfd_v2 zero = {0.0, 0.0};
+#if defined(__SSE2__)
+  return (rsfd_v2)_mm_max_pd((__m128d)x, (__m128d)zero); /* x > 0 ? x : 0, one instruction */
+#else
+  return rsfd_v2_and(x > zero, x);
+#endif
+}
+
+#else
+#define RSFD_HAVE_V2 0
+#endif
+
+#endif /* RSFD_SIMD2_H */
