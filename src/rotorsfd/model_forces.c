@@ -1,5 +1,6 @@
 /* The equations of motion's force vector: the model's linear part plus its
  * force elements, evaluated on a compiled rsfd_system. */
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -88,14 +89,18 @@ void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1) 
    * ulps. */
   const double h = t1 - t;
   const int reseed = sys->nprep++ % RSFD_SYS_RESEED == 0;
-  /* grid steps differ from each other by an ulp or so: the same step */
+  /* grid steps differ from each other by the rounding of their end times,
+   * up to an ulp of t1 each (2 eps t1), which at late times is far more than
+   * 1e-12 h: within that they are the same step, whose rotation (kept from
+   * its first, earliest and most accurate occurrence) is turned by */
+  const double htol = 1e-12 * h + 4.0 * DBL_EPSILON * fabs(t1);
   for (int i = 0; i < sys->nslot; ++i) {
     rsfd_angle_slot *a = &sys->ang[i];
     const int hit = a->t[2] == t;
     const int k0 = slot_entry(sys, a, t);
     const double c0 = a->c[k0], s0 = a->s[k0];
     double c1, s1;
-    const int same_h = fabs(h - a->h) <= 1e-12 * h;
+    const int same_h = fabs(h - a->h) <= htol;
     if (reseed || !hit || !same_h) {
       const double x1 = a->factor * sys->omega * t1, xh = a->factor * sys->omega * h;
       c1 = cos(x1);
