@@ -390,12 +390,19 @@ static void relative(const double *q, int d0, int d1, double r[2]) {
 
 /* f on the first body, -f on the second. */
 static void apply_pair(double *F, int d0, int d1, const double f[2]) {
+#if RSFD_HAVE_V2
+  /* x and y in the two lanes: the same additions */
+  const rsfd_v2 fv = rsfd_v2_load(f);
+  rsfd_v2_store(F + d0, rsfd_v2_load(F + d0) + fv);
+  if (d1 >= 0) rsfd_v2_store(F + d1, rsfd_v2_load(F + d1) - fv);
+#else
   F[d0] += f[0];
   F[d0 + 1] += f[1];
   if (d1 >= 0) {
     F[d1] -= f[0];
     F[d1 + 1] -= f[1];
   }
+#endif
 }
 
 static int user_element(rsfd_system *sys, const rsfd_sys_element *e, double t, double angle,
@@ -498,14 +505,16 @@ static void linear_forces(const rsfd_system *sys, const double *restrict q,
     const rsfd_v2 zero = rsfd_v2_dup(0.0);
     rsfd_v2 qp = zero, qc = rsfd_v2_load(q);
     const int n = sys->nst;
-    for (int i = 0; i < n; ++i, c += 5) {
-      const rsfd_v2 qn = i + 1 < n ? rsfd_v2_load(q + 2 * i + 2) : zero;
-      const rsfd_v2 f =
-          c[0] - c[1] * qc - c[2] * rsfd_v2_load(v + 2 * i) + c[3] * qn + c[4] * qp;
-      rsfd_v2_store(F + 2 * i, f);
+    int i = 0;
+    for (; i + 1 < n; ++i, c += 5) {
+      const rsfd_v2 qn = rsfd_v2_load(q + 2 * i + 2);
+      rsfd_v2_store(F + 2 * i,
+                    c[0] - c[1] * qc - c[2] * rsfd_v2_load(v + 2 * i) + c[3] * qn + c[4] * qp);
       qp = qc;
       qc = qn;
     }
+    rsfd_v2_store(F + 2 * i,
+                  c[0] - c[1] * qc - c[2] * rsfd_v2_load(v + 2 * i) + c[3] * zero + c[4] * qp);
     return;
   }
 #endif
