@@ -177,6 +177,10 @@ void rsfd_bearing_eval_pair(const rsfd_bearing *b0, const rsfd_bearing *b1, cons
   for (int i = 0; i < n; ++i) {
     const rsfd_v2 ci = tab[2 * i], si = tab[2 * i + 1];
     const rsfd_v2 delta = u * ci + w * si - gamma;
+    /* most balls are out of the load zone in both bearings, and a vector
+     * square root is the costliest instruction here (about 8 cycles of
+     * throughput): skip them, adding +0 * c = +0 to the sums as before */
+    if (!rsfd_v2_any_positive(delta)) continue;
     const rsfd_v2 d = rsfd_v2_max0(delta);
     const rsfd_v2 q = cb * d * rsfd_v2_sqrt(d);
     A += q * ci;

@@ -38,6 +38,15 @@ static inline rsfd_v2 rsfd_v2_sqrt(rsfd_v2 x) {
 #endif
 }
 
+/* whether a lane is > 0 (NaN is not) */
+static inline int rsfd_v2_any_positive(rsfd_v2 x) {
+#if defined(__SSE2__)
+  return _mm_movemask_pd(_mm_cmpgt_pd((__m128d)x, _mm_setzero_pd())) != 0;
+#else
+  return x[0] > 0 || x[1] > 0;
+#endif
+}
+
 /* unaligned loads and stores of two doubles */
 static inline rsfd_v2 rsfd_v2_load(const double *p) {
   rsfd_v2 r;
@@ -48,7 +57,13 @@ static inline rsfd_v2 rsfd_v2_load(const double *p) {
 static inline void rsfd_v2_store(double *p, rsfd_v2 x) { memcpy(p, &x, sizeof x); }
 
 /* x where m is set (all ones), else +0 */
-static inline rsfd_v2 rsfd_v2_and(rsfd_v2i m, rsfd_v2 x) { return (rsfd_v2)(m & (rsfd_v2i)x); }
+static inline rsfd_v2 rsfd_v2_and(rsfd_v2i m, rsfd_v2 x) {
+#if defined(__SSE2__)
+  return (rsfd_v2)_mm_and_pd((__m128d)m, (__m128d)x); /* GCC otherwise goes through scalars */
+#else
+  return (rsfd_v2)(m & (rsfd_v2i)x);
+#endif
+}
 
 /* x > 0 ? x : +0 (NaN: +0), lane by lane */
 static inline rsfd_v2 rsfd_v2_max0(rsfd_v2 x) {
