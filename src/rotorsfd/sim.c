@@ -11,6 +11,7 @@
 #include "mathconst.h"
 #include "model_internal.h"
 #include "param_table.h"
+#include "simd2.h"
 #include "system.h"
 #include "rotorsfd/status.h"
 
@@ -254,8 +255,11 @@ static int grid_point(run *r, long long k) {
       if (e->kind != RSFD_ELEMENT_SFD) continue;
       const double x = q[e->d0] - (e->d1 >= 0 ? q[e->d1] : 0.0);
       const double yy = q[e->d0 + 1] - (e->d1 >= 0 ? q[e->d1 + 1] : 0.0);
-      const double eps = sqrt(x * x + yy * yy) / e->clearance;
-      if (!(eps <= s->maxeps[e->index])) s->maxeps[e->index] = eps;
+      /* the largest e^2 here; rsfd_sim_run turns it into eps = sqrt(e^2) / c,
+       * which is monotonic in e^2, at the end (the same bits as the largest
+       * eps, without a square root and a division per step) */
+      const double e2 = x * x + yy * yy;
+      if (!(e2 <= s->maxeps[e->index])) s->maxeps[e->index] = e2;
     }
   }
   if (s->progress && k > 0 && k % r->spr == 0 &&
@@ -276,10 +280,22 @@ static int check_state(run *r, double t) {
    * component (a NaN or an overflow fails it); otherwise look closer */
   double s0 = 0, s1 = 0;
   int k = 0;
+#if RSFD_HAVE_V2
+  {
+    rsfd_v2 acc = rsfd_v2_dup(0.0);
+    for (; k + 1 < r->nd; k += 2) {
+      const rsfd_v2 yk = rsfd_v2_load(y + k);
+      acc += yk * yk;
+    }
+    s0 = acc[0];
+    s1 = acc[1];
+  }
+#else
   for (; k + 1 < r->nd; k += 2) {
     s0 += y[k] * y[k];
     s1 += y[k + 1] * y[k + 1];
   }
+#endif
   if (k < r->nd) s0 += y[k] * y[k];
   if (s0 + s1 <= bound * bound && isfinite(s0 + s1)) return RSFD_OK;
   int bad = 0;
@@ -450,6 +466,11 @@ int rsfd_sim_run(rsfd_sim *s) {
     for (int i = 0; i < m->nel; ++i) s->maxeps[i] = NAN;
     if ((rc = start_state(&r)) == RSFD_OK) rc = integrate(&r);
     s->stat[RSFD_SIM_STAT_RHS_EVALUATIONS] = (double)r.sys.nrhs;
+    for (int i = 0; i < r.sys.nel; ++i) {
+      const rsfd_sys_element *e = &r.sys.el[i];
+      if (e->kind == RSFD_ELEMENT_SFD && !isnan(s->maxeps[e->index]))
+        s->maxeps[e->index] = sqrt(s->maxeps[e->index]) / e->clearance;
+    }
   }
   if (rc == RSFD_ENOMEM) rsfd_errmsg_set(s->msg, "rsfd_sim_run: out of memory");
   free(r.y);
