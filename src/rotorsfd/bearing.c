@@ -161,36 +161,10 @@ void rsfd_bearing_pair_table(const rsfd_bearing *b, rsfd_v2 *tab) {
   }
 }
 
-/* bearing_sum for two bearings at once, one per lane: the same operations in
- * the same order, so each lane's force is bit for bit bearing_sum's. */
-void rsfd_bearing_eval_pair(const rsfd_bearing *b0, const rsfd_bearing *b1, const rsfd_v2 *tab,
-                            const double r[4], double cc, double sc, double f[4]) {
-  const int n = (int)b0->v[RSFD_BEARING_BALLS];
-  const rsfd_v2 x = rsfd_v2_set(r[0], r[2]), y = rsfd_v2_set(r[1], r[3]);
-  const rsfd_v2 c = rsfd_v2_dup(cc), s = rsfd_v2_dup(sc);
-  const rsfd_v2 cb = rsfd_v2_set(b0->v[RSFD_BEARING_CB], b1->v[RSFD_BEARING_CB]);
-  const rsfd_v2 gamma = rsfd_v2_set(b0->v[RSFD_BEARING_CLEARANCE], b1->v[RSFD_BEARING_CLEARANCE]);
-  const rsfd_v2 ca = rsfd_v2_set(b0->cos_alpha, b1->cos_alpha);
-  const rsfd_v2 u = (x * c + y * s) * ca, w = (y * c - x * s) * ca;
-  const rsfd_v2 zero = rsfd_v2_dup(0.0);
-  rsfd_v2 A = zero, B = zero;
-  for (int i = 0; i < n; ++i) {
-    const rsfd_v2 ci = tab[2 * i], si = tab[2 * i + 1];
-    const rsfd_v2 delta = u * ci + w * si - gamma;
-    /* most balls are out of the load zone in both bearings, and a vector
-     * square root is the costliest instruction here (about 8 cycles of
-     * throughput): skip them, adding +0 * c = +0 to the sums as before */
-    if (!rsfd_v2_any_positive(delta)) continue;
-    const rsfd_v2 d = rsfd_v2_max0(delta);
-    const rsfd_v2 q = cb * d * rsfd_v2_sqrt(d);
-    A += q * ci;
-    B += q * si;
-  }
-  const rsfd_v2 fx = -(c * A - s * B), fy = -(s * A + c * B);
-  f[0] = fx[0];
-  f[1] = fy[0];
-  f[2] = fx[1];
-  f[3] = fy[1];
+void rsfd_bearing_hot_params(const rsfd_bearing *b, double *cb, double *gamma, double *ca) {
+  *cb = b->v[RSFD_BEARING_CB];
+  *gamma = b->v[RSFD_BEARING_CLEARANCE];
+  *ca = b->cos_alpha;
 }
 #endif
 

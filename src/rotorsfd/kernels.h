@@ -23,11 +23,14 @@ int rsfd_bearing_balls(const rsfd_bearing *b);
 /* The pair's table of ball directions (2 n entries: cos, sin of each ball's
  * angle in both lanes), filled once per simulation. */
 void rsfd_bearing_pair_table(const rsfd_bearing *b, rsfd_v2 *tab);
-/* Two bearings of one ball count and cage angle (r: x, y of each; f: fx, fy
- * of each), bit for bit two rsfd_bearing_eval calls. */
-void rsfd_bearing_eval_pair(const rsfd_bearing *b0, const rsfd_bearing *b1, const rsfd_v2 *tab,
-                            const double r[4], double cc, double sc, double f[4]);
 #endif
+/* What a bearing pair's kernel (pair_kernels.h) needs of each bearing. */
+void rsfd_bearing_hot_params(const rsfd_bearing *b, double *cb, double *gamma, double *ca);
+/* Below e = RSFD_SFD_EPS_LINEAR c a damper's force is its e -> 0 limit. */
+#define RSFD_SFD_EPS_LINEAR 1e-12
+/* What a damper pair's kernel needs: 1 / c, K, and (returned) whether the
+ * closed-form pi-film hot path applies. */
+int rsfd_sfd_hot_params(const rsfd_sfd *s, double *rc, double *k);
 /* RSFD_ETOUCH for e >= c; inputs are assumed finite. */
 int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, double f[2]);
 /* Two dampers at once (in: x, y, vx, vy of each; f: fx, fy of each; rc:

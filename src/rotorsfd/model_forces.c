@@ -39,6 +39,10 @@ void rsfd_system_free(rsfd_system *sys) {
   free(sys->spair);
   free(sys->single);
   free(sys->chainmem);
+#if RSFD_HAVE_V2
+  free(sys->bpmem);
+  free(sys->spmem);
+#endif
   free(sys->ubuf);
   memset(sys, 0, sizeof *sys);
 }
@@ -124,12 +128,14 @@ void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1) 
   }
 }
 
-/* n doubles at a 16-byte boundary (two-lane vectors); *mem the allocation */
-static double *alloc16(size_t n, void **mem) {
-  unsigned char *p = malloc(n * sizeof(double) + 15);
+/* bytes at a 16-byte boundary (two-lane vectors); *mem the allocation */
+static void *alloc16b(size_t bytes, void **mem) {
+  unsigned char *p = malloc(bytes + 15);
   *mem = p;
-  return p ? (double *)(void *)(p + (16 - (uintptr_t)p % 16) % 16) : NULL;
+  return p ? (void *)(p + (16 - (uintptr_t)p % 16) % 16) : NULL;
 }
+
+static double *alloc16(size_t n, void **mem) { return alloc16b(n * sizeof(double), mem); }
 
 /* The evaluation order (rsfd_system.bpair, spair, single) and the chain's
  * coefficients, once the elements are paired. */
@@ -150,6 +156,39 @@ static int build_plan(rsfd_system *sys) {
       sys->spair[sys->nspair++] = i;
   }
 #if RSFD_HAVE_V2
+  sys->bp = alloc16b((size_t)(sys->nbpair ? sys->nbpair : 1) * sizeof *sys->bp, &sys->bpmem);
+  sys->sp = alloc16b((size_t)(sys->nspair ? sys->nspair : 1) * sizeof *sys->sp, &sys->spmem);
+  if (!sys->bp || !sys->sp) return RSFD_ENOMEM;
+  for (int j = 0; j < sys->nbpair; ++j) {
+    const rsfd_sys_element *e[2] = {&sys->el[sys->bpair[j]], &sys->el[sys->el[sys->bpair[j]].partner]};
+    rsfd_bearing_pair *p = &sys->bp[j];
+    double cb[2], gamma[2], ca[2];
+    for (int l = 0; l < 2; ++l) {
+      rsfd_bearing_hot_params(e[l]->h, &cb[l], &gamma[l], &ca[l]);
+      p->d0[l] = e[l]->d0;
+      p->d1[l] = e[l]->d1;
+    }
+    p->cb = rsfd_v2_set(cb[0], cb[1]);
+    p->gamma = rsfd_v2_set(gamma[0], gamma[1]);
+    p->ca = rsfd_v2_set(ca[0], ca[1]);
+    p->tab = e[0]->tab;
+    p->n = rsfd_bearing_balls(e[0]->h);
+    p->slot = e[0]->slot;
+  }
+  for (int j = 0; j < sys->nspair; ++j) {
+    const rsfd_sys_element *e[2] = {&sys->el[sys->spair[j]], &sys->el[sys->el[sys->spair[j]].partner]};
+    rsfd_sfd_pair *p = &sys->sp[j];
+    double rc[2], k[2];
+    for (int l = 0; l < 2; ++l) {
+      p->closed_pi[l] = rsfd_sfd_hot_params(e[l]->h, &rc[l], &k[l]);
+      p->h[l] = e[l]->h;
+      p->index[l] = e[l]->index;
+      p->d0[l] = e[l]->d0;
+      p->d1[l] = e[l]->d1;
+    }
+    p->rc = rsfd_v2_set(rc[0], rc[1]);
+    p->k = rsfd_v2_set(k[0], k[1]);
+  }
   const int nd = sys->ndof;
   if (sys->band == 1 && !sys->band_damped && nd >= 4) {
     double *c = alloc16((size_t)(5 * nd), &sys->chainmem);
@@ -575,15 +614,18 @@ static int forces_at(rsfd_system *sys, double t, const double *sc, const double 
   }
 #if RSFD_HAVE_V2
   for (int j = 0; j < sys->nbpair; ++j) {
-    const rsfd_sys_element *e = &sys->el[sys->bpair[j]], *p = &sys->el[e->partner];
-    double r[4], f[4];
-    relative(q, e->d0, e->d1, r);
-    relative(q, p->d0, p->d1, r + 2);
-    rsfd_bearing_eval_pair(e->h, p->h, e->tab, r, sc[e->slot], ss[e->slot], f);
-    apply_pair(F, e->d0, e->d1, f);
-    apply_pair(F, p->d0, p->d1, f + 2);
+    const rsfd_bearing_pair *p = &sys->bp[j];
+    rsfd_bearing_pair_add(p, q, sc[p->slot], ss[p->slot], F);
   }
-#endif
+  for (int j = 0; j < sys->nspair; ++j) {
+    int rc;
+    const int l = rsfd_sfd_pair_add(&sys->sp[j], q, v, F, &rc);
+    if (l >= 0) {
+      sys->failed_element = sys->sp[j].index[l];
+      return rc;
+    }
+  }
+#else
   for (int j = 0; j < sys->nspair; ++j) {
     const rsfd_sys_element *e = &sys->el[sys->spair[j]], *p = &sys->el[e->partner];
     double in[8], f[4], r[2];
@@ -603,6 +645,7 @@ static int forces_at(rsfd_system *sys, double t, const double *sc, const double 
     apply_pair(F, e->d0, e->d1, f);
     apply_pair(F, p->d0, p->d1, f + 2);
   }
+#endif
   for (int j = 0; j < sys->nsingle; ++j) {
     const int rc = element_force(sys, sys->single[j], t, q, v, F, sc, ss);
     if (rc != RSFD_OK) return rc;

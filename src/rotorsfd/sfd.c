@@ -15,7 +15,7 @@
 #define NPARAM 8
 #define MAX_ORDER 1024
 /* Below e = EPS_LINEAR * c the force is the e -> 0 limit (MODEL.md). */
-#define EPS_LINEAR 1e-12
+#define EPS_LINEAR RSFD_SFD_EPS_LINEAR
 
 struct rsfd_sfd {
   double v[NPARAM + 1];
@@ -384,66 +384,18 @@ int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, d
   return ok ? RSFD_OK : sfd_eval_general(s, x, y, vx, vy, f);
 }
 
-#if RSFD_HAVE_V2
-/* closed_pi_lanes for two dampers in the two lanes of vectors: the same
- * operations in the same order (each lane's force is bit for bit the scalar
- * one), with square roots and divisions two at a time. Lanes that are not
- * regular compute garbage that is never used. */
-static void closed_pi_pair(const rsfd_sfd *s0, const rsfd_sfd *s1, const double *in, double *f,
-                           int *ok) {
-  typedef rsfd_v2 v2;
-  const v2 x = rsfd_v2_set(in[0], in[4]), y = rsfd_v2_set(in[1], in[5]);
-  const v2 vx = rsfd_v2_set(in[2], in[6]), vy = rsfd_v2_set(in[3], in[7]);
-  const v2 rc = rsfd_v2_set(s0->rc, s1->rc), k = rsfd_v2_set(s0->k, s1->k);
-  const v2 e2 = x * x + y * y, v2_ = vx * vx + vy * vy, eps2 = e2 * rc * rc;
-  const v2 ev2 = e2 * v2_;
-  const rsfd_v2i reg = (eps2 < rsfd_v2_dup(0.81)) &
-                       (eps2 > rsfd_v2_dup(1.01 * EPS_LINEAR * EPS_LINEAR)) &
-                       (ev2 > rsfd_v2_dup(1e-300)) & (ev2 < rsfd_v2_dup(1e300));
-  const v2 one = rsfd_v2_dup(1.0);
-  const v2 beta = rsfd_v2_sqrt(one - rsfd_v2_and(reg, eps2));
-  const v2 e = rsfd_v2_sqrt(e2), ev = rsfd_v2_sqrt(ev2);
-  const v2 D = one / (e * ev * beta);
-  const v2 re = ev * beta * D, rr = e * beta * D, rb = e * ev * D;
-  const v2 eps = e * rc, rad = x * vx + y * vy, tng = x * vy - y * vx;
-  const v2 z = eps * (rad * rr) * rb;
-  const v2 dp = rsfd_v2_set(RSFD_PI + 2.0 * atan(z[0]), RSFD_PI + 2.0 * atan(z[1]));
-  const rsfd_v2i wide = dp >= rsfd_v2_dup(2.0);
-  ok[0] = s0->closed_pi & (reg[0] != 0) & (wide[0] != 0);
-  ok[1] = s1->closed_pi & (reg[1] != 0) & (wide[1] != 0);
-  if (!(ok[0] | ok[1])) return;
-  const v2 ct = -tng * rr, st = rad * rr, ome = one - eps;
-  const v2 omca = one - ct, omcb = one + ct;
-  const v2 ua = ome + eps * omcb, ub = ome + eps * omca;
-  const v2 rab = one / (ua * ub), rua = ub * rab, rub = ua * rab;
-  const v2 va = ome * omca * rua, vb = ome * omcb * rub;
-  const v2 sa = beta * st * rua, sb = -beta * st * rub;
-  const v2 dg1 = dp - (sb - sa);
-  const v2 dg2 = 1.5 * dp - 2.0 * (sb - sa) + 0.5 * (sb * (one - vb) - sa * (one - va));
-  const v2 rb3 = rb * rb * rb;
-  const v2 I1 = (ome * ome * dp - 2.0 * ome * dg1 + dg2) * (rb3 * rb * rb);
-  const v2 I2 = -2.0 * eps * ct * ct * ct * (rab * rab);
-  const v2 I3 = (2.0 * dg1 - dg2) * rb3;
-  const v2 epsdot = rad * re * rc, epsomega = tng * re * rc;
-  const v2 fr = -k * (epsdot * I1 + epsomega * I2);
-  const v2 ft = -k * (epsdot * I2 + epsomega * I3);
-  const v2 fx = (x * fr - y * ft) * re, fy = (y * fr + x * ft) * re;
-  f[0] = fx[0];
-  f[1] = fy[0];
-  f[2] = fx[1];
-  f[3] = fy[1];
+int rsfd_sfd_hot_params(const rsfd_sfd *s, double *rc, double *k) {
+  *rc = s->rc;
+  *k = s->k;
+  return s->closed_pi;
 }
-#endif
+
 
 void rsfd_sfd_eval_pair(const rsfd_sfd *s0, const rsfd_sfd *s1, const double in[8],
                         double f[4], int rc[2]) {
   const rsfd_sfd *sv[2] = {s0, s1};
   int ok[2];
-#if RSFD_HAVE_V2
-  closed_pi_pair(s0, s1, in, f, ok);
-#else
   closed_pi_lanes(sv, 2, in, f, ok);
-#endif
   for (int l = 0; l < 2; ++l)
     rc[l] = ok[l] ? RSFD_OK
                   : sfd_eval_general(sv[l], in[4 * l], in[4 * l + 1], in[4 * l + 2],

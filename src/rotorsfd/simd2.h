@@ -47,6 +47,23 @@ static inline int rsfd_v2_any_positive(rsfd_v2 x) {
 #endif
 }
 
+/* {a[0], b[0]} and {a[1], b[1]} */
+static inline rsfd_v2 rsfd_v2_lo(rsfd_v2 a, rsfd_v2 b) {
+#if defined(__SSE2__)
+  return (rsfd_v2)_mm_unpacklo_pd((__m128d)a, (__m128d)b);
+#else
+  return rsfd_v2_set(a[0], b[0]);
+#endif
+}
+
+static inline rsfd_v2 rsfd_v2_hi(rsfd_v2 a, rsfd_v2 b) {
+#if defined(__SSE2__)
+  return (rsfd_v2)_mm_unpackhi_pd((__m128d)a, (__m128d)b);
+#else
+  return rsfd_v2_set(a[1], b[1]);
+#endif
+}
+
 /* unaligned loads and stores of two doubles */
 static inline rsfd_v2 rsfd_v2_load(const double *p) {
   rsfd_v2 r;

@@ -6,6 +6,7 @@
 #define RSFD_SYSTEM_H
 
 #include "model_internal.h"
+#include "pair_kernels.h"
 
 typedef struct rsfd_sys_element {
   int kind, index; /* rsfd_element_kind, index in the model */
@@ -85,6 +86,12 @@ typedef struct rsfd_system {
    * for two-lane vectors; NULL when the chain pass does not apply. */
   const double *chain;
   void *chainmem;
+#if RSFD_HAVE_V2
+  /* the pairs' parameters (pair_kernels.h), in the order of bpair, spair */
+  rsfd_bearing_pair *bp;
+  rsfd_sfd_pair *sp;
+  void *bpmem, *spmem;
+#endif
   double *ubuf;             /* scratch for user elements: x, v, f of the largest */
   int failed_element;       /* model index of the element whose error ended an evaluation */
   long long nrhs;           /* evaluations counted */
