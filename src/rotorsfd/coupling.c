@@ -216,6 +216,16 @@ double rsfd_coupling_deflection_angle(const rsfd_coupling *c) {
   return c->v[RSFD_COUPLING_TORQUE] / (li * (r + li) * c->sum_kl);
 }
 
+void rsfd_coupling_hot_params(const rsfd_coupling *c, double p[7]) {
+  p[0] = c->v[RSFD_COUPLING_OFFSET_X];
+  p[1] = c->v[RSFD_COUPLING_OFFSET_Y];
+  p[2] = c->tb_c;
+  p[3] = c->tb_s;
+  p[4] = c->s_cc;
+  p[5] = c->s_cs;
+  p[6] = c->s_ss;
+}
+
 void rsfd_coupling_eval(const rsfd_coupling *c, double x, double y, double cr, double sr,
                         double f[2]) {
   const double mx = x + c->v[RSFD_COUPLING_OFFSET_X];

@@ -38,6 +38,11 @@ int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, d
  * time than two. */
 void rsfd_sfd_eval_pair(const rsfd_sfd *s0, const rsfd_sfd *s1, const double in[8], double f[4],
                         int rc[2]);
+/* What the inlined kernels (single_kernels.h) need: of a coupling its
+ * offsets x, y, torque terms tb_c, tb_s and moments s_cc, s_cs, s_ss; of a
+ * rub its gap, friction coefficient and stiffness. */
+void rsfd_coupling_hot_params(const rsfd_coupling *c, double p[7]);
+void rsfd_rub_hot_params(const rsfd_rub *r, double p[3]);
 /* cr, sr: cosine and sine of the shaft angle. */
 void rsfd_coupling_eval(const rsfd_coupling *c, double x, double y, double cr, double sr,
                         double f[2]);

@@ -39,7 +39,10 @@ void rsfd_system_free(rsfd_system *sys) {
   free(sys->spair);
   free(sys->single);
   free(sys->chainmem);
+  free(sys->coup);
+  free(sys->rub);
 #if RSFD_HAVE_V2
+  free(sys->ubvmem);
   free(sys->bpmem);
   free(sys->spmem);
 #endif
@@ -145,10 +148,25 @@ static int build_plan(rsfd_system *sys) {
   sys->spair = malloc(nel * sizeof *sys->spair);
   sys->single = malloc(nel * sizeof *sys->single);
   if (!sys->bpair || !sys->spair || !sys->single) return RSFD_ENOMEM;
+  sys->coup = malloc(nel * sizeof *sys->coup);
+  sys->rub = malloc(nel * sizeof *sys->rub);
+  if (!sys->coup || !sys->rub) return RSFD_ENOMEM;
   for (int i = 0; i < sys->nel; ++i) {
     const rsfd_sys_element *e = &sys->el[i];
     if (e->follower) continue;
-    if (e->partner < 0)
+    if (e->partner < 0 && e->kind == RSFD_ELEMENT_COUPLING) {
+      rsfd_coupling_hot *c = &sys->coup[sys->ncoup++];
+      rsfd_coupling_hot_params(e->h, c->p);
+      c->d0 = e->d0;
+      c->d1 = e->d1;
+    } else if (e->partner < 0 && e->kind == RSFD_ELEMENT_RUB && e->d0 >= 0) {
+      rsfd_rub_hot *r = &sys->rub[sys->nrub++];
+      rsfd_rub_hot_params(e->h, r->p);
+      r->centre[0] = e->centre[0];
+      r->centre[1] = e->centre[1];
+      r->d0 = e->d0;
+      r->d1 = e->d1;
+    } else if (e->partner < 0)
       sys->single[sys->nsingle++] = i;
     else if (e->kind == RSFD_ELEMENT_BEARING)
       sys->bpair[sys->nbpair++] = i;
@@ -156,6 +174,16 @@ static int build_plan(rsfd_system *sys) {
       sys->spair[sys->nspair++] = i;
   }
 #if RSFD_HAVE_V2
+  {
+    rsfd_v2 *u = alloc16b((size_t)(3 * (sys->nub ? sys->nub : 1)) * sizeof *u, &sys->ubvmem);
+    if (!u) return RSFD_ENOMEM;
+    for (int i = 0; i < sys->nub; ++i) {
+      u[3 * i] = rsfd_v2_dup(sys->ubc[i]);
+      u[3 * i + 1] = rsfd_v2_set(-sys->ubs[i], sys->ubs[i]);
+      u[3 * i + 2] = rsfd_v2_dup(sys->uba[i]);
+    }
+    sys->ubv = u;
+  }
   sys->bp = alloc16b((size_t)(sys->nbpair ? sys->nbpair : 1) * sizeof *sys->bp, &sys->bpmem);
   sys->sp = alloc16b((size_t)(sys->nspair ? sys->nspair : 1) * sizeof *sys->sp, &sys->spmem);
   if (!sys->bp || !sys->sp) return RSFD_ENOMEM;
@@ -605,12 +633,22 @@ static int forces_at(rsfd_system *sys, double t, const double *sc, const double 
   linear_forces(sys, q, v, F);
   if (sys->nub) {
     const double c = sc[0], s = ss[0];
+#if RSFD_HAVE_V2
+    /* x and y in the two lanes: c cos a + s (-sin a) is c cos a - s sin a */
+    const rsfd_v2 cs = rsfd_v2_set(c, s), sc2 = rsfd_v2_set(s, c);
+    for (int i = 0; i < sys->nub; ++i) {
+      const rsfd_v2 *u = sys->ubv + 3 * i;
+      const int d = sys->ubd[i];
+      rsfd_v2_store(F + d, rsfd_v2_load(F + d) + u[2] * (cs * u[0] + sc2 * u[1]));
+    }
+#else
     for (int i = 0; i < sys->nub; ++i) {
       /* m e w^2 (cos(wt + a), sin(wt + a)) by the angle-sum rule */
       const int d = sys->ubd[i];
       F[d] += sys->uba[i] * (c * sys->ubc[i] - s * sys->ubs[i]);
       F[d + 1] += sys->uba[i] * (s * sys->ubc[i] + c * sys->ubs[i]);
     }
+#endif
   }
 #if RSFD_HAVE_V2
   for (int j = 0; j < sys->nbpair; ++j) {
@@ -646,6 +684,8 @@ static int forces_at(rsfd_system *sys, double t, const double *sc, const double 
     apply_pair(F, p->d0, p->d1, f + 2);
   }
 #endif
+  for (int j = 0; j < sys->ncoup; ++j) rsfd_coupling_hot_add(&sys->coup[j], q, sc[0], ss[0], F);
+  for (int j = 0; j < sys->nrub; ++j) rsfd_rub_hot_add(&sys->rub[j], q, F);
   for (int j = 0; j < sys->nsingle; ++j) {
     const int rc = element_force(sys, sys->single[j], t, q, v, F, sc, ss);
     if (rc != RSFD_OK) return rc;

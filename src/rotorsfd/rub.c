@@ -63,6 +63,12 @@ int rsfd_rub_param_bounds(rsfd_rub_param p, double *lo, double *hi) {
 
 const char *rsfd_rub_errmsg(const rsfd_rub *r) { return r ? r->msg : ""; }
 
+void rsfd_rub_hot_params(const rsfd_rub *r, double p[3]) {
+  p[0] = r->v[RSFD_RUB_GAP];
+  p[1] = r->v[RSFD_RUB_FRICTION];
+  p[2] = r->v[RSFD_RUB_STIFFNESS];
+}
+
 void rsfd_rub_eval(const rsfd_rub *r, double x, double y, double f[2]) {
   const double e2 = x * x + y * y;
   const double e = e2 < 1e300 && e2 > 1e-300 ? sqrt(e2) : hypot(x, y);

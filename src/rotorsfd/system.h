@@ -7,6 +7,7 @@
 
 #include "model_internal.h"
 #include "pair_kernels.h"
+#include "single_kernels.h"
 
 typedef struct rsfd_sys_element {
   int kind, index; /* rsfd_element_kind, index in the model */
@@ -86,7 +87,15 @@ typedef struct rsfd_system {
    * for two-lane vectors; NULL when the chain pass does not apply. */
   const double *chain;
   void *chainmem;
+  /* the single couplings and rubs, inlined (single_kernels.h); single then
+   * holds the elements of other kinds */
+  int ncoup, nrub;
+  rsfd_coupling_hot *coup;
+  rsfd_rub_hot *rub;
 #if RSFD_HAVE_V2
+  /* the unbalances' terms as (x, y) vectors: cos a, (-sin a, sin a), m e w^2 */
+  const rsfd_v2 *ubv;
+  void *ubvmem;
   /* the pairs' parameters (pair_kernels.h), in the order of bpair, spair */
   rsfd_bearing_pair *bp;
   rsfd_sfd_pair *sp;
