@@ -103,31 +103,36 @@ void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1) 
   const double htol = 1e-12 * h + 4.0 * DBL_EPSILON * fabs(t1);
   for (int i = 0; i < sys->nslot; ++i) {
     rsfd_angle_slot *a = &sys->ang[i];
-    const int hit = a->t[2] == t;
-    const int k0 = slot_entry(sys, a, t);
+    const int hit = a->t[2] == t; /* the last step's end: no search */
+    const int k0 = hit ? 2 : slot_entry(sys, a, t);
     const double c0 = a->c[k0], s0 = a->s[k0];
     double c1, s1;
     const int same_h = fabs(h - a->h) <= htol;
+    if (!same_h) {
+      const double xh = a->factor * sys->omega * h;
+      a->h = h;
+      a->ch = cos(xh);
+      a->sh = sin(xh);
+      a->chh = cos(0.5 * xh);
+      a->shh = sin(0.5 * xh);
+    }
     if (reseed || !hit || !same_h) {
-      const double x1 = a->factor * sys->omega * t1, xh = a->factor * sys->omega * h;
+      const double x1 = a->factor * sys->omega * t1;
       c1 = cos(x1);
       s1 = sin(x1);
-      if (!same_h) {
-        a->h = h;
-        a->ch = cos(xh);
-        a->sh = sin(xh);
-      }
     } else {
       c1 = c0 * a->ch - s0 * a->sh;
       s1 = s0 * a->ch + c0 * a->sh;
     }
-    /* the half angle: (e0 + e1) / |e0 + e1| for a step below pi (at least 4
-     * steps per revolution, and cage ratios below 1) */
-    const double cm = c0 + c1, sm = s0 + s1, r = 1.0 / sqrt(cm * cm + sm * sm);
+    /* the midpoint: the start turned by half the step's angle */
     a->t[0] = t, a->c[0] = c0, a->s[0] = s0;
-    a->t[1] = tm, a->c[1] = cm * r, a->s[1] = sm * r;
+    a->t[1] = tm, a->c[1] = c0 * a->chh - s0 * a->shh, a->s[1] = s0 * a->chh + c0 * a->shh;
     a->t[2] = t1, a->c[2] = c1, a->s[2] = s1;
     a->next = 0;
+    for (int k = 0; k < 3; ++k) {
+      sys->stc[k][i] = a->c[k];
+      sys->sts[k][i] = a->s[k];
+    }
   }
 }
 
@@ -702,12 +707,7 @@ int rsfd_system_forces(rsfd_system *sys, double t, const double *restrict q,
 
 int rsfd_system_forces_step(rsfd_system *sys, int k, double t, const double *restrict q,
                             const double *restrict v, double *restrict F) {
-  double sc[RSFD_SYS_MAX_SLOTS], ss[RSFD_SYS_MAX_SLOTS];
-  for (int i = 0; i < sys->nslot; ++i) {
-    sc[i] = sys->ang[i].c[k];
-    ss[i] = sys->ang[i].s[k];
-  }
-  return forces_at(sys, t, sc, ss, q, v, F);
+  return forces_at(sys, t, sys->stc[k], sys->sts[k], q, v, F);
 }
 
 int rsfd_system_rhs(rsfd_system *sys, double t, const double *restrict y, double *restrict dy) {

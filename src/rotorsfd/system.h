@@ -33,15 +33,16 @@ typedef struct rsfd_sys_element {
  * was evaluated: slot 0 is the shaft angle, the others the bearings' distinct
  * cage angles. An RK4 step evaluates the right-hand side four times at three
  * times, t, t + h/2 and t + h, the first being the previous step's last; with
- * rsfd_system_prepare_step t + h is the start turned by the step's angle and
- * the midpoint the normalised sum of the two ends, so that most steps need no
- * sine or cosine at all. */
+ * rsfd_system_prepare_step t + h and the midpoint are the start turned by the
+ * step's angle and by half of it, so that most steps need no sine or cosine
+ * at all. */
 #define RSFD_SYS_MAX_SLOTS 8
 typedef struct rsfd_angle_slot {
   double factor;
   double t[3], c[3], s[3];
   int next;          /* the entry a miss overwrites */
   double h, ch, sh;  /* the last RK4 step, and its angle's cosine and sine */
+  double chh, shh;   /* and half its angle's */
 } rsfd_angle_slot;
 #define RSFD_SYS_RESEED 64
 
@@ -49,6 +50,9 @@ typedef struct rsfd_angle_slot {
 typedef struct rsfd_system {
   rsfd_angle_slot ang[RSFD_SYS_MAX_SLOTS];
   int nslot;
+  /* the prepared step's cosines and sines by time (0: t, 1: tm, 2: t1) and
+   * slot, as the right-hand side takes them */
+  double stc[3][RSFD_SYS_MAX_SLOTS], sts[3][RSFD_SYS_MAX_SLOTS];
   long long nprep; /* RK4 steps prepared */
   int nst, ndof;
   double omega;
