@@ -12,7 +12,6 @@
 #include "mathconst.h"
 #include "rotorsfd/status.h"
 #include "simd2.h"
-#include "simd2_atan.h"
 
 #if RSFD_HAVE_V2
 #include <math.h>
@@ -94,12 +93,7 @@ static inline int rsfd_sfd_pair_add(const rsfd_sfd_pair *p, const double *q, con
   const v2 re = ev * beta * D, rr = e * beta * D, rb = e * ev * D;
   const v2 eps = e * rc_, rad = x * vx + y * vy, tng = x * vy - y * vx;
   const v2 z = eps * (rad * rr) * rb;
-  /* |z| < eps / beta < 2.07 in regular lanes; libm beyond the table */
-  const v2 az = (v2)((rsfd_v2i)z & ~(rsfd_v2i)rsfd_v2_dup(-0.0));
-  const v2 at = (az[0] < RSFD_V2_ATAN_MAX) & (az[1] < RSFD_V2_ATAN_MAX)
-                    ? rsfd_v2_atan_small(z)
-                    : rsfd_v2_set(atan(z[0]), atan(z[1]));
-  const v2 dp = RSFD_PI + 2.0 * at;
+  const v2 dp = rsfd_v2_set(RSFD_PI + 2.0 * atan(z[0]), RSFD_PI + 2.0 * atan(z[1]));
   const rsfd_v2i wide = dp >= rsfd_v2_dup(2.0);
   const int ok0 = p->closed_pi[0] & (reg[0] != 0) & (wide[0] != 0);
   const int ok1 = p->closed_pi[1] & (reg[1] != 0) & (wide[1] != 0);
