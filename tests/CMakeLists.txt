@@ -7,6 +7,11 @@ foreach(t api bearing sfd coupling misalign2x rub spectrum model model_file stat
   target_link_libraries(test_${t} PRIVATE rotorsfd sfdopt PkgConfig::CMOCKA rsfd_deps)
   add_test(NAME unit_${t} COMMAND test_${t})
 endforeach()
+# the right-hand side's inlined kernels (internal headers), against the
+# static archive, whose hidden symbols are still reachable
+add_executable(test_pair_kernels unit/test_pair_kernels.c)
+target_link_libraries(test_pair_kernels PRIVATE rotorsfd_static PkgConfig::CMOCKA rsfd_deps)
+add_test(NAME unit_pair_kernels COMMAND test_pair_kernels)
 # libsfdopt's unit tests: tests/unit/test_sfdopt_*.c, each linked to libsfdopt
 # only (it knows nothing of rotors). Tests of internals (test_sfdopt_internal_*)
 # link the static archive, whose hidden symbols are still reachable.
