@@ -136,6 +136,7 @@ void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1) 
   }
 }
 
+#if RSFD_HAVE_V2
 /* bytes at a 16-byte boundary (two-lane vectors); *mem the allocation */
 static void *alloc16b(size_t bytes, void **mem) {
   unsigned char *p = malloc(bytes + 15);
@@ -144,6 +145,7 @@ static void *alloc16b(size_t bytes, void **mem) {
 }
 
 static double *alloc16(size_t n, void **mem) { return alloc16b(n * sizeof(double), mem); }
+#endif
 
 /* The evaluation order (rsfd_system.bpair, spair, single) and the chain's
  * coefficients, once the elements are paired. */

@@ -10,7 +10,8 @@
 #include <math.h>
 #include <string.h>
 
-#if defined(__GNUC__) || defined(__clang__)
+/* RSFD_NO_VECTORS (a compile definition) forces the scalar code, to test it */
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(RSFD_NO_VECTORS)
 #define RSFD_HAVE_V2 1
 #if defined(__SSE2__)
 #include <emmintrin.h>
