@@ -150,6 +150,24 @@ void rsfd_bearing_eval(const rsfd_bearing *b, double x, double y, double cc, dou
   bearing_sum(b, x, y, cc, sc, f, NULL);
 }
 
+int rsfd_bearing_balls(const rsfd_bearing *b) { return (int)b->v[RSFD_BEARING_BALLS]; }
+
+#if RSFD_HAVE_V2
+void rsfd_bearing_pair_table(const rsfd_bearing *b, rsfd_v2 *tab) {
+  const int n = (int)b->v[RSFD_BEARING_BALLS];
+  for (int i = 0; i < n; ++i) {
+    tab[2 * i] = rsfd_v2_dup(b->cos0[i]);
+    tab[2 * i + 1] = rsfd_v2_dup(b->sin0[i]);
+  }
+}
+
+void rsfd_bearing_hot_params(const rsfd_bearing *b, double *cb, double *gamma, double *ca) {
+  *cb = b->v[RSFD_BEARING_CB];
+  *gamma = b->v[RSFD_BEARING_CLEARANCE];
+  *ca = b->cos_alpha;
+}
+#endif
+
 static int bearing_eval(const rsfd_bearing *b, double x, double y, double shaft_angle,
                         double f[2], double jac[4]) {
   if (!b || !f) return RSFD_EINVAL;

@@ -1,6 +1,8 @@
 /* The equations of motion's force vector: the model's linear part plus its
  * force elements, evaluated on a compiled rsfd_system. */
+#include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -31,7 +33,19 @@ void rsfd_system_free(rsfd_system *sys) {
   free(sys->uba);
   free(sys->ubc);
   free(sys->ubs);
+  for (int i = 0; sys->el && i < sys->nel; ++i) free(sys->el[i].tabmem);
   free(sys->el);
+  free(sys->bpair);
+  free(sys->spair);
+  free(sys->single);
+  free(sys->chainmem);
+  free(sys->coup);
+  free(sys->rub);
+#if RSFD_HAVE_V2
+  free(sys->ubvmem);
+  free(sys->bpmem);
+  free(sys->spmem);
+#endif
   free(sys->ubuf);
   memset(sys, 0, sizeof *sys);
 }
@@ -82,35 +96,151 @@ void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1) 
    * ulps. */
   const double h = t1 - t;
   const int reseed = sys->nprep++ % RSFD_SYS_RESEED == 0;
-  /* grid steps differ from each other by an ulp or so: the same step */
+  /* grid steps differ from each other by the rounding of their end times,
+   * up to an ulp of t1 each (2 eps t1), which at late times is far more than
+   * 1e-12 h: within that they are the same step, whose rotation (kept from
+   * its first, earliest and most accurate occurrence) is turned by */
+  const double htol = 1e-12 * h + 4.0 * DBL_EPSILON * fabs(t1);
   for (int i = 0; i < sys->nslot; ++i) {
     rsfd_angle_slot *a = &sys->ang[i];
-    const int hit = a->t[2] == t;
-    const int k0 = slot_entry(sys, a, t);
+    const int hit = a->t[2] == t; /* the last step's end: no search */
+    const int k0 = hit ? 2 : slot_entry(sys, a, t);
     const double c0 = a->c[k0], s0 = a->s[k0];
     double c1, s1;
-    const int same_h = fabs(h - a->h) <= 1e-12 * h;
+    const int same_h = fabs(h - a->h) <= htol;
+    if (!same_h) {
+      const double xh = a->factor * sys->omega * h;
+      a->h = h;
+      a->ch = cos(xh);
+      a->sh = sin(xh);
+      a->chh = cos(0.5 * xh);
+      a->shh = sin(0.5 * xh);
+    }
     if (reseed || !hit || !same_h) {
-      const double x1 = a->factor * sys->omega * t1, xh = a->factor * sys->omega * h;
+      const double x1 = a->factor * sys->omega * t1;
       c1 = cos(x1);
       s1 = sin(x1);
-      if (!same_h) {
-        a->h = h;
-        a->ch = cos(xh);
-        a->sh = sin(xh);
-      }
     } else {
       c1 = c0 * a->ch - s0 * a->sh;
       s1 = s0 * a->ch + c0 * a->sh;
     }
-    /* the half angle: (e0 + e1) / |e0 + e1| for a step below pi (at least 4
-     * steps per revolution, and cage ratios below 1) */
-    const double cm = c0 + c1, sm = s0 + s1, r = 1.0 / sqrt(cm * cm + sm * sm);
+    /* the midpoint: the start turned by half the step's angle */
     a->t[0] = t, a->c[0] = c0, a->s[0] = s0;
-    a->t[1] = tm, a->c[1] = cm * r, a->s[1] = sm * r;
+    a->t[1] = tm, a->c[1] = c0 * a->chh - s0 * a->shh, a->s[1] = s0 * a->chh + c0 * a->shh;
     a->t[2] = t1, a->c[2] = c1, a->s[2] = s1;
     a->next = 0;
+    for (int k = 0; k < 3; ++k) {
+      sys->stc[k][i] = a->c[k];
+      sys->sts[k][i] = a->s[k];
+    }
   }
+}
+
+#if RSFD_HAVE_V2
+/* bytes at a 16-byte boundary (two-lane vectors); *mem the allocation */
+static void *alloc16b(size_t bytes, void **mem) {
+  unsigned char *p = malloc(bytes + 15);
+  *mem = p;
+  return p ? (void *)(p + (16 - (uintptr_t)p % 16) % 16) : NULL;
+}
+
+static double *alloc16(size_t n, void **mem) { return alloc16b(n * sizeof(double), mem); }
+#endif
+
+/* The evaluation order (rsfd_system.bpair, spair, single) and the chain's
+ * coefficients, once the elements are paired. */
+static int build_plan(rsfd_system *sys) {
+  const size_t nel = (size_t)(sys->nel > 0 ? sys->nel : 1);
+  sys->bpair = malloc(nel * sizeof *sys->bpair);
+  sys->spair = malloc(nel * sizeof *sys->spair);
+  sys->single = malloc(nel * sizeof *sys->single);
+  if (!sys->bpair || !sys->spair || !sys->single) return RSFD_ENOMEM;
+  sys->coup = malloc(nel * sizeof *sys->coup);
+  sys->rub = malloc(nel * sizeof *sys->rub);
+  if (!sys->coup || !sys->rub) return RSFD_ENOMEM;
+  for (int i = 0; i < sys->nel; ++i) {
+    const rsfd_sys_element *e = &sys->el[i];
+    if (e->follower) continue;
+    if (e->partner < 0 && e->kind == RSFD_ELEMENT_COUPLING) {
+      rsfd_coupling_hot *c = &sys->coup[sys->ncoup++];
+      rsfd_coupling_hot_params(e->h, c->p);
+      c->d0 = e->d0;
+      c->d1 = e->d1;
+    } else if (e->partner < 0 && e->kind == RSFD_ELEMENT_RUB && e->d0 >= 0) {
+      rsfd_rub_hot *r = &sys->rub[sys->nrub++];
+      rsfd_rub_hot_params(e->h, r->p);
+      r->centre[0] = e->centre[0];
+      r->centre[1] = e->centre[1];
+      r->d0 = e->d0;
+      r->d1 = e->d1;
+    } else if (e->partner < 0)
+      sys->single[sys->nsingle++] = i;
+    else if (e->kind == RSFD_ELEMENT_BEARING)
+      sys->bpair[sys->nbpair++] = i;
+    else
+      sys->spair[sys->nspair++] = i;
+  }
+#if RSFD_HAVE_V2
+  {
+    rsfd_v2 *u = alloc16b((size_t)(3 * (sys->nub ? sys->nub : 1)) * sizeof *u, &sys->ubvmem);
+    if (!u) return RSFD_ENOMEM;
+    for (int i = 0; i < sys->nub; ++i) {
+      u[3 * i] = rsfd_v2_dup(sys->ubc[i]);
+      u[3 * i + 1] = rsfd_v2_set(-sys->ubs[i], sys->ubs[i]);
+      u[3 * i + 2] = rsfd_v2_dup(sys->uba[i]);
+    }
+    sys->ubv = u;
+  }
+  sys->bp = alloc16b((size_t)(sys->nbpair ? sys->nbpair : 1) * sizeof *sys->bp, &sys->bpmem);
+  sys->sp = alloc16b((size_t)(sys->nspair ? sys->nspair : 1) * sizeof *sys->sp, &sys->spmem);
+  if (!sys->bp || !sys->sp) return RSFD_ENOMEM;
+  for (int j = 0; j < sys->nbpair; ++j) {
+    const rsfd_sys_element *e[2] = {&sys->el[sys->bpair[j]], &sys->el[sys->el[sys->bpair[j]].partner]};
+    rsfd_bearing_pair *p = &sys->bp[j];
+    double cb[2], gamma[2], ca[2];
+    for (int l = 0; l < 2; ++l) {
+      rsfd_bearing_hot_params(e[l]->h, &cb[l], &gamma[l], &ca[l]);
+      p->d0[l] = e[l]->d0;
+      p->d1[l] = e[l]->d1;
+    }
+    p->cb = rsfd_v2_set(cb[0], cb[1]);
+    p->gamma = rsfd_v2_set(gamma[0], gamma[1]);
+    p->ca = rsfd_v2_set(ca[0], ca[1]);
+    p->tab = e[0]->tab;
+    p->n = rsfd_bearing_balls(e[0]->h);
+    p->slot = e[0]->slot;
+  }
+  for (int j = 0; j < sys->nspair; ++j) {
+    const rsfd_sys_element *e[2] = {&sys->el[sys->spair[j]], &sys->el[sys->el[sys->spair[j]].partner]};
+    rsfd_sfd_pair *p = &sys->sp[j];
+    double rc[2], k[2];
+    for (int l = 0; l < 2; ++l) {
+      p->closed_pi[l] = rsfd_sfd_hot_params(e[l]->h, &rc[l], &k[l]);
+      p->h[l] = e[l]->h;
+      p->index[l] = e[l]->index;
+      p->d0[l] = e[l]->d0;
+      p->d1[l] = e[l]->d1;
+    }
+    p->rc = rsfd_v2_set(rc[0], rc[1]);
+    p->k = rsfd_v2_set(k[0], k[1]);
+  }
+  const int nd = sys->ndof;
+  if (sys->band == 1 && !sys->band_damped && nd >= 4) {
+    double *c = alloc16((size_t)(5 * nd), &sys->chainmem);
+    if (!c) return RSFD_ENOMEM;
+    for (int i = 0; i < sys->nst; ++i)
+      for (int d = 0; d < 2; ++d) {
+        const int k = 2 * i + d;
+        c[10 * i + d] = sys->f0[k];
+        c[10 * i + 2 + d] = sys->kdd[k];
+        c[10 * i + 4 + d] = sys->cdd[k];
+        c[10 * i + 6 + d] = sys->kb[0][k];
+        c[10 * i + 8 + d] = sys->kbl[k];
+      }
+    sys->chain = c;
+  }
+#endif
+  return RSFD_OK;
 }
 
 int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
@@ -291,6 +421,38 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
       open_ = -1;
     }
   }
+#if RSFD_HAVE_V2
+  /* pair the bearings of one ball count and cage angle: their ball sums run
+   * in the two lanes of one vector */
+  for (int i = 0; i < sys->nel; ++i) {
+    rsfd_sys_element *a = &sys->el[i];
+    if (a->kind != RSFD_ELEMENT_BEARING || a->slot < 0 || a->follower || a->partner >= 0)
+      continue;
+    const int nb = rsfd_bearing_balls(a->h);
+    for (int j = i + 1; j < sys->nel; ++j) {
+      rsfd_sys_element *b = &sys->el[j];
+      if (b->kind != RSFD_ELEMENT_BEARING || b->slot != a->slot || b->follower ||
+          rsfd_bearing_balls(b->h) != nb)
+        continue;
+      unsigned char *mem = malloc((size_t)(2 * nb) * sizeof(rsfd_v2) + 15);
+      if (!mem) {
+        rsfd_system_free(sys);
+        return RSFD_ENOMEM;
+      }
+      rsfd_v2 *tab = (rsfd_v2 *)(void *)(mem + (16 - (uintptr_t)mem % 16) % 16);
+      rsfd_bearing_pair_table(a->h, tab);
+      a->tabmem = mem;
+      a->tab = tab;
+      a->partner = j;
+      b->follower = 1;
+      break;
+    }
+  }
+#endif
+  if (build_plan(sys) != RSFD_OK) {
+    rsfd_system_free(sys);
+    return RSFD_ENOMEM;
+  }
   return RSFD_OK;
 }
 
@@ -302,12 +464,19 @@ static void relative(const double *q, int d0, int d1, double r[2]) {
 
 /* f on the first body, -f on the second. */
 static void apply_pair(double *F, int d0, int d1, const double f[2]) {
+#if RSFD_HAVE_V2
+  /* x and y in the two lanes: the same additions */
+  const rsfd_v2 fv = rsfd_v2_load(f);
+  rsfd_v2_store(F + d0, rsfd_v2_load(F + d0) + fv);
+  if (d1 >= 0) rsfd_v2_store(F + d1, rsfd_v2_load(F + d1) - fv);
+#else
   F[d0] += f[0];
   F[d0 + 1] += f[1];
   if (d1 >= 0) {
     F[d1] -= f[0];
     F[d1 + 1] -= f[1];
   }
+#endif
 }
 
 static int user_element(rsfd_system *sys, const rsfd_sys_element *e, double t, double angle,
@@ -401,6 +570,28 @@ static void linear_forces(const rsfd_system *sys, const double *restrict q,
                           const double *restrict v, double *restrict F) {
   const int nd = sys->ndof;
   const double *restrict f0 = sys->f0, *restrict kd = sys->kdd, *restrict cd = sys->cdd;
+#if RSFD_HAVE_V2
+  if (sys->chain) {
+    /* the chain below, a station's x and y in the two lanes: each station's
+     * coefficients are five aligned vectors, its neighbours' displacements
+     * the ones just loaded (the ends add k * 0 = +0, which changes nothing) */
+    const rsfd_v2 *c = (const rsfd_v2 *)(const void *)sys->chain;
+    const rsfd_v2 zero = rsfd_v2_dup(0.0);
+    rsfd_v2 qp = zero, qc = rsfd_v2_load(q);
+    const int n = sys->nst;
+    int i = 0;
+    for (; i + 1 < n; ++i, c += 5) {
+      const rsfd_v2 qn = rsfd_v2_load(q + 2 * i + 2);
+      rsfd_v2_store(F + 2 * i,
+                    c[0] - c[1] * qc - c[2] * rsfd_v2_load(v + 2 * i) + c[3] * qn + c[4] * qp);
+      qp = qc;
+      qc = qn;
+    }
+    rsfd_v2_store(F + 2 * i,
+                  c[0] - c[1] * qc - c[2] * rsfd_v2_load(v + 2 * i) + c[3] * zero + c[4] * qp);
+    return;
+  }
+#endif
   if (sys->band == 1 && !sys->band_damped && nd >= 4) {
     /* a chain without dashpots between stations (the common shaft): one pass,
      * both neighbours from the band shifted either way (zero at the ends) */
@@ -442,48 +633,83 @@ static void linear_forces(const rsfd_system *sys, const double *restrict q,
   }
 }
 
-int rsfd_system_forces(rsfd_system *sys, double t, const double *restrict q,
-                       const double *restrict v, double *restrict F) {
+/* The forces at t, the slots' cosines and sines given. */
+static int forces_at(rsfd_system *sys, double t, const double *sc, const double *ss,
+                     const double *restrict q, const double *restrict v, double *restrict F) {
   sys->nrhs++;
   linear_forces(sys, q, v, F);
-  double sc[RSFD_SYS_MAX_SLOTS], ss[RSFD_SYS_MAX_SLOTS];
-  all_slots(sys, t, sc, ss);
   if (sys->nub) {
     const double c = sc[0], s = ss[0];
+#if RSFD_HAVE_V2
+    /* x and y in the two lanes: c cos a + s (-sin a) is c cos a - s sin a */
+    const rsfd_v2 cs = rsfd_v2_set(c, s), sc2 = rsfd_v2_set(s, c);
+    for (int i = 0; i < sys->nub; ++i) {
+      const rsfd_v2 *u = sys->ubv + 3 * i;
+      const int d = sys->ubd[i];
+      rsfd_v2_store(F + d, rsfd_v2_load(F + d) + u[2] * (cs * u[0] + sc2 * u[1]));
+    }
+#else
     for (int i = 0; i < sys->nub; ++i) {
       /* m e w^2 (cos(wt + a), sin(wt + a)) by the angle-sum rule */
       const int d = sys->ubd[i];
       F[d] += sys->uba[i] * (c * sys->ubc[i] - s * sys->ubs[i]);
       F[d + 1] += sys->uba[i] * (s * sys->ubc[i] + c * sys->ubs[i]);
     }
+#endif
   }
-  for (int i = 0; i < sys->nel; ++i) {
-    const rsfd_sys_element *e = &sys->el[i];
-    if (e->follower) continue;
-    if (e->partner >= 0) {
-      const rsfd_sys_element *p = &sys->el[e->partner];
-      double in[8], f[4], r[2];
-      int rc[2];
-      relative(q, e->d0, e->d1, in);
-      relative(v, e->d0, e->d1, r);
-      in[2] = r[0], in[3] = r[1];
-      relative(q, p->d0, p->d1, in + 4);
-      relative(v, p->d0, p->d1, r);
-      in[6] = r[0], in[7] = r[1];
-      rsfd_sfd_eval_pair(e->h, p->h, in, f, rc);
-      for (int l = 0; l < 2; ++l)
-        if (rc[l] != RSFD_OK) {
-          sys->failed_element = (l ? p : e)->index;
-          return rc[l];
-        }
-      apply_pair(F, e->d0, e->d1, f);
-      apply_pair(F, p->d0, p->d1, f + 2);
-      continue;
+#if RSFD_HAVE_V2
+  for (int j = 0; j < sys->nbpair; ++j) {
+    const rsfd_bearing_pair *p = &sys->bp[j];
+    rsfd_bearing_pair_add(p, q, sc[p->slot], ss[p->slot], F);
+  }
+  for (int j = 0; j < sys->nspair; ++j) {
+    int rc;
+    const int l = rsfd_sfd_pair_add(&sys->sp[j], q, v, F, &rc);
+    if (l >= 0) {
+      sys->failed_element = sys->sp[j].index[l];
+      return rc;
     }
-    int rc = element_force(sys, i, t, q, v, F, sc, ss);
+  }
+#else
+  for (int j = 0; j < sys->nspair; ++j) {
+    const rsfd_sys_element *e = &sys->el[sys->spair[j]], *p = &sys->el[e->partner];
+    double in[8], f[4], r[2];
+    int rc[2];
+    relative(q, e->d0, e->d1, in);
+    relative(v, e->d0, e->d1, r);
+    in[2] = r[0], in[3] = r[1];
+    relative(q, p->d0, p->d1, in + 4);
+    relative(v, p->d0, p->d1, r);
+    in[6] = r[0], in[7] = r[1];
+    rsfd_sfd_eval_pair(e->h, p->h, in, f, rc);
+    for (int l = 0; l < 2; ++l)
+      if (rc[l] != RSFD_OK) {
+        sys->failed_element = (l ? p : e)->index;
+        return rc[l];
+      }
+    apply_pair(F, e->d0, e->d1, f);
+    apply_pair(F, p->d0, p->d1, f + 2);
+  }
+#endif
+  for (int j = 0; j < sys->ncoup; ++j) rsfd_coupling_hot_add(&sys->coup[j], q, sc[0], ss[0], F);
+  for (int j = 0; j < sys->nrub; ++j) rsfd_rub_hot_add(&sys->rub[j], q, F);
+  for (int j = 0; j < sys->nsingle; ++j) {
+    const int rc = element_force(sys, sys->single[j], t, q, v, F, sc, ss);
     if (rc != RSFD_OK) return rc;
   }
   return RSFD_OK;
+}
+
+int rsfd_system_forces(rsfd_system *sys, double t, const double *restrict q,
+                       const double *restrict v, double *restrict F) {
+  double sc[RSFD_SYS_MAX_SLOTS], ss[RSFD_SYS_MAX_SLOTS];
+  all_slots(sys, t, sc, ss);
+  return forces_at(sys, t, sc, ss, q, v, F);
+}
+
+int rsfd_system_forces_step(rsfd_system *sys, int k, double t, const double *restrict q,
+                            const double *restrict v, double *restrict F) {
+  return forces_at(sys, t, sys->stc[k], sys->sts[k], q, v, F);
 }
 
 int rsfd_system_rhs(rsfd_system *sys, double t, const double *restrict y, double *restrict dy) {

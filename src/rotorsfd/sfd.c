@@ -15,7 +15,7 @@
 #define NPARAM 8
 #define MAX_ORDER 1024
 /* Below e = EPS_LINEAR * c the force is the e -> 0 limit (MODEL.md). */
-#define EPS_LINEAR 1e-12
+#define EPS_LINEAR RSFD_SFD_EPS_LINEAR
 
 struct rsfd_sfd {
   double v[NPARAM + 1];
@@ -383,6 +383,13 @@ int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, d
   closed_pi_lanes(&s, 1, in, f, &ok);
   return ok ? RSFD_OK : sfd_eval_general(s, x, y, vx, vy, f);
 }
+
+int rsfd_sfd_hot_params(const rsfd_sfd *s, double *rc, double *k) {
+  *rc = s->rc;
+  *k = s->k;
+  return s->closed_pi;
+}
+
 
 void rsfd_sfd_eval_pair(const rsfd_sfd *s0, const rsfd_sfd *s1, const double in[8],
                         double f[4], int rc[2]) {

@@ -6,6 +6,8 @@
 #define RSFD_SYSTEM_H
 
 #include "model_internal.h"
+#include "pair_kernels.h"
+#include "single_kernels.h"
 
 typedef struct rsfd_sys_element {
   int kind, index; /* rsfd_element_kind, index in the model */
@@ -14,9 +16,12 @@ typedef struct rsfd_sys_element {
   double centre[2]; /* rub: the stator centre */
   double clearance; /* sfd: c, for the eccentricity ratio */
   int slot;         /* bearings: their cage angle's slot in rsfd_system.ang */
-  int partner;      /* dampers: the next damper, evaluated together with this one
-                       by the right-hand side (-1: none) */
+  int partner;      /* dampers, bearings: the next one of its kind (bearings: of
+                       its ball count and cage angle), evaluated together with
+                       this one by the right-hand side (-1: none) */
   int follower;     /* 1: evaluated with its partner, skipped on its own */
+  const void *tab;  /* a bearing pair's table (rsfd_bearing_pair_table), 16-byte aligned */
+  void *tabmem;     /* its allocation */
   /* user elements */
   const int *ust;
   int un;
@@ -28,15 +33,16 @@ typedef struct rsfd_sys_element {
  * was evaluated: slot 0 is the shaft angle, the others the bearings' distinct
  * cage angles. An RK4 step evaluates the right-hand side four times at three
  * times, t, t + h/2 and t + h, the first being the previous step's last; with
- * rsfd_system_prepare_step t + h is the start turned by the step's angle and
- * the midpoint the normalised sum of the two ends, so that most steps need no
- * sine or cosine at all. */
+ * rsfd_system_prepare_step t + h and the midpoint are the start turned by the
+ * step's angle and by half of it, so that most steps need no sine or cosine
+ * at all. */
 #define RSFD_SYS_MAX_SLOTS 8
 typedef struct rsfd_angle_slot {
   double factor;
   double t[3], c[3], s[3];
   int next;          /* the entry a miss overwrites */
   double h, ch, sh;  /* the last RK4 step, and its angle's cosine and sine */
+  double chh, shh;   /* and half its angle's */
 } rsfd_angle_slot;
 #define RSFD_SYS_RESEED 64
 
@@ -44,6 +50,9 @@ typedef struct rsfd_angle_slot {
 typedef struct rsfd_system {
   rsfd_angle_slot ang[RSFD_SYS_MAX_SLOTS];
   int nslot;
+  /* the prepared step's cosines and sines by time (0: t, 1: tm, 2: t1) and
+   * slot, as the right-hand side takes them */
+  double stc[3][RSFD_SYS_MAX_SLOTS], sts[3][RSFD_SYS_MAX_SLOTS];
   long long nprep; /* RK4 steps prepared */
   int nst, ndof;
   double omega;
@@ -72,6 +81,30 @@ typedef struct rsfd_system {
   double *uba, *ubc, *ubs;  /* m e w^2 and cos, sin of the phase */
   int nel;
   rsfd_sys_element *el;
+  /* The evaluation order: the bearing pairs, the damper pairs, then every
+   * other element one by one (indices into el), so that the right-hand side
+   * runs one loop per kind rather than a switch per element. */
+  int nbpair, nspair, nsingle;
+  int *bpair, *spair, *single;
+  /* The chain's linear part (band 1, no dashpots between stations), per
+   * station the (x, y) pairs of f0, kdd, cdd, kb[0] and kbl, 16-byte aligned
+   * for two-lane vectors; NULL when the chain pass does not apply. */
+  const double *chain;
+  void *chainmem;
+  /* the single couplings and rubs, inlined (single_kernels.h); single then
+   * holds the elements of other kinds */
+  int ncoup, nrub;
+  rsfd_coupling_hot *coup;
+  rsfd_rub_hot *rub;
+#if RSFD_HAVE_V2
+  /* the unbalances' terms as (x, y) vectors: cos a, (-sin a, sin a), m e w^2 */
+  const rsfd_v2 *ubv;
+  void *ubvmem;
+  /* the pairs' parameters (pair_kernels.h), in the order of bpair, spair */
+  rsfd_bearing_pair *bp;
+  rsfd_sfd_pair *sp;
+  void *bpmem, *spmem;
+#endif
   double *ubuf;             /* scratch for user elements: x, v, f of the largest */
   int failed_element;       /* model index of the element whose error ended an evaluation */
   long long nrhs;           /* evaluations counted */
@@ -98,6 +131,11 @@ int rsfd_system_element_force(rsfd_system *sys, int i, double t, const double *q
 
 /* Fill the angle caches for an RK4 step's three times (t, tm, t1). */
 void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1);
+
+/* rsfd_system_forces at the prepared step's time k (0: t, 1: tm, 2: t1),
+ * whose angles are then taken from the caches without a search. */
+int rsfd_system_forces_step(rsfd_system *sys, int k, double t, const double *restrict q,
+                            const double *restrict v, double *restrict F);
 
 /* The first-order right-hand side: y = (q, v), dy = (v, M^-1 F). */
 int rsfd_system_rhs(rsfd_system *sys, double t, const double *restrict y, double *restrict dy);
