@@ -254,8 +254,8 @@ static void agreement(FILE *f, const study_result *r) {
       strncat(list, V[j], 63 - strlen(list));
     }
     fprintf(f, "- %s: %s%s%s%s%s.\n", rsfd_fault_state_name(R->state), yes[0] ? yes : "",
-            yes[0] ? " as the paper's (within 10% of the range)" : "",
-            yes[0] && no[0] ? "; " : "", no[0] ? no : "", no[0] ? " not" : "");
+            yes[0] ? " as the paper's (within 10% of its range)" : "",
+            yes[0] && no[0] ? "; " : "", no[0] ? no : "", no[0] ? " away from the paper's" : "");
   }
 }
 
