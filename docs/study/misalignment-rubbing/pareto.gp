@@ -1,0 +1,57 @@
+# The Pareto front of the predicted 1X, 2X, 3X, projected pairwise, with
+# the chosen design (chosen = 1). Data: pareto.csv (amplitudes in m).
+# Written by `rotorsfd study`; rerun in this directory: gnuplot pareto.gp
+set encoding utf8
+if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) {
+  set terminal pngcairo enhanced size 1200,500 font "sans,11"
+} else {
+  set terminal png enhanced size 1200,500
+}
+set output 'pareto.png'
+# the CSVs: comma-separated, one header line (skip 1); an empty field
+# (a failed design's amplitudes) is missing and its row not drawn
+set datafile separator comma
+set grid lc rgb "#dddddd"
+set multiplot layout 1,3 title "misalignment-rubbing, reference model" noenhanced
+set size square
+set key bmargin center horizontal samplen 1
+set title "Pareto front: 1X and 2X"
+set xlabel "predicted 1X (µm)"
+set ylabel "predicted 2X (µm)"
+set logscale x
+set xrange [8.0567:17.6137]
+set format x "%g"
+set xtics (9, 10)
+set logscale y
+set yrange [0.039296:0.395681]
+set format y "%g"
+set ytics (0.05, 0.1, 0.2)
+plot 'pareto.csv' skip 1 using ($4*1e6):($5*1e6) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
+     'pareto.csv' skip 1 using ($7 == 1 ? $4*1e6 : NaN):($5*1e6) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
+set title "Pareto front: 1X and 3X"
+set xlabel "predicted 1X (µm)"
+set ylabel "predicted 3X (µm)"
+set logscale x
+set xrange [8.0567:17.6137]
+set format x "%g"
+set xtics (9, 10)
+set logscale y
+set yrange [6.56342e-05:0.0423739]
+set format y "%g"
+set ytics autofreq
+plot 'pareto.csv' skip 1 using ($4*1e6):($6*1e6) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
+     'pareto.csv' skip 1 using ($7 == 1 ? $4*1e6 : NaN):($6*1e6) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
+set title "Pareto front: 2X and 3X"
+set xlabel "predicted 2X (µm)"
+set ylabel "predicted 3X (µm)"
+set logscale x
+set xrange [0.039296:0.395681]
+set format x "%g"
+set xtics (0.05, 0.1, 0.2)
+set logscale y
+set yrange [6.56342e-05:0.0423739]
+set format y "%g"
+set ytics autofreq
+plot 'pareto.csv' skip 1 using ($5*1e6):($6*1e6) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
+     'pareto.csv' skip 1 using ($7 == 1 ? $5*1e6 : NaN):($6*1e6) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
+unset multiplot

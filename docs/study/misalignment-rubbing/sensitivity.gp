@@ -1,0 +1,72 @@
+# The surrogates' 1X, 2X, 3X along each variable, the other two held at
+# the optimum (dashed line; optimum.csv). Data: sensitivity_cs.csv,
+# sensitivity_ka.csv, sensitivity_mu.csv (value in m, N/m, Pa s;
+# amplitudes in m).
+# Written by `rotorsfd study`; rerun in this directory: gnuplot sensitivity.gp
+set encoding utf8
+if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) {
+  set terminal pngcairo enhanced size 1200,500 font "sans,11"
+} else {
+  set terminal png enhanced size 1200,500
+}
+set output 'sensitivity.png'
+# the CSVs: comma-separated, one header line (skip 1); an empty field
+# (a failed design's amplitudes) is missing and its row not drawn
+set datafile separator comma
+set grid lc rgb "#dddddd"
+set multiplot layout 1,3 title "misalignment-rubbing, reference model" noenhanced
+set ylabel "predicted amplitude (µm)"
+set key bmargin center horizontal samplen 2
+set title "along the clearance C_S"
+set xlabel "C_S (µm)"
+unset logscale x
+set xrange [*:*]
+set autoscale xfix
+set format x "%g"
+set xtics autofreq
+set logscale y
+set yrange [0.000287745:17.4356]
+set format y "%g"
+set ytics autofreq
+set arrow 1 from 89.90616041, graph 0 to 89.90616041, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 89.90616041, graph 0.04 left offset 0.5,0
+plot 'sensitivity_cs.csv' skip 1 using ($1*1e+06):($2*1e6) with lines lw 2 lc rgb "#1f4e9c" title "1X", \
+     'sensitivity_cs.csv' skip 1 using ($1*1e+06):($3*1e6) with lines lw 2 lc rgb "#c03020" title "2X", \
+     'sensitivity_cs.csv' skip 1 using ($1*1e+06):($4*1e6) with lines lw 2 lc rgb "#2a9d3a" title "3X"
+unset arrow 1
+unset label 1
+set title "along the stiffness K_a"
+set xlabel "K_a (MN/m)"
+set logscale x
+set xrange [0.6:10]
+set format x "%g"
+set xtics (1, 2, 5, 10)
+set logscale y
+set yrange [0.00685607:15.6126]
+set format y "%g"
+set ytics autofreq
+set arrow 1 from 0.8068158976, graph 0 to 0.8068158976, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 0.8068158976, graph 0.04 left offset 0.5,0
+plot 'sensitivity_ka.csv' skip 1 using ($1*1e-06):($2*1e6) with lines lw 2 lc rgb "#1f4e9c" title "1X", \
+     'sensitivity_ka.csv' skip 1 using ($1*1e-06):($3*1e6) with lines lw 2 lc rgb "#c03020" title "2X", \
+     'sensitivity_ka.csv' skip 1 using ($1*1e-06):($4*1e6) with lines lw 2 lc rgb "#2a9d3a" title "3X"
+unset arrow 1
+unset label 1
+set title "along the viscosity μ_s"
+set xlabel "μ_s (Pa s)"
+set logscale x
+set xrange [0.005:0.05]
+set format x "%g"
+set xtics (0.005, 0.01, 0.02, 0.05)
+set logscale y
+set yrange [0.000803994:17.0459]
+set format y "%g"
+set ytics autofreq
+set arrow 1 from 0.0499999994, graph 0 to 0.0499999994, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 0.0499999994, graph 0.04 right offset -0.5,0
+plot 'sensitivity_mu.csv' skip 1 using ($1*1):($2*1e6) with lines lw 2 lc rgb "#1f4e9c" title "1X", \
+     'sensitivity_mu.csv' skip 1 using ($1*1):($3*1e6) with lines lw 2 lc rgb "#c03020" title "2X", \
+     'sensitivity_mu.csv' skip 1 using ($1*1):($4*1e6) with lines lw 2 lc rgb "#2a9d3a" title "3X"
+unset arrow 1
+unset label 1
+unset multiplot

@@ -1,0 +1,57 @@
+# The Pareto front of the predicted 1X, 2X, 3X, projected pairwise, with
+# the chosen design (chosen = 1). Data: pareto.csv (amplitudes in m).
+# Written by `rotorsfd study`; rerun in this directory: gnuplot pareto.gp
+set encoding utf8
+if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) {
+  set terminal pngcairo enhanced size 1200,500 font "sans,11"
+} else {
+  set terminal png enhanced size 1200,500
+}
+set output 'pareto.png'
+# the CSVs: comma-separated, one header line (skip 1); an empty field
+# (a failed design's amplitudes) is missing and its row not drawn
+set datafile separator comma
+set grid lc rgb "#dddddd"
+set multiplot layout 1,3 title "misalignment, reference model" noenhanced
+set size square
+set key bmargin center horizontal samplen 1
+set title "Pareto front: 1X and 2X"
+set xlabel "predicted 1X (µm)"
+set ylabel "predicted 2X (µm)"
+set logscale x
+set xrange [7.84227:16.2829]
+set format x "%g"
+set xtics (8, 9, 10)
+set logscale y
+set yrange [3.01719e-05:0.029985]
+set format y "%g"
+set ytics autofreq
+plot 'pareto.csv' skip 1 using ($4*1e6):($5*1e6) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
+     'pareto.csv' skip 1 using ($7 == 1 ? $4*1e6 : NaN):($5*1e6) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
+set title "Pareto front: 1X and 3X"
+set xlabel "predicted 1X (µm)"
+set ylabel "predicted 3X (µm)"
+set logscale x
+set xrange [7.84227:16.2829]
+set format x "%g"
+set xtics (8, 9, 10)
+set logscale y
+set yrange [1.41472e-05:0.00716503]
+set format y "%g"
+set ytics (2e-05, 5e-05, 0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005)
+plot 'pareto.csv' skip 1 using ($4*1e6):($6*1e6) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
+     'pareto.csv' skip 1 using ($7 == 1 ? $4*1e6 : NaN):($6*1e6) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
+set title "Pareto front: 2X and 3X"
+set xlabel "predicted 2X (µm)"
+set ylabel "predicted 3X (µm)"
+set logscale x
+set xrange [3.01719e-05:0.029985]
+set format x "%g"
+set xtics autofreq
+set logscale y
+set yrange [1.41472e-05:0.00716503]
+set format y "%g"
+set ytics (2e-05, 5e-05, 0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005)
+plot 'pareto.csv' skip 1 using ($5*1e6):($6*1e6) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
+     'pareto.csv' skip 1 using ($7 == 1 ? $5*1e6 : NaN):($6*1e6) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
+unset multiplot
