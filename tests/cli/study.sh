@@ -126,13 +126,17 @@ for s, t in zip(a["states"], b["states"]):
 EOF
 then pass; else fail "a study of examples/models/reference.json: status $RC: $(cat "$TMP/err")"; fi
 
-# ---- the progress line, on a terminal (script(1) gives the command one) -------
-if command -v script >/dev/null 2>&1; then
+# ---- the progress line, on a terminal (script(1) gives the command one, where
+# the machine has pseudo-terminals) ---------------------------------------------
+if command -v script >/dev/null 2>&1 &&
+   script -qec 'test -t 2 && echo is-a-tty' "$TMP/probe" 2>/dev/null | grep -q is-a-tty; then
   script -qec "'$BIN' study $SMALL --states normal --no-plots --out '$TMP/tty'" "$TMP/typescript" >/dev/null 2>&1
   if grep -q 'simulations/s' "$TMP/typescript" && grep -q 'left' "$TMP/typescript"; then pass
   else fail "no progress line on a terminal"; fi
   script -qec "'$BIN' study $SMALL --states normal --no-plots --quiet --out '$TMP/tty2'" "$TMP/typescript2" >/dev/null 2>&1
   if ! grep -q 'simulations/s' "$TMP/typescript2"; then pass; else fail "--quiet printed progress"; fi
+else
+  echo "SKIP: the progress line (no script(1) or no pseudo-terminal here)"
 fi
 if grep -q 'simulations/s' "$TMP/one/report.md" 2>/dev/null; then fail "progress in the report"; else pass; fi
 
