@@ -53,7 +53,8 @@ static void usage(FILE *f) {
         "Surrogates (each output's chosen by leave-one-out error unless fixed):\n"
         "  --kernel NAME          auto | thin-plate | cubic | linear | multiquadric |\n"
         "                         inverse-multiquadric | gaussian (default auto)\n"
-        "  --output-transform T   auto | log | linear: fit ln A or A (default auto)\n"
+        "  --output-transform T   auto | log | linear | phasor: fit ln A, A, or the\n"
+        "                         harmonic's phasor (Re, Im; A = |phasor|) (default auto)\n"
         "  --input-map T          auto | log | linear: inputs x or ln x (default auto)\n"
         "\n"
         "Optimisation:\n"
@@ -173,11 +174,12 @@ static int parse_size(const char *opt, const char *val, long lo, long hi, size_t
   return 0;
 }
 
-static int parse_tristate(const char *opt, const char *val, int *out) {
-  static const char *const T[] = {"auto", "linear", "log"};
+/* auto | linear | log (| phasor when phasor is set). */
+static int parse_map(const char *opt, const char *val, int phasor, int *out) {
+  static const char *const T[] = {"auto", "linear", "log", "phasor"};
   int v;
-  if (cli_parse_choice(CMD, opt, val, T, 3, &v)) return CLI_EXIT_USAGE;
-  *out = v == 0 ? STUDY_AUTO : v == 1 ? STUDY_LINEAR : STUDY_LOG;
+  if (cli_parse_choice(CMD, opt, val, T, phasor ? 4 : 3, &v)) return CLI_EXIT_USAGE;
+  *out = v == 0 ? STUDY_AUTO : v == 1 ? STUDY_LINEAR : v == 2 ? STUDY_LOG : STUDY_PHASOR;
   return 0;
 }
 
@@ -223,8 +225,8 @@ static int parse(int argc, char **argv, study_cli *c) {
         rc = cli_parse_choice(CMD, opt, val, KERNELS, 7, &v);
         s->kernel = v == 0 ? STUDY_AUTO : study_kernel_from_name(val);
         break;
-      case S_OUTPUT: rc = parse_tristate(opt, val, &s->output_transform); break;
-      case S_INPUT: rc = parse_tristate(opt, val, &s->input_map); break;
+      case S_OUTPUT: rc = parse_map(opt, val, 1, &s->output_transform); break;
+      case S_INPUT: rc = parse_map(opt, val, 0, &s->input_map); break;
       case S_POPULATION:
         rc = parse_size(opt, val, 4, 100000, &s->population);
         if (rc == 0 && s->population % 2) rc = cli_usage_error(CMD, "%s: %s is odd", opt, val);

@@ -43,7 +43,7 @@ typedef enum study_choice {
 } study_choice;
 
 /* Surrogate settings: STUDY_AUTO lets leave-one-out choose. */
-enum { STUDY_AUTO = -1, STUDY_LINEAR = 0, STUDY_LOG = 1 };
+enum { STUDY_AUTO = -1, STUDY_LINEAR = 0, STUDY_LOG = 1, STUDY_PHASOR = 2 };
 
 /* Called as designs finish (from worker threads, one at a time, under a
  * lock): the state's name, the phase ("designs", "validation",
@@ -65,7 +65,7 @@ typedef struct study_settings {
   double start[STUDY_NV];  /* the design the first state starts from */
   int lhs_log[STUDY_NV];   /* 1: the designs are laid out logarithmically */
   int kernel;              /* a sfdopt_rbf_kernel or STUDY_AUTO */
-  int output_transform;    /* STUDY_LOG, STUDY_LINEAR or STUDY_AUTO */
+  int output_transform;    /* STUDY_LOG, STUDY_LINEAR, STUDY_PHASOR or STUDY_AUTO */
   int input_map;           /* STUDY_LOG, STUDY_LINEAR or STUDY_AUTO */
   size_t population, generations;
   double crossover_prob, eta_c, eta_m;
@@ -88,13 +88,17 @@ typedef struct study_design {
   int status;           /* RSFD_OK, or why it failed (RSFD_ECANCELLED: not run) */
   char why[STUDY_WHY];  /* the failure's message */
   double amp[STUDY_NH]; /* simulated 1X, 2X, 3X (m); NaN if failed */
+  double phasor[STUDY_NH][2]; /* their phasors (m): amp = |phasor|, phase from the
+                                 record's start (a whole number of revolutions) */
   double pred[STUDY_NH]; /* surrogate: LOO prediction (training) or prediction */
 } study_design;
 
 /* A surrogate of one output, as chosen. */
 typedef struct study_surrogate {
   int kernel;           /* sfdopt_rbf_kernel */
-  int output_log, input_log; /* transforms */
+  int output;           /* what is fitted: STUDY_LINEAR A, STUDY_LOG ln A, or
+                           STUDY_PHASOR the phasor's (Re, Im), A = |phasor| */
+  int input_log;        /* inputs ln x rather than x */
   double epsilon;       /* shape (1 for shape-free kernels) */
   double loo_mean, loo_max; /* relative LOO errors of the amplitude */
   size_t candidates;    /* fits compared */
@@ -176,5 +180,7 @@ double study_now(void);
 const char *study_kernel_name(int kernel);
 int study_kernel_from_name(const char *name);
 const char *study_choice_name(study_choice c);
+/* "linear", "log", "phasor" for what a surrogate fits (STUDY_LINEAR ...); "auto" for STUDY_AUTO. */
+const char *study_output_name(int output);
 
 #endif /* ROTORSFD_STUDY_H */

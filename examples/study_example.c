@@ -19,7 +19,7 @@ static void print_state(const study_state_result *R) {
     const study_surrogate *u = &R->sur[k];
     printf("  surrogate %s: %s kernel, %s output, %s inputs (best of %zu by LOO error %.2f%%); "
            "validation mean %.2f%%, max %.2f%%\n",
-           H[k], study_kernel_name(u->kernel), u->output_log ? "log" : "linear",
+           H[k], study_kernel_name(u->kernel), study_output_name(u->output),
            u->input_log ? "log" : "linear", u->candidates, 100 * u->loo_mean, 100 * R->val_mean[k],
            100 * R->val_max[k]);
   }

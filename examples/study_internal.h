@@ -14,6 +14,7 @@ typedef struct study_sim_ctx {
 
 /* A sfdopt_nsga2_batch_fn: X is n x 3 designs (CS, Ka, mu_s), F receives
  * n x 3 amplitudes (1X, 2X, 3X, m), NaN for a design that failed; G unused.
+ * With ctx->designs, their status, reason and phasors are filled in too.
  * The simulations run on s->threads threads; results are kept by design
  * index, so they do not depend on the thread count. Returns 0, or
  * SFDOPT_ENOMEM / SFDOPT_ECALLBACK if memory or threads ran out. */
@@ -26,16 +27,17 @@ void study_record_free(study_record *rec);
 
 /* Surrogates: fit candidates for output k to the designs that succeeded and
  * keep the one with the least mean LOO relative error (or the one the
- * settings fix). x: n x 3 physical designs, amp: n x 3. */
+ * settings fix). x: n x 3 physical designs, amp: n x 3 amplitudes, ph: n x 6
+ * phasors (Re, Im of 1X, 2X, 3X). */
 int study_surrogate_fit(const study_settings *s, size_t n, const double *x, const double *amp,
-                        int k, study_surrogate *sur, char *msg, size_t msgn);
+                        const double *ph, int k, study_surrogate *sur, char *msg, size_t msgn);
 /* Predicted amplitude at a physical design, and optionally its gradient in
  * the unit coordinates u_j = (x_j - lo_j) / (hi_j - lo_j). */
 int study_surrogate_predict(const study_settings *s, const study_surrogate *sur,
                             const double x[STUDY_NV], double *amp, double grad_u[STUDY_NV]);
 /* The LOO predictions of the fitted designs, in amplitude (n of them). */
-int study_surrogate_loo(const study_surrogate *sur, size_t n, const double *amp, int k,
-                        double *pred);
+int study_surrogate_loo(const study_surrogate *sur, size_t n, const double *amp,
+                        const double *ph, int k, double *pred);
 void study_surrogate_free(study_surrogate *sur);
 
 /* Unit coordinates <-> physical designs (linear in each variable). */

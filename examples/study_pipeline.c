@@ -72,20 +72,21 @@ static int simulate(const study_settings *s, int st, const char *phase, size_t n
 static int surrogates(const study_settings *s, study_state_result *R, char *msg, size_t msgn) {
   const size_t n = R->n_designs;
   double *x = malloc(sizeof(double) * STUDY_NV * n), *a = malloc(sizeof(double) * STUDY_NH * n);
-  double *pred = malloc(sizeof(double) * n);
+  double *ph = malloc(sizeof(double) * 2 * STUDY_NH * n), *pred = malloc(sizeof(double) * n);
   size_t m = 0;
-  int rc = (x && a && pred) ? 0 : FAIL("out of memory for the surrogates");
+  int rc = (x && a && ph && pred) ? 0 : FAIL("out of memory for the surrogates");
   for (size_t i = 0; rc == 0 && i < n; ++i)
     if (R->designs[i].status == RSFD_OK) {
       memcpy(&x[STUDY_NV * m], R->designs[i].x, sizeof R->designs[i].x);
       memcpy(&a[STUDY_NH * m], R->designs[i].amp, sizeof R->designs[i].amp);
+      memcpy(&ph[2 * STUDY_NH * m], R->designs[i].phasor, sizeof R->designs[i].phasor);
       ++m;
     }
   if (rc == 0 && m < 2 * (STUDY_NV + 1))
     rc = FAIL("only %zu of %zu designs could be simulated: too few for a surrogate", m, n);
   for (int k = 0; rc == 0 && k < STUDY_NH; ++k) {
-    if (study_surrogate_fit(s, m, x, a, k, &R->sur[k], msg, msgn) != SFDOPT_OK ||
-        study_surrogate_loo(&R->sur[k], m, a, k, pred) != SFDOPT_OK) {
+    if (study_surrogate_fit(s, m, x, a, ph, k, &R->sur[k], msg, msgn) != SFDOPT_OK ||
+        study_surrogate_loo(&R->sur[k], m, a, ph, k, pred) != SFDOPT_OK) {
       rc = -1;
       break;
     }
@@ -94,6 +95,7 @@ static int surrogates(const study_settings *s, study_state_result *R, char *msg,
   }
   free(x);
   free(a);
+  free(ph);
   free(pred);
   return rc;
 }
@@ -145,17 +147,18 @@ typedef struct objective {
   double a0; /* |predicted 1X| at the start (SQP on a linear output) */
 } objective;
 
-/* SQP: ln 1X when the surrogate's output is ln 1X, else 1X over its value
- * at the start: either way scale-free, so that SQP's tolerances mean the
- * same whatever the amplitude's unit. */
+/* SQP: ln 1X when the surrogate fits ln 1X, else 1X over its value at the
+ * start: either way scale-free, so that SQP's tolerances mean the same
+ * whatever the amplitude's unit. */
 static int sqp_objective(void *ud, const double *u, double *f, double *grad) {
   const objective *o = ud;
   double x[STUDY_NV], a;
   study_to_physical(o->s, u, x);
   int rc = study_surrogate_predict(o->s, &o->R->sur[0], x, &a, grad);
   if (rc != SFDOPT_OK) return rc;
-  const double scale = o->R->sur[0].output_log ? a : o->a0;
-  *f = o->R->sur[0].output_log ? log(a) : a / o->a0;
+  const int ln = o->R->sur[0].output == STUDY_LOG;
+  const double scale = ln ? a : o->a0;
+  *f = ln ? log(a) : a / o->a0;
   if (grad)
     for (int j = 0; j < STUDY_NV; ++j) grad[j] /= scale;
   return 0;

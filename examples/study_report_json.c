@@ -45,6 +45,7 @@ static json_t *designs(size_t n, const study_design *d, const char *pred) {
     json_object_set_new(o, "status", json_string(status_word(d[i].status)));
     if (d[i].status == RSFD_OK) {
       json_object_set_new(o, "simulated_m", nums(d[i].amp, STUDY_NH));
+      json_object_set_new(o, "phasor_re_im_m", nums(&d[i].phasor[0][0], 2 * STUDY_NH));
       json_object_set_new(o, pred, nums(d[i].pred, STUDY_NH));
     } else {
       json_object_set_new(o, "reason", json_string(d[i].why));
@@ -98,7 +99,7 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
     json_array_append_new(
         sur, json_pack("{s:s, s:s, s:s, s:s, s:o, s:I, s:o, s:o}", "output", H[k], "kernel",
                        study_kernel_name(u->kernel), "output_transform",
-                       u->output_log ? "log" : "linear", "input_map",
+                       study_output_name(u->output), "input_map",
                        u->input_log ? "log" : "linear", "epsilon", num(u->epsilon), "candidates",
                        (json_int_t)u->candidates, "loo_mean_error", num(u->loo_mean),
                        "loo_max_error", num(u->loo_max)));
@@ -176,7 +177,7 @@ static json_t *settings_obj(const study_settings *s) {
       "samples", (json_int_t)s->samples, "validation", (json_int_t)s->validation, "seed",
       (json_int_t)s->seed, "low", design_obj(s->lo), "high", design_obj(s->hi), "log_layout",
       lhs_log, "kernel", s->kernel == STUDY_AUTO ? "auto" : study_kernel_name(s->kernel),
-      "output_transform", tri[s->output_transform + 1], "input_map", tri[s->input_map + 1],
+      "output_transform", study_output_name(s->output_transform), "input_map", tri[s->input_map + 1],
       "population", (json_int_t)s->population, "generations", (json_int_t)s->generations,
       "crossover_prob", num(s->crossover_prob), "eta_c", num(s->eta_c), "eta_m", num(s->eta_m),
       "choice", study_choice_name(s->choice), "weights", nums(s->weights, STUDY_NH),

@@ -52,7 +52,8 @@ static void settings_md(FILE *f, const study_result *r, const study_report_info 
           s->lhs_log[1] ? "log" : "linear", s->lhs_log[2] ? "log" : "linear");
   fprintf(f, "| surrogate | kernel %s, output %s, inputs %s |\n",
           s->kernel == STUDY_AUTO ? "auto (leave-one-out)" : study_kernel_name(s->kernel),
-          TRI[s->output_transform + 1], TRI[s->input_map + 1]);
+          s->output_transform == STUDY_AUTO ? TRI[0] : study_output_name(s->output_transform),
+          TRI[s->input_map + 1]);
   fprintf(f, "| NSGA-II | population %zu, %zu generations, pc %g, ηc %g, ηm %g |\n", s->population,
           s->generations, s->crossover_prob, s->eta_c, s->eta_m);
   fprintf(f, "| choice from the front | %s, weights %g, %g, %g |\n", study_choice_name(s->choice),
@@ -118,7 +119,8 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
   for (int k = 0; k < STUDY_NH; ++k) {
     const study_surrogate *u = &R->sur[k];
     fprintf(f, "| %s | %s | %s | %s |", H[k], study_kernel_name(u->kernel),
-            u->output_log ? "ln A" : "A", u->input_log ? "ln x" : "x");
+            u->output == STUDY_LOG ? "ln A" : u->output == STUDY_PHASOR ? "phasor (Re, Im)" : "A",
+            u->input_log ? "ln x" : "x");
     pct(f, 100 * u->loo_mean, 0);
     pct(f, 100 * R->val_mean[k], 0);
     pct(f, 100 * R->val_max[k], 0);
@@ -275,8 +277,8 @@ int study_report_markdown(const char *dir, const study_result *r, const study_re
           "optimised against its 1X, 2X and 3X vibration amplitudes in three fault states "
           "(docs/study.md). For each state: an optimal (maximin) Latin hypercube of designs; one "
           "RK4 simulation per design (disk 1, y, 200 + 200 revolutions, 256 steps per "
-          "revolution); an RBF surrogate of each amplitude, its kernel, output transform (ln A "
-          "or A) and input map (ln x or x) chosen by leave-one-out error; validation on a "
+          "revolution); an RBF surrogate of each amplitude, its kernel, fitted quantity (ln A, "
+          "A, or the phasor's real and imaginary parts) and input map (ln x or x) chosen by leave-one-out error; validation on a "
           "second hypercube; SQP on the surrogate's 1X (normal state, from the start design and "
           "from the best training design) or NSGA-II on (1X, 2X, 3X) with one design taken from "
           "the front; the start design and the optimum simulated again. The states are chained "

@@ -66,7 +66,7 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
       BAD("start design: %s = %g must be finite and > 0", VAR[j], s->start[j]);
   }
   if (s->kernel != STUDY_AUTO && !study_kernel_name(s->kernel)) BAD("kernel = %d is unknown", s->kernel);
-  if (s->output_transform < STUDY_AUTO || s->output_transform > STUDY_LOG)
+  if (s->output_transform < STUDY_AUTO || s->output_transform > STUDY_PHASOR)
     BAD("output transform = %d is unknown", s->output_transform);
   if (s->input_map < STUDY_AUTO || s->input_map > STUDY_LOG)
     BAD("input map = %d is unknown", s->input_map);
@@ -115,6 +115,16 @@ int study_kernel_from_name(const char *name) {
   for (size_t i = 0; i < sizeof KERNELS / sizeof KERNELS[0]; ++i)
     if (strcmp(KERNELS[i].name, name) == 0) return KERNELS[i].kernel;
   return -1;
+}
+
+const char *study_output_name(int output) {
+  switch (output) {
+  case STUDY_AUTO: return "auto";
+  case STUDY_LINEAR: return "linear";
+  case STUDY_LOG: return "log";
+  case STUDY_PHASOR: return "phasor";
+  }
+  return NULL;
 }
 
 const char *study_choice_name(study_choice c) {

@@ -52,10 +52,27 @@ static int set_sim(const study_settings *s, rsfd_sim *sim) {
   return rc;
 }
 
+/* The phasors of 1X, 2X, 3X of a finished run's response (record 0, the
+ * model's response direction). */
+static int phasors(rsfd_sim *sim, double ph[STUDY_NH][2]) {
+  rsfd_model *m = rsfd_sim_model(sim);
+  double dir = 1, w = 0, t0, dt;
+  const double *x;
+  size_t n;
+  rsfd_model_get(m, RSFD_MODEL_RESPONSE_DIRECTION, &dir);
+  rsfd_model_get(m, RSFD_MODEL_SPEED, &w);
+  int rc = rsfd_sim_record_data(sim, 0, (rsfd_channel)(int)dir, &x, &n);
+  if (rc == RSFD_OK) rc = rsfd_sim_record_timing(sim, 0, &t0, &dt);
+  for (int k = 0; rc == RSFD_OK && k < STUDY_NH; ++k)
+    rc = rsfd_spectrum_phasor_at(x, n, dt, (k + 1.0) * w, RSFD_WINDOW_RECTANGULAR, ph[k]);
+  return rc;
+}
+
 /* One design on model m (its design is changed): the simulation, left in
- * *simp for the caller to read and destroy. */
+ * *simp for the caller to read and destroy; amp and ph receive the
+ * amplitudes and phasors of 1X, 2X, 3X (NaN if it fails). */
 static int run_design(const study_settings *s, rsfd_model *m, const double x[STUDY_NV],
-                      rsfd_sim **simp, double amp[STUDY_NH], char *why) {
+                      rsfd_sim **simp, double amp[STUDY_NH], double ph[STUDY_NH][2], char *why) {
   const rsfd_sfd_design d = {x[0], x[1], x[2]};
   rsfd_sim *sim = NULL;
   int rc = rsfd_reference_set_design(m, &d);
@@ -67,10 +84,11 @@ static int run_design(const study_settings *s, rsfd_model *m, const double x[STU
     rc = rsfd_sim_run(sim);
   for (int k = 0; rc == RSFD_OK && k < STUDY_NH; ++k)
     rc = rsfd_sim_harmonic(sim, k + 1.0, RSFD_WINDOW_RECTANGULAR, &amp[k]);
+  if (rc == RSFD_OK) rc = phasors(sim, ph);
   if (rc != RSFD_OK) {
     const char *msg = sim ? rsfd_sim_errmsg(sim) : "";
     snprintf(why, STUDY_WHY, "%s", msg[0] ? msg : rsfd_strerror(rc));
-    for (int k = 0; k < STUDY_NH; ++k) amp[k] = NAN;
+    for (int k = 0; k < STUDY_NH; ++k) amp[k] = ph[k][0] = ph[k][1] = NAN;
   }
   *simp = sim;
   return rc;
@@ -81,6 +99,7 @@ typedef struct pool {
   size_t n, next, done;
   const double *X;
   double *F;
+  double (*ph)[STUDY_NH][2]; /* n */
   int *status;
   char *why; /* n x STUDY_WHY */
   pthread_mutex_t lock;
@@ -100,18 +119,18 @@ static void *worker(void *arg) {
     double *amp = &p->F[STUDY_NH * i];
     char *w = &p->why[STUDY_WHY * i];
     int rc = mrc;
-    if (rc != RSFD_OK) {
-      snprintf(w, STUDY_WHY, "%s", why);
-      for (int k = 0; k < STUDY_NH; ++k) amp[k] = NAN;
-    } else if (stop_requested(s)) {
+    if (rc == RSFD_OK && stop_requested(s)) {
       rc = RSFD_ECANCELLED;
       snprintf(w, STUDY_WHY, "not run: the study was stopped");
-      for (int k = 0; k < STUDY_NH; ++k) amp[k] = NAN;
+    } else if (rc != RSFD_OK) {
+      snprintf(w, STUDY_WHY, "%s", why);
     } else {
       rsfd_sim *sim = NULL;
-      rc = run_design(s, m, &p->X[STUDY_NV * i], &sim, amp, w);
+      rc = run_design(s, m, &p->X[STUDY_NV * i], &sim, amp, p->ph[i], w);
       rsfd_sim_destroy(sim);
     }
+    if (rc != RSFD_OK)
+      for (int k = 0; k < STUDY_NH; ++k) amp[k] = p->ph[i][k][0] = p->ph[i][k][1] = NAN;
     p->status[i] = rc;
     pthread_mutex_lock(&p->lock);
     ++p->done;
@@ -129,9 +148,10 @@ int study_simulate_batch(void *ctx, size_t n, const double *X, double *F, double
   const study_sim_ctx *c = ctx;
   enum { MAXT = 256 };
   /* why: zeroed, so a design that succeeds has an empty message */
-  pool p = {c, n, 0, 0, X, F, malloc(sizeof(int) * (n ? n : 1)),
+  pool p = {c, n, 0, 0, X, F, malloc(sizeof *p.ph * (n ? n : 1)), malloc(sizeof(int) * (n ? n : 1)),
             calloc(n ? n : 1, STUDY_WHY), PTHREAD_MUTEX_INITIALIZER};
-  if (!p.status || !p.why) {
+  if (!p.ph || !p.status || !p.why) {
+    free(p.ph);
     free(p.status);
     free(p.why);
     return SFDOPT_ENOMEM;
@@ -147,9 +167,11 @@ int study_simulate_batch(void *ctx, size_t n, const double *X, double *F, double
   if (c->designs)
     for (size_t i = 0; i < n; ++i) {
       c->designs[i].status = p.status[i];
+      memcpy(c->designs[i].phasor, p.ph[i], sizeof p.ph[i]);
       memcpy(c->designs[i].why, &p.why[STUDY_WHY * i], STUDY_WHY);
       c->designs[i].why[STUDY_WHY - 1] = '\0';
     }
+  free(p.ph);
   free(p.status);
   free(p.why);
   return SFDOPT_OK;
@@ -170,10 +192,10 @@ int study_simulate_record(const study_settings *s, int st, study_design *d, stud
     rc = RSFD_ECANCELLED;
     snprintf(d->why, STUDY_WHY, "not run: the study was stopped");
   }
-  if (rc == RSFD_OK) rc = run_design(s, m, d->x, &sim, d->amp, d->why);
+  if (rc == RSFD_OK) rc = run_design(s, m, d->x, &sim, d->amp, d->phasor, d->why);
   d->status = rc;
   if (rc != RSFD_OK) {
-    for (int k = 0; k < STUDY_NH; ++k) d->amp[k] = NAN;
+    for (int k = 0; k < STUDY_NH; ++k) d->amp[k] = d->phasor[k][0] = d->phasor[k][1] = NAN;
     rsfd_sim_destroy(sim);
     rsfd_model_destroy(m);
     return rc;

@@ -1,10 +1,15 @@
 /* The study's surrogates (study.h, step 3): for each output, RBF candidates
- * over kernels, output transforms (ln A or A) and input maps (ln x or x,
- * both then scaled to the unit cube over the study's ranges) are fitted to
- * the designs that succeeded, and the one whose leave-one-out predictions
- * (Rippa's formula, no refits) have the least mean relative error in the
- * amplitude is kept. The criterion is the validation's own measure, taken on
- * the training designs, so the validation designs stay unseen. */
+ * over kernels, what is fitted (ln A, A, or the phasor's real and imaginary
+ * parts) and input maps (ln x or x, both then scaled to the unit cube over
+ * the study's ranges) are fitted to the designs that succeeded, and the one
+ * whose leave-one-out predictions (Rippa's formula, no refits) have the least
+ * mean relative error in the amplitude is kept. The criterion is the
+ * validation's own measure, taken on the training designs, so the validation
+ * designs stay unseen.
+ *
+ * Why the phasor: where a harmonic's phasor passes close to zero as the
+ * design changes, its modulus A has a sharp, V-shaped minimum that neither A
+ * nor ln A fits smoothly, while Re and Im stay smooth through it. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,14 +27,39 @@ void study_surrogate_free(study_surrogate *sur) {
   sur->rbf = NULL;
 }
 
-/* A fitted candidate: its LOO amplitude predictions into pred (n). */
-static int loo_amplitudes(const sfdopt_rbf *rbf, int output_log, size_t n, const double *y,
-                          double *pred) {
-  int rc = sfdopt_rbf_loo_errors(rbf, pred);
+/* Outputs fitted: 2 for the phasor, else 1. */
+static int n_out(int output) { return output == STUDY_PHASOR ? 2 : 1; }
+
+/* The fitted values y (n x n_out) of output k of the designs. */
+static void fitted_values(int output, size_t n, const double *amp, const double *ph, int k,
+                          double *y) {
+  for (size_t i = 0; i < n; ++i) {
+    const double a = amp[STUDY_NH * i + k];
+    if (output == STUDY_PHASOR) {
+      y[2 * i] = ph[2 * STUDY_NH * i + 2 * k];
+      y[2 * i + 1] = ph[2 * STUDY_NH * i + 2 * k + 1];
+    } else {
+      y[i] = output == STUDY_LOG ? log(a) : a;
+    }
+  }
+}
+
+/* The amplitude of fitted values v (n_out of them). */
+static double amplitude_of(int output, const double *v) {
+  return output == STUDY_PHASOR ? hypot(v[0], v[1]) : output == STUDY_LOG ? exp(v[0]) : v[0];
+}
+
+/* A fitted candidate: its LOO amplitude predictions into pred (n); e is
+ * scratch for n x n_out errors. */
+static int loo_amplitudes(const sfdopt_rbf *rbf, int output, size_t n, const double *y,
+                          double *e, double *pred) {
+  const int q = n_out(output);
+  int rc = sfdopt_rbf_loo_errors(rbf, e);
   if (rc != SFDOPT_OK) return rc;
   for (size_t i = 0; i < n; ++i) {
-    const double yi = y[i] - pred[i]; /* the fit without point i, at x_i */
-    pred[i] = output_log ? exp(yi) : yi;
+    double v[2];
+    for (int j = 0; j < q; ++j) v[j] = y[q * i + j] - e[q * i + j]; /* the fit without i, at x_i */
+    pred[i] = amplitude_of(output, v);
   }
   return SFDOPT_OK;
 }
@@ -48,12 +78,12 @@ static void rel_errors(size_t n, const double *amp, int k, const double *pred, d
 
 /* Fit one candidate; on success *out owns the handle. */
 static int fit_candidate(const study_settings *s, size_t n, const double *z, const double *y,
-                         int kernel, int input_log, sfdopt_rbf **out, double *eps) {
+                         int q, int kernel, int input_log, sfdopt_rbf **out, double *eps) {
   double lo[STUDY_NV], hi[STUDY_NV];
   input_of(input_log, s->lo, lo);
   input_of(input_log, s->hi, hi);
   sfdopt_rbf *r;
-  int rc = sfdopt_rbf_create(&r, STUDY_NV, 1);
+  int rc = sfdopt_rbf_create(&r, STUDY_NV, (size_t)q);
   if (rc != SFDOPT_OK) return rc;
   if ((rc = sfdopt_rbf_set(r, SFDOPT_RBF_KERNEL, kernel)) == SFDOPT_OK &&
       (rc = sfdopt_rbf_set(r, SFDOPT_RBF_DEGREE, 1)) == SFDOPT_OK &&
@@ -68,30 +98,31 @@ static int fit_candidate(const study_settings *s, size_t n, const double *z, con
 }
 
 int study_surrogate_fit(const study_settings *s, size_t n, const double *x, const double *amp,
-                        int k, study_surrogate *sur, char *msg, size_t msgn) {
+                        const double *ph, int k, study_surrogate *sur, char *msg, size_t msgn) {
   static const int KERNELS[] = {SFDOPT_RBF_THIN_PLATE_SPLINE, SFDOPT_RBF_CUBIC,
                                 SFDOPT_RBF_LINEAR,           SFDOPT_RBF_MULTIQUADRIC,
                                 SFDOPT_RBF_INVERSE_MULTIQUADRIC, SFDOPT_RBF_GAUSSIAN};
+  /* ln A first: on a tie the candidate tried first stays */
+  static const int OUTPUTS[] = {STUDY_LOG, STUDY_LINEAR, STUDY_PHASOR};
   memset(sur, 0, sizeof *sur);
   sur->loo_mean = INFINITY;
-  double *z = malloc(sizeof(double) * STUDY_NV * (n ? n : 1));
-  double *y = malloc(sizeof(double) * (n ? n : 1)), *pred = malloc(sizeof(double) * (n ? n : 1));
-  int rc = (z && y && pred) ? SFDOPT_OK : SFDOPT_ENOMEM, last = SFDOPT_OK;
+  const size_t m = n ? n : 1;
+  double *z = malloc(sizeof(double) * STUDY_NV * m), *y = malloc(sizeof(double) * 2 * m);
+  double *e = malloc(sizeof(double) * 2 * m), *pred = malloc(sizeof(double) * m);
+  int rc = (z && y && e && pred) ? SFDOPT_OK : SFDOPT_ENOMEM, last = SFDOPT_OK;
   for (int il = 0; rc == SFDOPT_OK && il < 2; ++il) {
     if (s->input_map != STUDY_AUTO && s->input_map != il) continue;
     for (size_t i = 0; i < n; ++i) input_of(il, &x[STUDY_NV * i], &z[STUDY_NV * i]);
-    for (int ol = 1; rc == SFDOPT_OK && ol >= 0; --ol) {
-      if (s->output_transform != STUDY_AUTO && s->output_transform != ol) continue;
-      for (size_t i = 0; i < n; ++i) {
-        const double a = amp[STUDY_NH * i + k];
-        y[i] = ol ? log(a) : a;
-      }
+    for (size_t oi = 0; rc == SFDOPT_OK && oi < sizeof OUTPUTS / sizeof OUTPUTS[0]; ++oi) {
+      const int out = OUTPUTS[oi];
+      if (s->output_transform != STUDY_AUTO && s->output_transform != out) continue;
+      fitted_values(out, n, amp, ph, k, y);
       for (size_t kk = 0; rc == SFDOPT_OK && kk < sizeof KERNELS / sizeof KERNELS[0]; ++kk) {
         if (s->kernel != STUDY_AUTO && s->kernel != KERNELS[kk]) continue;
         sfdopt_rbf *r = NULL;
         double eps = 1, mean, max;
-        int frc = fit_candidate(s, n, z, y, KERNELS[kk], il, &r, &eps);
-        if (frc == SFDOPT_OK) frc = loo_amplitudes(r, ol, n, y, pred);
+        int frc = fit_candidate(s, n, z, y, n_out(out), KERNELS[kk], il, &r, &eps);
+        if (frc == SFDOPT_OK) frc = loo_amplitudes(r, out, n, y, e, pred);
         if (frc == SFDOPT_ENOMEM) rc = frc;
         if (frc != SFDOPT_OK) { /* singular for this kernel: not a candidate */
           last = frc;
@@ -104,7 +135,7 @@ int study_surrogate_fit(const study_settings *s, size_t n, const double *x, cons
           sfdopt_rbf_destroy(sur->rbf);
           sur->rbf = r;
           sur->kernel = KERNELS[kk];
-          sur->output_log = ol;
+          sur->output = out;
           sur->input_log = il;
           sur->epsilon = eps;
           sur->loo_mean = mean;
@@ -117,6 +148,7 @@ int study_surrogate_fit(const study_settings *s, size_t n, const double *x, cons
   }
   free(z);
   free(y);
+  free(e);
   free(pred);
   if (rc == SFDOPT_OK && !sur->rbf) rc = last != SFDOPT_OK ? last : SFDOPT_EINVAL;
   if (rc != SFDOPT_OK) {
@@ -127,32 +159,41 @@ int study_surrogate_fit(const study_settings *s, size_t n, const double *x, cons
   return rc;
 }
 
-int study_surrogate_loo(const study_surrogate *sur, size_t n, const double *amp, int k,
-                        double *pred) {
-  double *y = malloc(sizeof(double) * (n ? n : 1));
-  if (!y) return SFDOPT_ENOMEM;
-  for (size_t i = 0; i < n; ++i) {
-    const double a = amp[STUDY_NH * i + k];
-    y[i] = sur->output_log ? log(a) : a;
+int study_surrogate_loo(const study_surrogate *sur, size_t n, const double *amp,
+                        const double *ph, int k, double *pred) {
+  const size_t m = n ? n : 1;
+  double *y = malloc(sizeof(double) * 2 * m), *e = malloc(sizeof(double) * 2 * m);
+  int rc = (y && e) ? SFDOPT_OK : SFDOPT_ENOMEM;
+  if (rc == SFDOPT_OK) {
+    fitted_values(sur->output, n, amp, ph, k, y);
+    rc = loo_amplitudes(sur->rbf, sur->output, n, y, e, pred);
   }
-  int rc = loo_amplitudes(sur->rbf, sur->output_log, n, y, pred);
   free(y);
+  free(e);
   return rc;
 }
 
 int study_surrogate_predict(const study_settings *s, const study_surrogate *sur,
                             const double x[STUDY_NV], double *amp, double grad_u[STUDY_NV]) {
-  double z[STUDY_NV], y, g[STUDY_NV];
+  double z[STUDY_NV], v[2], g[2 * STUDY_NV];
+  const int q = n_out(sur->output);
   input_of(sur->input_log, x, z);
-  int rc = sfdopt_rbf_predict(sur->rbf, z, &y);
+  int rc = sfdopt_rbf_predict(sur->rbf, z, v);
   if (rc == SFDOPT_OK && grad_u) rc = sfdopt_rbf_gradient(sur->rbf, z, g);
   if (rc != SFDOPT_OK) return rc;
-  *amp = sur->output_log ? exp(y) : y;
+  *amp = amplitude_of(sur->output, v);
+  if (!isfinite(*amp)) return SFDOPT_ENONFINITE;
   if (grad_u)
     for (int j = 0; j < STUDY_NV; ++j) {
-      /* chain rule: dz_j/du_j = (hi - lo) for z = x, (hi - lo) / x for z = ln x */
+      /* chain rule: dz_j/du_j = (hi - lo) for z = x, (hi - lo) / x for z = ln x;
+       * g[j * q + c] = d v_c / d z_j */
       const double dz = (s->hi[j] - s->lo[j]) / (sur->input_log ? x[j] : 1.0);
-      grad_u[j] = (sur->output_log ? *amp : 1.0) * g[j] * dz;
+      double da;
+      if (sur->output == STUDY_PHASOR) /* d|v| = (v . dv) / |v|; 0 at v = 0 */
+        da = *amp > 0 ? (v[0] * g[j * q] + v[1] * g[j * q + 1]) / *amp : 0.0;
+      else
+        da = (sur->output == STUDY_LOG ? *amp : 1.0) * g[j * q];
+      grad_u[j] = da * dz;
     }
-  return isfinite(*amp) ? SFDOPT_OK : SFDOPT_ENONFINITE;
+  return SFDOPT_OK;
 }

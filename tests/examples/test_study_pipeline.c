@@ -74,48 +74,69 @@ static void batch_independent_of_threads(void **state) {
     assert_int_equal(d[0][i].status, d[1][i].status);
     assert_string_equal(d[0][i].why, d[1][i].why);
     assert_int_equal(d[0][i].status == RSFD_OK, i != 3);
-    for (int k = 0; k < STUDY_NH; ++k) assert_int_equal(isnan(F[0][STUDY_NH * i + k]), i == 3);
+    for (int k = 0; k < STUDY_NH; ++k) {
+      const double a = F[0][STUDY_NH * i + k];
+      assert_int_equal(isnan(a), i == 3);
+      /* the phasor's modulus is the amplitude */
+      if (i != 3) assert_true(fabs(hypot(d[0][i].phasor[k][0], d[0][i].phasor[k][1]) - a) <= 1e-12 * a);
+      assert_memory_equal(d[0][i].phasor, d[1][i].phasor, sizeof d[0][i].phasor);
+    }
   }
   assert_non_null(strstr(d[0][3].why, "touches its housing"));
 }
 
 /* A power law A = a CS^p Ka^q mu^r is linear in ln A and ln x: the candidate
  * fitted to ln A on ln x reproduces it (linear tail) and must win, with
- * leave-one-out and predictions exact to rounding. */
+ * leave-one-out and predictions exact to rounding. A harmonic whose phasor is
+ * linear in x and passes through zero (A = |phasor| has a V-shaped minimum)
+ * is reproduced by the phasor candidate alone. */
 static void surrogate_finds_power_law(void **state) {
   (void)state;
   enum { N = 20 };
   study_settings s;
   study_settings_default(&s);
-  double x[N * STUDY_NV], amp[N * STUDY_NH];
+  double x[N * STUDY_NV], amp[N * STUDY_NH], ph[N * STUDY_NH * 2];
   for (int i = 0; i < N; ++i) {
     const double u[STUDY_NV] = {fmod(0.37 * i + 0.1, 1.0), fmod(0.61 * i + 0.3, 1.0),
                                 fmod(0.83 * i + 0.7, 1.0)};
     study_to_physical(&s, u, &x[STUDY_NV * i]);
     const double *xi = &x[STUDY_NV * i];
     amp[STUDY_NH * i + 0] = 1e-5 * pow(xi[0] / 1e-4, -0.7) * pow(xi[1] / 3e6, 0.3) * pow(xi[2] / 0.02, 1.5);
-    amp[STUDY_NH * i + 1] = 1.0 + xi[0] * 1e3; /* linear in x: any output map fits it */
+    /* 2X: the phasor (1e-9 (x_cs - 1.2e-4) / 1e-4, 2e-10 (mu - 0.02) / 0.01), zero at
+     * (1.2e-4, any, 0.02), linear in x */
+    ph[6 * i + 2] = 1e-9 * (xi[0] - 1.2e-4) / 1e-4;
+    ph[6 * i + 3] = 2e-10 * (xi[2] - 0.02) / 0.01;
+    amp[STUDY_NH * i + 1] = hypot(ph[6 * i + 2], ph[6 * i + 3]);
     amp[STUDY_NH * i + 2] = 1e-8 * pow(xi[2] / 0.02, -2.0);
+    for (int k = 0; k < STUDY_NH; k += 2) { /* the others: real phasors */
+      ph[6 * i + 2 * k] = amp[STUDY_NH * i + k];
+      ph[6 * i + 2 * k + 1] = 0;
+    }
   }
   char msg[256];
   for (int k = 0; k < STUDY_NH; ++k) {
     study_surrogate sur;
-    assert_int_equal(study_surrogate_fit(&s, N, x, amp, k, &sur, msg, sizeof msg), SFDOPT_OK);
-    assert_int_equal(sur.candidates, 24);
-    assert_true(sur.loo_max < 1e-9);
-    if (k != 1) {
-      assert_int_equal(sur.output_log, 1);
-      assert_int_equal(sur.input_log, 1);
-    }
+    assert_int_equal(study_surrogate_fit(&s, N, x, amp, ph, k, &sur, msg, sizeof msg), SFDOPT_OK);
+    assert_int_equal(sur.candidates, 36);
+    assert_true(sur.loo_max < 1e-8);
+    assert_int_equal(sur.output, k == 1 ? STUDY_PHASOR : STUDY_LOG);
+    if (k != 1) assert_int_equal(sur.input_log, 1);
     const double xt[STUDY_NV] = {1.3e-4, 2e6, 0.011};
     const double want[STUDY_NH] = {1e-5 * pow(1.3, -0.7) * pow(2.0 / 3.0, 0.3) * pow(0.55, 1.5),
-                                   1.13, 1e-8 * pow(0.55, -2.0)};
+                                   hypot(1e-10, 2e-10 * -0.9), 1e-8 * pow(0.55, -2.0)};
     double a, g[STUDY_NV];
     assert_int_equal(study_surrogate_predict(&s, &sur, xt, &a, g), SFDOPT_OK);
     assert_true(fabs(a - want[k]) <= 1e-9 * want[k]);
     if (k == 2) { /* dA/du_mu = -2 A / mu (hi - lo); the others vanish */
       assert_true(fabs(g[0]) <= 1e-9 * a && fabs(g[1]) <= 1e-9 * a);
       assert_true(fabs(g[2] - (-2 * a / xt[2]) * (s.hi[2] - s.lo[2])) <= 1e-7 * fabs(g[2]));
+    }
+    if (k == 1) { /* dA/du = (re dre/du + im dim/du) / A */
+      const double re = 1e-10, im = -1.8e-10;
+      const double g0 = re * 1e-9 / 1e-4 * (s.hi[0] - s.lo[0]) / a;
+      const double g2 = im * 2e-10 / 0.01 * (s.hi[2] - s.lo[2]) / a;
+      assert_true(fabs(g[0] - g0) <= 1e-6 * fabs(g0) && fabs(g[2] - g2) <= 1e-6 * fabs(g2));
+      assert_true(fabs(g[1]) <= 1e-6 * fabs(g0));
     }
     study_surrogate_free(&sur);
   }
