@@ -279,7 +279,11 @@ static volatile sig_atomic_t g_stop; /* the one flag a signal handler may set */
 
 static void on_sigint(int sig) {
   (void)sig;
+#if defined(__GNUC__) || defined(__clang__)
+  __atomic_store_n(&g_stop, 1, __ATOMIC_RELAXED); /* read by the worker threads */
+#else
   g_stop = 1;
+#endif
 }
 
 typedef struct progress {
@@ -328,11 +332,23 @@ static void print_summary(const study_result *r) {
   }
 }
 
-/* The command line, for the report. */
+/* The command line, for the report, with arguments a shell would split or
+ * expand single-quoted. */
 static void command_line(int argc, char **argv, char *buf, size_t n) {
   size_t used = (size_t)snprintf(buf, n, "rotorsfd study");
-  for (int i = 0; i < argc && used < n; ++i)
-    used += (size_t)snprintf(buf + used, n - used, " %s", argv[i]);
+  for (int i = 0; i < argc && used < n; ++i) {
+    const char *a = argv[i];
+    if (a[0] && !a[strspn(a, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                             "-_=.,:/+@%")]) {
+      used += (size_t)snprintf(buf + used, n - used, " %s", a);
+      continue;
+    }
+    used += (size_t)snprintf(buf + used, n - used, " '");
+    for (; *a && used + 5 < n; ++a)
+      used += (size_t)(*a == '\'' ? snprintf(buf + used, n - used, "'\\''")
+                                   : snprintf(buf + used, n - used, "%c", *a));
+    used += (size_t)snprintf(buf + used, n - used, "'");
+  }
 }
 
 static int write_report(const char *dir, const study_result *r, const study_report_info *info) {

@@ -118,6 +118,7 @@ typedef struct study_record {
   size_t n;
   double t0, dt, speed; /* s, s, rad/s */
   int direction;        /* the model's response direction: 0 x, 1 y */
+  char station[RSFD_NAME_MAX + 16]; /* the response station's name, or "station<i>" */
   long steps_per_rev, transient_revs, record_revs; /* as run */
   double *ch[4];        /* x, y, vx, vy (m, m/s); owned */
   double vc_order;      /* the bearing's VC line, <= 0 if none */
@@ -165,8 +166,14 @@ typedef struct study_result {
   char msg[512];        /* why study_run failed */
 } study_result;
 
-/* Simulations a study with settings s runs (for progress totals). */
+/* Simulations a study with settings s runs at most (for progress totals: the
+ * progress callback is called this many times when the study completes). */
 size_t study_simulation_count(const study_settings *s);
+
+/* Whether s->stop is set. The flag is written by a signal handler and read by
+ * the worker threads: with GCC/Clang an atomic load (a plain volatile read
+ * covers only the thread the signal interrupts), else the volatile read. */
+int study_stop_requested(const study_settings *s);
 
 /* Run the study; r receives everything (free with study_result_free).
  * 0: done (or stopped: r->stopped); -1: an error (r->msg says what). */

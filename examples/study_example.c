@@ -15,6 +15,10 @@ static void print_state(const study_state_result *R) {
   printf("%s\n", rsfd_fault_state_name((rsfd_fault_state)R->state));
   printf("  %zu of %zu designs simulated (%zu failed)\n", R->n_designs - R->n_failed - R->n_cancelled,
          R->n_designs, R->n_failed);
+  if (!R->complete) {
+    printf("  not finished\n");
+    return;
+  }
   for (int k = 0; k < STUDY_NH; ++k) {
     const study_surrogate *u = &R->sur[k];
     printf("  surrogate %s: %s kernel, %s output, %s inputs (best of %zu by LOO error %.2f%%); "

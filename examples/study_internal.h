@@ -10,14 +10,19 @@ typedef struct study_sim_ctx {
   int state;               /* rsfd_fault_state */
   const char *phase;       /* for the progress callback */
   study_design *designs;   /* if non-NULL: n entries receive status and why */
+  double failed_value;     /* F of a design that fails: NaN for the study (it leaves such
+                              designs out); a finite penalty (e.g. 1 m) lets NSGA-II,
+                              which stops at a NaN, rank them last instead */
 } study_sim_ctx;
 
 /* A sfdopt_nsga2_batch_fn: X is n x 3 designs (CS, Ka, mu_s), F receives
- * n x 3 amplitudes (1X, 2X, 3X, m), NaN for a design that failed; G unused.
- * With ctx->designs, their status, reason and phasors are filled in too.
- * The simulations run on s->threads threads; results are kept by design
- * index, so they do not depend on the thread count. Returns 0, or
- * SFDOPT_ENOMEM / SFDOPT_ECALLBACK if memory or threads ran out. */
+ * n x 3 amplitudes (1X, 2X, 3X, m), ctx->failed_value for a design that
+ * failed; G unused. With ctx->designs, their status, reason and phasors are
+ * filled in too. The simulations run on up to s->threads threads (fewer if
+ * threads cannot be started); results are kept by design index, so they do
+ * not depend on the thread count. Returns 0; SFDOPT_ENOMEM; or, once a stop
+ * is requested (s->stop), SFDOPT_ECALLBACK with the designs not run marked
+ * RSFD_ECANCELLED, so that an NSGA-II run it drives ends there. */
 int study_simulate_batch(void *ctx, size_t n, const double *X, double *F, double *G);
 
 /* Simulate one design in state st and keep its record (verification). */

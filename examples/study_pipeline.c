@@ -11,7 +11,7 @@
 
 #define FAIL(...) (snprintf(msg, msgn, __VA_ARGS__), -1)
 
-static int stopped(const study_settings *s) { return s->stop && *s->stop; }
+static int stopped(const study_settings *s) { return study_stop_requested(s); }
 
 /* Step 1: n designs of an optimal (maximin) Latin hypercube over the ranges. */
 static int latin_hypercube(const study_settings *s, size_t n, uint64_t seed, study_design *d,
@@ -54,8 +54,9 @@ static int simulate(const study_settings *s, int st, const char *phase, size_t n
     return FAIL("out of memory for %zu designs", n);
   }
   for (size_t i = 0; i < n; ++i) memcpy(&X[STUDY_NV * i], d[i].x, sizeof d[i].x);
-  study_sim_ctx c = {s, st, phase, d};
-  const int rc = study_simulate_batch(&c, n, X, F, NULL);
+  study_sim_ctx c = {s, st, phase, d, NAN};
+  int rc = study_simulate_batch(&c, n, X, F, NULL);
+  if (rc == SFDOPT_ECALLBACK && stopped(s)) rc = SFDOPT_OK; /* a stop: the caller sees it */
   *failed = *cancelled = 0;
   for (size_t i = 0; rc == SFDOPT_OK && i < n; ++i) {
     memcpy(d[i].amp, &F[STUDY_NH * i], sizeof d[i].amp);
@@ -82,8 +83,12 @@ static int surrogates(const study_settings *s, study_state_result *R, char *msg,
       memcpy(&ph[2 * STUDY_NH * m], R->designs[i].phasor, sizeof R->designs[i].phasor);
       ++m;
     }
-  if (rc == 0 && m < 2 * (STUDY_NV + 1))
-    rc = FAIL("only %zu of %zu designs could be simulated: too few for a surrogate", m, n);
+  if (rc == 0 && m < 2 * (STUDY_NV + 1)) {
+    size_t i = 0;
+    while (i < n && R->designs[i].status == RSFD_OK) ++i;
+    rc = FAIL("only %zu of %zu designs could be simulated: too few for a surrogate (design %zu: "
+              "%s)", m, n, i, i < n ? R->designs[i].why : "?");
+  }
   for (int k = 0; rc == 0 && k < STUDY_NH; ++k) {
     if (study_surrogate_fit(s, m, x, a, ph, k, &R->sur[k], msg, msgn) != SFDOPT_OK ||
         study_surrogate_loo(&R->sur[k], m, a, ph, k, pred) != SFDOPT_OK) {
@@ -115,7 +120,7 @@ static int validate(const study_settings *s, study_state_result *R, char *msg, s
   if (simulate(s, R->state, "validation", R->n_validation, R->validation,
                &R->n_validation_failed, &cancelled, msg, msgn))
     return -1;
-  if (cancelled) return 0;
+  if (cancelled) return 0; /* the statistics stay NaN: not validated */
   size_t m = 0;
   for (int k = 0; k < STUDY_NH; ++k) R->val_mean[k] = R->val_max[k] = 0, R->val_worst[k] = NAN;
   for (size_t i = 0; i < R->n_validation; ++i) {
@@ -325,8 +330,10 @@ static int optimise_nsga2(const study_settings *s, study_state_result *R, char *
     memcpy(&R->front_pred[STUDY_NH * i], &F[STUDY_NH * front[i]], sizeof(double) * STUDY_NH);
   }
   double start[STUDY_NH];
-  if (predict_all(s, R, R->start, start) != SFDOPT_OK)
+  if (predict_all(s, R, R->start, start) != SFDOPT_OK) {
+    sfdopt_nsga2_destroy(g);
     return FAIL("the surrogate cannot be evaluated at the start design");
+  }
   R->chosen = choose(s, nf, R->front_pred, start);
   /* every rule's pick, the settings' own first, to be simulated beside it */
   R->n_alt = 0;
@@ -416,6 +423,9 @@ static int alternatives(const study_settings *s, study_state_result *R, char *ms
     if (first[i] == n) d[n++] = R->alt[i].d;
   }
   if (n && simulate(s, R->state, "alternatives", n, d, &failed, &cancelled, msg, msgn)) return -1;
+  /* the picks not simulated again count as done for the progress line */
+  for (size_t i = n + 1; s->progress && i < R->n_alt; ++i)
+    s->progress(s->progress_data, rsfd_fault_state_name(R->state), "alternatives", n, n);
   if (R->n_alt) {
     memcpy(R->alt[0].d.amp, R->after.amp, sizeof R->after.amp);
     R->alt[0].d.status = R->after.status;
@@ -433,7 +443,7 @@ static int alternatives(const study_settings *s, study_state_result *R, char *ms
 size_t study_simulation_count(const study_settings *s) {
   size_t n = 0;
   for (size_t i = 0; i < s->n_states; ++i)
-    n += s->samples + s->validation + 2 + (s->states[i] != RSFD_STATE_NORMAL ? STUDY_N_CHOICES : 0);
+    n += s->samples + s->validation + 2 + (s->states[i] != RSFD_STATE_NORMAL ? STUDY_N_CHOICES - 1 : 0);
   return n;
 }
 
@@ -442,6 +452,8 @@ static int run_state(const study_settings *s, study_state_result *R, char *msg, 
   const size_t n = s->samples, nv = s->validation;
   R->n_designs = n;
   R->n_validation = nv;
+  for (int k = 0; k < STUDY_NH; ++k) /* no validation yet */
+    R->val_mean[k] = R->val_max[k] = R->val_worst[k] = NAN;
   R->designs = calloc(n, sizeof *R->designs);
   R->validation = calloc(nv, sizeof *R->validation);
   if (!R->designs || !R->validation) return FAIL("out of memory for %zu designs", n + nv);

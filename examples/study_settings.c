@@ -62,8 +62,9 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
   for (int j = 0; j < STUDY_NV; ++j) {
     if (!(isfinite(s->lo[j]) && isfinite(s->hi[j]) && s->lo[j] > 0 && s->lo[j] < s->hi[j]))
       BAD("range of %s: [%g, %g] must be finite with 0 < low < high", VAR[j], s->lo[j], s->hi[j]);
-    if (!(isfinite(s->start[j]) && s->start[j] > 0))
-      BAD("start design: %s = %g must be finite and > 0", VAR[j], s->start[j]);
+    if (!(s->start[j] >= s->lo[j] && s->start[j] <= s->hi[j]))
+      BAD("start design: %s = %g is outside its range [%g, %g]", VAR[j], s->start[j], s->lo[j],
+          s->hi[j]);
   }
   if (s->kernel != STUDY_AUTO && !study_kernel_name(s->kernel)) BAD("kernel = %d is unknown", s->kernel);
   if (s->output_transform < STUDY_AUTO || s->output_transform > STUDY_PHASOR)
@@ -136,6 +137,15 @@ const char *study_choice_name(study_choice c) {
   case STUDY_CHOICE_IMPROVE: return "improve";
   }
   return NULL;
+}
+
+int study_stop_requested(const study_settings *s) {
+  if (!s->stop) return 0;
+#if defined(__GNUC__) || defined(__clang__)
+  return __atomic_load_n(s->stop, __ATOMIC_RELAXED) != 0;
+#else
+  return *s->stop != 0;
+#endif
 }
 
 void study_to_physical(const study_settings *s, const double u[STUDY_NV], double x[STUDY_NV]) {

@@ -21,7 +21,7 @@ double study_now(void) {
   return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-static int stop_requested(const study_settings *s) { return s->stop && *s->stop; }
+static int stop_requested(const study_settings *s) { return study_stop_requested(s); }
 
 /* rsfd_progress_fn: cancel the running simulation once a stop is requested. */
 static int cancel_on_stop(void *userdata, double fraction) {
@@ -130,7 +130,10 @@ static void *worker(void *arg) {
       rsfd_sim_destroy(sim);
     }
     if (rc != RSFD_OK)
-      for (int k = 0; k < STUDY_NH; ++k) amp[k] = p->ph[i][k][0] = p->ph[i][k][1] = NAN;
+      for (int k = 0; k < STUDY_NH; ++k) {
+        amp[k] = p->c->failed_value;
+        p->ph[i][k][0] = p->ph[i][k][1] = NAN;
+      }
     p->status[i] = rc;
     pthread_mutex_lock(&p->lock);
     ++p->done;
@@ -174,7 +177,7 @@ int study_simulate_batch(void *ctx, size_t n, const double *X, double *F, double
   free(p.ph);
   free(p.status);
   free(p.why);
-  return SFDOPT_OK;
+  return stop_requested(c->s) ? SFDOPT_ECALLBACK : SFDOPT_OK;
 }
 
 void study_record_free(study_record *rec) {
@@ -205,6 +208,10 @@ int study_simulate_record(const study_settings *s, int st, study_design *d, stud
   rsfd_model_get(sm, RSFD_MODEL_SPEED, &rec->speed);
   rsfd_model_get(sm, RSFD_MODEL_RESPONSE_DIRECTION, &v);
   rec->direction = (int)v;
+  rsfd_model_get(sm, RSFD_MODEL_RESPONSE_STATION, &v);
+  const char *nm = rsfd_model_get_name(sm, RSFD_ITEM_STATION, (int)v);
+  if (nm && nm[0]) snprintf(rec->station, sizeof rec->station, "%s", nm);
+  else snprintf(rec->station, sizeof rec->station, "station%d", (int)v);
   rsfd_sim_get(sim, RSFD_SIM_STEPS_PER_REV, &v);
   rec->steps_per_rev = (long)v;
   rsfd_sim_get(sim, RSFD_SIM_TRANSIENT_REVS, &v);

@@ -38,6 +38,8 @@ bad --states --states normal,bent
 bad --kernel --kernel spline
 bad --cs-range --cs-range 2e-4,4e-5
 bad --weights --weights 0,0,0
+bad "start design" --start 1,3e6,0.02
+bad "start design" --ka-range 4e6,1e7
 bad --log --log cs,viscosity
 bad --bogus --bogus
 bad --model --model "$TMP/no-such-model.json"

@@ -28,7 +28,7 @@ static void batch_drives_nsga2(void **state) {
   study_settings s;
   short_settings(&s);
   s.threads = 2;
-  study_sim_ctx c = {&s, RSFD_STATE_MISALIGNMENT, "designs", NULL};
+  study_sim_ctx c = {&s, RSFD_STATE_MISALIGNMENT, "designs", NULL, NAN};
   sfdopt_nsga2 *g;
   assert_int_equal(sfdopt_nsga2_create(&g, STUDY_NV, STUDY_NH, 0), SFDOPT_OK);
   assert_int_equal(sfdopt_nsga2_set(g, SFDOPT_NSGA2_POPULATION, 4), SFDOPT_OK);
@@ -52,6 +52,36 @@ static void batch_drives_nsga2(void **state) {
   sfdopt_nsga2_destroy(g);
 }
 
+/* A design that fails stops NSGA-II (a NaN objective) unless the simulator
+ * gives it a finite penalty; then it is ranked like any other. */
+static void batch_penalty_for_failures(void **state) {
+  (void)state;
+  study_settings s;
+  short_settings(&s);
+  s.threads = 2;
+  s.lo[0] = 3e-6; /* down to a clearance at which the dampers touch */
+  const double X0[4 * STUDY_NV] = {3e-6, 6e5, 0.005, 8e-5, 3e6, 0.02, 1.5e-4, 1e6, 0.01,
+                                   5e-5, 8e6, 0.04};
+  for (int penalty = 0; penalty < 2; ++penalty) {
+    study_sim_ctx c = {&s, RSFD_STATE_MISALIGNMENT_RUBBING, "designs", NULL, penalty ? 1.0 : NAN};
+    sfdopt_nsga2 *g;
+    assert_int_equal(sfdopt_nsga2_create(&g, STUDY_NV, STUDY_NH, 0), SFDOPT_OK);
+    assert_int_equal(sfdopt_nsga2_set(g, SFDOPT_NSGA2_POPULATION, 4), SFDOPT_OK);
+    assert_int_equal(sfdopt_nsga2_set(g, SFDOPT_NSGA2_GENERATIONS, 1), SFDOPT_OK);
+    assert_int_equal(sfdopt_nsga2_set_bounds(g, s.lo, s.hi), SFDOPT_OK);
+    assert_int_equal(sfdopt_nsga2_set_initial_population(g, 4, X0), SFDOPT_OK);
+    assert_int_equal(sfdopt_nsga2_set_batch_objective(g, study_simulate_batch, &c), SFDOPT_OK);
+    if (!penalty) {
+      assert_int_equal(sfdopt_nsga2_run(g), SFDOPT_ENONFINITE);
+    } else {
+      assert_int_equal(sfdopt_nsga2_run(g), SFDOPT_OK);
+      const double *F = sfdopt_nsga2_population_f(g);
+      for (size_t i = 0; i < 4 * STUDY_NH; ++i) assert_true(F[i] > 0 && F[i] <= 1.0);
+    }
+    sfdopt_nsga2_destroy(g);
+  }
+}
+
 /* 1 and 3 threads give the same bits, a failing design included (its
  * amplitudes NaN, its status and reason kept). */
 static void batch_independent_of_threads(void **state) {
@@ -66,7 +96,7 @@ static void batch_independent_of_threads(void **state) {
   study_design d[2][N];
   for (int t = 0; t < 2; ++t) {
     s.threads = t ? 3 : 1;
-    study_sim_ctx c = {&s, RSFD_STATE_MISALIGNMENT_RUBBING, "designs", d[t]};
+    study_sim_ctx c = {&s, RSFD_STATE_MISALIGNMENT_RUBBING, "designs", d[t], NAN};
     assert_int_equal(study_simulate_batch(&c, N, X, F[t], NULL), SFDOPT_OK);
   }
   assert_memory_equal(F[0], F[1], sizeof F[0]);
@@ -252,6 +282,7 @@ static void settings_checked(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(batch_drives_nsga2),
+      cmocka_unit_test(batch_penalty_for_failures),
       cmocka_unit_test(batch_independent_of_threads),
       cmocka_unit_test(surrogate_finds_power_law),
       cmocka_unit_test(choice_rules),
