@@ -16,6 +16,14 @@ static void pct(FILE *f, double v, int sign) {
   else fprintf(f, sign ? " %+.1f%% |" : " %.2f%% |", v);
 }
 
+/* " ours% / paper% |", a dash for what is not there. */
+static void pair_cell(FILE *f, double ours, double paper) {
+  if (isfinite(ours)) fprintf(f, " %.2f%% / ", ours);
+  else fputs(" – / ", f);
+  if (isfinite(paper)) fprintf(f, "%.2f%% |", paper);
+  else fputs("– |", f);
+}
+
 static void design_cells(FILE *f, const double x[STUDY_NV]) {
   fprintf(f, " %.3g | %.4g | %.3g |", x[0], x[1], x[2]);
 }
@@ -30,6 +38,62 @@ static void change_cells(FILE *f, const study_state_result *R, const study_paper
   else
     fputs(" – (not optimised) |", f);
   pct(f, p ? p->change[k] : NAN, 1);
+}
+
+/* The rule of --choice, in words. */
+static const char *choice_text(study_choice c) {
+  switch (c) {
+  case STUDY_CHOICE_IDEAL: return "the design nearest the ideal point";
+  case STUDY_CHOICE_IMPROVE:
+    return "the design nearest the ideal point among those predicted no worse than the start";
+  case STUDY_CHOICE_MIN_1X: return "the design of least 1X";
+  case STUDY_CHOICE_MIN_2X: return "the design of least 2X";
+  case STUDY_CHOICE_MIN_3X: return "the design of least 3X";
+  }
+  return "?";
+}
+
+/* The simulation run, from the first record there is. */
+static const study_record *first_record(const study_result *r) {
+  for (size_t i = 0; i < r->n_states; ++i)
+    if (r->st[i].after_rec.n) return &r->st[i].after_rec;
+    else if (r->st[i].before_rec.n) return &r->st[i].before_rec;
+  return NULL;
+}
+
+/* The opening paragraph: the method, as these settings ran it. */
+static void method_md(FILE *f, const study_result *r) {
+  const study_settings *s = &r->settings;
+  const study_record *rec = first_record(r);
+  int normal = 0, faulted = 0;
+  for (size_t i = 0; i < s->n_states; ++i) {
+    if (s->states[i] == RSFD_STATE_NORMAL) normal = 1;
+    else faulted = 1;
+  }
+  fprintf(f, "The damper design (oil film gap CS, squirrel cage stiffness Ka, oil viscosity μs) of "
+             "the rotor–ball bearing–squeeze film damper system of Appl. Sci. 2019, 9, 3628 "
+             "(%s), optimised against its 1X, 2X and 3X vibration amplitudes in %zu fault "
+             "state%s (docs/study.md). For each state: an optimal (maximin) Latin hypercube of "
+             "designs; one RK4 simulation per design",
+          s->model_label, s->n_states, s->n_states == 1 ? "" : "s");
+  if (rec)
+    fprintf(f, " (%s, %c, %ld + %ld revolutions, %ld steps per revolution)", rec->station,
+            rec->direction ? 'y' : 'x', rec->transient_revs, rec->record_revs, rec->steps_per_rev);
+  fprintf(f, "; an RBF surrogate of each amplitude, its kernel, fitted quantity (ln A, A, or the "
+             "phasor's real and imaginary parts) and input map (ln x or x) chosen by "
+             "leave-one-out error; validation on a second hypercube; ");
+  if (normal) fprintf(f, "SQP on the surrogate's 1X (normal state, from the start design and from "
+                         "the best training design)%s", faulted ? " or " : "");
+  if (faulted) fprintf(f, "NSGA-II on (1X, 2X, 3X) with %s taken from the front",
+                       choice_text(s->choice));
+  fprintf(f, "; the start design and the optimum simulated again. %s%s\n\n",
+          s->n_states < 2 ? "" : s->chain ? "The states are chained as in the paper: each "
+                                            "starts from the previous state's optimum."
+                                          : "Each state starts from the same start design "
+                                            "(not chained).",
+          r->stopped ? " **This study was stopped before the end: the report keeps what was "
+                       "done.**"
+                     : "");
 }
 
 static void settings_md(FILE *f, const study_result *r, const study_report_info *info) {
@@ -59,9 +123,7 @@ static void settings_md(FILE *f, const study_result *r, const study_report_info 
   fprintf(f, "| choice from the front | %s, weights %g, %g, %g |\n", study_choice_name(s->choice),
           s->weights[0], s->weights[1], s->weights[2]);
   /* as run: -1 in the settings stands for the simulation's defaults */
-  const study_record *rec = NULL;
-  for (size_t i = 0; i < r->n_states && !rec; ++i)
-    if (r->st[i].after_rec.n) rec = &r->st[i].after_rec;
+  const study_record *rec = first_record(r);
   if (rec)
     fprintf(f, "| simulation | RK4, %ld steps/rev, %ld + %ld revolutions |\n", rec->steps_per_rev,
             rec->transient_revs, rec->record_revs);
@@ -124,7 +186,8 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
     pct(f, 100 * u->loo_mean, 0);
     pct(f, 100 * R->val_mean[k], 0);
     pct(f, 100 * R->val_max[k], 0);
-    fprintf(f, " %.3g |", R->val_worst[k]);
+    if (isfinite(R->val_worst[k])) fprintf(f, " %.3g |", R->val_worst[k]);
+    else fputs(" – |", f);
     pct(f, p ? p->err_mean[k] : NAN, 0);
     pct(f, p ? p->err_max[k] : NAN, 0);
     fputc('\n', f);
@@ -142,7 +205,9 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
     fprintf(f, "\n| optimum (paper) |");
     design_cells(f, p->optimum);
   }
-  fprintf(f, "\n\n**Verification** by simulation (disk 1, single-sided peak amplitudes):\n\n");
+  fprintf(f, "\n\n**Verification** by simulation (%s %c, single-sided peak amplitudes):\n\n",
+          R->after_rec.n ? R->after_rec.station : "the response station",
+          R->after_rec.direction ? 'y' : 'x');
   if (R->before.status != RSFD_OK || R->after.status != RSFD_OK) {
     fprintf(f, "The verification failed: %s\n\n",
             R->before.status != RSFD_OK ? R->before.why : R->after.why);
@@ -227,14 +292,10 @@ static void summary_md(FILE *f, const study_result *r) {
     const study_paper_state *p = study_paper(R->state);
     if (!R->complete) continue;
     for (int k = 0; k < STUDY_NH; ++k) {
-      fprintf(f, "| %s | %s | %.2f%% / ", rsfd_fault_state_name(R->state), H[k],
-              100 * R->val_mean[k]);
-      if (p && isfinite(p->err_mean[k])) fprintf(f, "%.2f%%", p->err_mean[k]);
-      else fputs("–", f);
-      fprintf(f, " | %.2f%% / ", 100 * R->val_max[k]);
-      if (p && isfinite(p->err_max[k])) fprintf(f, "%.2f%%", p->err_max[k]);
-      else fputs("–", f);
-      fputs(" |\n", f);
+      fprintf(f, "| %s | %s |", rsfd_fault_state_name(R->state), H[k]);
+      pair_cell(f, 100 * R->val_mean[k], p ? p->err_mean[k] : NAN);
+      pair_cell(f, 100 * R->val_max[k], p ? p->err_max[k] : NAN);
+      fputc('\n', f);
     }
   }
   fputc('\n', f);
@@ -271,21 +332,7 @@ int study_report_markdown(const char *dir, const study_result *r, const study_re
   }
   fprintf(f, "# The paper's optimisation study, reproduced by rotorsfd %s\n\n",
           rsfd_version_string());
-  fprintf(f,
-          "The damper design (oil film gap CS, squirrel cage stiffness Ka, oil viscosity μs) of "
-          "the rotor–ball bearing–squeeze film damper system of Appl. Sci. 2019, 9, 3628, "
-          "optimised against its 1X, 2X and 3X vibration amplitudes in three fault states "
-          "(docs/study.md). For each state: an optimal (maximin) Latin hypercube of designs; one "
-          "RK4 simulation per design (disk 1, y, 200 + 200 revolutions, 256 steps per "
-          "revolution); an RBF surrogate of each amplitude, its kernel, fitted quantity (ln A, "
-          "A, or the phasor's real and imaginary parts) and input map (ln x or x) chosen by leave-one-out error; validation on a "
-          "second hypercube; SQP on the surrogate's 1X (normal state, from the start design and "
-          "from the best training design) or NSGA-II on (1X, 2X, 3X) with one design taken from "
-          "the front; the start design and the optimum simulated again. The states are chained "
-          "as in the paper.%s\n\n",
-          r->stopped ? " **This study was stopped before the end: the report keeps what was "
-                       "done.**"
-                     : "");
+  method_md(f, r);
   if (r->msg[0]) fprintf(f, "**The study ended with an error:** %s\n\n", r->msg);
   settings_md(f, r, info);
   summary_md(f, r);
@@ -300,9 +347,10 @@ int study_report_markdown(const char *dir, const study_result *r, const study_re
              "harmonic that is tiny at the start design (2X and 3X are orders of magnitude below "
              "1X) can change by a large percentage while changing little in metres: read the "
              "absolute amplitudes beside the percentages. The paper does not say how it picked "
-             "its design from the Pareto front; we take the design nearest the ideal point "
-             "(option --choice), which trades one harmonic against another. Where the optima "
-             "agree:\n\n");
+             "its design from the Pareto front; this study took %s (option --choice), and the "
+             "rules table of each faulted state shows what the others take. Where the optima "
+             "agree:\n\n",
+          choice_text(r->settings.choice));
   agreement(f, r);
   fputc('\n', f);
   for (size_t i = 0; i < r->n_states; ++i) state_md(f, r, &r->st[i]);
