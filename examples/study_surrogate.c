@@ -45,10 +45,12 @@ static void fitted_values(int output, size_t n, const double *amp, const double 
 }
 
 /* The amplitude of fitted values v (n_out of them). A fit of A itself can
- * dip below zero between designs: its amplitude is |A|, as the phasor's is
- * its modulus, so no optimiser is drawn to negative "amplitudes". */
+ * dip below zero between designs; it is left signed, so that leave-one-out
+ * counts such a prediction as the error it is (over 100%) and the choice
+ * falls on candidates that stay positive. (Taking |A| instead made a linear
+ * fit of 2X win by leave-one-out and lose by a factor 1.7 in validation.) */
 static double amplitude_of(int output, const double *v) {
-  return output == STUDY_PHASOR ? hypot(v[0], v[1]) : output == STUDY_LOG ? exp(v[0]) : fabs(v[0]);
+  return output == STUDY_PHASOR ? hypot(v[0], v[1]) : output == STUDY_LOG ? exp(v[0]) : v[0];
 }
 
 /* A fitted candidate: its LOO amplitude predictions into pred (n); e is
@@ -193,10 +195,8 @@ int study_surrogate_predict(const study_settings *s, const study_surrogate *sur,
       double da;
       if (sur->output == STUDY_PHASOR) /* d|v| = (v . dv) / |v|; 0 at v = 0 */
         da = *amp > 0 ? (v[0] * g[j * q] + v[1] * g[j * q + 1]) / *amp : 0.0;
-      else if (sur->output == STUDY_LOG)
-        da = *amp * g[j * q];
-      else /* d|v| = sign(v) dv */
-        da = (v[0] < 0 ? -1.0 : 1.0) * g[j * q];
+      else
+        da = (sur->output == STUDY_LOG ? *amp : 1.0) * g[j * q];
       grad_u[j] = da * dz;
     }
   return SFDOPT_OK;
