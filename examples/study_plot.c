@@ -405,7 +405,7 @@ static int spectra(const study_plot_info *in) {
   }
   fprintf(f,
           "plot 'spectrum_before.csv' skip 1 using %d:(clip($%d)) with lines lw 1.2 lc rgb \"%s\" "
-          "title \"before (initial design)\", \\\n"
+          "title \"before (the state's start design)\", \\\n"
           "     'spectrum_after.csv' skip 1 using %d:(clip($%d)) with lines lw 1.5 lc rgb \"%s\" "
           "title \"after (optimum)\"\n",
           cb[0], cb[1], BEFORE, ca[0], ca[1], AFTER);
@@ -415,7 +415,7 @@ static int spectra(const study_plot_info *in) {
 static int phase(const study_plot_info *in) {
   static const char *const names[] = {"x_m", "y_m", "vx_m_per_s", "vy_m_per_s"};
   static const char *const file[2] = {"timeseries_before.csv", "timeseries_after.csv"};
-  static const char *const when[2] = {"before (initial design)", "after (optimum)"};
+  static const char *const when[2] = {"before (the state's start design)", "after (optimum)"};
   int col[2][4];
   long rows[2];
   char path[PATH_LEN];
