@@ -37,5 +37,5 @@ set label "3X" at first 3, graph 0.96 left offset 0.4,0
 # the VC line of the bearing
 set arrow from 2.8, graph 0 to 2.8, graph 1 nohead dt 3 lw 1.5 lc rgb "#e08000"
 set label "VC" at first 2.8, graph 0.89 right offset -0.4,0 tc rgb "#e08000"
-plot 'spectrum_before.csv' skip 1 using 1:(clip($2)) with lines lw 1.2 lc rgb "#c03020" title "before (initial design)", \
+plot 'spectrum_before.csv' skip 1 using 1:(clip($2)) with lines lw 1.2 lc rgb "#c03020" title "before (the state's start design)", \
      'spectrum_after.csv' skip 1 using 1:(clip($2)) with lines lw 1.5 lc rgb "#1f4e9c" title "after (optimum)"

@@ -24,14 +24,14 @@ unset key
 # the data's ranges and a margin, so that dots on the extremes stay visible
 set autoscale fix
 set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05
-set title "before (initial design): orbit"
+set title "before (the state's start design): orbit"
 set size ratio -1
 set xlabel "x (µm)"
 set ylabel "y (µm)"
 plot 'timeseries_before.csv' skip 1 every step using ($2*1e6):($3*1e6) with lines lc rgb "#1f4e9c" title "orbit", \
      'timeseries_before.csv' skip 1 every rev using ($2*1e6):($3*1e6) with points pt 7 ps 0.7 lc rgb "#c03020" title "once per revolution"
 set size noratio
-set title "before (initial design): phase portrait of y"
+set title "before (the state's start design): phase portrait of y"
 set xlabel "y (µm)"
 set ylabel "dy/dt (mm/s)"
 plot 'timeseries_before.csv' skip 1 every step using ($3*1e6):($5*1e3) with lines lc rgb "#1f4e9c" title "y, dy/dt", \
