@@ -188,36 +188,6 @@ static int phase_files(const cli_report *r, const char *dir, const double *const
   return close_out(f, path);
 }
 
-/* Run gnuplot on DIR/script from DIR; then check DIR/png is not empty. */
-static int run_gnuplot(const char *dir, const char *script, const char *png) {
-  char path[4200];
-  struct stat sb;
-  if (cli_join_path(path, sizeof path, dir, png)) return -1;
-  remove(path); /* a figure left from an earlier run must not pass for this one */
-  FILE *p = popen("gnuplot", "w");
-  if (!p) {
-    fprintf(stderr, "rotorsfd: --plot: cannot run gnuplot: %s\n", strerror(errno));
-    return -1;
-  }
-  /* a single-quoted gnuplot string: '' is a quote */
-  fputs("cd '", p);
-  for (const char *s = dir; *s; ++s) {
-    if (*s == '\'') fputc('\'', p);
-    fputc(*s, p);
-  }
-  fprintf(p, "'\nload '%s'\n", script);
-  int st = pclose(p);
-  if (st != 0) {
-    fprintf(stderr, "rotorsfd: --plot: gnuplot failed on %s/%s\n", dir, script);
-    return -1;
-  }
-  if (stat(path, &sb) != 0 || sb.st_size == 0) {
-    fprintf(stderr, "rotorsfd: --plot: gnuplot did not write %s\n", path);
-    return -1;
-  }
-  return 0;
-}
-
 int cli_write_plots(const cli_report *r, const char *dir) {
   const double *ch[4];
   size_t n = 0;
@@ -231,8 +201,8 @@ int cli_write_plots(const cli_report *r, const char *dir) {
   rsfd_sim_record_timing(r->sim, 0, &t0, &dt);
   if (spectrum_files(r, dir, ch[r->direction], n, dt) || phase_files(r, dir, ch, n, t0, dt))
     return -1;
-  if (run_gnuplot(dir, "spectrum.gp", "spectrum.png") ||
-      run_gnuplot(dir, "phase.gp", "phase.png"))
+  if (gnuplot_run(dir, "spectrum.gp", "spectrum.png", "rotorsfd: --plot: ") ||
+      gnuplot_run(dir, "phase.gp", "phase.png", "rotorsfd: --plot: "))
     return -1;
   return 0;
 }

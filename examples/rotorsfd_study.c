@@ -359,7 +359,7 @@ static int write_report(const char *dir, const study_result *r, const study_repo
     const study_state_result *R = &r->st[i];
     if (!R->complete || R->before.status != RSFD_OK || R->after.status != RSFD_OK) continue;
     char sub[4200], title[256];
-    if (study_report_path(sub, sizeof sub, dir, rsfd_fault_state_name(R->state))) return -1;
+    if (cli_join_path(sub, sizeof sub, dir, rsfd_fault_state_name(R->state))) return -1;
     snprintf(title, sizeof title, "%s, %s", rsfd_fault_state_name(R->state),
              r->settings.model_label);
     const study_plot_info pi = {sub, title, R->n_front > 0, R->after_rec.vc_order,

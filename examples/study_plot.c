@@ -314,36 +314,6 @@ static int close_out(FILE *f, const char *path) {
   return bad ? -1 : 0;
 }
 
-/* Run gnuplot on DIR/name.gp from DIR; then check DIR/name.png is not empty. */
-static int run_gnuplot(const char *dir, const char *name) {
-  char path[PATH_LEN], png[64];
-  struct stat sb;
-  snprintf(png, sizeof png, "%s.png", name);
-  if (join(path, sizeof path, dir, png)) return -1;
-  FILE *p = popen("gnuplot", "w");
-  if (!p) {
-    fprintf(stderr, ERR "cannot run gnuplot: %s\n", strerror(errno));
-    return -1;
-  }
-  /* a single-quoted gnuplot string: '' is a quote, backslashes are literal */
-  fputs("cd '", p);
-  for (const char *s = dir; *s; ++s) {
-    if (*s == '\'') fputc('\'', p);
-    fputc(*s, p);
-  }
-  fprintf(p, "'\nload '%s.gp'\n", name);
-  if (pclose(p) != 0) {
-    fprintf(stderr, ERR "gnuplot failed on %s/%s.gp\n", dir, name);
-    remove(path); /* a half-drawn multiplot */
-    return -1;
-  }
-  if (stat(path, &sb) != 0 || sb.st_size == 0) {
-    fprintf(stderr, ERR "gnuplot did not write %s\n", path);
-    return -1;
-  }
-  return 0;
-}
-
 /* Colours: before/after and the three harmonics. */
 static const char *const BEFORE = "#c03020", *const AFTER = "#1f4e9c";
 static const char *const HARM[3] = {"#1f4e9c", "#c03020", "#2a9d3a"};
@@ -698,7 +668,10 @@ int study_plot_state(const study_plot_info *in) {
       continue;
     }
     remove(png); /* a figure left from an earlier run must not pass for this one */
-    if (fig[i].write(in) != 0 || run_gnuplot(in->dir, fig[i].name) != 0) rc = -1;
+    char gp[64];
+    snprintf(gp, sizeof gp, "%s.gp", fig[i].name);
+    snprintf(png, sizeof png, "%s.png", fig[i].name);
+    if (fig[i].write(in) != 0 || gnuplot_run(in->dir, gp, png, ERR) != 0) rc = -1;
   }
   return rc;
 }

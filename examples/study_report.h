@@ -26,9 +26,9 @@ int study_report_markdown(const char *dir, const study_result *r, const study_re
  * points (order, amplitude) into *out (malloc'd). */
 int study_report_spectrum(const study_record *rec, int direction, double max_order, double **out,
                           size_t *n_out);
+/* A design's status as the report writes it: "ok", "not-run" or "failed". */
+const char *study_report_status(int status);
 /* The machine, for the timings: CPU model, cores, OS (buf of n bytes). */
 void study_report_machine(char *buf, size_t n);
-/* DIR/NAME; -1 if too long. */
-int study_report_path(char *buf, size_t n, const char *dir, const char *name);
 
 #endif /* ROTORSFD_STUDY_REPORT_H */

@@ -6,23 +6,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "rotorsfd/rotorsfd.h"
+#include "rotorsfd_cli.h"
 #include "study_report.h"
-
-int study_report_path(char *buf, size_t n, const char *dir, const char *name) {
-  const int w = snprintf(buf, n, "%s/%s", dir, name);
-  if (w < 0 || (size_t)w >= n) {
-    fprintf(stderr, "rotorsfd study: path too long: %s/%s\n", dir, name);
-    return -1;
-  }
-  return 0;
-}
 
 static FILE *open_csv(const char *dir, const char *name, const char *header, char *path,
                       size_t n) {
-  if (study_report_path(path, n, dir, name)) return NULL;
+  if (cli_join_path(path, n, dir, name)) return NULL;
   FILE *f = fopen(path, "w");
   if (!f) fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));
   else fprintf(f, "%s\n", header);
@@ -34,6 +25,10 @@ static int close_csv(FILE *f, const char *path) {
   if (fclose(f) != 0) bad = 1;
   if (bad) fprintf(stderr, "rotorsfd study: error writing %s\n", path);
   return bad ? -1 : 0;
+}
+
+const char *study_report_status(int status) {
+  return status == RSFD_OK ? "ok" : status == RSFD_ECANCELLED ? "not-run" : "failed";
 }
 
 /* A number, or an empty field for NaN (a failed design). */
@@ -53,7 +48,7 @@ static int designs_csv(const char *dir, const char *name, const char *pred, size
   if (!f) return -1;
   for (size_t i = 0; i < n; ++i) {
     fprintf(f, "%zu,%.10g,%.10g,%.10g,%s", i, d[i].x[0], d[i].x[1], d[i].x[2],
-            d[i].status == RSFD_OK ? "ok" : d[i].status == RSFD_ECANCELLED ? "not-run" : "failed");
+            study_report_status(d[i].status));
     for (int k = 0; k < STUDY_NH; ++k) num(f, d[i].status == RSFD_OK ? d[i].amp[k] : NAN);
     for (int k = 0; k < STUDY_NH; ++k) num(f, d[i].status == RSFD_OK ? d[i].pred[k] : NAN);
     fputc('\n', f);
@@ -156,12 +151,9 @@ int study_report_csv(const char *dir, const study_result *r) {
   for (size_t i = 0; i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
     char sub[4200];
-    if (study_report_path(sub, sizeof sub, dir, rsfd_fault_state_name(R->state))) return -1;
-    if (mkdir(sub, 0777) != 0 && errno != EEXIST) {
-      fprintf(stderr, "rotorsfd study: cannot create %s: %s\n", sub, strerror(errno));
+    if (cli_join_path(sub, sizeof sub, dir, rsfd_fault_state_name(R->state)) ||
+        cli_make_dir(sub, "--out") || state_csvs(sub, R))
       return -1;
-    }
-    if (state_csvs(sub, R)) return -1;
   }
   return 0;
 }

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "study_paper.h"
+#include "rotorsfd_cli.h"
 #include "study_report.h"
 
 static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
@@ -33,16 +34,12 @@ static json_t *harmonics(const double a[STUDY_NH]) {
   return json_pack("{s:o, s:o, s:o}", H[0], num(a[0]), H[1], num(a[1]), H[2], num(a[2]));
 }
 
-static const char *status_word(int status) {
-  return status == RSFD_OK ? "ok" : status == RSFD_ECANCELLED ? "not-run" : "failed";
-}
-
 static json_t *designs(size_t n, const study_design *d, const char *pred) {
   json_t *a = json_array();
   for (size_t i = 0; i < n; ++i) {
     json_t *o = json_object();
     json_object_set_new(o, "design", nums(d[i].x, STUDY_NV));
-    json_object_set_new(o, "status", json_string(status_word(d[i].status)));
+    json_object_set_new(o, "status", json_string(study_report_status(d[i].status)));
     if (d[i].status == RSFD_OK) {
       json_object_set_new(o, "simulated_m", nums(d[i].amp, STUDY_NH));
       json_object_set_new(o, "phasor_re_im_m", nums(&d[i].phasor[0][0], 2 * STUDY_NH));
@@ -56,7 +53,7 @@ static json_t *designs(size_t n, const study_design *d, const char *pred) {
 }
 
 static json_t *verification(const study_design *d, const study_record *rec) {
-  json_t *o = json_pack("{s:o, s:s}", "design", design_obj(d->x), "status", status_word(d->status));
+  json_t *o = json_pack("{s:o, s:s}", "design", design_obj(d->x), "status", study_report_status(d->status));
   if (d->status == RSFD_OK) {
     json_object_set_new(o, "simulated_m", harmonics(d->amp));
     json_object_set_new(o, "surrogate_m", harmonics(d->pred));
@@ -131,7 +128,7 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
       const study_design *d = &R->alt[i].d;
       json_t *a = json_pack("{s:s, s:I, s:o, s:s, s:o}", "rule", study_choice_name(R->alt[i].choice),
                             "front_index", (json_int_t)R->alt[i].index, "design", design_obj(d->x),
-                            "status", status_word(d->status), "surrogate_m", harmonics(d->pred));
+                            "status", study_report_status(d->status), "surrogate_m", harmonics(d->pred));
       if (d->status == RSFD_OK) json_object_set_new(a, "simulated_m", harmonics(d->amp));
       else json_object_set_new(a, "reason", json_string(d->why));
       json_array_append_new(alt, a);
@@ -192,7 +189,7 @@ static int dump(json_t *root, const char *dir, const char *name) {
     fprintf(stderr, "rotorsfd study: could not build %s (out of memory?)\n", name);
     return -1;
   }
-  if (study_report_path(path, sizeof path, dir, name)) return -1;
+  if (cli_join_path(path, sizeof path, dir, name)) return -1;
   const int rc = json_dump_file(root, path, JSON_INDENT(1) | JSON_REAL_PRECISION(12) | JSON_PRESERVE_ORDER);
   json_decref(root);
   if (rc != 0) fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "study_paper.h"
+#include "rotorsfd_cli.h"
 #include "study_report.h"
 
 static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
@@ -324,7 +325,7 @@ static void agreement(FILE *f, const study_result *r) {
 
 int study_report_markdown(const char *dir, const study_result *r, const study_report_info *info) {
   char path[4300];
-  if (study_report_path(path, sizeof path, dir, "report.md")) return -1;
+  if (cli_join_path(path, sizeof path, dir, "report.md")) return -1;
   FILE *f = fopen(path, "w");
   if (!f) {
     fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));
