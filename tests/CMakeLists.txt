@@ -1,7 +1,7 @@
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 # ---- unit tests (cmocka), against the shared libraries -------------------
-foreach(t api bearing sfd coupling misalign2x rub spectrum model model_file static_solve
+foreach(t api bearing sfd misalign2x rub spectrum model model_file static_solve
           sim sim_linear sim_reference reference)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE rotorsfd sfdopt PkgConfig::CMOCKA rsfd_deps)
@@ -12,6 +12,10 @@ endforeach()
 add_executable(test_pair_kernels unit/test_pair_kernels.c)
 target_link_libraries(test_pair_kernels PRIVATE rotorsfd_static PkgConfig::CMOCKA rsfd_deps)
 add_test(NAME unit_pair_kernels COMMAND test_pair_kernels)
+# the coupling, also through its kernel (coupling_kernel.h)
+add_executable(test_coupling unit/test_coupling.c)
+target_link_libraries(test_coupling PRIVATE rotorsfd_static PkgConfig::CMOCKA rsfd_deps)
+add_test(NAME unit_coupling COMMAND test_coupling)
 # libsfdopt's unit tests: tests/unit/test_sfdopt_*.c, each linked to libsfdopt
 # only (it knows nothing of rotors). Tests of internals (test_sfdopt_internal_*)
 # link the static archive, whose hidden symbols are still reachable.

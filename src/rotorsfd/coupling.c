@@ -1,4 +1,7 @@
-/* Gear (spline) coupling misalignment meshing force, paper eqs. 5–12. */
+/* Gear (spline) coupling misalignment meshing force, paper eqs. 5–12, with
+ * the misalignment vector of eq. 9 read as the floating sleeve's centre
+ * (rev 3, the default) or as the hub offset itself (rev 2): docs/model.md.
+ * The force itself is coupling_kernel.h; this file keeps its sums. */
 #include "rotorsfd/coupling.h"
 
 #include <float.h>
@@ -11,22 +14,17 @@
 #include "param_table.h"
 #include "rotorsfd/status.h"
 
-#define NPARAM 7
+#define NPARAM 10
 #define MAX_TEETH 4096
 
 struct rsfd_coupling {
-  double v[NPARAM + 1];
+  double v[NPARAM + 1]; /* v[RSFD_COUPLING_SLEEVE_PHASE]: the phase as set */
   int z;
   double *kl;          /* per-tooth stiffness KLi, z entries */
   double *cos0, *sin0; /* tooth angles 2 pi i / z at shaft angle 0 */
   double sum_kl;       /* sum KLi, for phi (eq. 6) and the mean */
-  /* Moments of the teeth in the frame turning with the shaft, where their
-   * angles a_i are constant: S = sum KLi (cos^2, cos sin, sin^2)(a_i) and
-   * b = sum KLi (cos, sin)(a_i). Eqs. 10-12 summed over the teeth are then
-   * exactly F_rot = phi Li b + S (u, w), (u, w) the misalignment turned back
-   * by the shaft angle: O(1) per call instead of O(z). */
-  double s_cc, s_cs, s_ss, b_c, b_s;
-  double tb_c, tb_s; /* phi Li b, the torque's share (kept with T, R, Li, KLi) */
+  double b_c, b_s;     /* b = sum KLi (cos, sin)(a_i), the torque's direction */
+  rsfd_coupling_kernel k; /* what the force needs, kept with the parameters */
   char msg[RSFD_ERRMSG_LEN];
 };
 
@@ -38,6 +36,10 @@ static const rsfd_param_spec SPEC[NPARAM] = {
     {RSFD_COUPLING_OFFSET_X, "RSFD_COUPLING_OFFSET_X", "static misalignment e0 x (m)", -DBL_MAX, DBL_MAX, 0},
     {RSFD_COUPLING_OFFSET_Y, "RSFD_COUPLING_OFFSET_Y", "static misalignment e0 y (m)", -DBL_MAX, DBL_MAX, 0},
     {RSFD_COUPLING_TOOTH_STIFFNESS, "RSFD_COUPLING_TOOTH_STIFFNESS", "tooth stiffness KLi (N/m)", DBL_MIN, DBL_MAX, 0},
+    {RSFD_COUPLING_KINEMATICS, "RSFD_COUPLING_KINEMATICS", "kinematics (rsfd_coupling_kinematics)", 0, 1, 1},
+    {RSFD_COUPLING_SLEEVE_PHASE, "RSFD_COUPLING_SLEEVE_PHASE", "sleeve phase beta0 (rad)", -DBL_MAX, DBL_MAX, 0},
+    {RSFD_COUPLING_SLEEVE_PHASE_FROM_OFFSET, "RSFD_COUPLING_SLEEVE_PHASE_FROM_OFFSET",
+     "sleeve phase follows e0 (0 or 1)", 0, 1, 1},
 };
 
 const rsfd_param_spec *rsfd_coupling_param_specs(size_t *n) {
@@ -45,10 +47,29 @@ const rsfd_param_spec *rsfd_coupling_param_specs(size_t *n) {
   return SPEC;
 }
 
-static void update_torque(rsfd_coupling *c) {
+/* beta0 in use: the direction of e0 unless set (the force depends on it
+ * only modulo pi, so atan2's sign conventions at e0 = 0 do not matter) */
+static double sleeve_phase(const rsfd_coupling *c) {
+  return c->v[RSFD_COUPLING_SLEEVE_PHASE_FROM_OFFSET] != 0
+             ? atan2(c->v[RSFD_COUPLING_OFFSET_Y], c->v[RSFD_COUPLING_OFFSET_X])
+             : c->v[RSFD_COUPLING_SLEEVE_PHASE];
+}
+
+/* The kernel's copy of the parameters and of what derives from them (the
+ * moments S are re-summed by update_moments only when the teeth change). */
+static void update_kernel(rsfd_coupling *c) {
+  rsfd_coupling_kernel *k = &c->k;
   const double torque_defl = rsfd_coupling_deflection_angle(c) * c->v[RSFD_COUPLING_ARM];
-  c->tb_c = torque_defl * c->b_c;
-  c->tb_s = torque_defl * c->b_s;
+  const double beta0 = sleeve_phase(c);
+  k->e0x = c->v[RSFD_COUPLING_OFFSET_X];
+  k->e0y = c->v[RSFD_COUPLING_OFFSET_Y];
+  k->tb_c = torque_defl * c->b_c;
+  k->tb_s = torque_defl * c->b_s;
+  k->nb_c = cos(beta0);
+  k->nb_s = sin(beta0);
+  k->sn_c = k->s_cc * k->nb_c + k->s_cs * k->nb_s;
+  k->sn_s = k->s_cs * k->nb_c + k->s_ss * k->nb_s;
+  k->sleeve = c->v[RSFD_COUPLING_KINEMATICS] == RSFD_COUPLING_SLEEVE;
 }
 
 /* Re-sum the tooth moments (rather than update them, so that no rounding
@@ -65,12 +86,12 @@ static void update_moments(rsfd_coupling *c) {
     bs += k * si;
   }
   c->sum_kl = sum;
-  c->s_cc = scc;
-  c->s_cs = scs;
-  c->s_ss = sss;
+  c->k.s_cc = scc;
+  c->k.s_cs = scs;
+  c->k.s_ss = sss;
   c->b_c = bc;
   c->b_s = bs;
-  update_torque(c);
+  update_kernel(c);
 }
 
 /* Give every tooth the stiffness k (the tables already hold c->z teeth). */
@@ -119,6 +140,9 @@ int rsfd_coupling_create(rsfd_coupling **out) {
   c->v[RSFD_COUPLING_TORQUE] = 1000;
   c->v[RSFD_COUPLING_OFFSET_X] = 0;
   c->v[RSFD_COUPLING_OFFSET_Y] = 3e-4;
+  c->v[RSFD_COUPLING_KINEMATICS] = RSFD_COUPLING_SLEEVE;
+  c->v[RSFD_COUPLING_SLEEVE_PHASE_FROM_OFFSET] = 1;
+  c->v[RSFD_COUPLING_SLEEVE_PHASE] = atan2(3e-4, 0.0);
   if (set_teeth(c, 14, 1e5) != RSFD_OK) {
     free(c);
     return RSFD_ENOMEM;
@@ -164,17 +188,29 @@ int rsfd_coupling_set(rsfd_coupling *c, rsfd_coupling_param p, double value) {
     case RSFD_COUPLING_TOOTH_STIFFNESS:
       uniform_teeth(c, value);
       return RSFD_OK;
-    default:
+    case RSFD_COUPLING_SLEEVE_PHASE: /* a phase set is kept, whatever e0 does */
+      c->v[RSFD_COUPLING_SLEEVE_PHASE_FROM_OFFSET] = 0;
       c->v[p] = value;
-      update_torque(c);
-      return RSFD_OK;
+      break;
+    case RSFD_COUPLING_SLEEVE_PHASE_FROM_OFFSET:
+      /* 0 keeps the phase in use, 1 follows e0 from now on */
+      c->v[RSFD_COUPLING_SLEEVE_PHASE] = sleeve_phase(c);
+      c->v[p] = value;
+      break;
+    default: c->v[p] = value; break;
   }
+  update_kernel(c);
+  return RSFD_OK;
 }
 
 int rsfd_coupling_get(const rsfd_coupling *c, rsfd_coupling_param p, double *value) {
   if (!c) return RSFD_EINVAL;
   if (p == RSFD_COUPLING_TOOTH_STIFFNESS && value) {
     *value = c->sum_kl / c->z;
+    return RSFD_OK;
+  }
+  if (p == RSFD_COUPLING_SLEEVE_PHASE && value) {
+    *value = sleeve_phase(c);
     return RSFD_OK;
   }
   return rsfd_param_load(SPEC, NPARAM, c->v, (int)p, value);
@@ -216,27 +252,11 @@ double rsfd_coupling_deflection_angle(const rsfd_coupling *c) {
   return c->v[RSFD_COUPLING_TORQUE] / (li * (r + li) * c->sum_kl);
 }
 
-void rsfd_coupling_hot_params(const rsfd_coupling *c, double p[7]) {
-  p[0] = c->v[RSFD_COUPLING_OFFSET_X];
-  p[1] = c->v[RSFD_COUPLING_OFFSET_Y];
-  p[2] = c->tb_c;
-  p[3] = c->tb_s;
-  p[4] = c->s_cc;
-  p[5] = c->s_cs;
-  p[6] = c->s_ss;
-}
+const rsfd_coupling_kernel *rsfd_coupling_kernel_of(const rsfd_coupling *c) { return &c->k; }
 
 void rsfd_coupling_eval(const rsfd_coupling *c, double x, double y, double cr, double sr,
                         double f[2]) {
-  const double mx = x + c->v[RSFD_COUPLING_OFFSET_X];
-  const double my = y + c->v[RSFD_COUPLING_OFFSET_Y];
-  /* the misalignment in the shaft frame; there tooth i's line of action is
-   * (cos a_i, sin a_i) and its force (phi Li + u cos a_i + w sin a_i) KLi (eq. 10) */
-  const double u = mx * cr + my * sr, w = my * cr - mx * sr;
-  const double fu = c->tb_c + c->s_cc * u + c->s_cs * w; /* eqs. 11-12 */
-  const double fw = c->tb_s + c->s_cs * u + c->s_ss * w;
-  f[0] = -(cr * fu - sr * fw); /* back to the fixed frame; hub A receives -F */
-  f[1] = -(sr * fu + cr * fw);
+  rsfd_coupling_kernel_force(&c->k, x, y, cr, sr, f);
 }
 
 int rsfd_coupling_force(const rsfd_coupling *c, double x, double y, double shaft_angle,

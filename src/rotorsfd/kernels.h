@@ -11,6 +11,7 @@
 #include "rotorsfd/misalign2x.h"
 #include "rotorsfd/rub.h"
 #include "rotorsfd/sfd.h"
+#include "coupling_kernel.h"
 #include "simd2.h"
 
 /* cc, sc: cosine and sine of the cage angle (shaft angle * cage ratio). */
@@ -39,9 +40,9 @@ int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, d
 void rsfd_sfd_eval_pair(const rsfd_sfd *s0, const rsfd_sfd *s1, const double in[8], double f[4],
                         int rc[2]);
 /* What the inlined kernels (single_kernels.h) need: of a coupling its
- * offsets x, y, torque terms tb_c, tb_s and moments s_cc, s_cs, s_ss; of a
- * rub its gap, friction coefficient and stiffness. */
-void rsfd_coupling_hot_params(const rsfd_coupling *c, double p[7]);
+ * kernel's parameters (coupling_kernel.h, copied by the system); of a rub
+ * its gap, friction coefficient and stiffness. */
+const rsfd_coupling_kernel *rsfd_coupling_kernel_of(const rsfd_coupling *c);
 void rsfd_rub_hot_params(const rsfd_rub *r, double p[3]);
 /* cr, sr: cosine and sine of the shaft angle. */
 void rsfd_coupling_eval(const rsfd_coupling *c, double x, double y, double cr, double sr,

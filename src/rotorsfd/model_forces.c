@@ -163,7 +163,7 @@ static int build_plan(rsfd_system *sys) {
     if (e->follower) continue;
     if (e->partner < 0 && e->kind == RSFD_ELEMENT_COUPLING) {
       rsfd_coupling_hot *c = &sys->coup[sys->ncoup++];
-      rsfd_coupling_hot_params(e->h, c->p);
+      c->k = *rsfd_coupling_kernel_of(e->h);
       c->d0 = e->d0;
       c->d1 = e->d1;
     } else if (e->partner < 0 && e->kind == RSFD_ELEMENT_RUB && e->d0 >= 0) {

@@ -1,8 +1,9 @@
 /* Internal: the right-hand side's kernels for single couplings and rubs,
  * inlined into it like the pairs' (pair_kernels.h): they read the state and
  * add into F themselves, from parameters the system copied out of the
- * handles once. The same operations in the same order as rsfd_coupling_eval
- * and rsfd_rub_eval (the same bits). */
+ * handles once. The coupling's force is coupling_kernel.h's, the body
+ * rsfd_coupling_eval calls too; the rub's has the same operations in the
+ * same order as rsfd_rub_eval (the same bits). */
 #ifndef RSFD_SINGLE_KERNELS_H
 #define RSFD_SINGLE_KERNELS_H
 
@@ -12,8 +13,8 @@
 #include "simd2.h"
 
 typedef struct rsfd_coupling_hot {
-  double p[7]; /* rsfd_coupling_hot_params */
-  int d0, d1;  /* first dofs of hub A and hub B (-1: ground) */
+  rsfd_coupling_kernel k; /* a copy of rsfd_coupling_kernel_of's */
+  int d0, d1;             /* first dofs of hub A and hub B (-1: ground) */
 } rsfd_coupling_hot;
 
 typedef struct rsfd_rub_hot {
@@ -43,12 +44,9 @@ static inline void rsfd_coupling_hot_add(const rsfd_coupling_hot *c, const doubl
                                          double sr, double *F) {
   const double x = q[c->d0] - (c->d1 >= 0 ? q[c->d1] : 0.0);
   const double y = q[c->d0 + 1] - (c->d1 >= 0 ? q[c->d1 + 1] : 0.0);
-  const double *p = c->p;
-  const double mx = x + p[0], my = y + p[1];
-  const double u = mx * cr + my * sr, w = my * cr - mx * sr;
-  const double fu = p[2] + p[4] * u + p[5] * w;
-  const double fw = p[3] + p[5] * u + p[6] * w;
-  rsfd_single_apply(F, c->d0, c->d1, -(cr * fu - sr * fw), -(sr * fu + cr * fw));
+  double f[2];
+  rsfd_coupling_kernel_force(&c->k, x, y, cr, sr, f);
+  rsfd_single_apply(F, c->d0, c->d1, f[0], f[1]);
 }
 
 static inline void rsfd_rub_hot_add(const rsfd_rub_hot *r, const double *q, double *F) {

@@ -116,14 +116,23 @@ static void sfd_pair_matches_single(void **state) {
 
 static void singles_match_their_kernels(void **state) {
   (void)state;
-  rsfd_coupling *c;
+  /* couplings in both kinematics (the sleeve with a phase of its own and an
+   * uneven tooth, the projection at the defaults) */
+  rsfd_coupling *c[2];
   rsfd_rub *r;
-  assert_int_equal(rsfd_coupling_create(&c), RSFD_OK);
+  for (int l = 0; l < 2; ++l) assert_int_equal(rsfd_coupling_create(&c[l]), RSFD_OK);
+  assert_int_equal(rsfd_coupling_set(c[0], RSFD_COUPLING_SLEEVE_PHASE, 0.3), RSFD_OK);
+  assert_int_equal(rsfd_coupling_set_tooth_stiffness(c[0], 2, 3e5), RSFD_OK);
+  assert_int_equal(rsfd_coupling_set(c[1], RSFD_COUPLING_KINEMATICS, RSFD_COUPLING_PROJECTION),
+                   RSFD_OK);
   assert_int_equal(rsfd_rub_create(&r), RSFD_OK);
-  rsfd_coupling_hot ch;
+  rsfd_coupling_hot ch[2];
   rsfd_rub_hot rh;
-  rsfd_coupling_hot_params(c, ch.p);
-  ch.d0 = 0, ch.d1 = 2;
+  for (int l = 0; l < 2; ++l) {
+    ch[l].k = *rsfd_coupling_kernel_of(c[l]);
+    ch[l].d0 = 0, ch[l].d1 = 2;
+  }
+  ch[1].d1 = -1; /* the second one from hub A to ground */
   rsfd_rub_hot_params(r, rh.p);
   rh.centre[0] = 1e-6, rh.centre[1] = -2e-5;
   rh.d0 = 4, rh.d1 = -1;
@@ -136,17 +145,19 @@ static void singles_match_their_kernels(void **state) {
     for (int d = 0; d < 6; ++d) q[d] = 1e-4 * draw(&s), F[d] = ref[d] = draw(&s);
     q[4] = rh.centre[0] + 2 * gap * draw(&s), q[5] = rh.centre[1] + 2 * gap * draw(&s);
     const double a = 3 * draw(&s), cr = cos(a), sr = sin(a);
-    rsfd_coupling_hot_add(&ch, q, cr, sr, F);
+    for (int l = 0; l < 2; ++l) rsfd_coupling_hot_add(&ch[l], q, cr, sr, F);
     rsfd_rub_hot_add(&rh, q, F);
-    rsfd_coupling_eval(c, q[0] - q[2], q[1] - q[3], cr, sr, f);
+    rsfd_coupling_eval(c[0], q[0] - q[2], q[1] - q[3], cr, sr, f);
     ref[0] += f[0], ref[1] += f[1], ref[2] -= f[0], ref[3] -= f[1];
+    rsfd_coupling_eval(c[1], q[0], q[1], cr, sr, f);
+    ref[0] += f[0], ref[1] += f[1];
     rsfd_rub_eval(r, q[4] - rh.centre[0], q[5] - rh.centre[1], f);
     ref[4] += f[0], ref[5] += f[1];
     contact += f[0] != 0;
     for (int d = 0; d < 6; ++d) assert_true(F[d] == ref[d]);
   }
   assert_true(contact > 100 && contact < 2000);
-  rsfd_coupling_destroy(c);
+  for (int l = 0; l < 2; ++l) rsfd_coupling_destroy(c[l]);
   rsfd_rub_destroy(r);
 }
 #else

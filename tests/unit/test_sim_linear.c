@@ -6,7 +6,9 @@
  * unbalances is x(t) = Re(X e^(i w t)) with (K - w^2 M + i w C) X = F, solved
  * here by LAPACKE's complex solver from matrices this test assembles itself
  * from the numbers of MODEL.md. RK4 must match it to 1e-6 and converge at
- * fourth order; the adaptive integrators must match it too. */
+ * fourth order; the adaptive integrators must match it too. The same rotor
+ * excited by the gear coupling alone (its floating sleeve, docs/model.md
+ * rev 3) against its periodic steady state by harmonic balance. */
 #include <lapacke.h>
 #include <stdlib.h>
 
@@ -41,12 +43,14 @@ static rsfd_model *linear_model(void) {
   return m;
 }
 
-/* X for the x direction (y is -i X: the unbalance force turns a quarter
- * period later in y). Assembled from MODEL.md, not from the library. */
-static void exact_phasors(lapack_complex_double X[NS]) {
-  const double mass[NS] = {1, 15, 1, 1, 1, 1, 12, 1, 1, 1};
+static const double MASS[NS] = {1, 15, 1, 1, 1, 1, 12, 1, 1, 1};
+
+/* The linearised rotor's stiffness and damping per direction (x and y
+ * alike), assembled from MODEL.md, not from the library. */
+static void linear_matrices(double K[NS][NS], double C[NS][NS]) {
   const double damp[NS] = {2100, 1500, 2100, 0, 0, 2100, 1500, 2100, 0, 0};
-  double K[NS][NS] = {{0}}, C[NS][NS] = {{0}};
+  memset(K, 0, sizeof(double) * NS * NS);
+  memset(C, 0, sizeof(double) * NS * NS);
   for (int i = 0; i < 7; ++i) { /* shaft springs */
     K[i][i] += 2.5e7, K[i + 1][i + 1] += 2.5e7, K[i][i + 1] -= 2.5e7, K[i + 1][i] -= 2.5e7;
   }
@@ -58,10 +62,17 @@ static void exact_phasors(lapack_complex_double X[NS]) {
     C[o][o] += damper_coefficient();
   }
   for (int i = 0; i < NS; ++i) C[i][i] += damp[i];
+}
+
+/* X for the x direction (y is -i X: the unbalance force turns a quarter
+ * period later in y). */
+static void exact_phasors(lapack_complex_double X[NS]) {
+  double K[NS][NS], C[NS][NS];
+  linear_matrices(K, C);
   lapack_complex_double A[NS * NS];
   for (int i = 0; i < NS; ++i)
     for (int j = 0; j < NS; ++j)
-      A[j * NS + i] = lapack_make_complex_double(K[i][j] - (i == j ? W * W * mass[i] : 0.0),
+      A[j * NS + i] = lapack_make_complex_double(K[i][j] - (i == j ? W * W * MASS[i] : 0.0),
                                                  W * C[i][j]);
   for (int i = 0; i < NS; ++i) X[i] = lapack_make_complex_double(0, 0);
   X[1] = lapack_make_complex_double(15 * 1e-5 * W * W, 0);
@@ -225,12 +236,204 @@ static void banded_chain_matches_exact(void **state) {
   chain_case(300.0);
 }
 
+/* ---- the coupling alone: harmonic balance ---------------------------------
+ * The sleeve's stiffness turns with the shaft: with identical teeth the
+ * coupling adds between hub A (station 3) and hub B (4) the force
+ * -Kc(t) (qA - qB + e0) on A (+ on B), Kc(t) = (z/2) KL n n^T and
+ * n = (cos(w t + b0), sin(w t + b0)). Since n n^T = I/2 + P e^(2i(wt + b0))
+ * + conj(P) e^(-2i(wt + b0)), P = [[1, -i], [-i, -1]] / 4, the periodic steady
+ * state holds only the even harmonics q(t) = sum_m Q_m e^(2 i m w t), and
+ * harmonic m of the equations of motion couples Q_m to Q_(m-1) and Q_(m+1):
+ *   (K - (2mw)^2 M + 2imw C) Q_m + B [K0 B^T Q_m + Kp B^T Q_(m-1) + Km B^T Q_(m+1)]
+ *       = -B [K0 e0 d_m0 + Kp e0 d_m1 + Km e0 d_m,-1],
+ * K0 = (z/4) KL I, Kp = (z/2) KL e^(2 i b0) P, Km = conj(Kp). Truncated at
+ * |m| <= HB_N and solved by zgesv. Gear coupling defaults from MODEL.md:
+ * z = 14, KL = 1e5 N/m, e0 = (0, 3e-4) m, b0 = pi/2. */
+#define HB_N 8
+#define HB_DIM ((2 * HB_N + 1) * 2 * NS)
+
+/* Unknown index of harmonic m, station i, direction d (0 x, 1 y). */
+static int hb_index(int m, int i, int d) { return ((m + HB_N) * NS + i) * 2 + d; }
+
+static void harmonic_balance(int nh, lapack_complex_double *Q /* HB_DIM */) {
+  double K[NS][NS], C[NS][NS];
+  linear_matrices(K, C);
+  const double kc = 0.25 * 14 * 1e5, e0[2] = {0, 3e-4}, b0 = TEST_PI / 2;
+  /* K0 = kc I; Kp = 2 kc e^(2 i b0) P */
+  const double cb = cos(2 * b0), sb = sin(2 * b0);
+  lapack_complex_double kp[2][2], km[2][2];
+  const double pr[2][2] = {{0.25, 0}, {0, -0.25}}, pi_[2][2] = {{0, -0.25}, {-0.25, 0}};
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) {
+      /* 2 kc (cb + i sb)(pr + i pi) */
+      const double re = 2 * kc * (cb * pr[a][b] - sb * pi_[a][b]);
+      const double im = 2 * kc * (cb * pi_[a][b] + sb * pr[a][b]);
+      kp[a][b] = lapack_make_complex_double(re, im);
+      km[a][b] = lapack_make_complex_double(re, -im);
+    }
+  const int n = HB_DIM;
+  lapack_complex_double *A = calloc((size_t)n * n, sizeof *A);
+  assert_non_null(A);
+#define AT(r, c) A[(size_t)(c) * n + (r)]
+#define CADD(z, re, im) \
+  (z) = lapack_make_complex_double(lapack_complex_double_real(z) + (re), \
+                                   lapack_complex_double_imag(z) + (im))
+  for (int r = 0; r < n; ++r) Q[r] = lapack_make_complex_double(0, 0);
+  const int hub[2] = {3, 4};
+  const double sgn[2] = {1, -1}; /* B: +1 on hub A, -1 on hub B */
+  for (int m = -nh; m <= nh; ++m) {
+    const double nu = 2.0 * m * W;
+    for (int d = 0; d < 2; ++d)
+      for (int i = 0; i < NS; ++i)
+        for (int j = 0; j < NS; ++j)
+          CADD(AT(hb_index(m, i, d), hb_index(m, j, d)),
+               K[i][j] - (i == j ? nu * nu * MASS[i] : 0.0), nu * C[i][j]);
+    for (int ra = 0; ra < 2; ++ra)
+      for (int ca = 0; ca < 2; ++ca)
+        for (int a = 0; a < 2; ++a)
+          for (int b = 0; b < 2; ++b) {
+            const double s_ = sgn[ra] * sgn[ca];
+            /* K0 on Q_m, Kp on Q_(m-1), Km on Q_(m+1) */
+            if (a == b) CADD(AT(hb_index(m, hub[ra], a), hb_index(m, hub[ca], b)), s_ * kc, 0);
+            if (m - 1 >= -nh)
+              CADD(AT(hb_index(m, hub[ra], a), hb_index(m - 1, hub[ca], b)),
+                   s_ * lapack_complex_double_real(kp[a][b]),
+                   s_ * lapack_complex_double_imag(kp[a][b]));
+            if (m + 1 <= nh)
+              CADD(AT(hb_index(m, hub[ra], a), hb_index(m + 1, hub[ca], b)),
+                   s_ * lapack_complex_double_real(km[a][b]),
+                   s_ * lapack_complex_double_imag(km[a][b]));
+          }
+    for (int ra = 0; ra < 2; ++ra)
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) {
+          const int r = hb_index(m, hub[ra], a);
+          if (m == 0 && a == b) CADD(Q[r], -sgn[ra] * kc * e0[b], 0);
+          if (m == 1)
+            CADD(Q[r], -sgn[ra] * lapack_complex_double_real(kp[a][b]) * e0[b],
+                 -sgn[ra] * lapack_complex_double_imag(kp[a][b]) * e0[b]);
+          if (m == -1)
+            CADD(Q[r], -sgn[ra] * lapack_complex_double_real(km[a][b]) * e0[b],
+                 -sgn[ra] * lapack_complex_double_imag(km[a][b]) * e0[b]);
+        }
+  }
+  /* harmonics beyond nh: identity rows, zero unknowns */
+  for (int m = -HB_N; m <= HB_N; ++m)
+    if (m < -nh || m > nh)
+      for (int i = 0; i < NS; ++i)
+        for (int d = 0; d < 2; ++d) AT(hb_index(m, i, d), hb_index(m, i, d)) =
+            lapack_make_complex_double(1, 0);
+#undef AT
+#undef CADD
+  lapack_int *ipiv = malloc(sizeof *ipiv * (size_t)n);
+  assert_non_null(ipiv);
+  assert_int_equal(LAPACKE_zgesv(LAPACK_COL_MAJOR, n, 1, A, n, ipiv, Q, n), 0);
+  free(ipiv);
+  free(A);
+}
+
+/* q_(i,d)(t) from the harmonics */
+static double hb_value(const lapack_complex_double *Q, int i, int d, double t) {
+  double v = 0;
+  for (int m = -HB_N; m <= HB_N; ++m) {
+    const lapack_complex_double z = Q[hb_index(m, i, d)];
+    v += lapack_complex_double_real(z) * cos(2 * m * W * t) -
+         lapack_complex_double_imag(z) * sin(2 * m * W * t);
+  }
+  return v;
+}
+
+/* The linearised rotor with no unbalance, excited by the coupling alone:
+ * the simulated records of disk 1 and hub A match the harmonic-balance
+ * steady state within RK4's error, which falls at fourth order, and the 2X
+ * line of disk 1 y is 2 |Q_1|. The truncation is checked too: 4 and 8
+ * harmonics agree. (For this isotropic rotor they agree exactly: the forward
+ * 2X response is annihilated by P, so only m = -1, 0, 1 are excited — which
+ * the solve finds, it does not assume it.) */
+static void sleeve_coupling_matches_harmonic_balance(void **state) {
+  (void)state;
+  lapack_complex_double *Q = malloc(sizeof *Q * HB_DIM), *Q4 = malloc(sizeof *Q4 * HB_DIM);
+  assert_non_null(Q);
+  assert_non_null(Q4);
+  harmonic_balance(HB_N, Q);
+  harmonic_balance(4, Q4);
+  double dq = 0, qmax = 0;
+  for (int r = 0; r < HB_DIM; ++r) {
+    const double re = lapack_complex_double_real(Q[r]), im = lapack_complex_double_imag(Q[r]);
+    dq = fmax(dq, hypot(re - lapack_complex_double_real(Q4[r]),
+                        im - lapack_complex_double_imag(Q4[r])));
+    qmax = fmax(qmax, hypot(re, im));
+  }
+  print_message("harmonic balance: 4 against 8 harmonics differ by %.2e of the largest\n",
+                dq / qmax);
+  assert_true(dq < 1e-12 * qmax);
+
+  double err[2][2]; /* [steps: 256, 512][station: disk 1, hub A] */
+  for (int h = 0; h < 2; ++h) {
+    rsfd_model *m = linear_model();
+    const int cp = rsfd_model_find(m, RSFD_ITEM_ELEMENT, "coupling");
+    assert_true(cp >= 0);
+    assert_int_equal(rsfd_model_set_element_enabled(m, cp, 1), RSFD_OK);
+    for (int u = 0; u < rsfd_model_unbalance_count(m); ++u) {
+      int st;
+      double mass, ecc, ph;
+      assert_int_equal(rsfd_model_get_unbalance(m, u, &st, &mass, &ecc, &ph), RSFD_OK);
+      assert_int_equal(rsfd_model_set_unbalance(m, u, mass, 0.0, ph), RSFD_OK);
+    }
+    rsfd_sim *s;
+    assert_int_equal(rsfd_sim_create(&s, m), RSFD_OK);
+    rsfd_model_destroy(m);
+    rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 10);
+    rsfd_sim_set(s, RSFD_SIM_STEPS_PER_REV, 256 << h);
+    int r3;
+    assert_int_equal(rsfd_sim_add_record(s, 3, 1, &r3), RSFD_OK);
+    assert_int_equal(rsfd_sim_run(s), RSFD_OK);
+    const int rec[2] = {0, r3}, st[2] = {1, 3};
+    for (int k = 0; k < 2; ++k) {
+      const double *ch[2];
+      size_t n;
+      double t0, dt, e = 0, amp = 0;
+      assert_int_equal(rsfd_sim_record_data(s, rec[k], RSFD_CHANNEL_X, &ch[0], &n), RSFD_OK);
+      assert_int_equal(rsfd_sim_record_data(s, rec[k], RSFD_CHANNEL_Y, &ch[1], &n), RSFD_OK);
+      assert_int_equal(rsfd_sim_record_timing(s, rec[k], &t0, &dt), RSFD_OK);
+      for (int d = 0; d < 2; ++d) {
+        const lapack_complex_double z = Q[hb_index(1, st[k], d)];
+        amp = fmax(amp, hypot(lapack_complex_double_real(z), lapack_complex_double_imag(z)));
+        for (size_t j = 0; j < n; ++j)
+          e = fmax(e, fabs(ch[d][j] - hb_value(Q, st[k], d, t0 + (double)j * dt)));
+      }
+      err[h][k] = e / amp;
+      print_message("%d steps/rev, station %d: largest deviation %.2e of the 2X phasor %.3e m\n",
+                    256 << h, st[k], err[h][k], amp);
+    }
+    if (h == 0) {
+      /* the spectrum's 2X line of the response (disk 1, y) */
+      const lapack_complex_double z = Q[hb_index(1, 1, 1)];
+      const double want = 2 * hypot(lapack_complex_double_real(z), lapack_complex_double_imag(z));
+      double a2;
+      assert_int_equal(rsfd_sim_harmonic(s, 2.0, RSFD_WINDOW_RECTANGULAR, &a2), RSFD_OK);
+      print_message("disk 1 y 2X: simulated %.9e m, harmonic balance %.9e m\n", a2, want);
+      assert_close(a2, want, 1e-6, 0);
+      assert_true(want > 1e-8); /* the 2X forcing moves the disk: not a test of zeros */
+    }
+    rsfd_sim_destroy(s);
+  }
+  /* within RK4's error at 256 steps, which falls at fourth order */
+  for (int k = 0; k < 2; ++k) {
+    assert_true(err[0][k] < 1e-5);
+    assert_true(err[1][k] < err[0][k] / 10);
+  }
+  free(Q);
+  free(Q4);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(rk4_matches_exact_steady_state),
       cmocka_unit_test(rk4_fourth_order),
       cmocka_unit_test(adaptive_match_exact),
       cmocka_unit_test(banded_chain_matches_exact),
+      cmocka_unit_test(sleeve_coupling_matches_harmonic_balance),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
