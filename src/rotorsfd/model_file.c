@@ -94,13 +94,22 @@ static const enum_value SFD_METHODS[] = {
     {"closed-form", RSFD_SFD_CLOSED_FORM}, {"gauss-legendre", RSFD_SFD_GAUSS_LEGENDRE}, {NULL, 0}};
 static const enum_value SFD_FILMS[] = {
     {"pi", RSFD_SFD_PI_FILM}, {"full", RSFD_SFD_FULL_FILM}, {NULL, 0}};
+static const enum_value COUPLING_KINEMATICS[] = {
+    {"sleeve", RSFD_COUPLING_SLEEVE}, {"projection", RSFD_COUPLING_PROJECTION}, {NULL, 0}};
 static const enum_value DIRECTIONS[] = {{"x", 0}, {"y", 1}, {NULL, 0}};
 
 static const enum_value *param_enum(int kind, int id) {
   if (kind == RSFD_ELEMENT_SFD && id == RSFD_SFD_METHOD) return SFD_METHODS;
   if (kind == RSFD_ELEMENT_SFD && id == RSFD_SFD_FILM) return SFD_FILMS;
+  if (kind == RSFD_ELEMENT_COUPLING && id == RSFD_COUPLING_KINEMATICS) return COUPLING_KINEMATICS;
   return NULL;
 }
+
+/* The coupling's sleeve phase is written only when it is set (while it
+ * follows e0 it is not a parameter of its own), and a file that sets it
+ * while also asking it to follow e0 contradicts itself. */
+#define SLEEVE_PHASE_KEY "sleeve_phase"
+#define SLEEVE_FOLLOWS_KEY "sleeve_phase_from_offset"
 
 static const char *enum_name(const enum_value *e, double v) {
   for (; e->name; ++e)
@@ -612,6 +621,19 @@ static int apply_teeth(const ctx *c, rsfd_coupling *cp, json_t *obj, const char 
   return RSFD_OK;
 }
 
+static int check_sleeve_phase(const ctx *c, json_t *item, const char *path) {
+  json_t *follows = json_object_get(item, SLEEVE_FOLLOWS_KEY);
+  if (!json_object_get(item, SLEEVE_PHASE_KEY) || !follows || !json_is_number(follows) ||
+      json_number_value(follows) == 0)
+    return RSFD_OK;
+  char p[PATH_LEN];
+  path_key(p, path, SLEEVE_FOLLOWS_KEY);
+  return fail(c, RSFD_EFILE, p,
+              "follows e0 but \"%s\" sets the phase: give one of the two (a set phase "
+              "implies %s = 0)",
+              SLEEVE_PHASE_KEY, SLEEVE_FOLLOWS_KEY);
+}
+
 static int load_element(const ctx *c, json_t *item, const char *path) {
   const char *type;
   int rc = opt_string(c, item, path, "type", &type);
@@ -627,6 +649,7 @@ static int load_element(const ctx *c, json_t *item, const char *path) {
                 type);
   }
   rc = check_keys(c, item, path, NULL, k);
+  if (rc == RSFD_OK && k->kind == RSFD_ELEMENT_COUPLING) rc = check_sleeve_phase(c, item, path);
   if (rc != RSFD_OK) return rc;
 
   int st[2] = {0, RSFD_GROUND};
@@ -951,6 +974,11 @@ static void put_params(builder *b, json_t *o, const kind_desc *k, const void *h)
       continue;
     }
     param_key(k, &tab[i], key);
+    if (k->kind == RSFD_ELEMENT_COUPLING && tab[i].id == RSFD_COUPLING_SLEEVE_PHASE) {
+      double follows = 1;
+      if (h_get(k->kind, h, RSFD_COUPLING_SLEEVE_PHASE_FROM_OFFSET, &follows) != RSFD_OK) b->bad = 1;
+      if (follows != 0) continue;
+    }
     const enum_value *e = param_enum(k->kind, tab[i].id);
     const char *s = e ? enum_name(e, v) : NULL;
     if (k->kind == RSFD_ELEMENT_COUPLING && tab[i].id == RSFD_COUPLING_TOOTH_STIFFNESS) {

@@ -287,11 +287,15 @@ static rsfd_model *full_model(void) {
   assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_OFFSET_X, -1e-4), RSFD_OK);
   assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_OFFSET_Y, 2e-4), RSFD_OK);
   assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_TOOTH_STIFFNESS, 0.1), RSFD_OK);
-  assert_int_equal(rsfd_model_add_coupling(m, c, 3, 4, &idx), RSFD_OK); /* uniform teeth */
+  assert_int_equal(rsfd_model_add_coupling(m, c, 3, 4, &idx), RSFD_OK); /* uniform teeth, sleeve */
   assert_int_equal(rsfd_model_set_name(m, RSFD_ITEM_ELEMENT, idx, "cp-uniform"), RSFD_OK);
   for (int t = 0; t < 9; ++t)
     assert_int_equal(rsfd_coupling_set_tooth_stiffness(c, t, 1e5 * (1 + 0.1 * t) / 3), RSFD_OK);
-  assert_int_equal(rsfd_model_add_coupling(m, c, 4, 3, &idx), RSFD_OK); /* uneven teeth */
+  assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_KINEMATICS, RSFD_COUPLING_PROJECTION),
+                   RSFD_OK);
+  assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_SLEEVE_PHASE, -0.3), RSFD_OK);
+  /* uneven teeth, projection, a sleeve phase of its own */
+  assert_int_equal(rsfd_model_add_coupling(m, c, 4, 3, &idx), RSFD_OK);
   assert_int_equal(rsfd_model_set_name(m, RSFD_ITEM_ELEMENT, idx, "cp-uneven"), RSFD_OK);
   assert_int_equal(rsfd_model_set_element_static(m, idx, 0), RSFD_OK);
   rsfd_coupling_destroy(c);
@@ -339,6 +343,15 @@ static void saved_text(void **state) {
   assert_contains(t, "\"method\": \"gauss-legendre\"");
   assert_contains(t, "\"film\": \"full\"");
   assert_contains(t, "\"teeth\": 9,");
+  assert_contains(t, "\"kinematics\": \"sleeve\"");
+  assert_contains(t, "\"kinematics\": \"projection\"");
+  assert_contains(t, "\"sleeve_phase_from_offset\": 1");
+  assert_contains(t, "\"sleeve_phase_from_offset\": 0");
+  /* the phase is written only where it was set */
+  const char *ph = strstr(t, "\"sleeve_phase\":");
+  assert_non_null(ph);
+  assert_null(strstr(ph + 1, "\"sleeve_phase\":"));
+  assert_contains(ph, "\"sleeve_phase\": -0.29999999999999999");
   assert_contains(t, "\"direction\": \"x\"");
   assert_contains(t, "\"station\": 3"); /* the unnamed response station */
   assert_contains(t, "\"ground\"");
@@ -620,6 +633,13 @@ static void bad_parameter_value(void **state) {
   load_fails(HEAD TWO_STATIONS ", \"elements\": [{\"type\": \"coupling\", \"hub_a\": 0, "
                                "\"hub_b\": 1, \"teeth\": 2, \"tooth_stiffnesses\": [1, 0]}]}",
              "elements[0].tooth_stiffnesses[1]: ", "RSFD_COUPLING_TOOTH_STIFFNESS", NULL);
+  load_fails(HEAD TWO_STATIONS ", \"elements\": [{\"type\": \"coupling\", \"hub_a\": 0, "
+                               "\"hub_b\": 1, \"kinematics\": \"oldham\"}]}",
+             "elements[0].kinematics: ", "\"oldham\"", NULL);
+  load_fails(HEAD TWO_STATIONS ", \"elements\": [{\"type\": \"coupling\", \"hub_a\": 0, "
+                               "\"hub_b\": 1, \"sleeve_phase\": 0.5, "
+                               "\"sleeve_phase_from_offset\": 1}]}",
+             "elements[0].sleeve_phase_from_offset: ", "\"sleeve_phase\" sets the phase", NULL);
   load_fails(HEAD TWO_STATIONS ", \"elements\": [{\"type\": \"rub\", \"station\": 0, "
                                "\"static\": true}]}",
              "elements[0].static: ", "static solve", NULL);
