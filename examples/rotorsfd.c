@@ -70,6 +70,11 @@ static void usage_simulate(FILE *f) {
         "                         the reference model)\n"
         "  --station NAME|INDEX   response station (default: the model's; Md1)\n"
         "  --direction x|y        response direction (default: the model's; y)\n"
+        "  --coupling KIND        sleeve | projection: the gear coupling's kinematics\n"
+        "                         (every coupling of the model; default: the model's,\n"
+        "                         sleeve for the reference model: the floating sleeve\n"
+        "                         with its 2X forcing; projection: the earlier isotropic\n"
+        "                         spring, docs/model.md)\n"
         "\n"
         "Integration:\n"
         "  --integrator NAME      rk4 | rkf45 | rk8pd (default rk4, fixed step)\n"
@@ -120,12 +125,49 @@ static int input_error(const char *fmt, ...) {
 static const char *const INTEGRATORS[] = {"rk4", "rkf45", "rk8pd"};
 static const char *const WINDOWS[] = {"rectangular", "hann"};
 static const char *const STATES[] = {"normal", "misalignment", "misalignment-rubbing"};
+/* in the order of rsfd_coupling_kinematics */
+static const char *const COUPLINGS[] = {"sleeve", "projection"};
 
 const char *cli_integrator_name(int integrator) {
   return integrator >= 0 && integrator < 3 ? INTEGRATORS[integrator] : "?";
 }
 const char *cli_window_name(int window) {
   return window >= 0 && window < 2 ? WINDOWS[window] : "?";
+}
+
+const char *cli_coupling_name(int kinematics) {
+  return kinematics >= 0 && kinematics < 2 ? COUPLINGS[kinematics] : "?";
+}
+
+int cli_parse_coupling(const char *cmd, const char *opt, const char *s, int *out) {
+  return cli_parse_choice(cmd, opt, s, COUPLINGS, 2, out);
+}
+
+int cli_set_coupling(rsfd_model *m, const char *opt, int kinematics) {
+  int n = 0;
+  for (int i = 0; i < rsfd_model_element_count(m); ++i) {
+    rsfd_coupling *c = rsfd_model_coupling(m, i);
+    if (!c) continue;
+    if (rsfd_coupling_set(c, RSFD_COUPLING_KINEMATICS, kinematics) != RSFD_OK) {
+      fprintf(stderr, "rotorsfd: %s: %s\n", opt, rsfd_coupling_errmsg(c));
+      return CLI_EXIT_USAGE;
+    }
+    ++n;
+  }
+  if (n == 0) {
+    fprintf(stderr, "rotorsfd: %s: the model has no coupling element\n", opt);
+    return CLI_EXIT_USAGE;
+  }
+  return 0;
+}
+
+int cli_coupling_of(const rsfd_model *m) {
+  for (int i = 0; i < rsfd_model_element_count(m); ++i) {
+    const rsfd_coupling *c = rsfd_model_coupling((rsfd_model *)m, i);
+    double v;
+    if (c && rsfd_coupling_get(c, RSFD_COUPLING_KINEMATICS, &v) == RSFD_OK) return (int)v;
+  }
+  return -1;
 }
 
 const char *cli_element_label(const rsfd_model *m, int i, char *buf) {
@@ -185,7 +227,8 @@ static int parse_choice(const char *opt, const char *s, const char *const *names
 
 enum {
   O_HELP, O_MODEL, O_STATE, O_CS, O_KA, O_MU, O_GRAVITY, O_STEPS, O_TRANSIENT, O_RECORD,
-  O_INTEGRATOR, O_RTOL, O_ATOL, O_STATION, O_DIRECTION, O_WINDOW, O_JSON, O_CSV, O_PLOT, O_QUIET
+  O_INTEGRATOR, O_RTOL, O_ATOL, O_STATION, O_DIRECTION, O_COUPLING, O_WINDOW, O_JSON, O_CSV,
+  O_PLOT, O_QUIET
 };
 
 static const cli_option OPTIONS[] = {
@@ -197,6 +240,7 @@ static const cli_option OPTIONS[] = {
     {"--record-revs", O_RECORD, 1}, {"--integrator", O_INTEGRATOR, 1},
     {"--rtol", O_RTOL, 1},          {"--atol", O_ATOL, 1},
     {"--station", O_STATION, 1},    {"--direction", O_DIRECTION, 1},
+    {"--coupling", O_COUPLING, 1},
     {"--window", O_WINDOW, 1},      {"--json", O_JSON, 0},
     {"--csv", O_CSV, 1},            {"--plot", O_PLOT, 1},
     {"--quiet", O_QUIET, 0},
@@ -252,6 +296,10 @@ static int parse_simulate(int argc, char **argv, cli_options *o) {
       case O_DIRECTION:
         rc = parse_choice(opt, val, XY, 2, &o->direction);
         o->direction_set = 1;
+        break;
+      case O_COUPLING:
+        rc = cli_parse_coupling("simulate", opt, val, &o->coupling);
+        o->coupling_set = 1;
         break;
       case O_WINDOW:
         rc = parse_choice(opt, val, WINDOWS, 2, &choice);
@@ -330,6 +378,10 @@ static int build_model(const cli_options *o, rsfd_model **out) {
       rsfd_model_destroy(m);
       return CLI_EXIT_USAGE;
     }
+  }
+  if (o->coupling_set && cli_set_coupling(m, "--coupling", o->coupling) != 0) {
+    rsfd_model_destroy(m);
+    return CLI_EXIT_USAGE;
   }
   if (o->gravity_set && rsfd_model_set(m, RSFD_MODEL_GRAVITY, o->gravity ? 9.81 : 0.0) != RSFD_OK) {
     input_error("--gravity: %s", rsfd_model_errmsg(m));
@@ -428,6 +480,8 @@ static void print_summary(const cli_report *r) {
   printf("  run        %s, %ld steps/rev, %ld + %ld revolutions, omega = %g rad/s, g = %g m/s^2\n",
          cli_integrator_name(r->integrator), r->steps_per_rev, r->transient_revs, r->record_revs,
          r->speed, r->gravity);
+  if (r->coupling >= 0) printf("  coupling   %s kinematics%s\n", cli_coupling_name(r->coupling),
+                               r->coupling_enabled ? "" : " (switched off)");
   printf("  response   %s %s (station %d), %s window\n", r->station_name,
          r->direction ? "y" : "x", r->station, cli_window_name(o->window));
   static const char *const H[3] = {"1X", "2X", "3X"};
@@ -517,6 +571,13 @@ static int cmd_simulate(int argc, char **argv) {
     snprintf(r.station_name, sizeof r.station_name, "station%d", r.station);
   r.state_name = model_state(r.model);
   r.have_design = rsfd_reference_get_design(r.model, &r.design) == RSFD_OK;
+  r.coupling = cli_coupling_of(r.model);
+  for (int i = 0; i < rsfd_model_element_count(r.model); ++i) {
+    int on = 0;
+    if (rsfd_model_element_kind(r.model, i) == RSFD_ELEMENT_COUPLING &&
+        rsfd_model_get_element_enabled(r.model, i, &on) == RSFD_OK && on)
+      r.coupling_enabled = 1;
+  }
   r.integrator = (int)sim_get(sim, RSFD_SIM_INTEGRATOR);
   r.steps_per_rev = (long)sim_get(sim, RSFD_SIM_STEPS_PER_REV);
   r.transient_revs = (long)sim_get(sim, RSFD_SIM_TRANSIENT_REVS);

@@ -35,6 +35,7 @@ typedef struct cli_options {
   int rtol_set, atol_set;
   const char *station;   /* --station NAME|INDEX, NULL for the model's */
   int direction, direction_set; /* 0 x, 1 y */
+  int coupling, coupling_set;    /* --coupling, an rsfd_coupling_kinematics */
   int window;            /* an rsfd_window, default rectangular */
   int json, quiet;
   const char *csv_dir, *plot_dir;
@@ -57,6 +58,8 @@ typedef struct cli_report {
   int station;     /* response station */
   char station_name[CLI_NAME_LEN]; /* its name, or "station<i>" */
   int direction;   /* 0 x, 1 y */
+  int coupling;    /* the first coupling's rsfd_coupling_kinematics, -1 if none */
+  int coupling_enabled; /* some coupling is switched on */
   /* results (valid when status == RSFD_OK) */
   double harmonic[3];       /* 1X, 2X, 3X, m */
   int bearing;              /* first bearing element, -1 if none */
@@ -70,6 +73,15 @@ typedef struct cli_report {
 /* Names of enum values as the command line spells them. */
 const char *cli_integrator_name(int integrator);
 const char *cli_window_name(int window);
+/* "sleeve" | "projection" for an rsfd_coupling_kinematics, "?" otherwise. */
+const char *cli_coupling_name(int kinematics);
+/* --coupling's value into *out (an rsfd_coupling_kinematics); 0 or the exit status. */
+int cli_parse_coupling(const char *cmd, const char *opt, const char *s, int *out);
+/* Give every coupling of m the kinematics; 0, or CLI_EXIT_USAGE (message
+ * naming opt on stderr) when m has no coupling. */
+int cli_set_coupling(rsfd_model *m, const char *opt, int kinematics);
+/* The kinematics of m's first coupling, or -1 if it has none. */
+int cli_coupling_of(const rsfd_model *m);
 /* The name of element i, or "element<i>" when it has none (buf: CLI_NAME_LEN). */
 const char *cli_element_label(const rsfd_model *m, int i, char *buf);
 

@@ -84,6 +84,7 @@ int cli_write_json(const cli_report *r) {
   }
   PUT(root, "model", o->model_path ? str(o->model_path) : json_string("reference"));
   PUT(root, "state", r->state_name ? json_string(r->state_name) : json_null());
+  PUT(root, "coupling", r->coupling >= 0 ? json_string(cli_coupling_name(r->coupling)) : json_null());
   PUT(root, "design",
       r->have_design ? json_pack("{s:f,s:f,s:f}", "cs", r->design.clearance, "ka",
                                  r->design.cage_stiffness, "mu", r->design.viscosity)

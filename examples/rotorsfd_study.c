@@ -37,6 +37,9 @@ static void usage(FILE *f) {
         "  --no-chain             start every state from --start (default: each state\n"
         "                         starts from the previous state's optimum, as the paper)\n"
         "  --start CS,KA,MU       the first state's start design (default 8e-5,3e6,0.02)\n"
+        "  --coupling KIND        sleeve | projection: the gear coupling's kinematics\n"
+        "                         (default: the model's; sleeve for the reference model,\n"
+        "                         docs/model.md)\n"
         "\n"
         "Design of experiments:\n"
         "  --samples N            training designs per state (default 80)\n"
@@ -89,7 +92,7 @@ enum {
   S_HELP, S_MODEL, S_STATES, S_NO_CHAIN, S_START, S_SAMPLES, S_VALIDATION, S_CS_RANGE,
   S_KA_RANGE, S_MU_RANGE, S_LOG, S_SEED, S_KERNEL, S_OUTPUT, S_INPUT, S_POPULATION,
   S_GENERATIONS, S_PC, S_ETA_C, S_ETA_M, S_CHOICE, S_WEIGHTS, S_SENS, S_STEPS, S_TRANSIENT,
-  S_RECORD, S_THREADS, S_OUT, S_NO_PLOTS, S_QUIET
+  S_RECORD, S_THREADS, S_OUT, S_NO_PLOTS, S_QUIET, S_COUPLING
 };
 
 static const cli_option OPTIONS[] = {
@@ -108,7 +111,7 @@ static const cli_option OPTIONS[] = {
     {"--steps-per-rev", S_STEPS, 1}, {"--transient-revs", S_TRANSIENT, 1},
     {"--record-revs", S_RECORD, 1}, {"--threads", S_THREADS, 1},
     {"--out", S_OUT, 1},            {"--no-plots", S_NO_PLOTS, 0},
-    {"--quiet", S_QUIET, 0},
+    {"--quiet", S_QUIET, 0},        {"--coupling", S_COUPLING, 1},
 };
 #define NOPTIONS ((int)(sizeof OPTIONS / sizeof OPTIONS[0]))
 
@@ -116,6 +119,7 @@ typedef struct study_cli {
   study_settings s;
   const char *model_path, *out;
   int plots, quiet;
+  int coupling; /* --coupling, an rsfd_coupling_kinematics; -1: the model's */
 } study_cli;
 
 static int parse_states(const char *opt, const char *val, study_settings *s) {
@@ -195,6 +199,7 @@ static int parse(int argc, char **argv, study_cli *c) {
   s->threads = cores > 0 ? (int)(cores < 256 ? cores : 256) : 1;
   c->out = "study-report";
   c->plots = 1;
+  c->coupling = -1;
   for (int i = 0; i < argc; ++i) {
     const char *opt, *val;
     const int id = cli_next_option(CMD, OPTIONS, NOPTIONS, argc, argv, &i, &opt, &val);
@@ -266,6 +271,7 @@ static int parse(int argc, char **argv, study_cli *c) {
       case S_OUT: c->out = val; break;
       case S_NO_PLOTS: c->plots = 0; break;
       case S_QUIET: c->quiet = 1; break;
+      case S_COUPLING: rc = cli_parse_coupling(CMD, opt, val, &c->coupling); break;
       default: break;
     }
     if (rc) return rc;
@@ -400,6 +406,18 @@ int cli_study(int argc, char **argv) {
     }
     s->model = m;
     s->model_label = c.model_path;
+  }
+  if (c.coupling >= 0) {
+    /* the reference model, or the file's, with the coupling's kinematics changed */
+    if (!m && rsfd_reference_create(&m, (rsfd_fault_state)s->states[0], NULL) != RSFD_OK) {
+      fprintf(stderr, "rotorsfd: study: cannot build the reference model\n");
+      return CLI_EXIT_FAILURE;
+    }
+    if (cli_set_coupling(m, "--coupling", c.coupling) != 0) {
+      rsfd_model_destroy(m);
+      return CLI_EXIT_USAGE;
+    }
+    s->model = m;
   }
   if (cli_make_dir(c.out, "--out")) {
     rsfd_model_destroy(m);

@@ -28,6 +28,10 @@ int study_report_spectrum(const study_record *rec, int direction, double max_ord
                           size_t *n_out);
 /* A design's status as the report writes it: "ok", "not-run" or "failed". */
 const char *study_report_status(int status);
+/* The gear coupling's kinematics the study ran with: "sleeve" or "projection"
+ * (the model's first coupling; a fresh coupling's default for the built-in
+ * reference model), "none" for a model without one. */
+const char *study_report_coupling(const study_settings *s);
 /* The machine, for the timings: CPU model, cores, OS (buf of n bytes). */
 void study_report_machine(char *buf, size_t n);
 

@@ -168,9 +168,9 @@ static json_t *settings_obj(const study_settings *s) {
    * simulation settings -1: the simulation's default (each verification
    * gives the values run) */
   return json_pack(
-      "{s:s, s:o, s:b, s:o, s:I, s:I, s:I, s:o, s:o, s:o, s:s, s:s, s:s, s:I, s:I, s:o, s:o, "
-      "s:o, s:s, s:o, s:I, s:I, s:I, s:I}",
-      "model", s->model_label, "states", st, "chain", s->chain, "start", design_obj(s->start),
+      "{s:s, s:s, s:o, s:b, s:o, s:I, s:I, s:I, s:o, s:o, s:o, s:s, s:s, s:s, s:I, s:I, s:o, "
+      "s:o, s:o, s:s, s:o, s:I, s:I, s:I, s:I}",
+      "model", s->model_label, "coupling", study_report_coupling(s), "states", st, "chain", s->chain, "start", design_obj(s->start),
       "samples", (json_int_t)s->samples, "validation", (json_int_t)s->validation, "seed",
       (json_int_t)s->seed, "low", design_obj(s->lo), "high", design_obj(s->hi), "log_layout",
       lhs_log, "kernel", s->kernel == STUDY_AUTO ? "auto" : study_kernel_name(s->kernel),
@@ -207,6 +207,18 @@ int study_report_json(const char *dir, const study_result *r, const study_report
                            "stopped", r->stopped, "error",
                            r->msg[0] ? json_string(r->msg) : json_null(), "states", states);
   return dump(root, dir, "report.json");
+}
+
+const char *study_report_coupling(const study_settings *s) {
+  if (s->model) {
+    const int k = cli_coupling_of(s->model);
+    return k < 0 ? "none" : cli_coupling_name(k);
+  }
+  rsfd_coupling *c = NULL;
+  double v = -1;
+  if (rsfd_coupling_create(&c) == RSFD_OK) rsfd_coupling_get(c, RSFD_COUPLING_KINEMATICS, &v);
+  rsfd_coupling_destroy(c);
+  return cli_coupling_name((int)v);
 }
 
 void study_report_machine(char *buf, size_t n) {

@@ -101,7 +101,11 @@ static void settings_md(FILE *f, const study_result *r, const study_report_info 
   const study_settings *s = &r->settings;
   static const char *const TRI[3] = {"auto (leave-one-out)", "linear", "log"};
   fprintf(f, "## Settings\n\n| setting | value |\n|---|---|\n");
-  fprintf(f, "| model | %s |\n| states | ", s->model_label);
+  const char *kin = study_report_coupling(s);
+  fprintf(f, "| model | %s; gear coupling: %s%s |\n| states | ", s->model_label, kin,
+          strcmp(kin, "sleeve") == 0       ? " (the floating sleeve, docs/model.md rev 3)"
+          : strcmp(kin, "projection") == 0 ? " (the isotropic spring of rev 2, docs/model.md)"
+                                           : "");
   for (size_t i = 0; i < s->n_states; ++i)
     fprintf(f, "%s%s", i ? ", " : "", rsfd_fault_state_name(s->states[i]));
   fprintf(f, "%s |\n", s->chain ? " (chained: each starts from the previous optimum)" : "");

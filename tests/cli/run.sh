@@ -115,6 +115,38 @@ EOF
   then pass; else fail "simulate --model $MODEL: status $RC, 1X differs from the reference model's $(cat "$TMP/err")"; fi
 fi
 
+# ---- --coupling: the misalignment's 2X comes with the sleeve (docs/model.md) -------
+for kind in sleeve projection; do
+  for state in normal misalignment; do
+    run simulate --json --state $state --coupling $kind $SHORT
+    if [ $RC -eq 0 ] && "$PY" - "$TMP/out" "$kind" >"$TMP/h_${kind}_$state" <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["coupling"] == sys.argv[2], d["coupling"]
+print(d["harmonics"]["1X"], d["harmonics"]["2X"])
+EOF
+    then pass; else fail "simulate --state $state --coupling $kind: status $RC $(cat "$TMP/err")"; fi
+  done
+done
+if "$PY" - "$TMP" <<'EOF'
+import sys
+h = {}
+for k in ("sleeve", "projection"):
+    for s in ("normal", "misalignment"):
+        h[k, s] = [float(v) for v in open("%s/h_%s_%s" % (sys.argv[1], k, s)).read().split()]
+# the normal state has no coupling: its kinematics change nothing
+assert h["sleeve", "normal"] == h["projection", "normal"], h
+one, two = h["sleeve", "misalignment"]
+# the sleeve's forward 2X force (105 N) gives a 2X of a few % of 1X, far above
+# the normal state's; the projection (rev 2) only the bearings' picometres
+assert two / one > 0.02 and two > 50 * h["sleeve", "normal"][1], h
+one, two = h["projection", "misalignment"]
+assert two / one < 2e-3, h
+EOF
+then pass; else fail "--coupling: the 2X of the misalignment state does not follow the kinematics"; fi
+run simulate $SHORT --state misalignment
+grep -q 'coupling   sleeve kinematics' "$TMP/out" && pass || fail "summary: no coupling line: $(cat "$TMP/out")"
+
 # ---- a human summary by default, nothing with --quiet ------------------------------
 run simulate $SHORT
 if [ $RC -eq 0 ] && grep -q '1X' "$TMP/out" && [ ! -s "$TMP/err" ]; then pass; else fail "summary (status $RC)"; fi
@@ -168,6 +200,8 @@ grep -q 'line 3' "$TMP/err" && pass || fail "broken model file: message does not
 printf '{"format": "rotorsfd-model", "version": 1, "stations": [{"mass": 1}],\n "springs": [{"between": [0, "ground"], "stiffness": 1e6}]}\n' >"$TMP/tiny.json"
 bad 2 --cs simulate --model "$TMP/tiny.json" --cs 1e-4
 bad 2 --state simulate --model "$TMP/tiny.json" --state misalignment
+bad 2 --coupling simulate --model "$TMP/tiny.json" --coupling sleeve
+bad 2 --coupling simulate --coupling oldham
 # a run that fails (the damper touches its housing): status 1, the element named
 bad 1 sfd1 simulate --cs 4e-6 --transient-revs 1 --record-revs 1
 

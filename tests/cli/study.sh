@@ -128,6 +128,23 @@ for s, t in zip(a["states"], b["states"]):
 EOF
 then pass; else fail "a study of examples/models/reference.json: status $RC: $(cat "$TMP/err")"; fi
 
+# ---- --coupling: the study runs on the kinematics asked for ----------------------
+run $SMALL --states misalignment --threads 2 --no-plots --quiet --coupling projection --out "$TMP/proj"
+if [ $RC -eq 0 ] && "$PY" - "$TMP/one/report.json" "$TMP/proj/report.json" <<'EOF'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["settings"]["coupling"] == "sleeve" and b["settings"]["coupling"] == "projection"
+sa = [s for s in a["states"] if s["state"] == "misalignment"][0]
+sb = b["states"][0]
+# the start designs differ (the first study's misalignment state starts from
+# its normal optimum), but the kinematics move 2X/1X far more than a design does
+ra = sa["verification"]["before"]["simulated_m"]
+rb = sb["verification"]["before"]["simulated_m"]
+assert ra["2X"] / ra["1X"] > 10 * rb["2X"] / rb["1X"], (ra, rb)
+EOF
+then pass; else fail "study --coupling projection: status $RC: $(cat "$TMP/err")"; fi
+bad --coupling --coupling oldham
+
 # ---- the progress line, on a terminal (script(1) gives the command one, where
 # the machine has pseudo-terminals) ---------------------------------------------
 if command -v script >/dev/null 2>&1 &&
