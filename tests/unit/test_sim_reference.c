@@ -102,9 +102,10 @@ static void normal_state_orientation(void **state) {
   rsfd_sim_destroy(s);
 }
 
-/* Misalignment adds 2X (MODEL.md: from the bearings' nonlinearity under the
- * coupling's static preload), rubbing raises 1X: the paper's qualitative
- * findings, which follow from the model rather than being put in. */
+/* Misalignment adds 2X (docs/model.md rev 3: the floating sleeve's forward 2X
+ * force), rubbing raises 1X: the paper's qualitative findings, which follow
+ * from the model rather than being put in, at the magnitudes MODEL.md's
+ * independent implementation gives. */
 static void faults_change_the_spectrum(void **state) {
   (void)state;
   double h[3][3];
@@ -113,8 +114,16 @@ static void faults_change_the_spectrum(void **state) {
     for (int k = 0; k < 3; ++k) rsfd_sim_harmonic(s, k + 1, RSFD_WINDOW_RECTANGULAR, &h[st][k]);
     rsfd_sim_destroy(s);
   }
-  assert_true(h[1][1] > 1.5 * h[0][1]); /* 2X grows with misalignment */
-  assert_true(h[2][0] > h[1][0]);       /* rubbing raises 1X */
+  /* MODEL.md's independent implementation (rev 3, the floating sleeve): in the
+   * misalignment state 1X stays within 1% of the normal state's, 2X rises about
+   * 150-fold to roughly 0.04 of 1X, 3X stays near 3e-9 m */
+  print_message("misalignment / normal: 1X %.4f, 2X %.1f (2X/1X %.4f), 3X %.3g m\n",
+                h[1][0] / h[0][0], h[1][1] / h[0][1], h[1][1] / h[1][0], h[1][2]);
+  assert_true(fabs(h[1][0] / h[0][0] - 1) < 0.01);
+  assert_true(h[1][1] > 75 * h[0][1] && h[1][1] < 300 * h[0][1]);
+  assert_true(h[1][1] > 0.02 * h[1][0] && h[1][1] < 0.08 * h[1][0]);
+  assert_true(h[1][2] > 1.5e-9 && h[1][2] < 6e-9);
+  assert_true(h[2][0] > h[1][0]); /* rubbing raises 1X */
 }
 
 int main(void) {
