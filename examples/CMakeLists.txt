@@ -7,7 +7,7 @@ endforeach()
 # libraries, shared by `rotorsfd study`, the C example and the benchmark
 find_package(Threads REQUIRED)
 add_library(study_pipeline STATIC study_settings.c study_simulate.c study_surrogate.c
-  study_pipeline.c)
+  study_pipeline.c study_paper.c study_findings.c)
 target_include_directories(study_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(study_pipeline PUBLIC rotorsfd sfdopt Threads::Threads ${RSFD_LIBM})
 foreach(ex study_example bench_study)
@@ -17,7 +17,7 @@ endforeach()
 
 # the command-line program, installed as `rotorsfd` (docs/cli.md)
 add_executable(rotorsfd_cli rotorsfd.c rotorsfd_args.c rotorsfd_output.c rotorsfd_plot.c
-  rotorsfd_study.c gnuplot_util.c study_paper.c study_plot.c study_report_csv.c study_report_json.c
+  rotorsfd_study.c gnuplot_util.c study_plot.c study_report_csv.c study_report_json.c
   study_report_md.c)
 # installed next to its library under any prefix: find it relative to bin/
 set_target_properties(rotorsfd_cli PROPERTIES OUTPUT_NAME rotorsfd

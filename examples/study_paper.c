@@ -6,6 +6,7 @@
 #include "study_paper.h"
 
 const double study_paper_initial[STUDY_NV] = {8e-5, 3e6, 0.02};
+const double study_paper_error_bound = 0.10; /* "controlled within 10%" (Secs. 3.2-3.4) */
 
 static const study_paper_state PAPER[] = {
     {RSFD_STATE_NORMAL,

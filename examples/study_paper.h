@@ -16,5 +16,7 @@ typedef struct study_paper_state {
 const study_paper_state *study_paper(int st);
 /* The paper's design before optimisation. */
 extern const double study_paper_initial[STUDY_NV];
+/* The bound the paper asks of its surrogates' relative errors (10%). */
+extern const double study_paper_error_bound;
 
 #endif /* ROTORSFD_STUDY_PAPER_H */

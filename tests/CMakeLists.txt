@@ -85,6 +85,10 @@ if(TARGET study_pipeline)
   add_executable(test_study_pipeline examples/test_study_pipeline.c)
   target_link_libraries(test_study_pipeline PRIVATE study_pipeline PkgConfig::CMOCKA)
   add_test(NAME unit_study_pipeline COMMAND test_study_pipeline)
+  # the findings' measures against hand-derived values (tests/examples/test_study_findings.c)
+  add_executable(test_study_findings examples/test_study_findings.c)
+  target_link_libraries(test_study_findings PRIVATE study_pipeline PkgConfig::CMOCKA ${RSFD_LIBM})
+  add_test(NAME unit_study_findings COMMAND test_study_findings)
 endif()
 
 # ---- the rotorsfd command ---------------------------------------------------
