@@ -6,10 +6,12 @@
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include "study_findings.h"
 #include "study_paper.h"
 #include "rotorsfd_cli.h"
 #include "study_report.h"
@@ -109,6 +111,13 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
                 num(R->validation_min_distance), "mean_error", harmonics(R->val_mean),
                 "max_error", harmonics(R->val_max), "max_error_at_m", harmonics(R->val_worst), "list",
                 designs(R->n_validation, R->validation, "surrogate_m")));
+  /* the paper asks < 10%: true where the mean or the max error is above it */
+  json_t *above = json_object();
+  for (int k = 0; k < STUDY_NH; ++k) {
+    const int a = study_error_above_bound(R->val_mean[k], R->val_max[k]);
+    json_object_set_new(above, H[k], a < 0 ? json_null() : json_boolean(a));
+  }
+  json_object_set_new(json_object_get(o, "validation"), "above_paper_bound", above);
   if (!R->complete) return o;
   json_t *opt = json_pack("{s:s, s:s, s:I, s:I, s:o, s:o}", "method", R->optimiser,
                           "termination", R->termination, "iterations", (json_int_t)R->iterations,
@@ -143,6 +152,16 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
     for (int k = 0; k < STUDY_NH; ++k)
       ch[k] = 100 * (R->after.amp[k] - R->before.amp[k]) / R->before.amp[k];
     json_object_set_new(ver, "change_percent", harmonics(ch));
+    /* the optimised harmonics the optimum makes worse, and the rules that would not */
+    const unsigned worse = study_worse_harmonics(R), ok = study_rules_no_worse(R);
+    json_t *w = json_array(), *rules = json_array();
+    for (int k = 0; k < STUDY_NH; ++k)
+      if (worse & (1u << k)) json_array_append_new(w, json_string(H[k]));
+    for (size_t i = 0; i < R->n_alt; ++i)
+      if (ok & (1u << i)) json_array_append_new(rules, json_string(study_choice_name(R->alt[i].choice)));
+    json_object_set_new(ver, "worse_than_start", w);
+    if (R->n_alt) json_object_set_new(ver, "rules_no_worse", rules);
+    else json_decref(rules);
   }
   json_object_set_new(o, "verification", ver);
   static const char *const VAR[STUDY_NV] = {"cs_m", "ka_n_per_m", "mu_pa_s"};
@@ -196,16 +215,41 @@ static int dump(json_t *root, const char *dir, const char *name) {
   return rc ? -1 : 0;
 }
 
+/* The paper's findings with our numbers and the verdicts (study_findings.h). */
+static json_t *findings(const study_result *r) {
+  study_finding *fd = malloc(sizeof *fd * STUDY_MAX_FINDINGS);
+  json_t *a = json_array();
+  const size_t n = fd ? study_findings(r, fd, STUDY_MAX_FINDINGS) : 0;
+  for (size_t i = 0; i < n; ++i) {
+    json_t *ours = json_object();
+    for (size_t j = 0; j < fd[i].n_num; ++j) {
+      const study_finding_num *v = &fd[i].num[j];
+      json_object_set_new(ours, v->name, v->integer && isfinite(v->value)
+                                             ? json_integer((json_int_t)v->value)
+                                             : num(v->value));
+    }
+    size_t len = strlen(fd[i].why);
+    while (len && fd[i].why[len - 1] == ' ') fd[i].why[--len] = '\0';
+    json_array_append_new(a, json_pack("{s:s, s:s, s:s, s:o, s:s, s:o}", "id", fd[i].id, "paper",
+                                       fd[i].paper, "rule", fd[i].rule, "ours", ours, "verdict",
+                                       study_verdict_name(fd[i].verdict), "why",
+                                       len ? json_string(fd[i].why) : json_null()));
+  }
+  free(fd);
+  return a;
+}
+
 int study_report_json(const char *dir, const study_result *r, const study_report_info *info) {
   (void)info;
   json_t *states = json_array();
   for (size_t i = 0; i < r->n_states; ++i)
     json_array_append_new(states, state_obj(&r->settings, &r->st[i]));
-  json_t *root = json_pack("{s:s, s:s, s:s, s:o, s:b, s:o, s:o}", "report", "rotorsfd study",
+  json_t *root = json_pack("{s:s, s:s, s:s, s:o, s:b, s:o, s:o, s:o}", "report", "rotorsfd study",
                            "rotorsfd_version", rsfd_version_string(), "sfdopt_version",
                            sfdopt_version_string(), "settings", settings_obj(&r->settings),
                            "stopped", r->stopped, "error",
-                           r->msg[0] ? json_string(r->msg) : json_null(), "states", states);
+                           r->msg[0] ? json_string(r->msg) : json_null(), "states", states,
+                           "findings", findings(r));
   return dump(root, dir, "report.json");
 }
 

@@ -3,8 +3,10 @@
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "study_findings.h"
 #include "study_paper.h"
 #include "rotorsfd_cli.h"
 #include "study_report.h"
@@ -17,9 +19,21 @@ static void pct(FILE *f, double v, int sign) {
   else fprintf(f, sign ? " %+.1f%% |" : " %.2f%% |", v);
 }
 
-/* " ours% / paper% |", a dash for what is not there. */
+/* The mark of a validation error above the paper's bound, and its legend. */
+#define ABOVE " †"
+#define ABOVE_LEGEND "† above the 10% the paper asks of its surrogates' errors.\n"
+
+/* A validation error (relative), marked if above the paper's bound. */
+static void err_cell(FILE *f, double e) {
+  if (!isfinite(e)) fputs(" – |", f);
+  else fprintf(f, " %.2f%%%s |", 100 * e, e > study_paper_error_bound ? ABOVE : "");
+}
+
+/* " ours% / paper% |", a dash for what is not there; ours marked if above
+ * the paper's bound. */
 static void pair_cell(FILE *f, double ours, double paper) {
-  if (isfinite(ours)) fprintf(f, " %.2f%% / ", ours);
+  if (isfinite(ours))
+    fprintf(f, " %.2f%%%s / ", ours, ours > 100 * study_paper_error_bound ? ABOVE : "");
   else fputs(" – / ", f);
   if (isfinite(paper)) fprintf(f, "%.2f%% |", paper);
   else fputs("– |", f);
@@ -155,6 +169,21 @@ static void span_md(FILE *f, const study_state_result *R) {
   fputs(".\n", f);
 }
 
+/* Whether a validation error of R is above the paper's bound. */
+static int any_above(const study_state_result *R) {
+  for (int k = 0; k < STUDY_NH; ++k)
+    if (study_error_above_bound(R->val_mean[k], R->val_max[k]) == 1) return 1;
+  return 0;
+}
+
+/* The warning of a verified optimum that makes an optimised harmonic worse. */
+static void warning_md(FILE *f, const study_state_result *R, int with_state) {
+  char w[1024];
+  if (!study_worse_warning(R, w, sizeof w)) return;
+  if (with_state) fprintf(f, "- **Warning (%s):** %s.\n", rsfd_fault_state_name(R->state), w);
+  else fprintf(f, "\n**Warning:** %s.\n", w);
+}
+
 static void state_md(FILE *f, const study_result *r, const study_state_result *R) {
   const char *name = rsfd_fault_state_name(R->state);
   const study_paper_state *p = study_paper(R->state);
@@ -185,14 +214,15 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
             u->output == STUDY_LOG ? "ln A" : u->output == STUDY_PHASOR ? "phasor (Re, Im)" : "A",
             u->input_log ? "ln x" : "x");
     pct(f, 100 * u->loo_mean, 0);
-    pct(f, 100 * R->val_mean[k], 0);
-    pct(f, 100 * R->val_max[k], 0);
+    err_cell(f, R->val_mean[k]);
+    err_cell(f, R->val_max[k]);
     if (isfinite(R->val_worst[k])) fprintf(f, " %.3g |", R->val_worst[k]);
     else fputs(" – |", f);
     pct(f, p ? p->err_mean[k] : NAN, 0);
     pct(f, p ? p->err_max[k] : NAN, 0);
     fputc('\n', f);
   }
+  if (any_above(R)) fputs("\n" ABOVE_LEGEND, f);
   fprintf(f, "\n**Optimisation**: %s on the surrogate (%s; %zu surrogate evaluations)",
           R->optimiser, R->termination, R->evaluations);
   if (R->n_front)
@@ -240,6 +270,7 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
       fputc('\n', f);
     }
   }
+  warning_md(f, R, 0);
   fprintf(f, "\nLargest damper eccentricity ratio: before %.3f / %.3f, after %.3f / %.3f "
              "(sfd1 / sfd2).\n\n",
           R->before_rec.max_eps[0], R->before_rec.max_eps[1], R->after_rec.max_eps[0],
@@ -273,6 +304,12 @@ static void summary_md(FILE *f, const study_result *r) {
       fputc('\n', f);
     }
   }
+  int warned = 0;
+  for (size_t i = 0; i < r->n_states; ++i)
+    if (study_worse_harmonics(&r->st[i])) {
+      fputs(warned++ ? "" : "\n", f);
+      warning_md(f, &r->st[i], 1);
+    }
   fprintf(f, "\n| state | optimum CS (m) ours / paper | Ka (N/m) ours / paper | μs (Pa·s) ours / paper "
              "|\n|---|---|---|---|\n| before optimisation | %.3g / %.3g | %.4g / %.4g | %.3g / %.3g |\n",
           r->settings.start[0], study_paper_initial[0], r->settings.start[1],
@@ -288,6 +325,7 @@ static void summary_md(FILE *f, const study_result *r) {
   }
   fprintf(f, "\n| state | output | surrogate mean error ours / paper | max error ours / paper "
              "|\n|---|---|---|---|\n");
+  int above = 0;
   for (size_t i = 0; i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
     const study_paper_state *p = study_paper(R->state);
@@ -297,8 +335,10 @@ static void summary_md(FILE *f, const study_result *r) {
       pair_cell(f, 100 * R->val_mean[k], p ? p->err_mean[k] : NAN);
       pair_cell(f, 100 * R->val_max[k], p ? p->err_max[k] : NAN);
       fputc('\n', f);
+      above |= study_error_above_bound(R->val_mean[k], R->val_max[k]) == 1;
     }
   }
+  if (above) fputs("\n" ABOVE_LEGEND, f);
   fputc('\n', f);
 }
 
@@ -321,6 +361,46 @@ static void agreement(FILE *f, const study_result *r) {
             yes[0] ? " as the paper's (within 10% of its range)" : "",
             yes[0] && no[0] ? "; " : "", no[0] ? no : "", no[0] ? " away from the paper's" : "");
   }
+}
+
+/* The paper's qualitative findings beside ours, each judged by the rule
+ * listed under the table (study_findings.h). */
+static void findings_md(FILE *f, const study_result *r) {
+  study_finding *fd = malloc(sizeof *fd * STUDY_MAX_FINDINGS);
+  if (!fd) {
+    fputs("## The paper's findings beside ours\n\n(out of memory: not measured)\n\n", f);
+    return;
+  }
+  const size_t n = study_findings(r, fd, STUDY_MAX_FINDINGS);
+  size_t tally[3] = {0, 0, 0};
+  for (size_t i = 0; i < n; ++i) ++tally[fd[i].verdict];
+  fprintf(f, "## The paper's findings beside ours\n\n"
+             "Each qualitative finding of the paper (Sections 3.2–3.5 and its conclusions), what "
+             "our model gives, measured, and a verdict computed from those numbers by the rule "
+             "listed under the table (docs/study.md): %zu agree, %zu differ, %zu not comparable. "
+             "Spectra and shapes are the response station's at each state's start design, as the "
+             "paper's Figs. 6, 10 and 14; a fault's effect is measured at one design simulated in "
+             "both states (chained, one state's optimum is the next one's start).\n\n"
+             "| # | the paper | ours | verdict |\n|---|---|---|---|\n",
+          tally[STUDY_AGREE], tally[STUDY_DIFFER], tally[STUDY_NOT_COMPARABLE]);
+  for (size_t i = 0; i < n; ++i)
+    fprintf(f, "| %zu | %s | %s | %s |\n", i + 1, fd[i].paper, fd[i].ours[0] ? fd[i].ours : "–",
+            fd[i].verdict == STUDY_DIFFER ? "**differ**" : study_verdict_name(fd[i].verdict));
+  fputs("\nThe rules:\n\n", f);
+  for (size_t i = 0, first = 0; i < n; ++i) /* rows of one rule refer to its first */
+    if (i && strcmp(fd[i].rule, fd[first].rule) == 0) fprintf(f, "%zu. As %zu.\n", i + 1, first + 1);
+    else fprintf(f, "%zu. %s.\n", i + 1, fd[first = i].rule);
+  if (tally[STUDY_DIFFER] + tally[STUDY_NOT_COMPARABLE]) {
+    fputs("\nWhere we differ or cannot compare, and why:\n\n", f);
+    for (size_t i = 0; i < n; ++i) {
+      size_t len = strlen(fd[i].why);
+      while (len && fd[i].why[len - 1] == ' ') fd[i].why[--len] = '\0';
+      if (fd[i].verdict != STUDY_AGREE && len)
+        fprintf(f, "- %zu (%s): %s\n", i + 1, study_verdict_name(fd[i].verdict), fd[i].why);
+    }
+  }
+  fputc('\n', f);
+  free(fd);
 }
 
 int study_report_markdown(const char *dir, const study_result *r, const study_report_info *info) {
@@ -354,6 +434,7 @@ int study_report_markdown(const char *dir, const study_result *r, const study_re
           choice_text(r->settings.choice));
   agreement(f, r);
   fputc('\n', f);
+  findings_md(f, r);
   for (size_t i = 0; i < r->n_states; ++i) state_md(f, r, &r->st[i]);
   fprintf(f, "## Files\n\n`report.json` holds every number (the same bytes for the same seed and "
              "settings, on any number of threads); `timings.json` the wall times and the machine; "
