@@ -13,6 +13,7 @@
 
 #include "rotorsfd_cli.h"
 #include "study.h"
+#include "study_findings.h"
 #include "study_plot.h"
 #include "study_report.h"
 
@@ -325,10 +326,14 @@ static void print_summary(const study_result *r) {
       continue;
     }
     for (int k = 0; k < STUDY_NH; ++k)
-      printf("  %s %.4g m -> %.4g m (%+.1f%%), surrogate error mean %.2f%% max %.2f%%\n", H[k],
+      printf("  %s %.4g m -> %.4g m (%+.1f%%), surrogate error mean %.2f%% max %.2f%%%s\n", H[k],
              R->before.amp[k], R->after.amp[k],
              100 * (R->after.amp[k] - R->before.amp[k]) / R->before.amp[k], 100 * R->val_mean[k],
-             100 * R->val_max[k]);
+             100 * R->val_max[k],
+             study_error_above_bound(R->val_mean[k], R->val_max[k]) == 1 ? " (above the paper's 10%)"
+                                                                         : "");
+    char w[1024];
+    if (study_worse_warning(R, w, sizeof w)) printf("  warning: %s\n", w);
   }
 }
 

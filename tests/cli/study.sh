@@ -58,6 +58,7 @@ bad '"rub"' --model "$TMP/norub.json"
 # ---- a small study on 1 and on 3 threads: the same report.json, byte for byte
 run $SMALL --threads 1 --out "$TMP/one"
 if [ $RC -eq 0 ]; then pass; else fail "small study, 1 thread: status $RC: $(cat "$TMP/err")"; fi
+cp "$TMP/out" "$TMP/one.out"
 run $SMALL --threads 3 --no-plots --quiet --out "$TMP/three"
 if [ $RC -eq 0 ] && [ ! -s "$TMP/out" ]; then pass; else fail "small study, 3 threads, --quiet: status $RC"; fi
 if cmp -s "$TMP/one/report.json" "$TMP/three/report.json"; then pass
@@ -114,6 +115,68 @@ md = open(os.path.join(d, "report.md")).read()
 assert "## Summary beside the paper" in md and "-43.4%" in md
 EOF
 then pass; else fail "the report's contents"; fi
+
+# the findings, the surrogate-error flags and the warnings agree with the
+# numbers they come from, in report.json, report.md and the summary printed
+if "$PY" - "$TMP/one" "$TMP/one.out" <<'EOF'
+import json, os, sys
+d = sys.argv[1]
+r = json.load(open(os.path.join(d, "report.json")))
+md = open(os.path.join(d, "report.md")).read()
+out = open(sys.argv[2]).read()
+f = r["findings"]
+assert len(f) == 20 and len({x["id"] for x in f}) == 20
+for x in f:
+    assert set(x) == {"id", "paper", "rule", "ours", "verdict", "why"}, x
+    assert x["verdict"] in ("agree", "differ", "not comparable"), x
+    assert x["verdict"] == "agree" or x["why"], x  # a verdict other than agree says why
+byid = {x["id"]: x for x in f}
+assert byid["experimental-validation"]["verdict"] == "not comparable"
+# chained: the misalignment start is the normal optimum, so the fault's effect is measured
+assert byid["misalignment-adds-2x"]["verdict"] != "not comparable"
+s0, s1 = r["states"][0], r["states"][1]
+b1 = s1["verification"]["before"]["simulated_m"]["2X"]
+a0 = s0["verification"]["after"]["simulated_m"]["2X"]
+ratio = byid["misalignment-adds-2x"]["ours"]["ratio_to_normal"]
+assert abs(ratio - b1 / a0) <= 1e-9 * ratio, (ratio, b1, a0)
+assert "## The paper's findings beside ours" in md
+rows = [l for l in md.splitlines() if l.startswith("| ") and l.split(" | ")[0][2:].isdigit()]
+assert [l.rstrip(" |").split(" | ")[-1].strip("*") for l in rows] == [x["verdict"] for x in f]
+warned = 0
+for s in r["states"]:
+    v = s["validation"]
+    for k in ("1X", "2X", "3X"):
+        want = v["mean_error"][k] > 0.1 or v["max_error"][k] > 0.1
+        assert v["above_paper_bound"][k] == want, (s["state"], k)
+    ver = s["verification"]
+    ks = ["1X"] if s["state"] == "normal" else ["1X", "2X", "3X"]
+    worse = [k for k in ks if ver["after"]["simulated_m"][k] > ver["before"]["simulated_m"][k]]
+    assert ver["worse_than_start"] == worse, (s["state"], worse)
+    if s["state"] != "normal":
+        ok = [x["rule"] for x in s["optimisation"]["rules"]
+              if all(x["simulated_m"][k] <= ver["before"]["simulated_m"][k] for k in ks)]
+        assert ver["rules_no_worse"] == ok, (s["state"], ok)
+    if worse:
+        warned += 1
+        assert "- **Warning (%s):**" % s["state"] in md
+        line = [l for l in out.splitlines() if l.startswith("  warning:")][warned - 1]
+        assert all(k in line for k in worse), line
+assert out.count("  warning:") == warned, out
+above = any(any(s["validation"]["above_paper_bound"].values()) for s in r["states"])
+assert ("† above the 10%" in md) == above
+EOF
+then pass; else fail "the findings, flags and warnings"; fi
+
+# one state, not chained: what needs another state is "not comparable", not a crash
+run $SMALL --states misalignment --no-chain --threads 2 --no-plots --quiet --out "$TMP/alone"
+if [ $RC -eq 0 ] && "$PY" - "$TMP/alone/report.json" <<'EOF'
+import json, sys
+f = {x["id"]: x for x in json.load(open(sys.argv[1]))["findings"]}
+for i in ("normal-mainly-1x", "misalignment-adds-2x", "rubbing-raises-1x", "optimum-order-cs"):
+    assert f[i]["verdict"] == "not comparable" and "did not run" in f[i]["why"], f[i]
+assert f["misalignment-8-shaped"]["verdict"] != "not comparable"
+EOF
+then pass; else fail "one state alone: status $RC: $(cat "$TMP/err")"; fi
 
 # ---- a model file: the reference model's own file gives the reference model's report
 run $SMALL --threads 2 --no-plots --quiet --model "$SRC/examples/models/reference.json" --out "$TMP/file"
