@@ -836,6 +836,10 @@ size_t study_findings(const study_result *r, study_finding *f, size_t max) {
   for (int j = 0; j < STUDY_NV; ++j) optimum_order(c, j);
   experiment(c);
   const size_t n = c->n < max ? c->n : max;
+  for (size_t i = 0; i < n; ++i) { /* the sentences' last space */
+    size_t len = strlen(f[i].why);
+    while (len && f[i].why[len - 1] == ' ') f[i].why[--len] = '\0';
+  }
   free(c);
   return n;
 }

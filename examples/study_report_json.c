@@ -228,12 +228,10 @@ static json_t *findings(const study_result *r) {
                                              ? json_integer((json_int_t)v->value)
                                              : num(v->value));
     }
-    size_t len = strlen(fd[i].why);
-    while (len && fd[i].why[len - 1] == ' ') fd[i].why[--len] = '\0';
     json_array_append_new(a, json_pack("{s:s, s:s, s:s, s:o, s:s, s:o}", "id", fd[i].id, "paper",
                                        fd[i].paper, "rule", fd[i].rule, "ours", ours, "verdict",
                                        study_verdict_name(fd[i].verdict), "why",
-                                       len ? json_string(fd[i].why) : json_null()));
+                                       fd[i].why[0] ? json_string(fd[i].why) : json_null()));
   }
   free(fd);
   return a;

@@ -380,9 +380,11 @@ static void findings_md(FILE *f, const study_result *r) {
              "listed under the table (docs/study.md): %zu agree, %zu differ, %zu not comparable. "
              "Spectra and shapes are the response station's at each state's start design, as the "
              "paper's Figs. 6, 10 and 14; a fault's effect is measured at one design simulated in "
-             "both states (chained, one state's optimum is the next one's start).\n\n"
+             "both states (%s).\n\n"
              "| # | the paper | ours | verdict |\n|---|---|---|---|\n",
-          tally[STUDY_AGREE], tally[STUDY_DIFFER], tally[STUDY_NOT_COMPARABLE]);
+          tally[STUDY_AGREE], tally[STUDY_DIFFER], tally[STUDY_NOT_COMPARABLE],
+          r->settings.chain ? "chained, one state's optimum is the next one's start"
+                            : "not chained, every state's start design is the same");
   for (size_t i = 0; i < n; ++i)
     fprintf(f, "| %zu | %s | %s | %s |\n", i + 1, fd[i].paper, fd[i].ours[0] ? fd[i].ours : "–",
             fd[i].verdict == STUDY_DIFFER ? "**differ**" : study_verdict_name(fd[i].verdict));
@@ -392,12 +394,9 @@ static void findings_md(FILE *f, const study_result *r) {
     else fprintf(f, "%zu. %s.\n", i + 1, fd[first = i].rule);
   if (tally[STUDY_DIFFER] + tally[STUDY_NOT_COMPARABLE]) {
     fputs("\nWhere we differ or cannot compare, and why:\n\n", f);
-    for (size_t i = 0; i < n; ++i) {
-      size_t len = strlen(fd[i].why);
-      while (len && fd[i].why[len - 1] == ' ') fd[i].why[--len] = '\0';
-      if (fd[i].verdict != STUDY_AGREE && len)
+    for (size_t i = 0; i < n; ++i)
+      if (fd[i].verdict != STUDY_AGREE && fd[i].why[0])
         fprintf(f, "- %zu (%s): %s\n", i + 1, study_verdict_name(fd[i].verdict), fd[i].why);
-    }
   }
   fputc('\n', f);
   free(fd);
