@@ -11,7 +11,6 @@
 #include "mathconst.h"
 #include "model_internal.h"
 #include "param_table.h"
-#include "simd2.h"
 #include "system.h"
 #include "rotorsfd/status.h"
 
@@ -270,37 +269,11 @@ static int grid_point(run *r, long long k) {
   return RSFD_OK;
 }
 
-/* RSFD_EDIVERGED if the state is not finite or beyond the bound: one
- * branch-free pass (NaN fails every comparison), the message only on failure. */
+/* RSFD_EDIVERGED if the state is not finite or beyond the bound (the message
+ * only on failure). */
 static int check_state(run *r, double t) {
-  /* displacements only: a non-finite slope in a step reaches q in that step
-   * (through the stage velocities) or, from the last stage, in the next */
   const double *y = r->y, bound = r->maxdisp;
-  /* quick test: if the sum of squares is within bound^2, so is every
-   * component (a NaN or an overflow fails it); otherwise look closer */
-  double s0 = 0, s1 = 0;
-  int k = 0;
-#if RSFD_HAVE_V2
-  {
-    rsfd_v2 acc = rsfd_v2_dup(0.0);
-    for (; k + 1 < r->nd; k += 2) {
-      const rsfd_v2 yk = rsfd_v2_load(y + k);
-      acc += yk * yk;
-    }
-    s0 = acc[0];
-    s1 = acc[1];
-  }
-#else
-  for (; k + 1 < r->nd; k += 2) {
-    s0 += y[k] * y[k];
-    s1 += y[k + 1] * y[k + 1];
-  }
-#endif
-  if (k < r->nd) s0 += y[k] * y[k];
-  if (s0 + s1 <= bound * bound && isfinite(s0 + s1)) return RSFD_OK;
-  int bad = 0;
-  for (int j = 0; j < r->nd; ++j) bad |= !(fabs(y[j]) <= bound);
-  if (!bad) return RSFD_OK;
+  if (rsfd_state_within(y, r->nd, bound)) return RSFD_OK;
   for (int i = 0; i < r->nd; ++i)
     if (!isfinite(y[i])) {
       rsfd_errmsg_set(r->s->msg, "rsfd_sim_run: the state turned non-finite at t = %.9g s", t);
