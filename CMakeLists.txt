@@ -118,6 +118,7 @@ rsfd_add_library(rotorsfd RSFD_BUILDING ${PROJECT_SOURCE_DIR}/src/rotorsfd/rotor
   src/rotorsfd/reference.c
   src/rotorsfd/sim.c
   src/rotorsfd/integrator_rk4.c
+  src/rotorsfd/step_check.c
   src/rotorsfd/integrator_odeiv2.c
   src/rotorsfd/spectrum.c
   src/rotorsfd/model_file.c)

@@ -2,7 +2,7 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 # ---- unit tests (cmocka), against the shared libraries -------------------
 foreach(t api bearing sfd coupling misalign2x rub spectrum model model_file static_solve
-          sim sim_linear sim_reference reference)
+          sim sim_linear sim_reference sim_step_check reference)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE rotorsfd sfdopt PkgConfig::CMOCKA rsfd_deps)
   add_test(NAME unit_${t} COMMAND test_${t})

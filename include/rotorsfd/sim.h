@@ -22,7 +22,9 @@
  * (RSFD_SIM_STAT_END_TIME), when the state turns non-finite or a displacement
  * exceeds RSFD_SIM_MAX_DISPLACEMENT (RSFD_EDIVERGED), a damper reaches
  * eps >= 1 (RSFD_ETOUCH; RSFD_SIM_STAT_FAILED_ELEMENT names it), a callback
- * fails (RSFD_ECALLBACK) or the progress callback cancels (RSFD_ECANCELLED). */
+ * fails (RSFD_ECALLBACK) or the progress callback cancels (RSFD_ECANCELLED).
+ * An RK4 run that touches or diverges is checked for whether its step was the
+ * cause (RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV). */
 #ifndef ROTORSFD_SIM_H
 #define ROTORSFD_SIM_H
 
@@ -71,7 +73,17 @@ typedef enum rsfd_sim_stat {
   RSFD_SIM_STAT_REJECTED_STEPS = 3,  /* adaptive: rejected steps */
   RSFD_SIM_STAT_END_TIME = 4,        /* time the run ended (s) */
   RSFD_SIM_STAT_FAILED_ELEMENT = 5,  /* element whose failure ended it, or -1 */
-  RSFD_SIM_STAT_STATUS = 6           /* the run's status */
+  RSFD_SIM_STAT_STATUS = 6,          /* the run's status */
+  /* An RK4 run that ended with RSFD_ETOUCH or RSFD_EDIVERGED is checked for
+   * whether its step caused the failure (a stability estimate from the
+   * system linearised at the start state, then a rerun of the last
+   * revolutions at half the step; docs/simulation.md): when it did, the
+   * steps per revolution suggested instead (an integer in the bounds of
+   * RSFD_SIM_STEPS_PER_REV) and the message says "the step is too coarse
+   * for this model"; otherwise, and for the adaptive integrators, 0. The
+   * check changes no other result, and its right-hand-side evaluations are
+   * not counted in RSFD_SIM_STAT_RHS_EVALUATIONS. */
+  RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV = 7
 } rsfd_sim_stat;
 
 /* Channels of a record. */

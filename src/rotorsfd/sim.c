@@ -4,6 +4,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -12,10 +13,11 @@
 #include "model_internal.h"
 #include "param_table.h"
 #include "system.h"
+#include "step_check.h"
 #include "rotorsfd/status.h"
 
 #define NPARAM 8
-#define NSTAT 6
+#define NSTAT 7
 
 typedef struct record {
   int station; /* -1 for record 0 until a run resolves the response station */
@@ -199,6 +201,12 @@ typedef struct run {
   double *y;    /* (q, v) */
   long long spr, ktrans, ktotal;
   double dt, maxdisp;
+  /* RK4: the state at the last two revolution boundaries (slot rev & 1) and
+   * at the start (slot 2), for the step check of a failed run; NULL: none */
+  double *ck;
+  long long kend;    /* grid point whose step the run ended in (or reached) */
+  int fail_dof;      /* divergence: the displacement beyond the bound, -1 if none */
+  double fail_value; /* and its value */
 } run;
 
 /* Allocate the records for n grid points of the record window. */
@@ -270,17 +278,21 @@ static int grid_point(run *r, long long k) {
 }
 
 /* RSFD_EDIVERGED if the state is not finite or beyond the bound (the message
- * only on failure). */
+ * only on failure, and the displacement that failed in r->fail_dof, -1 for a
+ * non-finite state). */
 static int check_state(run *r, double t) {
   const double *y = r->y, bound = r->maxdisp;
   if (rsfd_state_within(y, r->nd, bound)) return RSFD_OK;
   for (int i = 0; i < r->nd; ++i)
     if (!isfinite(y[i])) {
+      r->fail_dof = -1;
       rsfd_errmsg_set(r->s->msg, "rsfd_sim_run: the state turned non-finite at t = %.9g s", t);
       return RSFD_EDIVERGED;
     }
   for (int i = 0; i < r->nd; ++i)
     if (fabs(y[i]) > bound) {
+      r->fail_dof = i;
+      r->fail_value = y[i];
       rsfd_errmsg_set(r->s->msg,
                       "rsfd_sim_run: station %d %s = %g m exceeds RSFD_SIM_MAX_DISPLACEMENT = %g m "
                       "at t = %.9g s",
@@ -311,9 +323,16 @@ static int integrate(run *r) {
                                       s->v[RSFD_SIM_ATOL], r->dt);
   if (rc != RSFD_OK) return rc;
   double tend = 0;
-  long long k = 0;
+  long long k = 0, knext = 0; /* the next checkpoint's grid point */
+  double *const ck = r->ck;
+  const size_t ny = (size_t)(2 * r->nd);
+  if (ck) memcpy(ck + 2 * ny, r->y, ny * sizeof *ck);
   for (; k < r->ktotal; ++k) {
     if ((rc = grid_point(r, k)) != RSFD_OK) break;
+    if (ck && k == knext) { /* a revolution boundary: once per revolution */
+      memcpy(ck + ny * (size_t)((k / r->spr) & 1), r->y, ny * sizeof *ck);
+      knext += r->spr;
+    }
     const double t = (double)k * r->dt, t1 = (double)(k + 1) * r->dt;
     if (kind == RSFD_INTEGRATOR_RK4) {
       double tf = t;
@@ -351,12 +370,62 @@ static int integrate(run *r) {
     tend = (double)k * r->dt;
   }
   s->stat[RSFD_SIM_STAT_END_TIME] = tend;
+  r->kend = k;
   if (ad) {
     rsfd_adaptive_counts(ad, &s->stat[RSFD_SIM_STAT_STEPS], &s->stat[RSFD_SIM_STAT_REJECTED_STEPS]);
     rsfd_adaptive_destroy(ad);
   }
   rsfd_rk4_free(&rk);
   return rc;
+}
+
+/* The message of a failure the step check put down to the step: the cause,
+ * then the advice, with the check that found it when the whole fits. The
+ * cause is worded shortly (for a damper, "touches its housing" instead of
+ * RSFD_ETOUCH's text) so that the advice fits in RSFD_ERRMSG_LEN with any
+ * element name. */
+static void step_message(run *r, int rc, const rsfd_step_verdict *v) {
+  rsfd_sim *s = r->s;
+  const double t = s->stat[RSFD_SIM_STAT_END_TIME];
+  const int el = (int)s->stat[RSFD_SIM_STAT_FAILED_ELEMENT];
+  char cause[RSFD_ERRMSG_LEN], check[64], msg[2 * RSFD_ERRMSG_LEN];
+  if (el >= 0) {
+    const char *nm = s->m->el[el].name;
+    snprintf(cause, sizeof cause, "element %d%s%s%s %s", el, nm[0] ? " \"" : "", nm,
+             nm[0] ? "\"" : "", rc == RSFD_ETOUCH ? "touches its housing" : rsfd_strerror(rc));
+  } else if (r->fail_dof >= 0) {
+    snprintf(cause, sizeof cause, "station %d %s = %g m exceeds RSFD_SIM_MAX_DISPLACEMENT",
+             r->fail_dof / 2, r->fail_dof % 2 ? "y" : "x", r->fail_value);
+  } else {
+    snprintf(cause, sizeof cause, "the state turned non-finite");
+  }
+  if (v->check == RSFD_STEP_CHECK_STABILITY)
+    snprintf(check, sizeof check, "RK4 is unstable for a %.3g rad/s mode; ", v->mode);
+  else
+    snprintf(check, sizeof check, "a half-step rerun passes t = %.6g s; ", v->tpass);
+  static const char F[] = "rsfd_sim_run: %s at t = %.9g s; the step is too coarse for this model "
+                          "(%stry RSFD_SIM_STEPS_PER_REV = %d or more, or an adaptive integrator)";
+  const int len = snprintf(msg, sizeof msg, F, cause, t, check, v->steps_per_rev);
+  if (len < 0 || len >= RSFD_ERRMSG_LEN)
+    snprintf(msg, sizeof msg, F, cause, t, "", v->steps_per_rev);
+  rsfd_errmsg_set(s->msg, "%s", msg);
+}
+
+/* An RK4 run that ended with RSFD_ETOUCH or RSFD_EDIVERGED: is the step the
+ * cause? (step_check.h). Records, counters and the status stay as the run
+ * left them; only the suggestion and the message change. */
+static void diagnose(run *r, int rc) {
+  rsfd_sim *s = r->s;
+  const size_t ny = (size_t)(2 * r->nd);
+  /* the checkpoint a whole revolution before the failing step (or the start) */
+  const long long b1 = r->kend / r->spr, b0 = b1 > 0 ? b1 - 1 : 0;
+  const rsfd_step_run in = {&r->sys, r->spr, r->kend, r->ktotal, r->maxdisp,
+                            r->ck + 2 * ny, r->ck + ny * (size_t)(b0 & 1), b0 * r->spr};
+  rsfd_step_verdict v;
+  rsfd_step_check(&in, &v);
+  if (v.steps_per_rev <= 0) return;
+  s->stat[RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV] = v.steps_per_rev;
+  step_message(r, rc, &v);
 }
 
 static int start_state(run *r) {
@@ -421,6 +490,7 @@ int rsfd_sim_run(rsfd_sim *s) {
   run r;
   memset(&r, 0, sizeof r);
   r.s = s;
+  r.fail_dof = -1;
   r.nd = 2 * m->nst;
   r.spr = (long long)s->v[RSFD_SIM_STEPS_PER_REV];
   r.ktrans = (long long)s->v[RSFD_SIM_TRANSIENT_REVS] * r.spr;
@@ -430,6 +500,10 @@ int rsfd_sim_run(rsfd_sim *s) {
   s->nmaxeps = m->nel;
   s->maxeps = malloc((size_t)(m->nel > 0 ? m->nel : 1) * sizeof *s->maxeps);
   r.y = malloc((size_t)(2 * r.nd) * sizeof *r.y);
+  /* the step check's checkpoints: without them (out of memory) the run is
+   * the same, and a failure is not diagnosed */
+  if ((int)s->v[RSFD_SIM_INTEGRATOR] == RSFD_INTEGRATOR_RK4)
+    r.ck = malloc(3 * (size_t)(2 * r.nd) * sizeof *r.ck);
   if (!s->maxeps || !r.y || (rc = rsfd_system_build(&r.sys, m, RSFD_SYS_DYNAMIC)) != RSFD_OK ||
       (rc = records_alloc(s, r.ktotal - r.ktrans, (double)r.ktrans * r.dt, r.dt)) != RSFD_OK) {
     if (rc == RSFD_OK) rc = RSFD_ENOMEM;
@@ -439,6 +513,7 @@ int rsfd_sim_run(rsfd_sim *s) {
     for (int i = 0; i < m->nel; ++i) s->maxeps[i] = NAN;
     if ((rc = start_state(&r)) == RSFD_OK) rc = integrate(&r);
     s->stat[RSFD_SIM_STAT_RHS_EVALUATIONS] = (double)r.sys.nrhs;
+    if ((rc == RSFD_ETOUCH || rc == RSFD_EDIVERGED) && r.ck) diagnose(&r, rc);
     for (int i = 0; i < r.sys.nel; ++i) {
       const rsfd_sys_element *e = &r.sys.el[i];
       if (e->kind == RSFD_ELEMENT_SFD && !isnan(s->maxeps[e->index]))
@@ -447,6 +522,7 @@ int rsfd_sim_run(rsfd_sim *s) {
   }
   if (rc == RSFD_ENOMEM) rsfd_errmsg_set(s->msg, "rsfd_sim_run: out of memory");
   free(r.y);
+  free(r.ck);
   rsfd_system_free(&r.sys);
   return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
 }
