@@ -538,6 +538,9 @@ static int cmd_simulate(int argc, char **argv) {
   rsfd_sim_get_stat(sim, RSFD_SIM_STAT_END_TIME, &r.end_time);
   rsfd_sim_get_stat(sim, RSFD_SIM_STAT_FAILED_ELEMENT, &fe);
   r.failed_element = (int)fe;
+  double sug = 0;
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV, &sug);
+  r.suggested_steps_per_rev = (long)sug;
   const double *data;
   if (rsfd_sim_record_data(sim, 0, RSFD_CHANNEL_X, &data, &r.samples) != RSFD_OK) r.samples = 0;
 
@@ -545,7 +548,16 @@ static int cmd_simulate(int argc, char **argv) {
   if (r.status != RSFD_OK) {
     /* the library's message usually carries the status text already */
     const char *msg = rsfd_sim_errmsg(sim), *what = rsfd_strerror(r.status);
-    if (!msg[0])
+    /* the step caused it: the failure's cause from the library's message, then
+     * the advice in the command line's terms in place of the library's */
+    const char *coarse = strstr(msg, "; the step is too coarse");
+    if (r.suggested_steps_per_rev > 0)
+      fprintf(stderr,
+              "rotorsfd: the simulation failed: %.*s; the step is too coarse for this model (try "
+              "--steps-per-rev %ld or an adaptive integrator)\n",
+              (int)(coarse ? (size_t)(coarse - msg) : strlen(msg)), msg,
+              r.suggested_steps_per_rev);
+    else if (!msg[0])
       fprintf(stderr, "rotorsfd: the simulation failed: %s\n", what);
     else if (strstr(msg, what))
       fprintf(stderr, "rotorsfd: the simulation failed: %s\n", msg);

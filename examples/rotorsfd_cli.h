@@ -64,6 +64,7 @@ typedef struct cli_report {
   double vc_order, vc_frequency, vc_amplitude;
   double rhs_evaluations, steps, rejected_steps, end_time;
   int failed_element;
+  long suggested_steps_per_rev; /* RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV, 0: none */
   size_t samples;           /* points of the record */
 } cli_report;
 

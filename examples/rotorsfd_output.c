@@ -94,6 +94,8 @@ int cli_write_json(const cli_report *r) {
   PUT(root, "steps_per_rev", json_integer(r->steps_per_rev));
   PUT(root, "transient_revs", json_integer(r->transient_revs));
   PUT(root, "record_revs", json_integer(r->record_revs));
+  PUT(root, "suggested_steps_per_rev",
+      r->suggested_steps_per_rev > 0 ? json_integer(r->suggested_steps_per_rev) : json_null());
   PUT(root, "rtol", num(r->rtol));
   PUT(root, "atol", num(r->atol));
   PUT(root, "station", str(r->station_name));

@@ -87,7 +87,16 @@ static int run_design(const study_settings *s, rsfd_model *m, const double x[STU
   if (rc == RSFD_OK) rc = phasors(sim, ph);
   if (rc != RSFD_OK) {
     const char *msg = sim ? rsfd_sim_errmsg(sim) : "";
-    snprintf(why, STUDY_WHY, "%s", msg[0] ? msg : rsfd_strerror(rc));
+    double sug = 0;
+    if (sim) rsfd_sim_get_stat(sim, RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV, &sug);
+    const char *coarse = sug > 0 ? strstr(msg, "; the step is too coarse") : NULL;
+    if (coarse) /* the cause, and the advice without the library's parameter names */
+      snprintf(why, STUDY_WHY,
+               "%.*s; the step is too coarse for this model (try %.0f or more steps per "
+               "revolution)",
+               (int)(coarse - msg), msg, sug);
+    else
+      snprintf(why, STUDY_WHY, "%s", msg[0] ? msg : rsfd_strerror(rc));
     for (int k = 0; k < STUDY_NH; ++k) amp[k] = ph[k][0] = ph[k][1] = NAN;
   }
   *simp = sim;

@@ -77,6 +77,7 @@ assert set(d["max_eccentricity_ratio"]) == {"sfd1", "sfd2"}
 for k, e in d["max_eccentricity_ratio"].items():
     assert 0 < e < 1, (k, e)
 assert d["rhs_evaluations"] == 4 * d["steps"] == 4 * 40 * 256
+assert "suggested_steps_per_rev" in d and d["suggested_steps_per_rev"] is None
 pos(d["seconds"], "seconds")
 if state == "normal":
     assert 1e-6 < d["harmonics"]["1X"] < 1e-4, d["harmonics"]["1X"]
@@ -170,6 +171,27 @@ bad 2 --cs simulate --model "$TMP/tiny.json" --cs 1e-4
 bad 2 --state simulate --model "$TMP/tiny.json" --state misalignment
 # a run that fails (the damper touches its housing): status 1, the element named
 bad 1 sfd1 simulate --cs 4e-6 --transient-revs 1 --record-revs 1
+
+# ---- a step too coarse for the model ------------------------------------------------
+# 16 steps per revolution: a damper touches in the first revolution; the message keeps
+# the failure (element, time) and gives the steps per revolution to use, which run
+bad 1 sfd1 simulate --steps-per-rev 16
+N=$(sed -n 's/.*; the step is too coarse for this model (try --steps-per-rev \([0-9][0-9]*\) or an adaptive integrator)$/\1/p' "$TMP/err")
+if [ -n "$N" ] && grep -q 'touches its housing at t = ' "$TMP/err"; then pass
+else fail "simulate --steps-per-rev 16: no step suggestion: $(cat "$TMP/err")"; fi
+if [ -n "$N" ]; then
+  run simulate --steps-per-rev "$N" --quiet
+  if [ $RC -eq 0 ]; then pass; else fail "simulate --steps-per-rev $N (the suggestion): status $RC: $(cat "$TMP/err")"; fi
+  run simulate --steps-per-rev 16 --json
+  if [ $RC -eq 1 ] && "$PY" - "$N" "$TMP/out" <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[2]))
+assert d["status"] in (-4, -6) and d["failed_element"] == "sfd1", d
+assert d["suggested_steps_per_rev"] == int(sys.argv[1]), d["suggested_steps_per_rev"]
+assert "; the step is too coarse for this model (" in d["error"], d["error"]
+EOF
+  then pass; else fail "simulate --steps-per-rev 16 --json: status $RC or no suggestion in the JSON"; fi
+fi
 
 # ---- --csv ----------------------------------------------------------------------
 run simulate --csv "$TMP/csv/sub" --transient-revs 2 --record-revs 3 --steps-per-rev 64 --quiet

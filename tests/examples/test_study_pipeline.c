@@ -83,7 +83,8 @@ static void batch_penalty_for_failures(void **state) {
 }
 
 /* 1 and 3 threads give the same bits, a failing design included (its
- * amplitudes NaN, its status and reason kept). */
+ * amplitudes NaN, its status and reason kept, the reason with the step
+ * check's suggestion). */
 static void batch_independent_of_threads(void **state) {
   (void)state;
   enum { N = 5 };
@@ -113,6 +114,12 @@ static void batch_independent_of_threads(void **state) {
     }
   }
   assert_non_null(strstr(d[0][3].why, "touches its housing"));
+  /* at the step's fault (the 3 um film's damping makes a mode of 1e7 1/s),
+   * with the suggestion in the study's terms */
+  const char *why = d[0][3].why, *tail = " or more steps per revolution)";
+  assert_non_null(strstr(why, "; the step is too coarse for this model (try "));
+  assert_true(strlen(why) > strlen(tail) &&
+              strcmp(why + strlen(why) - strlen(tail), tail) == 0);
 }
 
 /* A power law A = a CS^p Ka^q mu^r is linear in ln A and ln x: the candidate
