@@ -5,52 +5,16 @@
  * and what the check must leave alone: results, counters, callbacks, the
  * message's bound, and a run whose allocations fail.
  *
- * This executable defines malloc and calloc (as test_sfdopt_nsga2_alloc_
- * failure.c does), forwarding to glibc's (or libasan's) own entry points
- * except when a test arms a failure. */
+ * This executable defines malloc and calloc (test_alloc_failure.h), which
+ * fail only when a test arms them. */
 #include <complex.h>
 #include <stdlib.h>
 
 #include "rotorsfd/reference.h"
 #include "rotorsfd/sim.h"
 #include "rotorsfd/status.h"
+#include "test_alloc_failure.h"
 #include "test_util.h"
-
-/* ---- allocation failure injection --------------------------------------- */
-
-#if defined(__GLIBC__) && defined(__GNUC__) && !defined(__clang__)
-#define CAN_INJECT 1
-#if defined(__SANITIZE_ADDRESS__)
-void *__interceptor_malloc(size_t n);
-void *__interceptor_calloc(size_t n, size_t size);
-#define REAL_MALLOC __interceptor_malloc
-#define REAL_CALLOC __interceptor_calloc
-#else
-void *__libc_malloc(size_t n);
-void *__libc_calloc(size_t n, size_t size);
-#define REAL_MALLOC __libc_malloc
-#define REAL_CALLOC __libc_calloc
-#endif
-
-static long armed_allocs, fail_at; /* fail_at 0: disarmed */
-
-static int inject(void) { return fail_at > 0 && ++armed_allocs == fail_at; }
-
-void *malloc(size_t n) { return inject() ? NULL : REAL_MALLOC(n); }
-void *calloc(size_t n, size_t size) { return inject() ? NULL : REAL_CALLOC(n, size); }
-#else
-#define CAN_INJECT 0
-static long armed_allocs, fail_at;
-#endif
-
-static void arm(long k) {
-  armed_allocs = 0;
-  fail_at = k;
-}
-static long disarm(void) {
-  fail_at = 0;
-  return armed_allocs;
-}
 
 /* ---- helpers -------------------------------------------------------------- */
 
@@ -371,10 +335,7 @@ static void message_bound(void **state) {
  * lost, the rerun's verdict at twice the steps). */
 static void allocation_failures(void **state) {
   (void)state;
-  if (!CAN_INJECT) {
-    print_message("allocation failure injection needs glibc and GCC, skipped\n");
-    return;
-  }
+  SKIP_WITHOUT_INJECTION();
   rsfd_sim *s = sim_of(reference(RSFD_STATE_NORMAL), 16, 0, 20);
   assert_int_equal(rsfd_sim_run(s), RSFD_ETOUCH); /* LAPACK and OpenBLAS set up */
   const double n = stat(s, RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV);
