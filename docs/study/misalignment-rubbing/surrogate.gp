@@ -22,11 +22,11 @@ set xlabel "simulated amplitude (µm)"
 set ylabel "surrogate prediction (µm)"
 set title "1X"
 set logscale x
-set xrange [7.13839:20.392]
+set xrange [7.17841:20.4279]
 set format x "%g"
 set xtics (8, 9, 10, 20)
 set logscale y
-set yrange [7.13839:20.392]
+set yrange [7.17841:20.4279]
 set format y "%g"
 set ytics (8, 9, 10, 20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -35,26 +35,26 @@ plot x with lines dt 2 lc rgb "#555555" title "y = x", \
 unset label 1
 set title "2X"
 set logscale x
-set xrange [0.0407115:0.437843]
+set xrange [0.342628:1.81881]
 set format x "%g"
-set xtics (0.05, 0.1, 0.2)
+set xtics (0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1)
 set logscale y
-set yrange [0.0407115:0.437843]
+set yrange [0.342628:1.81881]
 set format y "%g"
-set ytics (0.05, 0.1, 0.2)
+set ytics (0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
      'designs.csv' skip 1 using (strcol(5) eq "ok" ? $7*1e6 : NaN):($10*1e6) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
      'validation.csv' skip 1 using (strcol(5) eq "ok" ? $7*1e6 : NaN):($10*1e6) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"
 unset label 1
 set title "3X"
 set logscale x
-set xrange [0.000136184:0.0687051]
+set xrange [0.000560382:0.0693191]
 set format x "%g"
-set xtics (0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
+set xtics (0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
 set logscale y
-set yrange [0.000136184:0.0687051]
+set yrange [0.000560382:0.0693191]
 set format y "%g"
-set ytics (0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
+set ytics (0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
      'designs.csv' skip 1 using (strcol(5) eq "ok" ? $8*1e6 : NaN):($11*1e6) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
      'validation.csv' skip 1 using (strcol(5) eq "ok" ? $8*1e6 : NaN):($11*1e6) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"

@@ -19,39 +19,39 @@ set title "Pareto front: 1X and 2X"
 set xlabel "predicted 1X (µm)"
 set ylabel "predicted 2X (µm)"
 set logscale x
-set xrange [7.84227:16.2829]
+set xrange [7.79965:13.9654]
 set format x "%g"
 set xtics (8, 9, 10)
 set logscale y
-set yrange [3.01719e-05:0.029985]
+set yrange [0.278519:0.500226]
 set format y "%g"
-set ytics autofreq
+set ytics (0.3, 0.4, 0.5)
 plot 'pareto.csv' skip 1 using ($4*1e6):($5*1e6) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
      'pareto.csv' skip 1 using ($7 == 1 ? $4*1e6 : NaN):($5*1e6) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
 set title "Pareto front: 1X and 3X"
 set xlabel "predicted 1X (µm)"
 set ylabel "predicted 3X (µm)"
 set logscale x
-set xrange [7.84227:16.2829]
+set xrange [7.79965:13.9654]
 set format x "%g"
 set xtics (8, 9, 10)
 set logscale y
-set yrange [1.41472e-05:0.00716503]
+set yrange [6.45815e-05:0.00015172]
 set format y "%g"
-set ytics (2e-05, 5e-05, 0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005)
+set ytics (7e-05, 8e-05, 9e-05, 0.0001)
 plot 'pareto.csv' skip 1 using ($4*1e6):($6*1e6) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
      'pareto.csv' skip 1 using ($7 == 1 ? $4*1e6 : NaN):($6*1e6) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
 set title "Pareto front: 2X and 3X"
 set xlabel "predicted 2X (µm)"
 set ylabel "predicted 3X (µm)"
 set logscale x
-set xrange [3.01719e-05:0.029985]
+set xrange [0.278519:0.500226]
 set format x "%g"
-set xtics autofreq
+set xtics (0.3, 0.4, 0.5)
 set logscale y
-set yrange [1.41472e-05:0.00716503]
+set yrange [6.45815e-05:0.00015172]
 set format y "%g"
-set ytics (2e-05, 5e-05, 0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005)
+set ytics (7e-05, 8e-05, 9e-05, 0.0001)
 plot 'pareto.csv' skip 1 using ($5*1e6):($6*1e6) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
      'pareto.csv' skip 1 using ($7 == 1 ? $5*1e6 : NaN):($6*1e6) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
 unset multiplot

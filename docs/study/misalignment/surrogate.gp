@@ -22,11 +22,11 @@ set xlabel "simulated amplitude (µm)"
 set ylabel "surrogate prediction (µm)"
 set title "1X"
 set logscale x
-set xrange [6.85778:21.757]
+set xrange [6.85124:22.2411]
 set format x "%g"
 set xtics (7, 8, 9, 10, 20)
 set logscale y
-set yrange [6.85778:21.757]
+set yrange [6.85124:22.2411]
 set format y "%g"
 set ytics (7, 8, 9, 10, 20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -35,24 +35,24 @@ plot x with lines dt 2 lc rgb "#555555" title "y = x", \
 unset label 1
 set title "2X"
 set logscale x
-set xrange [7.06606e-05:0.162087]
+set xrange [0.260133:0.976528]
 set format x "%g"
-set xtics autofreq
+set xtics (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
 set logscale y
-set yrange [7.06606e-05:0.162087]
+set yrange [0.260133:0.976528]
 set format y "%g"
-set ytics autofreq
+set ytics (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
      'designs.csv' skip 1 using (strcol(5) eq "ok" ? $7*1e6 : NaN):($10*1e6) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
      'validation.csv' skip 1 using (strcol(5) eq "ok" ? $7*1e6 : NaN):($10*1e6) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"
 unset label 1
 set title "3X"
 set logscale x
-set xrange [3.78806e-05:0.0516458]
+set xrange [7.6651e-05:0.0570414]
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [3.78806e-05:0.0516458]
+set yrange [7.6651e-05:0.0570414]
 set format y "%g"
 set ytics autofreq
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
