@@ -18,7 +18,8 @@
 #define MAX_TEETH 4096
 
 struct rsfd_coupling {
-  double v[NPARAM + 1]; /* v[RSFD_COUPLING_SLEEVE_PHASE]: the phase as set */
+  double v[NPARAM + 1]; /* v[RSFD_COUPLING_SLEEVE_PHASE]: the phase as set (unused
+                           while it follows e0) */
   int z;
   double *kl;          /* per-tooth stiffness KLi, z entries */
   double *cos0, *sin0; /* tooth angles 2 pi i / z at shaft angle 0 */
@@ -142,7 +143,6 @@ int rsfd_coupling_create(rsfd_coupling **out) {
   c->v[RSFD_COUPLING_OFFSET_Y] = 3e-4;
   c->v[RSFD_COUPLING_KINEMATICS] = RSFD_COUPLING_SLEEVE;
   c->v[RSFD_COUPLING_SLEEVE_PHASE_FROM_OFFSET] = 1;
-  c->v[RSFD_COUPLING_SLEEVE_PHASE] = atan2(3e-4, 0.0);
   if (set_teeth(c, 14, 1e5) != RSFD_OK) {
     free(c);
     return RSFD_ENOMEM;
