@@ -102,31 +102,18 @@ function(rsfd_add_library name define mapfile)
   add_library(rotorsfd::${name}_static ALIAS ${name}_static)
 endfunction()
 
+# Each library's sources are every C file under its folder of src/; the
+# folders name the parts (docs/architecture.md). Internal headers are
+# included by their path from that folder, e.g. "forces/kernels.h".
+file(GLOB_RECURSE ROTORSFD_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/rotorsfd/*.c)
 rsfd_add_library(rotorsfd RSFD_BUILDING ${PROJECT_SOURCE_DIR}/src/rotorsfd/rotorsfd.map
-  src/rotorsfd/version.c
-  src/rotorsfd/status.c
-  src/rotorsfd/param_table.c
-  src/rotorsfd/bearing.c
-  src/rotorsfd/sfd.c
-  src/rotorsfd/coupling.c
-  src/rotorsfd/misalign2x.c
-  src/rotorsfd/rub.c
-  src/rotorsfd/element_kinds.c
-  src/rotorsfd/model.c
-  src/rotorsfd/model_forces.c
-  src/rotorsfd/static_solve.c
-  src/rotorsfd/reference.c
-  src/rotorsfd/sim.c
-  src/rotorsfd/integrator_rk4.c
-  src/rotorsfd/step_check.c
-  src/rotorsfd/integrator_odeiv2.c
-  src/rotorsfd/spectrum.c
-  src/rotorsfd/model_file.c)
+  ${ROTORSFD_SOURCES})
+target_include_directories(rotorsfd_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/rotorsfd)
 
-# libsfdopt: every C file of src/sfdopt (one algorithm per file).
-file(GLOB SFDOPT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sfdopt/*.c)
+file(GLOB_RECURSE SFDOPT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sfdopt/*.c)
 rsfd_add_library(sfdopt SFDOPT_BUILDING ${PROJECT_SOURCE_DIR}/src/sfdopt/sfdopt.map
   ${SFDOPT_SOURCES})
+target_include_directories(sfdopt_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/sfdopt)
 
 # ---- install: headers, libraries, pkg-config, CMake package -------------
 install(DIRECTORY include/rotorsfd DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

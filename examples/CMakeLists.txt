@@ -1,34 +1,55 @@
-foreach(ex forces host_integrator bench_forces sfd_quadrature_error bench_simulate)
-  add_executable(${ex} ${ex}.c)
+# examples/: the installed command-line program (cli/), the paper's study
+# application (study/), helpers they share (common/), benchmarks (bench/),
+# short teaching programs (tutorials/), peer comparisons (peers/) and the
+# shipped models (models/). The layers read cli -> study -> libraries.
+find_package(Threads REQUIRED)
+
+# ---- tutorials: each one file, on librotorsfd or libsfdopt alone ----------
+foreach(ex forces host_integrator sfd_quadrature_error)
+  add_executable(${ex} tutorials/${ex}.c)
   target_link_libraries(${ex} PRIVATE rotorsfd ${RSFD_LIBM})
 endforeach()
+add_executable(sfdopt_lhs_example tutorials/sfdopt_lhs_example.c)
+target_link_libraries(sfdopt_lhs_example PRIVATE sfdopt ${RSFD_LIBM})
 
-# the paper's study (examples/study.h, docs/study.md): one pipeline on both
-# libraries, shared by `rotorsfd study`, the C example and the benchmark
-find_package(Threads REQUIRED)
-add_library(study_pipeline STATIC study_settings.c study_simulate.c study_surrogate.c
-  study_pipeline.c study_paper.c study_findings.c)
-target_include_directories(study_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# ---- helpers shared by the study's report and the CLI (common/) -----------
+add_library(example_common STATIC common/gnuplot_util.c)
+target_include_directories(example_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
+# ---- the paper's study (study/study.h, docs/study.md): one pipeline on both
+# libraries, shared by `rotorsfd study`, the C example and the benchmark ----
+add_library(study_pipeline STATIC study/study_settings.c study/study_simulate.c
+  study/study_surrogate.c study/study_pipeline.c study/study_paper.c study/study_findings.c)
+target_include_directories(study_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
 target_link_libraries(study_pipeline PUBLIC rotorsfd sfdopt Threads::Threads ${RSFD_LIBM})
-foreach(ex study_example bench_study)
-  add_executable(${ex} ${ex}.c)
-  target_link_libraries(${ex} PRIVATE study_pipeline)
-endforeach()
+add_executable(study_example tutorials/study_example.c)
+target_link_libraries(study_example PRIVATE study_pipeline)
 
-# the command-line program, installed as `rotorsfd` (docs/cli.md)
-add_executable(rotorsfd_cli rotorsfd.c rotorsfd_args.c rotorsfd_output.c rotorsfd_plot.c
-  rotorsfd_study.c gnuplot_util.c study_plot.c study_report_csv.c study_report_json.c
-  study_report_md.c)
+# ---- the command-line program, installed as `rotorsfd` (docs/cli.md) -------
+add_executable(rotorsfd_cli cli/rotorsfd.c cli/rotorsfd_args.c cli/rotorsfd_output.c
+  cli/rotorsfd_plot.c cli/rotorsfd_study.c study/study_plot.c study/study_report_csv.c
+  study/study_report_json.c study/study_report_md.c)
+target_include_directories(rotorsfd_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 # installed next to its library under any prefix: find it relative to bin/
 set_target_properties(rotorsfd_cli PROPERTIES OUTPUT_NAME rotorsfd
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(rotorsfd_cli PRIVATE study_pipeline rotorsfd PkgConfig::JANSSON ${RSFD_LIBM})
+target_link_libraries(rotorsfd_cli PRIVATE study_pipeline example_common rotorsfd
+  PkgConfig::JANSSON ${RSFD_LIBM})
 install(TARGETS rotorsfd_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# libsfdopt's benchmarks and examples: examples/sfdopt_*.c, linked to libsfdopt only
-file(GLOB SFDOPT_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sfdopt_*.c)
-foreach(src ${SFDOPT_EXAMPLES})
+# ---- benchmarks (bench/, docs/benchmarks.md): each prints JSON -------------
+foreach(ex bench_forces bench_simulate)
+  add_executable(${ex} bench/${ex}.c)
+  target_link_libraries(${ex} PRIVATE rotorsfd ${RSFD_LIBM})
+endforeach()
+add_executable(bench_study bench/bench_study.c)
+target_link_libraries(bench_study PRIVATE study_pipeline)
+# libsfdopt's benchmarks: bench/sfdopt_bench_*.c, linked to libsfdopt only;
+# the test problems are the test suite's fixtures (tests/fixtures/)
+file(GLOB SFDOPT_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/sfdopt_bench_*.c)
+foreach(src ${SFDOPT_BENCHES})
   get_filename_component(ex ${src} NAME_WE)
   add_executable(${ex} ${src})
+  target_include_directories(${ex} PRIVATE ${PROJECT_SOURCE_DIR}/tests/fixtures)
   target_link_libraries(${ex} PRIVATE sfdopt ${RSFD_LIBM})
 endforeach()

@@ -1,40 +1,33 @@
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
-# ---- unit tests (cmocka), against the shared libraries -------------------
-foreach(t api bearing sfd misalign2x rub spectrum model model_file static_solve
-          sim sim_linear sim_reference sim_step_check reference)
-  add_executable(test_${t} unit/test_${t}.c)
-  target_link_libraries(test_${t} PRIVATE rotorsfd sfdopt PkgConfig::CMOCKA rsfd_deps)
-  add_test(NAME unit_${t} COMMAND test_${t})
+# ---- unit tests (cmocka): tests/unit/<library>/test_*.c, one program each.
+# Both libraries' tests follow one rule: a test links its library's shared
+# object, except a test of internals (test_*internal_* or a name listed in
+# *_INTERNAL_TESTS), which links the static archive, whose hidden symbols are
+# still reachable, and sees the library's private headers by their path from
+# src/<library>/. Shared helpers are in tests/unit/, problem tables and
+# reference data in tests/fixtures/.
+set(ROTORSFD_INTERNAL_TESTS test_pair_kernels test_coupling)
+foreach(lib rotorsfd sfdopt)
+  file(GLOB tests_of_lib CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${lib}/test_*.c)
+  foreach(src ${tests_of_lib})
+    get_filename_component(t ${src} NAME_WE)
+    add_executable(${t} ${src})
+    target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit
+      ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+    if(t MATCHES "internal_" OR t IN_LIST ROTORSFD_INTERNAL_TESTS)
+      target_link_libraries(${t} PRIVATE ${lib}_static PkgConfig::CMOCKA rsfd_deps)
+      target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src/${lib})
+    else()
+      target_link_libraries(${t} PRIVATE ${lib} PkgConfig::CMOCKA rsfd_deps)
+    endif()
+    target_compile_definitions(${t} PRIVATE RSFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    string(REPLACE "test_" "unit_" name ${t})
+    add_test(NAME ${name} COMMAND ${t})
+  endforeach()
 endforeach()
-# the right-hand side's inlined kernels (internal headers), against the
-# static archive, whose hidden symbols are still reachable
-add_executable(test_pair_kernels unit/test_pair_kernels.c)
-target_link_libraries(test_pair_kernels PRIVATE rotorsfd_static PkgConfig::CMOCKA rsfd_deps)
-add_test(NAME unit_pair_kernels COMMAND test_pair_kernels)
-# the coupling, also through its kernel (coupling_kernel.h)
-add_executable(test_coupling unit/test_coupling.c)
-target_link_libraries(test_coupling PRIVATE rotorsfd_static PkgConfig::CMOCKA rsfd_deps)
-add_test(NAME unit_coupling COMMAND test_coupling)
-# libsfdopt's unit tests: tests/unit/test_sfdopt_*.c, each linked to libsfdopt
-# only (it knows nothing of rotors). Tests of internals (test_sfdopt_internal_*)
-# link the static archive, whose hidden symbols are still reachable.
-file(GLOB SFDOPT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_sfdopt_*.c)
-foreach(src ${SFDOPT_UNIT_TESTS})
-  get_filename_component(t ${src} NAME_WE)
-  add_executable(${t} ${src})
-  if(t MATCHES "^test_sfdopt_internal_")
-    target_link_libraries(${t} PRIVATE sfdopt_static PkgConfig::CMOCKA rsfd_deps)
-  else()
-    target_link_libraries(${t} PRIVATE sfdopt PkgConfig::CMOCKA rsfd_deps)
-  endif()
-  target_compile_definitions(${t} PRIVATE RSFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  string(REPLACE "test_" "unit_" name ${t})
-  add_test(NAME ${name} COMMAND ${t})
-endforeach()
-if(TARGET test_model_file)
-  target_compile_definitions(test_model_file PRIVATE RSFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endif()
+# test_api checks both libraries' version calls
+target_link_libraries(test_api PRIVATE sfdopt)
 
 # ---- every public header compiles alone, as C99 and as C++ ---------------
 file(GLOB RSFD_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
@@ -84,13 +77,13 @@ endif()
 if(TARGET study_example)
   add_test(NAME example_study COMMAND study_example 8 2)
 endif()
-# the pipeline's parts (tests/examples/test_study_pipeline.c)
+# the pipeline's parts (tests/study/test_study_pipeline.c)
 if(TARGET study_pipeline)
-  add_executable(test_study_pipeline examples/test_study_pipeline.c)
+  add_executable(test_study_pipeline study/test_study_pipeline.c)
   target_link_libraries(test_study_pipeline PRIVATE study_pipeline PkgConfig::CMOCKA)
   add_test(NAME unit_study_pipeline COMMAND test_study_pipeline)
-  # the findings' measures against hand-derived values (tests/examples/test_study_findings.c)
-  add_executable(test_study_findings examples/test_study_findings.c)
+  # the findings' measures against hand-derived values (tests/study/test_study_findings.c)
+  add_executable(test_study_findings study/test_study_findings.c)
   target_link_libraries(test_study_findings PRIVATE study_pipeline PkgConfig::CMOCKA ${RSFD_LIBM})
   add_test(NAME unit_study_findings COMMAND test_study_findings)
 endif()

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Builds and runs examples/sfdopt_bench_nsga2.c and its pagmo2 peer
+# Builds and runs examples/bench/sfdopt_bench_nsga2.c and its pagmo2 peer
 # (nsga2_pagmo.cpp) on the same settings, one after the other in the same
 # session, and prints both JSON reports side by side:
 #   {"machine": ..., "sfdopt": {...}, "pagmo": {...}}

@@ -1,10 +1,10 @@
-// Peer for examples/sfdopt_bench_nsga2.c: pagmo2's nsga2 on the same
+// Peer for examples/bench/sfdopt_bench_nsga2.c: pagmo2's nsga2 on the same
 // problems (pagmo's built-in zdt and dtlz classes) with the same settings
 // (population 100, 250 generations, cr 0.9, eta_c 20, m 1/n, eta_m 20,
 // seeds 1..11). The hypervolume is pagmo's own (pagmo::hypervolume, exact
 // for 2 and 3 objectives) of the final population's points inside the
 // reference box 1.1^m, divided by the exact front value of
-// examples/moo_problems.h. Prints JSON.
+// tests/fixtures/moo_problems.h. Prints JSON.
 //   g++ -O2 nsga2_pagmo.cpp -I/usr/include/eigen3 -lpagmo -ltbb -lboost_serialization -pthread
 #include <algorithm>
 #include <chrono>
@@ -20,7 +20,7 @@
 #include <pagmo/problems/zdt.hpp>
 #include <pagmo/utils/hypervolume.hpp>
 
-#include "../moo_problems.h"
+#include "../../tests/fixtures/moo_problems.h"
 
 static pagmo::problem make(int k) {
   switch (k) {

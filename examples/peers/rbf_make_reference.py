@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Reference predictions of scipy.interpolate.RBFInterpolator for the RBF
-surrogate's agreement test (tests/unit/test_sfdopt_rbf_scipy.c).
+surrogate's agreement test (tests/unit/sfdopt/test_sfdopt_rbf_scipy.c).
 
 Run with Debian's Python (the one that sees scipy):
-    /usr/bin/python3 examples/peers/rbf_make_reference.py > tests/unit/data/rbf_scipy_reference.txt
+    /usr/bin/python3 examples/peers/rbf_make_reference.py > tests/fixtures/rbf_scipy_reference.txt
 
 Every kernel, tail degrees -1/0/1, smoothing 0 and 1e-3, in 2-D (two outputs)
 and 5-D (one output). Inputs are mapped to the unit cube here exactly as
@@ -61,7 +61,7 @@ def main(out):
     out.write("# scipy.interpolate.RBFInterpolator reference, scipy %s, numpy %s\n"
               % (scipy.__version__, np.__version__))
     out.write("# made by: /usr/bin/python3 examples/peers/rbf_make_reference.py"
-              " > tests/unit/data/rbf_scipy_reference.txt\n")
+              " > tests/fixtures/rbf_scipy_reference.txt\n")
     out.write("# dataset id d n m ntest / lo / hi / x (n rows) / y (n rows) / test (ntest rows)\n")
     out.write("# case dataset kernel_name kernel_id epsilon degree smoothing scaling / "
               "predictions (ntest rows)\n")

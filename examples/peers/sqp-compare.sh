@@ -1,6 +1,6 @@
 #!/bin/sh
 # libsfdopt's SQP beside scipy's and NLopt's SLSQP on the same Hock–Schittkowski
-# problems (examples/hs_problems.h), same starting points, analytic gradients.
+# problems (tests/fixtures/hs_problems.h), same starting points, analytic gradients.
 # Builds the benchmark (in BUILD, default build-sqp) and the problems' shim
 # for the peers, runs all three and prints one JSON document: per problem
 # the three results side by side, then each solver's count of problems solved

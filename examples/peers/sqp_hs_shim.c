@@ -1,9 +1,9 @@
-/* The Hock–Schittkowski table of examples/hs_problems.h as a plain C
+/* The Hock–Schittkowski table of tests/fixtures/hs_problems.h as a plain C
  * library, so that the scipy and NLopt peers (sqp_peers.py, through ctypes)
  * solve exactly the functions, gradients, bounds and starting points that
  * libsfdopt's benchmark solves. Built by sqp-compare.sh:
  *   cc -O2 -shared -fPIC -o sqp_hs_shim.so sqp_hs_shim.c -lm */
-#include "../hs_problems.h"
+#include "../../tests/fixtures/hs_problems.h"
 
 int hs_count(void) { return (int)HS_COUNT; }
 const char *hs_name(int k) { return hs_problems[k].name; }

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Peers of libsfdopt's SQP benchmark: scipy.optimize.minimize(method="SLSQP")
-and NLopt's LD_SLSQP on the Hock-Schittkowski problems of examples/hs_problems.h,
+and NLopt's LD_SLSQP on the Hock-Schittkowski problems of tests/fixtures/hs_problems.h,
 through ctypes on sqp_hs_shim.so (the same C functions, analytic gradients,
-bounds and starting points as examples/sfdopt_bench_sqp.c; starting points are
+bounds and starting points as examples/bench/sfdopt_bench_sqp.c; starting points are
 clipped into the bounds as libsfdopt does). Prints JSON on stdout in the
 benchmark's format.
 

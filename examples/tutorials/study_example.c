@@ -1,0 +1,68 @@
+/* The paper's optimisation study (../shared/spec/STUDY.md) from C: the
+ * pipeline of examples/study/study.h on the reference model, its results printed.
+ * `rotorsfd study` runs the same pipeline and writes the full report.
+ *
+ *   study_example [DESIGNS (80) [VALIDATION (10) [SEED (1) [THREADS]]]] */
+#define _POSIX_C_SOURCE 200809L /* sysconf */
+#include <stdio.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include "study.h"
+
+static void print_state(const study_state_result *R) {
+  static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
+  printf("%s\n", rsfd_fault_state_name((rsfd_fault_state)R->state));
+  printf("  %zu of %zu designs simulated (%zu failed)\n", R->n_designs - R->n_failed - R->n_cancelled,
+         R->n_designs, R->n_failed);
+  if (!R->complete) {
+    printf("  not finished\n");
+    return;
+  }
+  for (int k = 0; k < STUDY_NH; ++k) {
+    const study_surrogate *u = &R->sur[k];
+    printf("  surrogate %s: %s kernel, %s output, %s inputs (best of %zu by LOO error %.2f%%); "
+           "validation mean %.2f%%, max %.2f%%\n",
+           H[k], study_kernel_name(u->kernel), study_output_name(u->output),
+           u->input_log ? "log" : "linear", u->candidates, 100 * u->loo_mean, 100 * R->val_mean[k],
+           100 * R->val_max[k]);
+  }
+  printf("  %s: %s, %zu surrogate evaluations", R->optimiser, R->termination, R->evaluations);
+  if (R->n_front) printf(", %zu designs on the front", R->n_front);
+  printf("\n  before: CS %.3g m, Ka %.3g N/m, mu_s %.3g Pa s\n", R->start[0], R->start[1],
+         R->start[2]);
+  printf("  after:  CS %.3g m, Ka %.3g N/m, mu_s %.3g Pa s\n", R->optimum[0], R->optimum[1],
+         R->optimum[2]);
+  if (R->before.status != RSFD_OK || R->after.status != RSFD_OK) {
+    printf("  verification failed: %s\n",
+           R->before.status != RSFD_OK ? R->before.why : R->after.why);
+    return;
+  }
+  for (int k = 0; k < STUDY_NH; ++k)
+    printf("  %s: %.4g m -> %.4g m (%+.1f%%; surrogate %.4g m)\n", H[k], R->before.amp[k],
+           R->after.amp[k], 100 * (R->after.amp[k] - R->before.amp[k]) / R->before.amp[k],
+           R->after.pred[k]);
+}
+
+int main(int argc, char **argv) {
+  study_settings s;
+  study_settings_default(&s);
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  s.threads = cores > 0 ? (int)cores : 1;
+  if (argc > 1) s.samples = (size_t)atol(argv[1]);
+  if (argc > 2) s.validation = (size_t)atol(argv[2]);
+  if (argc > 3) s.seed = (uint64_t)atoll(argv[3]);
+  if (argc > 4) s.threads = atoi(argv[4]);
+  char msg[256];
+  if (argc > 5 || study_settings_check(&s, msg, sizeof msg)) {
+    if (argc <= 5) fprintf(stderr, "study_example: %s\n", msg);
+    fprintf(stderr, "usage: study_example [DESIGNS [VALIDATION [SEED [THREADS]]]]\n");
+    return 2;
+  }
+  study_result r;
+  const int rc = study_run(&s, &r);
+  for (size_t i = 0; i < r.n_states; ++i) print_state(&r.st[i]);
+  if (rc != 0) fprintf(stderr, "study_example: %s\n", r.msg);
+  study_result_free(&r);
+  return rc != 0;
+}

@@ -1,0 +1,61 @@
+/* Internal: the rotor model's storage, shared by the builder (model.c), the
+ * static solve, the force evaluation and the simulation. */
+#ifndef RSFD_MODEL_INTERNAL_H
+#define RSFD_MODEL_INTERNAL_H
+
+#include "core/param_table.h"
+#include "rotorsfd/model.h"
+
+#define RSFD_MODEL_NPARAM 4
+
+typedef struct rsfd_station {
+  double mass, damping;
+  double force[2];   /* constant forces added by the caller */
+  double preload[2]; /* holding force of a centred station (static solve) */
+  int centred;
+  char name[RSFD_NAME_MAX];
+} rsfd_station;
+
+typedef struct rsfd_spring {
+  int a, b; /* b may be RSFD_GROUND */
+  double k, c;
+  char name[RSFD_NAME_MAX];
+} rsfd_spring;
+
+typedef struct rsfd_unbalance {
+  int station;
+  double mass, ecc, phase;
+} rsfd_unbalance;
+
+typedef struct rsfd_element {
+  int kind; /* rsfd_element_kind */
+  int enabled, in_static;
+  int st[2]; /* first body, second body or RSFD_GROUND */
+  void *h;   /* the force model's handle (NULL for user elements) */
+  /* user elements */
+  int *ust, un;
+  rsfd_user_force_fn fn;
+  void *userdata;
+  char name[RSFD_NAME_MAX];
+} rsfd_element;
+
+struct rsfd_model {
+  double v[RSFD_MODEL_NPARAM + 1];
+  rsfd_station *st;
+  int nst, capst;
+  rsfd_spring *sp;
+  int nsp, capsp;
+  rsfd_unbalance *ub;
+  int nub, capub;
+  rsfd_element *el;
+  int nel, capel;
+  double *qstatic; /* 2 * nst, the last static solution (capst * 2 allocated) */
+  char msg[RSFD_ERRMSG_LEN];
+};
+
+/* Displacement of station i (RSFD_GROUND: 0) in q. */
+static inline double rsfd_dof(const double *q, int station, int dir) {
+  return station < 0 ? 0.0 : q[2 * station + dir];
+}
+
+#endif /* RSFD_MODEL_INTERNAL_H */
