@@ -1,4 +1,4 @@
-/* The paper's reference model (MODEL.md; docs/model.md has the table of
+/* The paper's reference model (docs/model.md has the table of
  * what is the paper's and what is assumed). */
 #include "rotorsfd/reference.h"
 
@@ -89,7 +89,7 @@ static int build(rsfd_model *m) {
       }
       if (rc == RSFD_OK) rc = rsfd_model_set_name(m, RSFD_ITEM_ELEMENT, idx, EL[i].name);
     }
-    /* MODEL.md: the static equilibrium is the gravity-only one, without the
+    /* docs/model.md: the static equilibrium is the gravity-only one, without the
      * misalignment preload */
     if (rc == RSFD_OK)
       rc = rsfd_model_set_element_static(m, rsfd_model_find(m, RSFD_ITEM_ELEMENT, "coupling"), 0);

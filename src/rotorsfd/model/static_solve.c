@@ -1,4 +1,4 @@
-/* Static equilibrium (MODEL.md "Gravity"): Newton's method on the nonlinear
+/* Static equilibrium (docs/model.md, "Rotor": gravity and the cage preload): Newton's method on the nonlinear
  * static problem R(q) = F(q, v = 0, t = 0) = 0 over the free degrees of
  * freedom, the centred stations held at 0. Jacobian: springs and bearings
  * analytic (the Hertz contact has a kink at first contact, where differences

@@ -1,7 +1,7 @@
-/* The paper's reference model (reference.h) against MODEL.md
- * (/work/shared/spec/MODEL.md): its stations, springs, unbalances,
+/* The paper's reference model (reference.h) against the table of
+ * docs/model.md ("Table of values"): its stations, springs, unbalances,
  * parameters and elements in each fault state, the damper design calls, and
- * the static preloads MODEL.md quotes. Items are found by the names
+ * the static preloads docs/model.md quotes. Items are found by the names
  * reference.h documents, so the checks do not depend on the order elements
  * and springs were added in. */
 #include "rotorsfd/model.h"
@@ -32,7 +32,7 @@ static int spring(const rsfd_model *m, const char *name) {
   return i;
 }
 
-/* MODEL.md's station table: names in the order of the paper's M and C
+/* docs/model.md's station table ("Rotor"): names in the order of the paper's M and C
  * (indices 0..9), masses 1, 15, 1, 1, 1, 1, 12, 1, 1, 1 kg, damping to
  * ground Cz = 2100 at the shaft stations, Cp = 1500 at the disks, 0 at the
  * coupling hubs and outer rings; only the outer rings Mo1, Mo2 are centred
@@ -64,7 +64,7 @@ static void stations(void **state) {
   }
 }
 
-/* MODEL.md "Linear part": shaft springs k = 2.5e7 N/m between consecutive
+/* docs/model.md ("Rotor", below the table): shaft springs k = 2.5e7 N/m between consecutive
  * stations 0-1, ..., 6-7 (k01 .. k67), squirrel cages Ka = 3e6 N/m from Mo1
  * (8) and Mo2 (9) to ground (cage1, cage2), nothing else; C is diagonal, so
  * the springs carry no dashpot. Unbalances: 15 kg x 1e-5 m at Md1 and
@@ -125,12 +125,12 @@ static void springs_unbalances_parameters(void **state) {
   }
 }
 
-/* The six elements, between the stations MODEL.md gives: ball bearings
+/* The six elements, between the stations docs/model.md gives: ball bearings
  * Ms1-Mo1 and Ms6-Mo2, dampers Mo1 and Mo2 in grounded housings, the gear
  * coupling Ms3 (hub A) - Ms4 (hub B), the rub at Md1. The static solve is
  * the gravity-only equilibrium without the misalignment preload: bearings
  * and dampers take part, the coupling (static flag 0) and rub do not. The
- * fault state switches only the coupling and the rub (MODEL.md's table). */
+ * fault state switches only the coupling and the rub (docs/model.md, "Force elements"). */
 static void elements_per_state(void **state) {
   (void)state;
   const struct {
@@ -175,7 +175,7 @@ static void elements_per_state(void **state) {
   }
 }
 
-/* Every element's parameters are MODEL.md's defaults: bearing n = 7,
+/* Every element's parameters are docs/model.md's defaults: bearing n = 7,
  * Cb = 5e9 N/m^1.5, gamma = 3e-6 m, alpha = 0, Ri = 0.02 m, Ro = 0.03 m;
  * damper Rs = 0.03 m, L = 0.011 m, c = 8e-5 m, mu = 0.02 Pa s; coupling
  * z = 14, Li = 3.07e-3 m, R = 6.95e-2 m, T = 1000 N m, e0 = (0, 3e-4) m,
@@ -200,7 +200,7 @@ static void element_parameters(void **state) {
     assert_true(v == 0.02);
     rsfd_bearing_get(b, RSFD_BEARING_R_OUTER, &v);
     assert_true(v == 0.03);
-    /* MODEL.md: omega_cage = 0.4 omega, VC frequency 2.8 omega */
+    /* docs/model.md, bearing: omega_cage = 0.4 omega, VC frequency 2.8 omega */
     assert_close(rsfd_bearing_cage_ratio(b), 0.4, 1e-15, 0);
     const rsfd_sfd *s = rsfd_model_sfd(m, elem(m, sfds[i]));
     assert_non_null(s);
@@ -457,7 +457,7 @@ static void state_names(void **state) {
 
 /* ---- static equilibrium ---------------------------------------------------- */
 
-/* MODEL.md "Gravity": in the normal state the cage preloads are 180.3 N
+/* docs/model.md ("Rotor"): in the normal state the cage preloads are 180.3 N
  * (Mo1) and 163.1 N (Mo2), upwards; together they carry all 35 kg. The outer
  * rings are held at their damper centres, so neither Ka nor the dampers
  * carry static load (a centred station's dofs are fixed; Ka and the damper
@@ -492,7 +492,7 @@ static void static_preloads_independent_of_design(void **state) {
   for (int s = 0; s < 2; ++s)
     for (int d = 0; d < 2; ++d) assert_close(p[1][s][d], p[0][s][d], 1e-12, 1e-9);
   for (int i = 0; i < 20; ++i) assert_close(q[1][i], q[0][i], 1e-12, 1e-15);
-  /* the solution is not trivially zero: disk 1 sags (MODEL.md: 1.77e-5 m) */
+  /* the solution is not trivially zero: disk 1 sags (docs/model.md: 1.77e-5 m) */
   assert_close(q[0][3], -1.77e-5, 3e-3, 0);
 }
 

@@ -34,7 +34,7 @@ static double film_constant(const rsfd_sfd *s, double *c) {
   return mu * rs * l * l * l / (*c * *c);
 }
 
-/* MODEL.md's circular-centred-orbit closed forms. */
+/* The circular-centred-orbit closed forms (docs/model.md, "Squeeze film damper"). */
 static void circular_reference(double eps, double I[3]) {
   double b2 = 1 - eps * eps;
   I[0] = TEST_PI * (1 + 2 * eps * eps) / (2 * pow(b2, 2.5));
@@ -57,7 +57,7 @@ static void closed_form_matches_circular_orbit(void **state) {
 }
 
 /* The force on a journal whirling on a centred circle: Ft opposes the whirl,
- * Fr points to the centre, both with MODEL.md's closed forms. */
+ * Fr points to the centre, both with the closed forms of docs/model.md. */
 static void force_on_circular_orbit(void **state) {
   rsfd_sfd *s = *state;
   double c;
@@ -146,7 +146,7 @@ static void closed_form_any_theta1(void **state) {
 }
 
 /* Gauss–Legendre with the split at the minimum film converges fast; without
- * it the interior peak costs accuracy (MODEL.md's figures). */
+ * it the interior peak costs accuracy (docs/model.md, "Measured accuracy of the integrals"). */
 static void quadrature_converges(void **state) {
   rsfd_sfd *s = *state;
   double Ic[3], Iq[3];
@@ -155,7 +155,7 @@ static void quadrature_converges(void **state) {
   assert_int_equal(rsfd_sfd_set(s, RSFD_SFD_QUAD_ORDER, 64), RSFD_OK);
   assert_int_equal(rsfd_sfd_integrals(s, 0.9, TEST_PI / 2, Iq), RSFD_OK);
   for (int j = 0; j < 3; ++j) assert_close(Iq[j], Ic[j], 1e-12, Ic[0]);
-  /* one unsplit 16-point panel: MODEL.md says about 6e-3 wrong */
+  /* one unsplit 16-point panel: about 6e-3 wrong (docs/model.md, "Measured accuracy of the integrals") */
   assert_int_equal(rsfd_sfd_set(s, RSFD_SFD_QUAD_SPLIT, 0), RSFD_OK);
   assert_int_equal(rsfd_sfd_set(s, RSFD_SFD_QUAD_ORDER, 16), RSFD_OK);
   assert_int_equal(rsfd_sfd_integrals(s, 0.9, TEST_PI / 2, Iq), RSFD_OK);

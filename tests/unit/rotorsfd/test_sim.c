@@ -24,7 +24,7 @@ static rsfd_sim *sim_of(rsfd_model *m) {
   return s;
 }
 
-/* Defaults (MODEL.md's response measure), bounds and rejected values. */
+/* Defaults (docs/simulation.md's response measure), bounds and rejected values. */
 static void options(void **state) {
   (void)state;
   rsfd_sim *s = sim_of(oscillator());

@@ -5,7 +5,7 @@
  * its e -> 0 linear dashpot), gravity off: its steady response to the two
  * unbalances is x(t) = Re(X e^(i w t)) with (K - w^2 M + i w C) X = F, solved
  * here by LAPACKE's complex solver from matrices this test assembles itself
- * from the numbers of MODEL.md. RK4 must match it to 1e-6 and converge at
+ * from the numbers of docs/model.md. RK4 must match it to 1e-6 and converge at
  * fourth order; the adaptive integrators must match it too. The same rotor
  * excited by the gear coupling alone (its floating sleeve, docs/model.md
  * rev 3) against its periodic steady state by harmonic balance. */
@@ -46,7 +46,7 @@ static rsfd_model *linear_model(void) {
 static const double MASS[NS] = {1, 15, 1, 1, 1, 1, 12, 1, 1, 1};
 
 /* The linearised rotor's stiffness and damping per direction (x and y
- * alike), assembled from MODEL.md, not from the library. */
+ * alike), assembled from docs/model.md's table, not from the library. */
 static void linear_matrices(double K[NS][NS], double C[NS][NS]) {
   const double damp[NS] = {2100, 1500, 2100, 0, 0, 2100, 1500, 2100, 0, 0};
   memset(K, 0, sizeof(double) * NS * NS);
@@ -180,7 +180,7 @@ static void adaptive_match_exact(void **state) {
   }
 }
 
-/* The shaft chain alone (stations 0..7 of MODEL.md) on two bearing springs
+/* The shaft chain alone (stations 0..7 of docs/model.md) on two bearing springs
  * to ground, with or without dashpots between the stations: its springs join
  * neighbours only, so the simulator takes its banded path (one pass without
  * dashpots, two with them) instead of the rows the model above needs. Exact
@@ -247,7 +247,7 @@ static void banded_chain_matches_exact(void **state) {
  *   (K - (2mw)^2 M + 2imw C) Q_m + B [K0 B^T Q_m + Kp B^T Q_(m-1) + Km B^T Q_(m+1)]
  *       = -B [K0 e0 d_m0 + Kp e0 d_m1 + Km e0 d_m,-1],
  * K0 = (z/4) KL I, Kp = (z/2) KL e^(2 i b0) P, Km = conj(Kp). Truncated at
- * |m| <= HB_N and solved by zgesv. Gear coupling defaults from MODEL.md:
+ * |m| <= HB_N and solved by zgesv. Gear coupling defaults from docs/model.md:
  * z = 14, KL = 1e5 N/m, e0 = (0, 3e-4) m, b0 = pi/2. */
 #define HB_N 8
 #define HB_DIM ((2 * HB_N + 1) * 2 * NS)

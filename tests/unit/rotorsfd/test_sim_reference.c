@@ -1,7 +1,7 @@
-/* The reference model (MODEL.md) in motion: fixed-step RK4 against an
+/* The reference model (docs/model.md) in motion: fixed-step RK4 against an
  * adaptive high-order integration, the varying-compliance line of the ball
- * bearings, and the orientation figures MODEL.md quotes from an independent
- * implementation of the same page. */
+ * bearings, and the orientation figures of an independent implementation of the same
+ * reading (docs/simulation.md, "Figures against an independent implementation"). */
 #include <stdlib.h>
 
 #include "rotorsfd/reference.h"
@@ -27,7 +27,7 @@ static rsfd_sim *reference_run(rsfd_fault_state st, int integrator) {
 
 /* RK4 at the default 256 steps per revolution agrees with Prince–Dormand
  * 8(9) at rtol 1e-10 on the 1X, 2X and 3X amplitudes to 1e-5, in every fault
- * state (the issue's requirement; measured worst case 7e-6, the normal
+ * state (the project's accuracy requirement; measured worst case 7e-6, the normal
  * state's 3X, see docs/simulation.md). */
 static void rk4_agrees_with_adaptive(void **state) {
   (void)state;
@@ -74,7 +74,7 @@ static void vc_line_in_normal_state(void **state) {
   rsfd_sim_destroy(s);
 }
 
-/* MODEL.md's figures for orientation: disk 1 y, normal state, initial design:
+/* The independent implementation's figures for orientation: disk 1 y, normal state, initial design:
  * 1X about 1.16e-5 m, 2X and 3X about 3e-9 m, dampers below eps = 0.19.
  * Checked loosely (an independent implementation's rounded figures), to
  * catch a model that has drifted from the page, not to tune it. */
@@ -104,7 +104,7 @@ static void normal_state_orientation(void **state) {
 
 /* Misalignment adds 2X (docs/model.md rev 3: the floating sleeve's forward 2X
  * force), rubbing raises 1X: the paper's qualitative findings, which follow
- * from the model rather than being put in, at the magnitudes MODEL.md's
+ * from the model rather than being put in, at the magnitudes the independent implementation's
  * independent implementation gives. */
 static void faults_change_the_spectrum(void **state) {
   (void)state;
@@ -114,7 +114,7 @@ static void faults_change_the_spectrum(void **state) {
     for (int k = 0; k < 3; ++k) rsfd_sim_harmonic(s, k + 1, RSFD_WINDOW_RECTANGULAR, &h[st][k]);
     rsfd_sim_destroy(s);
   }
-  /* MODEL.md's independent implementation (rev 3, the floating sleeve): in the
+  /* The independent implementation (model reading rev 3, the floating sleeve): in the
    * misalignment state 1X stays within 1% of the normal state's, 2X rises about
    * 150-fold to roughly 0.04 of 1X, 3X stays near 3e-9 m */
   print_message("misalignment / normal: 1X %.4f, 2X %.1f (2X/1X %.4f), 3X %.3g m\n",

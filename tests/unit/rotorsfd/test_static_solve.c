@@ -104,7 +104,7 @@ static void hertz_contact_closed_form(void **state) {
 
 /* The reference model: the two cage preloads carry the weight of all 35 kg
  * (force balance), the rings sit at the damper centres, and the figures of
- * MODEL.md (180.3 N, 163.1 N, disk 1 sagging 1.77e-5 m) are reproduced. */
+ * docs/model.md (180.3 N, 163.1 N, disk 1 sagging 1.77e-5 m) are reproduced. */
 static void reference_equilibrium(void **state) {
   (void)state;
   rsfd_model *m;

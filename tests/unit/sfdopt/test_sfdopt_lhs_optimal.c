@@ -10,9 +10,9 @@ static double median3(const double *v) {
   return v[0] + v[1] + v[2] - lo - hi;
 }
 
-/* 80 x 3, the issue's small case: the median over 3 seeds (the benchmark
+/* 80 x 3, the project's small case: the median over 3 seeds (the benchmark
  * takes 5; 3 keep the sanitizer build fast) of d_min clears
- * the issue's bar 0.18 and the best peer measured in the same setting
+ * the project's bar 0.18 (docs/sfdopt-lhs.md) and the best peer measured in the same setting
  * (R lhs::maximinLHS 0.127, scipy random-cd 0.081, a Python ESE 0.182;
  * examples/peers/lhs-compare.sh), and every search improves on its start in
  * both criteria. */
