@@ -1,14 +1,24 @@
 cmake_minimum_required(VERSION 3.18)
 
-# The version lives in one place, include/rotorsfd/version.h.
-file(STRINGS include/rotorsfd/version.h _rsfd_ver REGEX "^#define RSFD_VERSION_(MAJOR|MINOR|PATCH) ")
-foreach(_l IN LISTS _rsfd_ver)
-  string(REGEX MATCH "RSFD_VERSION_(MAJOR|MINOR|PATCH) ([0-9]+)" _m "${_l}")
-  set(_rsfd_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
-endforeach()
+# Each library's version lives in one place, its version.h: librotorsfd's
+# (include/rotorsfd/version.h) is the project's, libsfdopt's
+# (include/rotorsfd/sfdopt/version.h) its own.
+function(rsfd_header_version header prefix out)
+  file(STRINGS ${header} lines REGEX "^#define ${prefix}_VERSION_(MAJOR|MINOR|PATCH) ")
+  foreach(l IN LISTS lines)
+    string(REGEX MATCH "${prefix}_VERSION_(MAJOR|MINOR|PATCH) ([0-9]+)" m "${l}")
+    set(v_${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+  endforeach()
+  if(NOT DEFINED v_MAJOR OR NOT DEFINED v_MINOR OR NOT DEFINED v_PATCH)
+    message(FATAL_ERROR "${header}: no ${prefix}_VERSION_MAJOR/MINOR/PATCH")
+  endif()
+  set(${out} ${v_MAJOR}.${v_MINOR}.${v_PATCH} PARENT_SCOPE)
+endfunction()
+rsfd_header_version(include/rotorsfd/version.h RSFD RSFD_VERSION)
+rsfd_header_version(include/rotorsfd/sfdopt/version.h SFDOPT SFDOPT_VERSION)
 
 project(rotorsfd
-  VERSION ${_rsfd_MAJOR}.${_rsfd_MINOR}.${_rsfd_PATCH}
+  VERSION ${RSFD_VERSION}
   DESCRIPTION "Nonlinear dynamics and SFD optimisation of rotor / ball bearing / squeeze film damper systems"
   LANGUAGES C CXX)
 
@@ -48,20 +58,34 @@ pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 find_library(RSFD_LIBM m)
 
+# Each library's own list (also in its .pc file and, for the static archive,
+# in the CMake package): librotorsfd needs GSL, LAPACKE, OpenBLAS, jansson
+# and libm; libsfdopt only LAPACKE, OpenBLAS (CBLAS) and libm.
 add_library(rsfd_deps INTERFACE)
 target_include_directories(rsfd_deps INTERFACE ${GSL_INCLUDE_DIRS})
 target_link_libraries(rsfd_deps INTERFACE ${GSL_LIBRARY} PkgConfig::LAPACKE PkgConfig::OPENBLAS
   PkgConfig::JANSSON)
+add_library(sfdopt_deps INTERFACE)
+target_link_libraries(sfdopt_deps INTERFACE PkgConfig::LAPACKE PkgConfig::OPENBLAS)
 if(RSFD_LIBM)
   target_link_libraries(rsfd_deps INTERFACE ${RSFD_LIBM})
+  target_link_libraries(sfdopt_deps INTERFACE ${RSFD_LIBM})
 endif()
 
 # ---- the two libraries ---------------------------------------------------
 # Each is compiled once (position independent, hidden visibility) and linked
-# both as a shared library (SONAME .so.0, version script) and a static one.
-function(rsfd_add_library name define mapfile)
-  set(sources ${ARGN})
-  add_library(${name}_objects OBJECT ${sources})
+# both as a shared library (SONAME .so.<major>, version script) and a static
+# one. rsfd_add_library(NAME DEFINE <macro> MAP <version script>
+#   VERSION <x.y.z> DEPS <interface target> STATIC_LIBS <names for -l...>
+#   SOURCES <files>): DEPS at build time, STATIC_LIBS what an installed
+#   static archive's consumers link.
+function(rsfd_add_library name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DEFINE;MAP;VERSION;DEPS" "STATIC_LIBS;SOURCES")
+  set(define ${arg_DEFINE})
+  set(mapfile ${arg_MAP})
+  string(REGEX MATCH "^[0-9]+" major ${arg_VERSION})
+  list(JOIN arg_STATIC_LIBS "$<SEMICOLON>" static_libs)
+  add_library(${name}_objects OBJECT ${arg_SOURCES})
   set_target_properties(${name}_objects PROPERTIES
     POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
   target_compile_definitions(${name}_objects PRIVATE ${define})
@@ -76,21 +100,21 @@ function(rsfd_add_library name define mapfile)
   endif()
   target_include_directories(${name}_objects PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-  target_link_libraries(${name}_objects PRIVATE rsfd_deps)
+  target_link_libraries(${name}_objects PRIVATE ${arg_DEPS})
 
   add_library(${name} SHARED $<TARGET_OBJECTS:${name}_objects>)
   set_target_properties(${name} PROPERTIES
-    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+    VERSION ${arg_VERSION} SOVERSION ${major}
     LINK_DEPENDS ${mapfile})
   target_link_options(${name} PRIVATE "LINKER:--version-script=${mapfile}" "LINKER:--no-undefined")
-  target_link_libraries(${name} PRIVATE rsfd_deps)
+  target_link_libraries(${name} PRIVATE ${arg_DEPS})
 
   add_library(${name}_static STATIC $<TARGET_OBJECTS:${name}_objects>)
   set_target_properties(${name}_static PROPERTIES OUTPUT_NAME ${name})
   # Consumers of the static archive link the dependencies themselves.
   target_link_libraries(${name}_static INTERFACE
-    $<BUILD_INTERFACE:rsfd_deps>
-    $<INSTALL_INTERFACE:gsl$<SEMICOLON>lapacke$<SEMICOLON>openblas$<SEMICOLON>jansson$<SEMICOLON>m>)
+    $<BUILD_INTERFACE:${arg_DEPS}>
+    $<INSTALL_INTERFACE:${static_libs}>)
 
   foreach(t ${name} ${name}_static)
     target_include_directories(${t} PUBLIC
@@ -106,13 +130,15 @@ endfunction()
 # folders name the parts (docs/architecture.md). Internal headers are
 # included by their path from that folder, e.g. "forces/kernels.h".
 file(GLOB_RECURSE ROTORSFD_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/rotorsfd/*.c)
-rsfd_add_library(rotorsfd RSFD_BUILDING ${PROJECT_SOURCE_DIR}/src/rotorsfd/rotorsfd.map
-  ${ROTORSFD_SOURCES})
+rsfd_add_library(rotorsfd DEFINE RSFD_BUILDING MAP ${PROJECT_SOURCE_DIR}/src/rotorsfd/rotorsfd.map
+  VERSION ${PROJECT_VERSION} DEPS rsfd_deps STATIC_LIBS gsl lapacke openblas jansson m
+  SOURCES ${ROTORSFD_SOURCES})
 target_include_directories(rotorsfd_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/rotorsfd)
 
 file(GLOB_RECURSE SFDOPT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sfdopt/*.c)
-rsfd_add_library(sfdopt SFDOPT_BUILDING ${PROJECT_SOURCE_DIR}/src/sfdopt/sfdopt.map
-  ${SFDOPT_SOURCES})
+rsfd_add_library(sfdopt DEFINE SFDOPT_BUILDING MAP ${PROJECT_SOURCE_DIR}/src/sfdopt/sfdopt.map
+  VERSION ${SFDOPT_VERSION} DEPS sfdopt_deps STATIC_LIBS lapacke openblas m
+  SOURCES ${SFDOPT_SOURCES})
 target_include_directories(sfdopt_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/sfdopt)
 
 # ---- install: headers, libraries, pkg-config, CMake package -------------

@@ -7,7 +7,12 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 # still reachable, and sees the library's private headers by their path from
 # src/<library>/. Shared helpers are in tests/unit/, problem tables and
 # reference data in tests/fixtures/.
+# A test links what its library needs, no more: librotorsfd's tests call
+# GSL and jansson themselves, libsfdopt's only libm (its internal tests get
+# LAPACKE/OpenBLAS through the archive's sfdopt_deps).
 set(ROTORSFD_INTERNAL_TESTS test_pair_kernels test_coupling)
+set(rotorsfd_TEST_DEPS rsfd_deps)
+set(sfdopt_TEST_DEPS ${RSFD_LIBM})
 foreach(lib rotorsfd sfdopt)
   file(GLOB tests_of_lib CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${lib}/test_*.c)
   foreach(src ${tests_of_lib})
@@ -16,10 +21,10 @@ foreach(lib rotorsfd sfdopt)
     target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit
       ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
     if(t MATCHES "internal_" OR t IN_LIST ROTORSFD_INTERNAL_TESTS)
-      target_link_libraries(${t} PRIVATE ${lib}_static PkgConfig::CMOCKA rsfd_deps)
+      target_link_libraries(${t} PRIVATE ${lib}_static PkgConfig::CMOCKA ${${lib}_TEST_DEPS})
       target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src/${lib})
     else()
-      target_link_libraries(${t} PRIVATE ${lib} PkgConfig::CMOCKA rsfd_deps)
+      target_link_libraries(${t} PRIVATE ${lib} PkgConfig::CMOCKA ${${lib}_TEST_DEPS})
     endif()
     target_compile_definitions(${t} PRIVATE RSFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     string(REPLACE "test_" "unit_" name ${t})
@@ -30,10 +35,14 @@ endforeach()
 target_link_libraries(test_api PRIVATE sfdopt)
 
 # ---- every public header compiles alone, as C99 and as C++ ---------------
-file(GLOB RSFD_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
-  ${PROJECT_SOURCE_DIR}/include/rotorsfd/*.h)
+# (librotorsfd's, libsfdopt's under rotorsfd/sfdopt/, and the forwarding
+# headers of libsfdopt's old names)
+file(GLOB RSFD_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/include/rotorsfd/*.h ${PROJECT_SOURCE_DIR}/include/rotorsfd/sfdopt/*.h)
 foreach(h ${RSFD_PUBLIC_HEADERS})
-  get_filename_component(stem ${h} NAME_WE)
+  # rotorsfd/sim.h -> sim, rotorsfd/sfdopt/lhs.h -> sfdopt-lhs
+  string(REGEX REPLACE "^rotorsfd/|\\.h$" "" stem ${h})
+  string(REPLACE "/" "-" stem ${stem})
   add_test(NAME header_c99_${stem}
     COMMAND ${CMAKE_C_COMPILER} -std=c99 -pedantic-errors -Wall -Wextra -Werror
             -fsyntax-only -I${PROJECT_SOURCE_DIR}/include -x c

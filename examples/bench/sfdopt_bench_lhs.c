@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "rotorsfd/sfdopt_lhs.h"
+#include "rotorsfd/sfdopt/lhs.h"
 
 #include "bench_util.h"
 

@@ -13,8 +13,8 @@
 #include <time.h>
 
 #include "moo_problems.h"
-#include "rotorsfd/sfdopt_nsga2.h"
-#include "rotorsfd/sfdopt_pareto.h"
+#include "rotorsfd/sfdopt/nsga2.h"
+#include "rotorsfd/sfdopt/pareto.h"
 
 #include "bench_util.h"
 

@@ -19,8 +19,8 @@
 #include <string.h>
 #include <time.h>
 
-#include "rotorsfd/sfdopt_rbf.h"
-#include "rotorsfd/sfdopt_version.h"
+#include "rotorsfd/sfdopt/rbf.h"
+#include "rotorsfd/sfdopt/version.h"
 
 #include "bench_util.h"
 

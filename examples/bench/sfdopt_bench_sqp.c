@@ -17,7 +17,7 @@
 #include <time.h>
 
 #include "hs_problems.h"
-#include "rotorsfd/sfdopt_sqp.h"
+#include "rotorsfd/sfdopt/sqp.h"
 
 #include "bench_util.h"
 

@@ -27,7 +27,7 @@
 #include <stdint.h>
 
 #include <rotorsfd/rotorsfd.h>
-#include <rotorsfd/sfdopt.h>
+#include <rotorsfd/sfdopt/sfdopt.h>
 
 enum { STUDY_NV = 3, STUDY_NH = 3, STUDY_MAX_STATES = 3, STUDY_WHY = 256 };
 

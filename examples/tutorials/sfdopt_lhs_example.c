@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rotorsfd/sfdopt_lhs.h"
+#include "rotorsfd/sfdopt/lhs.h"
 
 int main(int argc, char **argv) {
   size_t n = argc > 1 ? (size_t)strtoul(argv[1], NULL, 10) : 12;

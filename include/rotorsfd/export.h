@@ -1,8 +1,9 @@
-/* rotorsfd — symbol export macros shared by librotorsfd and libsfdopt.
+/* rotorsfd — symbol export macros of librotorsfd (libsfdopt has its own,
+ * rotorsfd/sfdopt/export.h).
  *
- * Both libraries are built with -fvisibility=hidden; only declarations marked
- * RSFD_API / SFDOPT_API are exported (and the linker version scripts check the
- * prefix a second time). Consumers need not define anything. */
+ * The library is built with -fvisibility=hidden; only declarations marked
+ * RSFD_API are exported (and the linker version script checks the prefix a
+ * second time). Consumers need not define anything. */
 #ifndef ROTORSFD_EXPORT_H
 #define ROTORSFD_EXPORT_H
 
@@ -16,18 +17,6 @@
 #  define RSFD_API __attribute__((visibility("default")))
 #else
 #  define RSFD_API
-#endif
-
-#if defined(_WIN32) && !defined(SFDOPT_STATIC)
-#  if defined(SFDOPT_BUILDING)
-#    define SFDOPT_API __declspec(dllexport)
-#  else
-#    define SFDOPT_API __declspec(dllimport)
-#  endif
-#elif defined(__GNUC__) && __GNUC__ >= 4
-#  define SFDOPT_API __attribute__((visibility("default")))
-#else
-#  define SFDOPT_API
 #endif
 
 #ifdef __cplusplus

@@ -1,27 +1,3 @@
-/* libsfdopt — status codes: 0 success, errors negative, values stable. */
-#ifndef ROTORSFD_SFDOPT_STATUS_H
-#define ROTORSFD_SFDOPT_STATUS_H
-
-#include "rotorsfd/export.h"
-
-RSFD_EXTERN_C_BEGIN
-
-typedef enum sfdopt_status {
-  SFDOPT_OK = 0,
-  SFDOPT_EINVAL = -1,       /* invalid argument or option; the handle says which */
-  SFDOPT_ENOMEM = -2,       /* allocation failed; nothing changed */
-  SFDOPT_ENONFINITE = -3,   /* a callback returned, or a computation overflowed to, NaN or inf */
-  SFDOPT_ECALLBACK = -4,    /* a user callback returned an error */
-  SFDOPT_ELINALG = -5,      /* a linear solve failed (singular system) */
-  SFDOPT_STOPPED = -6,      /* stopped by the user (force-stop or a callback) */
-  SFDOPT_ENOCONVERGE = -7,  /* an iteration or evaluation limit was reached unconverged */
-  SFDOPT_EINFEASIBLE = -8   /* no point satisfying the constraints was found */
-} sfdopt_status;
-
-/* A short English text for a status; never NULL, static storage ("unknown
- * status" for a value that is not a status). */
-SFDOPT_API const char *sfdopt_strerror(int status);
-
-RSFD_EXTERN_C_END
-
-#endif /* ROTORSFD_SFDOPT_STATUS_H */
+/* Forwarding header, kept through 0.x: libsfdopt's headers are now under
+ * rotorsfd/sfdopt/; include "rotorsfd/sfdopt/status.h" instead. */
+#include "rotorsfd/sfdopt/status.h"

@@ -3,7 +3,7 @@
 #include <string.h>
 
 #include <rotorsfd/rotorsfd.h>
-#include <rotorsfd/sfdopt.h>
+#include <rotorsfd/sfdopt/sfdopt.h>
 
 int main(void) {
   if (rsfd_version_number() != RSFD_VERSION_NUMBER ||

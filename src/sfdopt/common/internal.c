@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rotorsfd/sfdopt_status.h"
+#include "rotorsfd/sfdopt/status.h"
 
 void sfdopt_errmsg_set(char msg[SFDOPT_ERRMSG_LEN], const char *fmt, ...) {
   va_list ap;

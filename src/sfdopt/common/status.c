@@ -1,4 +1,4 @@
-#include "rotorsfd/sfdopt_status.h"
+#include "rotorsfd/sfdopt/status.h"
 
 const char *sfdopt_strerror(int status) {
   switch (status) {

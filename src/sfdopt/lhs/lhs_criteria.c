@@ -5,7 +5,7 @@
 #include <stdint.h>
 
 #include "common/internal.h"
-#include "rotorsfd/sfdopt_lhs.h"
+#include "rotorsfd/sfdopt/lhs.h"
 
 /* n x d finite coordinates, the size addressable. */
 static int check_design(size_t n, size_t d, const double *x, const double *out) {

@@ -7,7 +7,7 @@
 #include <stddef.h>
 
 #include "common/internal.h"
-#include "rotorsfd/sfdopt_lhs.h"
+#include "rotorsfd/sfdopt/lhs.h"
 
 /* What one search does; inner and candidates 0 select Jin et al.'s rules. */
 typedef struct sfdopt_lhs_search {

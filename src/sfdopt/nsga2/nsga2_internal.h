@@ -8,7 +8,7 @@
 #include <stdint.h>
 
 #include "common/internal.h"
-#include "rotorsfd/sfdopt_nsga2.h"
+#include "rotorsfd/sfdopt/nsga2.h"
 
 /* n individuals: X n x nv, F n x no, G n x nc (NULL when nc == 0), total
  * violation cv, constrained rank and crowding distance. */

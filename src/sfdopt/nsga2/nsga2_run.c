@@ -12,7 +12,7 @@
 #include "nsga2_internal.h"
 #include "nsga2_operators.h"
 #include "pareto/pareto_internal.h"
-#include "rotorsfd/sfdopt_pareto.h"
+#include "rotorsfd/sfdopt/pareto.h"
 
 /* Scratch of one run, sized for R_t (2N individuals). */
 typedef struct nsga2_work {

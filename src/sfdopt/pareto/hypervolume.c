@@ -9,7 +9,7 @@
 
 #include "common/internal.h"
 #include "pareto_internal.h"
-#include "rotorsfd/sfdopt_pareto.h"
+#include "rotorsfd/sfdopt/pareto.h"
 
 /* Q: n points (n x m, row-major) that all strictly dominate ref. */
 static int hv_points(const double *Q, size_t n, size_t m, const double *ref, double *out);

@@ -2,7 +2,7 @@
  * domination, crowding distance and IGD (Deb, Pratap, Agarwal & Meyarivan,
  * "A fast and elitist multiobjective genetic algorithm: NSGA-II", IEEE TEC
  * 6(2), 2002, Sec. III-A, III-B and IV-B). */
-#include "rotorsfd/sfdopt_pareto.h"
+#include "rotorsfd/sfdopt/pareto.h"
 
 #include <limits.h>
 #include <math.h>

@@ -10,7 +10,7 @@
 #include <lapacke.h>
 
 #include "common/internal.h"
-#include "rotorsfd/sfdopt_rbf.h"
+#include "rotorsfd/sfdopt/rbf.h"
 
 /* What one fit produced; predictions use only this, so options changed after
  * a fit take effect at the next one. */

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rotorsfd/sfdopt_status.h"
+#include "rotorsfd/sfdopt/status.h"
 #include "sqp_internal.h"
 
 static const sfdopt_param_spec PARAMS[] = {

@@ -6,7 +6,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "rotorsfd/sfdopt_status.h"
+#include "rotorsfd/sfdopt/status.h"
 #include "sqp_internal.h"
 
 static size_t m_of(const sfdopt_sqp *s) { return s->n_eq + s->n_ineq; }

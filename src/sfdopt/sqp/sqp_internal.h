@@ -1,4 +1,4 @@
-/* Internal to the SQP solver (include/rotorsfd/sfdopt_sqp.h): the handle,
+/* Internal to the SQP solver (include/rotorsfd/sfdopt/sqp.h): the handle,
  * the general dense QP solver, the BFGS update, the evaluation layer and the
  * line search. Nothing here is exported. */
 #ifndef SFDOPT_SQP_INTERNAL_H
@@ -8,7 +8,7 @@
 #include <stddef.h>
 
 #include "common/internal.h"
-#include "rotorsfd/sfdopt_sqp.h"
+#include "rotorsfd/sfdopt/sqp.h"
 
 /* ---- the handle (sqp.c) --------------------------------------------------- */
 

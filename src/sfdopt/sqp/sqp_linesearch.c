@@ -11,7 +11,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "rotorsfd/sfdopt_status.h"
+#include "rotorsfd/sfdopt/status.h"
 #include "sqp_internal.h"
 
 #define ARMIJO_ETA 0.1

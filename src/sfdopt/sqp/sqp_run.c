@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rotorsfd/sfdopt_status.h"
+#include "rotorsfd/sfdopt/status.h"
 #include "sqp_internal.h"
 
 /* Everything a run allocates, in one block of doubles plus the QP, and the

@@ -14,7 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rotorsfd/sfdopt_status.h"
+#include "rotorsfd/sfdopt/status.h"
 #include "sqp_internal.h"
 
 int sfdopt_sqp_sub_size(size_t n, size_t m, size_t *nv, size_t *rows) {

@@ -1,7 +1,7 @@
 /* API conventions shared by every handle: versions, status strings,
  * create/destroy/clone, NULL safety, bounds. */
 #include "rotorsfd/rotorsfd.h"
-#include "rotorsfd/sfdopt.h"
+#include "rotorsfd/sfdopt/sfdopt.h"
 #include "test_util.h"
 
 static void versions_match(void **state) {

@@ -6,7 +6,7 @@
 #include <lapacke.h>
 
 #include "sqp/sqp_internal.h"
-#include "rotorsfd/sfdopt_status.h"
+#include "rotorsfd/sfdopt/status.h"
 #include "test_util.h"
 
 /* LAPACKE's high-level row-major entry points allocate a transposed copy and

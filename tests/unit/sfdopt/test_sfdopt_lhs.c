@@ -14,7 +14,7 @@
 #define HAVE_THREAD_CPUTIME 1
 #endif
 
-#include "rotorsfd/sfdopt_lhs.h"
+#include "rotorsfd/sfdopt/lhs.h"
 #include "test_util.h"
 
 static sfdopt_lhs *make(size_t n, size_t d) {

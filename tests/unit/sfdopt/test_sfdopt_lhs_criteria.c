@@ -2,7 +2,7 @@
  * against hand-computed values (Morris & Mitchell 1995, eq. 4). */
 #include <float.h>
 
-#include "rotorsfd/sfdopt_lhs.h"
+#include "rotorsfd/sfdopt/lhs.h"
 #include "test_util.h"
 
 /* (0,0), (1,0), (0,2): distances 1, 2, sqrt 5. */

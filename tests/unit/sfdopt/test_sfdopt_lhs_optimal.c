@@ -2,7 +2,7 @@
  * starts (the 2-D optima: test_sfdopt_lhs_optimal_2d.c). */
 #include <stdlib.h>
 
-#include "rotorsfd/sfdopt_lhs.h"
+#include "rotorsfd/sfdopt/lhs.h"
 #include "test_util.h"
 
 static double median3(const double *v) {

@@ -5,7 +5,7 @@
  * 2007, Oper. Res. 55, did for n <= 70); for n = 2..14 the optimal squared
  * distances are 2 2 5 5 5 8 8 10 10 10 13 13 17. With centred points the
  * unit-cube distance is the grid distance / n. */
-#include "rotorsfd/sfdopt_lhs.h"
+#include "rotorsfd/sfdopt/lhs.h"
 #include "test_util.h"
 
 /* Largest min squared grid distance over all permutations (rows in order). */

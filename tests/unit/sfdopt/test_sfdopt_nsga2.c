@@ -4,7 +4,7 @@
 #include <signal.h>
 #include <stdlib.h>
 
-#include "rotorsfd/sfdopt_pareto.h"
+#include "rotorsfd/sfdopt/pareto.h"
 #include "test_sfdopt_nsga2_util.h"
 
 /* The issue's settings (N 100, 250 generations, defaults pc 0.9, eta_c 20,

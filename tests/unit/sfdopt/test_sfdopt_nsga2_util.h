@@ -4,7 +4,7 @@
 #define TEST_SFDOPT_NSGA2_UTIL_H
 
 #include "moo_problems.h"
-#include "rotorsfd/sfdopt_nsga2.h"
+#include "rotorsfd/sfdopt/nsga2.h"
 #include "test_util.h"
 
 /* p's bounds and objective, gens generations, seed; the other options at

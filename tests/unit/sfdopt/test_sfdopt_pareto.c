@@ -4,7 +4,7 @@
 #include <stdlib.h>
 
 #include "moo_problems.h"
-#include "rotorsfd/sfdopt_pareto.h"
+#include "rotorsfd/sfdopt/pareto.h"
 #include "test_util.h"
 
 /* a small deterministic generator for the random sets (independent of the

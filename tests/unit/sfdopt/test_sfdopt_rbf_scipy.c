@@ -5,7 +5,7 @@
  * examples/peers/rbf_make_reference.py made. Bar: 1e-9 relative. */
 #include <stdlib.h>
 
-#include "rotorsfd/sfdopt_rbf.h"
+#include "rotorsfd/sfdopt/rbf.h"
 #include "test_util.h"
 
 #define REF_FILE RSFD_SOURCE_DIR "/tests/fixtures/rbf_scipy_reference.txt"

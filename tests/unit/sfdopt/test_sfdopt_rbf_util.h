@@ -2,7 +2,7 @@
 #ifndef TEST_SFDOPT_RBF_UTIL_H
 #define TEST_SFDOPT_RBF_UTIL_H
 
-#include "rotorsfd/sfdopt_rbf.h"
+#include "rotorsfd/sfdopt/rbf.h"
 #include "test_util.h"
 
 static inline sfdopt_rbf *rbf_make(size_t d, size_t m, int kernel, double eps, int degree,

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 
 #include "hs_problems.h"
-#include "rotorsfd/sfdopt_sqp.h"
+#include "rotorsfd/sfdopt/sqp.h"
 #include "test_util.h"
 
 static const hs_problem *hs(const char *name) {

@@ -3,7 +3,7 @@
  * against central differences), then the SQP from the standard starting
  * points to |f - f*| <= 1e-6 with violation <= 1e-8, the benchmark's bar. */
 #include "hs_problems.h"
-#include "rotorsfd/sfdopt_sqp.h"
+#include "rotorsfd/sfdopt/sqp.h"
 #include "test_util.h"
 
 static double violation(const hs_problem *p, const double *x) {
