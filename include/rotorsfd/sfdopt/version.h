@@ -1,7 +1,10 @@
 /* libsfdopt — version of the headers, and of the library actually loaded.
  *
  * Compare SFDOPT_VERSION_NUMBER (what you compiled against) with
- * sfdopt_version_number() (what the dynamic linker gave you), as with SQLite. */
+ * sfdopt_version_number() (what the dynamic linker gave you), as with SQLite.
+ * libsfdopt's own version, independent of librotorsfd's (RSFD_VERSION_*):
+ * the build reads these lines for the library's file version and SONAME
+ * (libsfdopt.so.MAJOR) and for sfdopt.pc. */
 #ifndef SFDOPT_VERSION_H
 #define SFDOPT_VERSION_H
 
