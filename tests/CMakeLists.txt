@@ -33,6 +33,8 @@ foreach(lib rotorsfd sfdopt)
 endforeach()
 # test_api checks both libraries' version calls
 target_link_libraries(test_api PRIVATE sfdopt)
+# the test of libsfdopt's deprecated names calls them on purpose
+target_compile_options(test_sfdopt_deprecated PRIVATE -Wno-deprecated-declarations)
 
 # ---- every public header compiles alone, as C99 and as C++ ---------------
 # (librotorsfd's, libsfdopt's under rotorsfd/sfdopt/, and the forwarding

@@ -38,7 +38,7 @@ static int run_one(const moo_problem *p, uint64_t seed, int gens, double *ratio,
   st = sfdopt_nsga2_run(h);
   *sec = bench_now() - t0;
   if (!st)
-    st = sfdopt_pareto_hypervolume(sfdopt_nsga2_population_f(h), sfdopt_nsga2_population_size(h),
+    st = sfdopt_pareto_hypervolume(sfdopt_nsga2_population_f(h), sfdopt_nsga2_population_count(h),
                                    p->n_objs, ref, &hv);
   if (!st) *ratio = hv / p->front_hv();
   sfdopt_nsga2_destroy(h);

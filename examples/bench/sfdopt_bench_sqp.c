@@ -81,12 +81,12 @@ int main(int argc, char **argv) {
       const double err = fabs(f - p->fstar), viol = sfdopt_sqp_violation(s);
       const int ok = err <= 1e-6 && viol <= 1e-8;
       solved += ok;
-      nfev[k] = sfdopt_sqp_evaluations(s);
+      nfev[k] = sfdopt_sqp_evaluation_count(s);
       printf("    {\"name\": \"%s\", \"n\": %d, \"f\": %.15g, \"fstar\": %.15g, \"abs_err\": %.3g, "
              "\"violation\": %.3g, \"iterations\": %zu, \"nfev\": %zu, \"ngev\": %zu, "
              "\"status\": \"%s\", \"solved\": %s, \"time_us\": %.2f}%s\n",
-             p->name, p->n, f, p->fstar, err, viol, sfdopt_sqp_iterations(s), nfev[k],
-             sfdopt_sqp_gradient_evaluations(s),
+             p->name, p->n, f, p->fstar, err, viol, sfdopt_sqp_iteration_count(s), nfev[k],
+             sfdopt_sqp_gradient_evaluation_count(s),
              sfdopt_sqp_reason_to_string(sfdopt_sqp_termination(s)), ok ? "true" : "false",
              1e6 * times[repeat / 2], k + 1 < HS_COUNT ? "," : "");
       sfdopt_sqp_destroy(s);

@@ -195,8 +195,8 @@ static int sqp_from(objective *o, study_state_result *R, const char *label, doub
   rc = sfdopt_sqp_set_bounds(q, lo, hi);
   if (rc == SFDOPT_OK) rc = sfdopt_sqp_set_objective(q, sqp_objective, 1, o);
   if (rc == SFDOPT_OK) rc = sfdopt_sqp_run(q, u, f);
-  R->iterations += sfdopt_sqp_iterations(q);
-  R->evaluations += sfdopt_sqp_evaluations(q);
+  R->iterations += sfdopt_sqp_iteration_count(q);
+  R->evaluations += sfdopt_sqp_evaluation_count(q);
   /* no convergence within the limits still leaves the best point found */
   if (rc != SFDOPT_OK && rc != SFDOPT_ENOCONVERGE) {
     snprintf(msg, msgn, "SQP: %s", sfdopt_sqp_errmsg(q));
@@ -316,7 +316,7 @@ static int optimise_nsga2(const study_settings *s, study_state_result *R, char *
     sfdopt_nsga2_destroy(g);
     return -1;
   }
-  const size_t nf = sfdopt_nsga2_front_size(g), *front = sfdopt_nsga2_front(g);
+  const size_t nf = sfdopt_nsga2_front_count(g), *front = sfdopt_nsga2_front(g);
   const double *X = sfdopt_nsga2_population_x(g), *F = sfdopt_nsga2_population_f(g);
   R->front_x = malloc(sizeof(double) * STUDY_NV * (nf ? nf : 1));
   R->front_pred = malloc(sizeof(double) * STUDY_NH * (nf ? nf : 1));
@@ -352,7 +352,7 @@ static int optimise_nsga2(const study_settings *s, study_state_result *R, char *
   memcpy(R->optimum, &R->front_x[STUDY_NV * R->chosen], sizeof R->optimum);
   snprintf(R->termination, sizeof R->termination, "%zu generations", s->generations);
   R->iterations = s->generations;
-  R->evaluations = (size_t)sfdopt_nsga2_evaluations(g);
+  R->evaluations = (size_t)sfdopt_nsga2_evaluation_count(g);
   sfdopt_nsga2_destroy(g);
   return 0;
 }

@@ -36,7 +36,7 @@ static void batch_drives_nsga2(void **state) {
   assert_int_equal(sfdopt_nsga2_set_bounds(g, s.lo, s.hi), SFDOPT_OK);
   assert_int_equal(sfdopt_nsga2_set_batch_objective(g, study_simulate_batch, &c), SFDOPT_OK);
   assert_int_equal(sfdopt_nsga2_run(g), SFDOPT_OK);
-  assert_int_equal(sfdopt_nsga2_evaluations(g), 8);
+  assert_int_equal(sfdopt_nsga2_evaluation_count(g), 8);
   const double *X = sfdopt_nsga2_population_x(g), *F = sfdopt_nsga2_population_f(g);
   for (size_t i = 0; i < 4; ++i) {
     study_design d;

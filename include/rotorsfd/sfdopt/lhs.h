@@ -80,7 +80,7 @@ typedef enum sfdopt_lhs_result_id {
 
 /* Progress, once per ESE outer iteration (1, 2, ...) with the best values met
  * so far (unit cube). Non-zero stops the search: sfdopt_lhs_generate then
- * writes the design kept so far and returns SFDOPT_STOPPED. */
+ * writes the design kept so far and returns SFDOPT_ECANCELLED. */
 typedef int (*sfdopt_lhs_progress_fn)(void *userdata, size_t outer_iteration,
                                       double best_min_distance, double best_phi_p);
 
@@ -88,14 +88,15 @@ typedef int (*sfdopt_lhs_progress_fn)(void *userdata, size_t outer_iteration,
 SFDOPT_API int sfdopt_lhs_create(sfdopt_lhs **out, size_t n_points, size_t n_dims);
 SFDOPT_API void sfdopt_lhs_destroy(sfdopt_lhs *h);
 SFDOPT_API int sfdopt_lhs_clone(const sfdopt_lhs *h, sfdopt_lhs **out);
-SFDOPT_API size_t sfdopt_lhs_n_points(const sfdopt_lhs *h);
-SFDOPT_API size_t sfdopt_lhs_n_dims(const sfdopt_lhs *h);
+/* n_points and n_dims of sfdopt_lhs_create (0 for a NULL h). */
+SFDOPT_API size_t sfdopt_lhs_point_count(const sfdopt_lhs *h);
+SFDOPT_API size_t sfdopt_lhs_dim_count(const sfdopt_lhs *h);
 
 SFDOPT_API int sfdopt_lhs_set(sfdopt_lhs *h, sfdopt_lhs_param p, double value);
 SFDOPT_API int sfdopt_lhs_get(const sfdopt_lhs *h, sfdopt_lhs_param p, double *value);
 SFDOPT_API int sfdopt_lhs_param_bounds(sfdopt_lhs_param p, double *lo, double *hi);
 /* The message of the last call on h that failed, whatever its status
- * (SFDOPT_STOPPED and SFDOPT_ENOMEM included); a call that succeeds leaves it
+ * (SFDOPT_ECANCELLED and SFDOPT_ENOMEM included); a call that succeeds leaves it
  * as it was; "" until a call fails; never NULL. */
 SFDOPT_API const char *sfdopt_lhs_errmsg(const sfdopt_lhs *h);
 
@@ -111,19 +112,19 @@ SFDOPT_API int sfdopt_lhs_get_bounds(const sfdopt_lhs *h, size_t j, double *lo, 
                                      int *log_scale);
 
 /* fn NULL removes the callback. */
-SFDOPT_API int sfdopt_lhs_set_progress(sfdopt_lhs *h, sfdopt_lhs_progress_fn fn,
-                                       void *userdata);
+SFDOPT_API int sfdopt_lhs_set_progress_callback(sfdopt_lhs *h, sfdopt_lhs_progress_fn fn,
+                                                void *userdata);
 /* Ask a running sfdopt_lhs_generate to stop (as NLopt's force_stop). It only
  * sets a volatile sig_atomic_t flag, so it may be called from the progress
  * callback or from a signal handler (Ctrl-C), not from another thread. The
  * search sees it at its next check (every inner iteration and every 256
- * candidate exchanges) and generate returns SFDOPT_STOPPED with the best
+ * candidate exchanges) and generate returns SFDOPT_ECANCELLED with the best
  * design so far written. Each generate call starts with the request cleared,
  * so a request made while no search runs has no effect. */
 SFDOPT_API int sfdopt_lhs_force_stop(sfdopt_lhs *h);
 
 /* Writes the design, n_points x n_dims row-major in [0, 1]^d, to unit.
- * SFDOPT_OK, or SFDOPT_STOPPED (callback / force stop) with the best design
+ * SFDOPT_OK, or SFDOPT_ECANCELLED (callback / force stop) with the best design
  * found so far written and its sfdopt_lhs_result values, or SFDOPT_EINVAL /
  * SFDOPT_ENOMEM with unit untouched and the previous results still readable
  * (all of one earlier run). Memory: two n x n matrices of doubles while it
@@ -133,7 +134,7 @@ SFDOPT_API int sfdopt_lhs_generate(sfdopt_lhs *h, double *unit);
  * bounds; x may be unit itself. SFDOPT_EINVAL (x untouched): NULLs, a value
  * outside [0, 1] or NaN, or n_rows x n_dims doubles overflowing a size. */
 SFDOPT_API int sfdopt_lhs_scale(sfdopt_lhs *h, size_t n_rows, const double *unit, double *x);
-/* SFDOPT_EINVAL before the first successful (or stopped) generate. */
+/* SFDOPT_EINVAL before the first successful (or cancelled) generate. */
 SFDOPT_API int sfdopt_lhs_result(const sfdopt_lhs *h, sfdopt_lhs_result_id what,
                                  double *value);
 
@@ -147,6 +148,16 @@ SFDOPT_API int sfdopt_lhs_result(const sfdopt_lhs *h, sfdopt_lhs_result_id what,
  * On failure *out is untouched. */
 SFDOPT_API int sfdopt_lhs_min_distance(size_t n, size_t d, const double *x, double *out);
 SFDOPT_API int sfdopt_lhs_phi_p(size_t n, size_t d, const double *x, double p, double *out);
+
+/* ---- Deprecated names, kept through 0.x (exported, same behaviour; calls
+ * warn). docs/api-conventions.md gives the naming rules. */
+SFDOPT_DEPRECATED("use sfdopt_lhs_point_count")
+SFDOPT_API size_t sfdopt_lhs_n_points(const sfdopt_lhs *h);
+SFDOPT_DEPRECATED("use sfdopt_lhs_dim_count")
+SFDOPT_API size_t sfdopt_lhs_n_dims(const sfdopt_lhs *h);
+SFDOPT_DEPRECATED("use sfdopt_lhs_set_progress_callback")
+SFDOPT_API int sfdopt_lhs_set_progress(sfdopt_lhs *h, sfdopt_lhs_progress_fn fn,
+                                       void *userdata);
 
 SFDOPT_EXTERN_C_END
 

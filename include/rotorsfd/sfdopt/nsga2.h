@@ -12,7 +12,7 @@
  *     sfdopt_nsga2_set_objective(h, my_fn, my_data);
  *     sfdopt_nsga2_set(h, SFDOPT_NSGA2_GENERATIONS, 250);
  *     sfdopt_nsga2_set_seed(h, 42);
- *     int st = sfdopt_nsga2_run(h);    // 0, SFDOPT_STOPPED, or an error
+ *     int st = sfdopt_nsga2_run(h);    // 0, SFDOPT_ECANCELLED, or an error
  *     const double *F = sfdopt_nsga2_population_f(h);  // rows of n_objs
  *
  * Same seed and options give bit-identical results, whichever objective
@@ -59,7 +59,7 @@ typedef int (*sfdopt_nsga2_batch_fn)(void *userdata, size_t n, const double *X, 
                                      double *G);
 /* After generation gen (0: the initial population) has been evaluated and
  * ranked; h's population getters show it. Non-zero stops the run, which then
- * returns SFDOPT_STOPPED with that population as its result. Must not modify
+ * returns SFDOPT_ECANCELLED with that population as its result. Must not modify
  * or run h. */
 typedef int (*sfdopt_nsga2_generation_fn)(void *userdata, const sfdopt_nsga2 *h, size_t gen);
 
@@ -76,7 +76,7 @@ SFDOPT_API int sfdopt_nsga2_get(const sfdopt_nsga2 *h, sfdopt_nsga2_param p, dou
  * two that accept only part of [lo, hi]); SFDOPT_EINVAL for an unknown p. */
 SFDOPT_API int sfdopt_nsga2_param_bounds(sfdopt_nsga2_param p, double *lo, double *hi);
 /* Message of the last call on h that failed, whatever its status (a setter,
- * or a run incl. SFDOPT_STOPPED and SFDOPT_ENOMEM); a call that succeeds
+ * or a run incl. SFDOPT_ECANCELLED and SFDOPT_ENOMEM); a call that succeeds
  * leaves it as it was; "" until a call fails. */
 SFDOPT_API const char *sfdopt_nsga2_errmsg(const sfdopt_nsga2 *h);
 
@@ -100,14 +100,14 @@ SFDOPT_API int sfdopt_nsga2_set_generation_callback(sfdopt_nsga2 *h,
  * clears it. */
 SFDOPT_API int sfdopt_nsga2_set_initial_population(sfdopt_nsga2 *h, size_t n, const double *X);
 
-/* Runs NSGA-II from a fresh initial population. Returns 0; SFDOPT_STOPPED
+/* Runs NSGA-II from a fresh initial population. Returns 0; SFDOPT_ECANCELLED
  * (generation callback or force stop); SFDOPT_ECALLBACK (an objective
  * callback failed); SFDOPT_ENONFINITE (it returned NaN or infinity, or an
  * individual's violation sum overflows); SFDOPT_EINVAL (no bounds or
  * objective, an initial population out of bounds or too large);
- * SFDOPT_ENOMEM. Every failure, stops included, sets errmsg. The results
+ * SFDOPT_ENOMEM. Every failure, cancellations included, sets errmsg. The results
  * (population, front, evaluations) always belong to one complete
- * generation: after a stop or a failure in generation t >= 1 they are
+ * generation: after a cancellation or a failure in generation t >= 1 they are
  * generation t-1's; after one in generation 0 the previous run's stay (or
  * none). */
 SFDOPT_API int sfdopt_nsga2_run(sfdopt_nsga2 *h);
@@ -121,7 +121,8 @@ SFDOPT_API int sfdopt_nsga2_force_stop(sfdopt_nsga2 *h);
 /* Results of the last run (NULL / 0 before one). Pointers stay valid until
  * the next run or destroy. Population rows are in rank order of selection,
  * not sorted. */
-SFDOPT_API size_t sfdopt_nsga2_population_size(const sfdopt_nsga2 *h);
+/* N, the population's rows. */
+SFDOPT_API size_t sfdopt_nsga2_population_count(const sfdopt_nsga2 *h);
 SFDOPT_API const double *sfdopt_nsga2_population_x(const sfdopt_nsga2 *h); /* N x n_vars */
 SFDOPT_API const double *sfdopt_nsga2_population_f(const sfdopt_nsga2 *h); /* N x n_objs */
 /* N x n_constraints (NULL without constraints). */
@@ -132,11 +133,20 @@ SFDOPT_API const int *sfdopt_nsga2_population_rank(const sfdopt_nsga2 *h);
 SFDOPT_API const double *sfdopt_nsga2_population_crowding(const sfdopt_nsga2 *h);
 /* The first front: indices (ascending) of the rank-0 individuals. With
  * constraints and no feasible individual, these are the least violating. */
-SFDOPT_API size_t sfdopt_nsga2_front_size(const sfdopt_nsga2 *h);
+SFDOPT_API size_t sfdopt_nsga2_front_count(const sfdopt_nsga2 *h);
 SFDOPT_API const size_t *sfdopt_nsga2_front(const sfdopt_nsga2 *h);
 /* Objective evaluations (individuals evaluated) that made the current
  * population: N x (generations completed + 1); evaluations of a generation
- * that failed or was stopped part-way are not counted. */
+ * that failed or was cancelled part-way are not counted. */
+SFDOPT_API uint64_t sfdopt_nsga2_evaluation_count(const sfdopt_nsga2 *h);
+
+/* ---- Deprecated names, kept through 0.x (exported, same behaviour; calls
+ * warn). docs/api-conventions.md gives the naming rules. */
+SFDOPT_DEPRECATED("use sfdopt_nsga2_population_count")
+SFDOPT_API size_t sfdopt_nsga2_population_size(const sfdopt_nsga2 *h);
+SFDOPT_DEPRECATED("use sfdopt_nsga2_front_count")
+SFDOPT_API size_t sfdopt_nsga2_front_size(const sfdopt_nsga2 *h);
+SFDOPT_DEPRECATED("use sfdopt_nsga2_evaluation_count")
 SFDOPT_API uint64_t sfdopt_nsga2_evaluations(const sfdopt_nsga2 *h);
 
 SFDOPT_EXTERN_C_END

@@ -84,7 +84,7 @@ SFDOPT_API int sfdopt_rbf_set_bounds(sfdopt_rbf *h, const double *lo, const doub
  * system is (numerically) singular, e.g. coincident points without smoothing
  * or collinear points with degree 1, or its solution overflows;
  * SFDOPT_ENOMEM. On failure the previous fit is kept whole (model, options in
- * effect and n_points); the message says why. */
+ * effect and point count); the message says why. */
 SFDOPT_API int sfdopt_rbf_fit(sfdopt_rbf *h, size_t n, const double *x, const double *y);
 
 /* Choose epsilon in [SFDOPT_RBF_EPSILON_MIN, SFDOPT_RBF_EPSILON_MAX] minimising
@@ -103,7 +103,7 @@ SFDOPT_API int sfdopt_rbf_select_epsilon(sfdopt_rbf *h, size_t n, const double *
                                          const double *y, double *epsilon, double *loo_rms);
 
 /* Number of points of the fitted model (0 before the first fit). */
-SFDOPT_API size_t sfdopt_rbf_n_points(const sfdopt_rbf *h);
+SFDOPT_API size_t sfdopt_rbf_point_count(const sfdopt_rbf *h);
 
 /* y[n_outputs] at one point x[n_dims]. SFDOPT_EINVAL: NULLs, no fit yet, or
  * x holds NaN or infinity; SFDOPT_ENONFINITE: the surrogate overflows at this
@@ -127,10 +127,15 @@ SFDOPT_API int sfdopt_rbf_gradient(const sfdopt_rbf *h, const double *x, double 
 /* e[i * n_outputs + j] = y_ij - s_j^(-i)(x_i), the error at point i of the fit
  * without point i (same kernel, epsilon, smoothing and input scaling), by
  * Rippa's formula e_i = c_i / (M^-1)_ii on the augmented matrix M.
- * e has sfdopt_rbf_n_points(h) x n_outputs entries. SFDOPT_ENOMEM possible. */
+ * e has sfdopt_rbf_point_count(h) x n_outputs entries. SFDOPT_ENOMEM possible. */
 SFDOPT_API int sfdopt_rbf_loo_errors(const sfdopt_rbf *h, double *e);
 /* sqrt(mean of e^2) over all points and outputs. */
 SFDOPT_API int sfdopt_rbf_loo_rms(const sfdopt_rbf *h, double *rms);
+
+/* ---- Deprecated names, kept through 0.x (exported, same behaviour; calls
+ * warn). docs/api-conventions.md gives the naming rules. */
+SFDOPT_DEPRECATED("use sfdopt_rbf_point_count")
+SFDOPT_API size_t sfdopt_rbf_n_points(const sfdopt_rbf *h);
 
 SFDOPT_EXTERN_C_END
 

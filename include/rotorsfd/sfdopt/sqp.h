@@ -79,10 +79,13 @@ typedef enum sfdopt_sqp_reason {
                                        reduce the violation: locally infeasible
                                        (SFDOPT_EINFEASIBLE) */
   SFDOPT_SQP_QP_FAILED = 8,         /* the QP solver failed (SFDOPT_ELINALG) */
-  SFDOPT_SQP_STOPPED = 9,           /* sfdopt_sqp_force_stop (SFDOPT_STOPPED) */
+  SFDOPT_SQP_CANCELLED = 9,         /* sfdopt_sqp_force_stop (SFDOPT_ECANCELLED) */
   SFDOPT_SQP_CALLBACK_ERROR = 10,   /* a callback returned non-zero (SFDOPT_ECALLBACK) */
-  SFDOPT_SQP_NONFINITE = 11         /* a callback gave NaN/Inf, or the QP subproblem
+  SFDOPT_SQP_NONFINITE = 11,        /* a callback gave NaN/Inf, or the QP subproblem
                                        overflowed from finite values (SFDOPT_ENONFINITE) */
+  /* Deprecated, kept through 0.x: the old name of SFDOPT_SQP_CANCELLED. */
+  SFDOPT_SQP_STOPPED SFDOPT_DEPRECATED_ENUMERATOR("use SFDOPT_SQP_CANCELLED") =
+      SFDOPT_SQP_CANCELLED
 } sfdopt_sqp_reason;
 
 /* n_vars >= 1 variables, n_eq equalities, n_ineq inequalities, each at most
@@ -100,7 +103,7 @@ SFDOPT_API int sfdopt_sqp_set(sfdopt_sqp *s, sfdopt_sqp_param p, double value);
 SFDOPT_API int sfdopt_sqp_get(const sfdopt_sqp *s, sfdopt_sqp_param p, double *value);
 SFDOPT_API int sfdopt_sqp_param_bounds(sfdopt_sqp_param p, double *lo, double *hi);
 /* Message of the last call on s that failed (a setter or a run, whatever
- * its status, SFDOPT_STOPPED and SFDOPT_ENOMEM included); a call that
+ * its status, SFDOPT_ECANCELLED and SFDOPT_ENOMEM included); a call that
  * succeeds leaves it as it was, a run does not clear it when it starts;
  * "" until a call fails. */
 SFDOPT_API const char *sfdopt_sqp_errmsg(const sfdopt_sqp *s);
@@ -118,8 +121,8 @@ SFDOPT_API int sfdopt_sqp_set_objective(sfdopt_sqp *s, sfdopt_sqp_objective_fn f
 SFDOPT_API int sfdopt_sqp_set_constraints(sfdopt_sqp *s, sfdopt_sqp_constraints_fn c,
                                           int has_jacobian, void *userdata);
 
-/* Ask the running sfdopt_sqp_run to return SFDOPT_STOPPED (reason
- * SFDOPT_SQP_STOPPED) at its next check, made before every callback call,
+/* Ask the running sfdopt_sqp_run to return SFDOPT_ECANCELLED (reason
+ * SFDOPT_SQP_CANCELLED) at its next check, made before every callback call,
  * with the results so far (the last accepted iterate). It only sets a
  * volatile sig_atomic_t flag, so it may be called from one of the run's own
  * callbacks or from a signal handler (Ctrl-C), not from another thread.
@@ -132,7 +135,7 @@ SFDOPT_API int sfdopt_sqp_force_stop(sfdopt_sqp *s);
  * point is evaluated (with its derivatives), the run ends with x and *f
  * (f may be NULL) holding the last accepted iterate and the results below
  * all describing this run. A run that fails before (SFDOPT_EINVAL,
- * SFDOPT_ENOMEM, or a callback failure, non-finite value, stop or
+ * SFDOPT_ENOMEM, or a callback failure, non-finite value, cancellation or
  * evaluation limit at the starting point) leaves x, *f and the previous
  * run's results as they were; only the status and errmsg say why. */
 SFDOPT_API int sfdopt_sqp_run(sfdopt_sqp *s, double *x, double *f);
@@ -143,11 +146,12 @@ SFDOPT_API int sfdopt_sqp_run(sfdopt_sqp *s, double *x, double *f);
 SFDOPT_API sfdopt_sqp_reason sfdopt_sqp_termination(const sfdopt_sqp *s);
 /* Never NULL; static storage ("converged (KKT)", ...). */
 SFDOPT_API const char *sfdopt_sqp_reason_to_string(sfdopt_sqp_reason r);
-SFDOPT_API size_t sfdopt_sqp_iterations(const sfdopt_sqp *s);
+/* Major iterations done. */
+SFDOPT_API size_t sfdopt_sqp_iteration_count(const sfdopt_sqp *s);
 /* Objective calls (values, including those of finite differences). */
-SFDOPT_API size_t sfdopt_sqp_evaluations(const sfdopt_sqp *s);
+SFDOPT_API size_t sfdopt_sqp_evaluation_count(const sfdopt_sqp *s);
 /* Gradients of the objective computed (by the callback or by differences). */
-SFDOPT_API size_t sfdopt_sqp_gradient_evaluations(const sfdopt_sqp *s);
+SFDOPT_API size_t sfdopt_sqp_gradient_evaluation_count(const sfdopt_sqp *s);
 /* Constraint violation at the returned point: max(|c_eq|, max(0, -c_ineq)). */
 SFDOPT_API double sfdopt_sqp_violation(const sfdopt_sqp *s);
 /* Lagrange multipliers of the last QP subproblem solved in that run, m
@@ -161,6 +165,15 @@ SFDOPT_API int sfdopt_sqp_multipliers(const sfdopt_sqp *s, double *lambda);
 /* Multipliers of the lower and upper bounds from the same QP (n values
  * each, >= 0; either pointer may be NULL). */
 SFDOPT_API int sfdopt_sqp_bound_multipliers(const sfdopt_sqp *s, double *mu_lo, double *mu_hi);
+
+/* ---- Deprecated names, kept through 0.x (exported, same behaviour; calls
+ * warn). docs/api-conventions.md gives the naming rules. */
+SFDOPT_DEPRECATED("use sfdopt_sqp_iteration_count")
+SFDOPT_API size_t sfdopt_sqp_iterations(const sfdopt_sqp *s);
+SFDOPT_DEPRECATED("use sfdopt_sqp_evaluation_count")
+SFDOPT_API size_t sfdopt_sqp_evaluations(const sfdopt_sqp *s);
+SFDOPT_DEPRECATED("use sfdopt_sqp_gradient_evaluation_count")
+SFDOPT_API size_t sfdopt_sqp_gradient_evaluations(const sfdopt_sqp *s);
 
 SFDOPT_EXTERN_C_END
 

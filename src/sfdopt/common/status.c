@@ -8,7 +8,7 @@ const char *sfdopt_strerror(int status) {
     case SFDOPT_ENONFINITE: return "a non-finite value (NaN or infinity) from a callback or an overflow";
     case SFDOPT_ECALLBACK: return "a user callback reported an error";
     case SFDOPT_ELINALG: return "linear solve failed (singular or ill-conditioned system)";
-    case SFDOPT_STOPPED: return "stopped by the user";
+    case SFDOPT_ECANCELLED: return "stopped by the user";
     case SFDOPT_ENOCONVERGE: return "iteration or evaluation limit reached before convergence";
     case SFDOPT_EINFEASIBLE: return "no feasible point found";
     default: return "unknown status";

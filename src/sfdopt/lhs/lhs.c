@@ -117,8 +117,8 @@ int sfdopt_lhs_clone(const sfdopt_lhs *h, sfdopt_lhs **out) {
   return SFDOPT_OK;
 }
 
-size_t sfdopt_lhs_n_points(const sfdopt_lhs *h) { return h ? h->n : 0; }
-size_t sfdopt_lhs_n_dims(const sfdopt_lhs *h) { return h ? h->d : 0; }
+size_t sfdopt_lhs_point_count(const sfdopt_lhs *h) { return h ? h->n : 0; }
+size_t sfdopt_lhs_dim_count(const sfdopt_lhs *h) { return h ? h->d : 0; }
 
 int sfdopt_lhs_set(sfdopt_lhs *h, sfdopt_lhs_param p, double value) {
   if (!h) return SFDOPT_EINVAL;
@@ -187,7 +187,7 @@ int sfdopt_lhs_get_bounds(const sfdopt_lhs *h, size_t j, double *lo, double *hi,
   return SFDOPT_OK;
 }
 
-int sfdopt_lhs_set_progress(sfdopt_lhs *h, sfdopt_lhs_progress_fn fn, void *userdata) {
+int sfdopt_lhs_set_progress_callback(sfdopt_lhs *h, sfdopt_lhs_progress_fn fn, void *userdata) {
   if (!h) return SFDOPT_EINVAL;
   h->progress = fn;
   h->userdata = fn ? userdata : NULL;
@@ -271,13 +271,13 @@ int sfdopt_lhs_generate(sfdopt_lhs *h, double *unit) {
     r.outer_done = (double)stats.outer_done;
     r.tried = stats.tried;
   }
-  if (st == SFDOPT_OK || st == SFDOPT_STOPPED) {
+  if (st == SFDOPT_OK || st == SFDOPT_ECANCELLED) {
     cols_to_unit(h->n, h->d, cols, unit);
     int cst = record_criteria(h, unit, &r.dmin, &r.phi);
     if (cst) st = cst;
   }
-  if (st == SFDOPT_OK || st == SFDOPT_STOPPED) h->res = r;
-  if (st == SFDOPT_STOPPED)
+  if (st == SFDOPT_OK || st == SFDOPT_ECANCELLED) h->res = r;
+  if (st == SFDOPT_ECANCELLED)
     sfdopt_errmsg_set(h->errmsg, "sfdopt_lhs_generate: stopped after %.0f outer iterations",
                       r.outer_done);
   else if (st == SFDOPT_ENOMEM)

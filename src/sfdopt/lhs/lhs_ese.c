@@ -427,9 +427,9 @@ int sfdopt_lhs_ese(const sfdopt_lhs_search *s, sfdopt_rng *rng, double *cols,
       }
       keep_if_better(&e, s, phi, &best);
     }
-    /* A stop request ends the run as SFDOPT_STOPPED; the time budget ends it
+    /* A stop request ends the run as SFDOPT_ECANCELLED; the time budget ends it
      * normally, after this outer iteration's bookkeeping. */
-    if (end == END_STOP) status = SFDOPT_STOPPED;
+    if (end == END_STOP) status = SFDOPT_ECANCELLED;
     if (status) break;
     ++stats->outer_done;
 
@@ -460,7 +460,7 @@ int sfdopt_lhs_ese(const sfdopt_lhs_search *s, sfdopt_rng *rng, double *cols,
     if (s->progress &&
         s->progress(s->userdata, stats->outer_done, sqrt(best.dmin2) / (double)n,
                     best.phi * (double)n) != 0)
-      status = SFDOPT_STOPPED;
+      status = SFDOPT_ECANCELLED;
   }
   memcpy(cols, best.col, n * d * sizeof *cols);
   ese_free(&e);

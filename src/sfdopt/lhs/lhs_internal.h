@@ -35,7 +35,7 @@ void sfdopt_lhs_ese_sizes(size_t n, size_t d, size_t want_inner, size_t want_can
 /* ESE on cols: d columns of n coordinates in units of one stratum (a point
  * in stratum i has its coordinate in [i, i + 1)). Exchanges within a column
  * keep every column's set of values, so the Latin property. On SFDOPT_OK and
- * SFDOPT_STOPPED cols holds the design kept; on SFDOPT_ENOMEM it is
+ * SFDOPT_ECANCELLED cols holds the design kept; on SFDOPT_ENOMEM it is
  * unchanged. Needs n >= 2. */
 int sfdopt_lhs_ese(const sfdopt_lhs_search *s, sfdopt_rng *rng, double *cols,
                    sfdopt_lhs_search_stats *stats);

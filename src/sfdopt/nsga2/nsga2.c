@@ -276,7 +276,7 @@ int sfdopt_nsga2_force_stop(sfdopt_nsga2 *h) {
   return SFDOPT_OK;
 }
 
-size_t sfdopt_nsga2_population_size(const sfdopt_nsga2 *h) { return h ? h->pop.n : 0; }
+size_t sfdopt_nsga2_population_count(const sfdopt_nsga2 *h) { return h ? h->pop.n : 0; }
 const double *sfdopt_nsga2_population_x(const sfdopt_nsga2 *h) { return h ? h->pop.X : NULL; }
 const double *sfdopt_nsga2_population_f(const sfdopt_nsga2 *h) { return h ? h->pop.F : NULL; }
 const double *sfdopt_nsga2_population_g(const sfdopt_nsga2 *h) { return h ? h->pop.G : NULL; }
@@ -286,6 +286,6 @@ const int *sfdopt_nsga2_population_rank(const sfdopt_nsga2 *h) {
 const double *sfdopt_nsga2_population_crowding(const sfdopt_nsga2 *h) {
   return h ? h->pop.crowd : NULL;
 }
-size_t sfdopt_nsga2_front_size(const sfdopt_nsga2 *h) { return h ? h->n_front : 0; }
+size_t sfdopt_nsga2_front_count(const sfdopt_nsga2 *h) { return h ? h->n_front : 0; }
 const size_t *sfdopt_nsga2_front(const sfdopt_nsga2 *h) { return h ? h->front : NULL; }
-uint64_t sfdopt_nsga2_evaluations(const sfdopt_nsga2 *h) { return h ? h->evals : 0; }
+uint64_t sfdopt_nsga2_evaluation_count(const sfdopt_nsga2 *h) { return h ? h->evals : 0; }

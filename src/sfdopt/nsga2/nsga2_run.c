@@ -102,7 +102,7 @@ static int evaluate(sfdopt_nsga2 *h, nsga2_pop *p, size_t first, size_t count, s
                           "sfdopt_nsga2_run: stopped by sfdopt_nsga2_force_stop during "
                           "generation %zu",
                           gen);
-        return SFDOPT_STOPPED;
+        return SFDOPT_ECANCELLED;
       }
       int rc = h->fn(h->fn_data, p->X + i * nv, p->F + i * no, p->G ? p->G + i * nc : NULL);
       ++*evals;
@@ -242,7 +242,7 @@ static int generation_done(sfdopt_nsga2 *h, size_t gen) {
     by = "sfdopt_nsga2_force_stop";
   if (!by) return SFDOPT_OK;
   sfdopt_errmsg_set(h->errmsg, "sfdopt_nsga2_run: stopped by %s after generation %zu", by, gen);
-  return SFDOPT_STOPPED;
+  return SFDOPT_ECANCELLED;
 }
 
 int sfdopt_nsga2_run(sfdopt_nsga2 *h) {

@@ -223,4 +223,4 @@ int sfdopt_rbf_set_bounds(sfdopt_rbf *h, const double *lo, const double *hi) {
   return SFDOPT_OK;
 }
 
-size_t sfdopt_rbf_n_points(const sfdopt_rbf *h) { return h ? h->model.n : 0; }
+size_t sfdopt_rbf_point_count(const sfdopt_rbf *h) { return h ? h->model.n : 0; }

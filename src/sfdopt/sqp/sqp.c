@@ -185,16 +185,16 @@ const char *sfdopt_sqp_reason_to_string(sfdopt_sqp_reason r) {
     case SFDOPT_SQP_LINESEARCH_FAILED: return "line search failed";
     case SFDOPT_SQP_QP_INFEASIBLE: return "QP subproblem infeasible (locally infeasible problem)";
     case SFDOPT_SQP_QP_FAILED: return "QP subproblem failed";
-    case SFDOPT_SQP_STOPPED: return "stopped by the user";
+    case SFDOPT_SQP_CANCELLED: return "stopped by the user";
     case SFDOPT_SQP_CALLBACK_ERROR: return "a callback returned an error";
     case SFDOPT_SQP_NONFINITE: return "a callback returned a non-finite value";
   }
   return "unknown reason";
 }
 
-size_t sfdopt_sqp_iterations(const sfdopt_sqp *s) { return s ? s->iters : 0; }
-size_t sfdopt_sqp_evaluations(const sfdopt_sqp *s) { return s ? s->nfev : 0; }
-size_t sfdopt_sqp_gradient_evaluations(const sfdopt_sqp *s) { return s ? s->ngev : 0; }
+size_t sfdopt_sqp_iteration_count(const sfdopt_sqp *s) { return s ? s->iters : 0; }
+size_t sfdopt_sqp_evaluation_count(const sfdopt_sqp *s) { return s ? s->nfev : 0; }
+size_t sfdopt_sqp_gradient_evaluation_count(const sfdopt_sqp *s) { return s ? s->ngev : 0; }
 double sfdopt_sqp_violation(const sfdopt_sqp *s) { return s ? s->viol : NAN; }
 
 int sfdopt_sqp_multipliers(const sfdopt_sqp *s, double *lambda) {

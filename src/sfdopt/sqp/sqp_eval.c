@@ -16,17 +16,17 @@ static int fail(sfdopt_sqp_eval *e, sfdopt_sqp_reason why, int status) {
   return status;
 }
 
-/* SFDOPT_STOPPED if sfdopt_sqp_force_stop was called. */
+/* SFDOPT_ECANCELLED if sfdopt_sqp_force_stop was called. */
 static int check_stop(sfdopt_sqp_eval *e) {
   if (!e->s->stop) return SFDOPT_OK;
   sfdopt_errmsg_set(e->s->errmsg, "sfdopt_sqp_run: stopped by sfdopt_sqp_force_stop");
-  return fail(e, SFDOPT_SQP_STOPPED, SFDOPT_STOPPED);
+  return fail(e, SFDOPT_SQP_CANCELLED, SFDOPT_ECANCELLED);
 }
 
 /* One objective call (grad may be NULL). */
 static int call_objective(sfdopt_sqp_eval *e, const double *x, double *f, double *grad) {
   sfdopt_sqp *s = e->s;
-  if (check_stop(e)) return SFDOPT_STOPPED;
+  if (check_stop(e)) return SFDOPT_ECANCELLED;
   const double max_eval = s->opt[SFDOPT_SQP_MAX_EVAL];
   if (max_eval > 0 && (double)e->nfev >= max_eval) {
     sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: SFDOPT_SQP_MAX_EVAL = %g evaluations reached",
@@ -58,7 +58,7 @@ static int call_objective(sfdopt_sqp_eval *e, const double *x, double *f, double
 static int call_constraints(sfdopt_sqp_eval *e, const double *x, double *c, double *jac) {
   sfdopt_sqp *s = e->s;
   const size_t m = m_of(s), n = s->n;
-  if (check_stop(e)) return SFDOPT_STOPPED;
+  if (check_stop(e)) return SFDOPT_ECANCELLED;
   if (s->con(s->con_ud, x, c, jac) != 0) {
     sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: the constraint callback returned an error");
     return fail(e, SFDOPT_SQP_CALLBACK_ERROR, SFDOPT_ECALLBACK);

@@ -79,7 +79,7 @@ static void defaults_and_bounds(void **state) {
   int lg;
   assert_int_equal(sfdopt_lhs_get_bounds(h, 2, &lo, &hi, &lg), SFDOPT_OK);
   assert_true(lo == 0 && hi == 1 && lg == 0);
-  assert_true(sfdopt_lhs_n_points(h) == 10 && sfdopt_lhs_n_dims(h) == 3);
+  assert_true(sfdopt_lhs_point_count(h) == 10 && sfdopt_lhs_dim_count(h) == 3);
   assert_string_equal(sfdopt_lhs_errmsg(h), "");
   sfdopt_lhs_destroy(h);
   sfdopt_lhs_destroy(NULL);
@@ -184,7 +184,7 @@ static void null_pointers_and_no_results(void **state) {
   assert_int_equal(sfdopt_lhs_scale(h, 5, x, NULL), SFDOPT_EINVAL);
   assert_contains(sfdopt_lhs_errmsg(h), "x is NULL");
   assert_int_equal(sfdopt_lhs_set_seed(NULL, 3), SFDOPT_EINVAL);
-  assert_int_equal(sfdopt_lhs_set_progress(NULL, NULL, NULL), SFDOPT_EINVAL);
+  assert_int_equal(sfdopt_lhs_set_progress_callback(NULL, NULL, NULL), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_lhs_force_stop(NULL), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_lhs_generate(h, x), SFDOPT_OK);
   assert_int_equal(sfdopt_lhs_result(h, (sfdopt_lhs_result_id)0, &v), SFDOPT_EINVAL);
@@ -375,7 +375,7 @@ static int progress(void *userdata, size_t it, double dmin, double phi) {
 }
 
 /* A callback returning non-zero, or calling force_stop, ends the run with
- * SFDOPT_STOPPED and the design kept so far written: a valid LHS whose
+ * SFDOPT_ECANCELLED and the design kept so far written: a valid LHS whose
  * criteria are the ones the callback last saw. */
 static void progress_stops(void **state) {
   (void)state;
@@ -384,9 +384,9 @@ static void progress_stops(void **state) {
   for (int force = 0; force <= 1; ++force) {
     sfdopt_lhs *h = make(n, d);
     progress_log log = {0, 3, 0, 0, 0, 1, force ? h : NULL};
-    assert_int_equal(sfdopt_lhs_set_progress(h, progress, &log), SFDOPT_OK);
+    assert_int_equal(sfdopt_lhs_set_progress_callback(h, progress, &log), SFDOPT_OK);
     int st = sfdopt_lhs_generate(h, x);
-    assert_int_equal(st, SFDOPT_STOPPED);
+    assert_int_equal(st, SFDOPT_ECANCELLED);
     assert_contains(sfdopt_lhs_errmsg(h), "stopped");
     /* force_stop is seen at the next inner iteration, after the callback */
     assert_int_equal(log.calls, force ? 3 : 3);
@@ -397,7 +397,7 @@ static void progress_stops(void **state) {
     assert_int_equal(sfdopt_lhs_result(h, SFDOPT_LHS_RESULT_MIN_DISTANCE, &v), SFDOPT_OK);
     assert_close(v, log.last_dmin, 1e-14, 0);
     /* the next run starts with the stop request cleared */
-    assert_int_equal(sfdopt_lhs_set_progress(h, NULL, NULL), SFDOPT_OK);
+    assert_int_equal(sfdopt_lhs_set_progress_callback(h, NULL, NULL), SFDOPT_OK);
     assert_int_equal(sfdopt_lhs_generate(h, x), SFDOPT_OK);
     sfdopt_lhs_destroy(h);
   }
@@ -419,7 +419,7 @@ static void updates_match_direct_phi_p(void **state) {
       sfdopt_lhs_set(h, SFDOPT_LHS_PLACEMENT, place);
       sfdopt_lhs_set(h, SFDOPT_LHS_P, ps[k]);
       sfdopt_lhs_set(h, SFDOPT_LHS_OUTER_ITERATIONS, 5);
-      sfdopt_lhs_set_progress(h, progress, &log);
+      sfdopt_lhs_set_progress_callback(h, progress, &log);
       assert_int_equal(sfdopt_lhs_generate(h, x), SFDOPT_OK);
       assert_int_equal(sfdopt_lhs_phi_p(n, d, x, ps[k], &v), SFDOPT_OK);
       assert_close(log.last_phi, v, 1e-12, 0);
@@ -527,7 +527,7 @@ static void candidates_capped_at_pairs(void **state) {
 }
 
 /* force_stop from a signal handler (as for Ctrl-C): the handler only sets
- * the handle's sig_atomic_t flag; the search returns SFDOPT_STOPPED. */
+ * the handle's sig_atomic_t flag; the search returns SFDOPT_ECANCELLED. */
 static sfdopt_lhs *signalled;
 
 static void on_signal(int sig) {
@@ -547,8 +547,8 @@ static void force_stop_from_signal_handler(void **state) {
   signalled = make(20, 3);
   void (*old)(int) = signal(SIGINT, on_signal);
   assert_true(old != SIG_ERR);
-  sfdopt_lhs_set_progress(signalled, raise_at_2, NULL);
-  assert_int_equal(sfdopt_lhs_generate(signalled, x), SFDOPT_STOPPED);
+  sfdopt_lhs_set_progress_callback(signalled, raise_at_2, NULL);
+  assert_int_equal(sfdopt_lhs_generate(signalled, x), SFDOPT_ECANCELLED);
   signal(SIGINT, old);
   assert_contains(sfdopt_lhs_errmsg(signalled), "stopped after 2 outer iterations");
   assert_int_equal(sfdopt_lhs_result(signalled, SFDOPT_LHS_RESULT_OUTER_ITERATIONS, &v),

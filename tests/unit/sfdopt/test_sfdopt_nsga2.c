@@ -17,8 +17,8 @@ static void zdt1_reaches_pagmo_quality(void **state) {
   for (uint64_t seed = 1; seed <= 2; ++seed) {
     sfdopt_nsga2 *h = nsga2_make(p, 250, seed);
     assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_OK);
-    assert_int_equal(sfdopt_nsga2_population_size(h), 100);
-    assert_true(sfdopt_nsga2_evaluations(h) == 100 * 251);
+    assert_int_equal(sfdopt_nsga2_population_count(h), 100);
+    assert_true(sfdopt_nsga2_evaluation_count(h) == 100 * 251);
     double hv;
     assert_int_equal(sfdopt_pareto_hypervolume(sfdopt_nsga2_population_f(h), 100, 2, ref, &hv),
                      SFDOPT_OK);
@@ -40,7 +40,7 @@ static void constrained_fronts_reached(void **state) {
     for (uint64_t seed = 1; seed <= 3; ++seed) {
       sfdopt_nsga2 *h = nsga2_make(p, 200, seed);
       assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_OK);
-      size_t nf = sfdopt_nsga2_front_size(h);
+      size_t nf = sfdopt_nsga2_front_count(h);
       const size_t *fi = sfdopt_nsga2_front(h);
       const double *F = sfdopt_nsga2_population_f(h), *G = sfdopt_nsga2_population_g(h);
       const int *rank = sfdopt_nsga2_population_rank(h);
@@ -119,8 +119,8 @@ static int on_gen(void *ud, const sfdopt_nsga2 *h, size_t gen) {
   /* the view: the population's first front is its rank-0 individuals */
   const int *rank = sfdopt_nsga2_population_rank(h);
   size_t n0 = 0;
-  for (size_t i = 0; i < sfdopt_nsga2_population_size(h); ++i) n0 += rank[i] == 0;
-  if (n0 != sfdopt_nsga2_front_size(h)) g->front_ok = 0;
+  for (size_t i = 0; i < sfdopt_nsga2_population_count(h); ++i) n0 += rank[i] == 0;
+  if (n0 != sfdopt_nsga2_front_count(h)) g->front_ok = 0;
   return gen == g->stop_at;
 }
 
@@ -150,12 +150,12 @@ static void generation_callback_and_stop(void **state) {
   assert_true(g.calls == 13 && g.last_gen == 12 && g.front_ok);
   /* stopping at generation 4: STOPPED, results of generation 4 readable */
   g = (gen_log){0, 0, 4, 1};
-  assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_STOPPED);
+  assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_ECANCELLED);
   assert_true(g.calls == 5 && g.front_ok);
-  assert_true(sfdopt_nsga2_evaluations(h) == 500);
-  assert_int_equal(sfdopt_nsga2_population_size(h), 100);
+  assert_true(sfdopt_nsga2_evaluation_count(h) == 500);
+  assert_int_equal(sfdopt_nsga2_population_count(h), 100);
   const size_t *fi = sfdopt_nsga2_front(h);
-  assert_true(sfdopt_nsga2_front_size(h) > 0 && sfdopt_nsga2_population_rank(h)[fi[0]] == 0);
+  assert_true(sfdopt_nsga2_front_count(h) > 0 && sfdopt_nsga2_population_rank(h)[fi[0]] == 0);
   sfdopt_nsga2_destroy(h);
   /* force_stop from a callback: stops at the next boundary */
   double lo[] = {0}, hi[] = {1};
@@ -163,8 +163,8 @@ static void generation_callback_and_stop(void **state) {
   sfdopt_nsga2_set_bounds(h, lo, hi);
   sfdopt_nsga2_set_objective(h, stopping_objective, &h);
   sfdopt_nsga2_set_generation_callback(h, stop_now, &h);
-  assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_STOPPED);
-  assert_true(sfdopt_nsga2_evaluations(h) == 100);
+  assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_ECANCELLED);
+  assert_true(sfdopt_nsga2_evaluation_count(h) == 100);
   sfdopt_nsga2_destroy(h);
 }
 
@@ -212,7 +212,7 @@ static void bad_input(void **state) {
   sfdopt_nsga2_destroy(NULL);
   assert_int_equal(sfdopt_nsga2_create(&h, 2, 2, 0), SFDOPT_OK);
   assert_null(sfdopt_nsga2_population_f(h));
-  assert_int_equal(sfdopt_nsga2_population_size(h), 0);
+  assert_int_equal(sfdopt_nsga2_population_count(h), 0);
   /* options: rejected values name the option and leave it unchanged */
   const struct {
     sfdopt_nsga2_param p;
@@ -261,7 +261,7 @@ static void bad_input(void **state) {
   sfdopt_nsga2_set_objective(h, nan_objective, NULL);
   assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_ENONFINITE);
   assert_contains(sfdopt_nsga2_errmsg(h), "f[1] = nan");
-  assert_int_equal(sfdopt_nsga2_population_size(h), 0);
+  assert_int_equal(sfdopt_nsga2_population_count(h), 0);
   sfdopt_nsga2_set_objective(h, failing_objective, NULL);
   assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_ECALLBACK);
   assert_contains(sfdopt_nsga2_errmsg(h), "returned 7");
@@ -301,12 +301,12 @@ static void failed_run_keeps_consistent_results(void **state) {
   assert_int_equal(sfdopt_nsga2_set_objective(h, counting_zdt1, &c), SFDOPT_OK);
   assert_int_equal(sfdopt_nsga2_run(ref), SFDOPT_OK);
   assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_OK);
-  assert_true(sfdopt_nsga2_evaluations(h) == 400);
+  assert_true(sfdopt_nsga2_evaluation_count(h) == 400);
   /* NaN at call 7 of generation 0: the previous run's results and count */
   c = (count_ctx){0, 7};
   assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_ENONFINITE);
   assert_contains(sfdopt_nsga2_errmsg(h), "generation 0");
-  assert_true(sfdopt_nsga2_evaluations(h) == 400);
+  assert_true(sfdopt_nsga2_evaluation_count(h) == 400);
   nsga2_assert_same_results(h, ref, p);
   /* NaN at call 5 of generation 3 of 5: generation 2's results, 300
    * evaluations, the same bytes as a 2-generation run */
@@ -316,7 +316,7 @@ static void failed_run_keeps_consistent_results(void **state) {
   c = (count_ctx){0, 305};
   assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_ENONFINITE);
   assert_contains(sfdopt_nsga2_errmsg(h), "generation 3");
-  assert_true(sfdopt_nsga2_evaluations(h) == 300);
+  assert_true(sfdopt_nsga2_evaluation_count(h) == 300);
   nsga2_assert_same_results(h, ref, p);
   sfdopt_nsga2_destroy(h);
   sfdopt_nsga2_destroy(ref);
@@ -346,19 +346,19 @@ static void errmsg_policy(void **state) {
   assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_OK);
   assert_contains(sfdopt_nsga2_errmsg(h), "SFDOPT_NSGA2_ETA_C");
   assert_int_equal(sfdopt_nsga2_set_generation_callback(h, stop_at_gen_1, NULL), SFDOPT_OK);
-  assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_STOPPED);
+  assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_ECANCELLED);
   assert_contains(sfdopt_nsga2_errmsg(h), "stopped by the generation callback after generation 1");
-  assert_true(sfdopt_nsga2_evaluations(h) == 200);
+  assert_true(sfdopt_nsga2_evaluation_count(h) == 200);
   sfdopt_nsga2_destroy(h);
   /* force_stop from the objective: stops before the next evaluation */
   double lo[] = {0}, hi[] = {1};
   assert_int_equal(sfdopt_nsga2_create(&h, 1, 2, 0), SFDOPT_OK);
   assert_int_equal(sfdopt_nsga2_set_bounds(h, lo, hi), SFDOPT_OK);
   assert_int_equal(sfdopt_nsga2_set_objective(h, stop_in_objective, &h), SFDOPT_OK);
-  assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_STOPPED);
+  assert_int_equal(sfdopt_nsga2_run(h), SFDOPT_ECANCELLED);
   assert_contains(sfdopt_nsga2_errmsg(h), "sfdopt_nsga2_force_stop during generation 0");
-  assert_int_equal(sfdopt_nsga2_population_size(h), 0);
-  assert_true(sfdopt_nsga2_evaluations(h) == 0);
+  assert_int_equal(sfdopt_nsga2_population_count(h), 0);
+  assert_true(sfdopt_nsga2_evaluation_count(h) == 0);
   sfdopt_nsga2_destroy(h);
 }
 
@@ -390,11 +390,11 @@ static void force_stop_from_signal_handler(void **state) {
   void (*old)(int) = signal(SIGUSR1, on_sigusr1);
   assert_true(old != SIG_ERR);
   signal_calls = 0;
-  assert_int_equal(sfdopt_nsga2_run(signalled), SFDOPT_STOPPED);
+  assert_int_equal(sfdopt_nsga2_run(signalled), SFDOPT_ECANCELLED);
   signal(SIGUSR1, old);
   assert_int_equal(signal_calls, 150);
-  assert_int_equal(sfdopt_nsga2_population_size(signalled), 100);
-  assert_true(sfdopt_nsga2_evaluations(signalled) == 100);
+  assert_int_equal(sfdopt_nsga2_population_count(signalled), 100);
+  assert_true(sfdopt_nsga2_evaluation_count(signalled) == 100);
   sfdopt_nsga2_destroy(signalled);
 }
 

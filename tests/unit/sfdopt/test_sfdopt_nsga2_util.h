@@ -25,9 +25,9 @@ static inline sfdopt_nsga2 *nsga2_make(const moo_problem *p, int gens, uint64_t 
  * ranks, crowding, front and evaluation count. */
 static inline void nsga2_assert_same_results(const sfdopt_nsga2 *a, const sfdopt_nsga2 *b,
                                              const moo_problem *p) {
-  size_t n = sfdopt_nsga2_population_size(a);
-  assert_int_equal(n, sfdopt_nsga2_population_size(b));
-  assert_true(sfdopt_nsga2_evaluations(a) == sfdopt_nsga2_evaluations(b));
+  size_t n = sfdopt_nsga2_population_count(a);
+  assert_int_equal(n, sfdopt_nsga2_population_count(b));
+  assert_true(sfdopt_nsga2_evaluation_count(a) == sfdopt_nsga2_evaluation_count(b));
   assert_memory_equal(sfdopt_nsga2_population_x(a), sfdopt_nsga2_population_x(b),
                       n * p->n_vars * sizeof(double));
   assert_memory_equal(sfdopt_nsga2_population_f(a), sfdopt_nsga2_population_f(b),
@@ -39,9 +39,9 @@ static inline void nsga2_assert_same_results(const sfdopt_nsga2 *a, const sfdopt
                       n * sizeof(int));
   assert_memory_equal(sfdopt_nsga2_population_crowding(a), sfdopt_nsga2_population_crowding(b),
                       n * sizeof(double));
-  assert_int_equal(sfdopt_nsga2_front_size(a), sfdopt_nsga2_front_size(b));
+  assert_int_equal(sfdopt_nsga2_front_count(a), sfdopt_nsga2_front_count(b));
   assert_memory_equal(sfdopt_nsga2_front(a), sfdopt_nsga2_front(b),
-                      sfdopt_nsga2_front_size(a) * sizeof(size_t));
+                      sfdopt_nsga2_front_count(a) * sizeof(size_t));
 }
 
 #endif

@@ -112,7 +112,7 @@ static void defaults_and_bounds(void **state) {
   assert_int_equal(sfdopt_rbf_set(NULL, SFDOPT_RBF_EPSILON, 1), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_rbf_clone(NULL, &h), SFDOPT_EINVAL);
   assert_null(h);
-  assert_true(sfdopt_rbf_n_points(NULL) == 0);
+  assert_true(sfdopt_rbf_point_count(NULL) == 0);
 }
 
 /* Without smoothing the surrogate passes through the data (every kernel,
@@ -126,7 +126,7 @@ static void interpolates_at_nodes(void **state) {
     for (int degree = -1; degree <= 1; ++degree) {
       sfdopt_rbf *h = rbf_make(D, M, kernels[k], 1.5, degree, 0.0);
       assert_int_equal(sfdopt_rbf_fit(h, N, x, y), SFDOPT_OK);
-      assert_true(sfdopt_rbf_n_points(h) == N);
+      assert_true(sfdopt_rbf_point_count(h) == N);
       assert_int_equal(sfdopt_rbf_predict_many(h, N, x, p), SFDOPT_OK);
       for (int i = 0; i < N * M; ++i) assert_close(p[i], y[i], 1e-10, 1.0);
       sfdopt_rbf_destroy(h);

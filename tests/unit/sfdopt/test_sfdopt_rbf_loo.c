@@ -148,7 +148,7 @@ static void select_epsilon_special_cases(void **state) {
   eps = loo = -1;
   assert_int_equal(sfdopt_rbf_select_epsilon(h, N, x, y, &eps, &loo), SFDOPT_ELINALG);
   assert_contains(sfdopt_rbf_errmsg(h), "every epsilon");
-  assert_true(eps == -1 && loo == -1 && sfdopt_rbf_n_points(h) == 0);
+  assert_true(eps == -1 && loo == -1 && sfdopt_rbf_point_count(h) == 0);
   /* after a fit, a failed search leaves that fit and its epsilon whole */
   double xg[N * D], yg[N * M], p0[M], p1[M], v;
   data(xg, yg);
@@ -157,7 +157,7 @@ static void select_epsilon_special_cases(void **state) {
   assert_int_equal(sfdopt_rbf_predict(h, xg + 5 * D, p0), SFDOPT_OK);
   assert_int_equal(sfdopt_rbf_loo_rms(h, &rms), SFDOPT_OK);
   assert_int_equal(sfdopt_rbf_select_epsilon(h, N, x, y, &eps, &loo), SFDOPT_ELINALG);
-  assert_true(eps == -1 && loo == -1 && sfdopt_rbf_n_points(h) == N);
+  assert_true(eps == -1 && loo == -1 && sfdopt_rbf_point_count(h) == N);
   assert_int_equal(sfdopt_rbf_get(h, SFDOPT_RBF_EPSILON, &v), SFDOPT_OK);
   assert_true(v == 1.5);
   assert_int_equal(sfdopt_rbf_predict(h, xg + 5 * D, p1), SFDOPT_OK);

@@ -41,8 +41,8 @@ static void rosenbrock_unconstrained(void **state) {
   assert_true(f < 1e-12);
   assert_close(x[0], 1, 1e-6, 1);
   assert_close(x[1], 1, 1e-6, 1);
-  assert_true(sfdopt_sqp_iterations(s) > 0);
-  assert_true(sfdopt_sqp_evaluations(s) >= sfdopt_sqp_iterations(s));
+  assert_true(sfdopt_sqp_iteration_count(s) > 0);
+  assert_true(sfdopt_sqp_evaluation_count(s) >= sfdopt_sqp_iteration_count(s));
   sfdopt_sqp_destroy(s);
 }
 
@@ -155,7 +155,8 @@ static void finite_differences(void **state) {
                  central ? "central" : "forward", st, f, p->fstar, sfdopt_sqp_violation(s));
       assert_false(b.outside);
       /* the gradient came from differences: n or 2n calls per gradient */
-      assert_true(sfdopt_sqp_evaluations(s) >= (size_t)p->n * sfdopt_sqp_gradient_evaluations(s));
+      assert_true(sfdopt_sqp_evaluation_count(s) >=
+                  (size_t)p->n * sfdopt_sqp_gradient_evaluation_count(s));
       sfdopt_sqp_destroy(s);
     }
 }
@@ -175,7 +176,7 @@ static void reason_limits(void **state) {
   assert_int_equal(sfdopt_sqp_set(s, SFDOPT_SQP_MAX_ITER, 2), SFDOPT_OK);
   assert_int_equal(run_hs(s, p, x, &f), SFDOPT_ENOCONVERGE);
   assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_MAX_ITERATIONS);
-  assert_int_equal(sfdopt_sqp_iterations(s), 2);
+  assert_int_equal(sfdopt_sqp_iteration_count(s), 2);
   assert_contains(sfdopt_sqp_errmsg(s), "SFDOPT_SQP_MAX_ITER");
   /* the returned point is the last accepted iterate: f is its value */
   double fx;
@@ -186,7 +187,7 @@ static void reason_limits(void **state) {
   assert_int_equal(sfdopt_sqp_set(s, SFDOPT_SQP_MAX_EVAL, 4), SFDOPT_OK);
   assert_int_equal(run_hs(s, p, x, &f), SFDOPT_ENOCONVERGE);
   assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_MAX_EVALUATIONS);
-  assert_int_equal(sfdopt_sqp_evaluations(s), 4);
+  assert_int_equal(sfdopt_sqp_evaluation_count(s), 4);
   assert_contains(sfdopt_sqp_errmsg(s), "SFDOPT_SQP_MAX_EVAL");
   sfdopt_sqp_destroy(s);
 }
@@ -283,7 +284,7 @@ static void reason_callbacks(void **state) {
     sfdopt_sqp_reason reason;
     const char *msg;
   } cases[] = {
-      {{s, 0, 5, 0, 0, 0, 0}, SFDOPT_STOPPED, SFDOPT_SQP_STOPPED, "force_stop"},
+      {{s, 0, 5, 0, 0, 0, 0}, SFDOPT_ECANCELLED, SFDOPT_SQP_CANCELLED, "force_stop"},
       {{s, 0, 0, 3, 0, 0, 0}, SFDOPT_ECALLBACK, SFDOPT_SQP_CALLBACK_ERROR, "objective"},
       {{s, 0, 0, 0, NAN, 3, 0}, SFDOPT_ENONFINITE, SFDOPT_SQP_NONFINITE, "nan"},
       {{s, 0, 0, 0, INFINITY, 3, 1}, SFDOPT_ENONFINITE, SFDOPT_SQP_NONFINITE, "gradient"},
@@ -377,8 +378,8 @@ static void start_failure_keeps_previous_results(void **state) {
   sfdopt_sqp_set_objective(s, quad1_obj, 1, NULL);
   sfdopt_sqp_set_constraints(s, one_minus_x, 1, NULL);
   assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_OK);
-  const size_t iters = sfdopt_sqp_iterations(s), nfev = sfdopt_sqp_evaluations(s),
-               ngev = sfdopt_sqp_gradient_evaluations(s);
+  const size_t iters = sfdopt_sqp_iteration_count(s), nfev = sfdopt_sqp_evaluation_count(s),
+               ngev = sfdopt_sqp_gradient_evaluation_count(s);
   const double viol = sfdopt_sqp_violation(s);
 
   for (int k = 0; k < 2; ++k) {
@@ -389,9 +390,9 @@ static void start_failure_keeps_previous_results(void **state) {
     assert_contains(sfdopt_sqp_errmsg(s), k == 0 ? "objective" : "constraint 0");
     assert_true(x[0] == 0.25 && f == 42);
     assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_CONVERGED_KKT);
-    assert_int_equal(sfdopt_sqp_iterations(s), iters);
-    assert_int_equal(sfdopt_sqp_evaluations(s), nfev);
-    assert_int_equal(sfdopt_sqp_gradient_evaluations(s), ngev);
+    assert_int_equal(sfdopt_sqp_iteration_count(s), iters);
+    assert_int_equal(sfdopt_sqp_evaluation_count(s), nfev);
+    assert_int_equal(sfdopt_sqp_gradient_evaluation_count(s), ngev);
     assert_true(sfdopt_sqp_violation(s) == viol);
     assert_int_equal(sfdopt_sqp_multipliers(s, lam), SFDOPT_OK);
     assert_close(lam[0], 2, 1e-10, 1);
@@ -431,8 +432,8 @@ static void first_qp_fails(void **state) {
   assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_NONFINITE);
   assert_contains(sfdopt_sqp_errmsg(s), "QP subproblem at iteration 0 overflowed");
   assert_true(x[0] == 1e308 && f == 1e308);
-  assert_int_equal(sfdopt_sqp_iterations(s), 0);
-  assert_int_equal(sfdopt_sqp_evaluations(s), 1);
+  assert_int_equal(sfdopt_sqp_iteration_count(s), 0);
+  assert_int_equal(sfdopt_sqp_evaluation_count(s), 1);
   assert_true(sfdopt_sqp_violation(s) == 1e308 - 1);
   assert_int_equal(sfdopt_sqp_multipliers(s, lam), SFDOPT_OK);
   assert_int_equal(sfdopt_sqp_bound_multipliers(s, mlo, mhi), SFDOPT_OK);
@@ -563,10 +564,10 @@ static void force_stop_from_signal_handler(void **state) {
   double x[2] = {-1.2, 1}, f;
   const int st = sfdopt_sqp_run(s, x, &f);
   signal(SIGUSR1, old);
-  assert_int_equal(st, SFDOPT_STOPPED);
+  assert_int_equal(st, SFDOPT_ECANCELLED);
   assert_int_equal(calls, 3);
-  assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_STOPPED);
-  assert_int_equal(sfdopt_sqp_evaluations(s), 3);
+  assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_CANCELLED);
+  assert_int_equal(sfdopt_sqp_evaluation_count(s), 3);
   assert_contains(sfdopt_sqp_errmsg(s), "force_stop");
   double fx;
   hs_rosenbrock(NULL, x, &fx, NULL);
