@@ -1,7 +1,9 @@
 #!/bin/sh
 # run.sh BUILD_DIR SOURCE_DIR CC CMAKE
-# Install the build to a temporary prefix, then build and run a consumer
-# through pkg-config (shared and --static) and through find_package.
+# Install the build to a temporary prefix, then build and run consumers
+# through pkg-config (shared and --static) and through find_package: one of
+# both libraries, and one of libsfdopt alone whose link lines must name
+# neither GSL nor jansson.
 set -eu
 build=$1 src=$2 cc=$3 cmake=$4
 tmp=$(mktemp -d)
@@ -26,6 +28,13 @@ assert_static() {
     echo "FAIL: $2 still links a shared rotorsfd library"; exit 1
   fi
 }
+# fail if a link line (or a program's needed libraries) of libsfdopt alone
+# names GSL or jansson
+assert_no_rotorsfd_deps() {
+  if printf '%s\n' "$1" | grep -q -i -e 'gsl' -e 'jansson'; then
+    echo "FAIL: $2 names GSL or jansson: $1"; exit 1
+  fi
+}
 
 export PKG_CONFIG_PATH="$libdir/pkgconfig"
 echo "pkg-config: $(pkg-config --modversion rotorsfd sfdopt | tr '\n' ' ')"
@@ -41,10 +50,40 @@ deps=$(pkg-config --static --libs rotorsfd sfdopt | tr ' ' '\n' |
 assert_static "$tmp/pc_static" "the pkg-config --static consumer"
 "$tmp/pc_static"
 
+# libsfdopt alone: neither its .pc file nor its archive needs GSL or jansson
+sfdopt_shared=$(pkg-config --cflags --libs sfdopt)
+sfdopt_static=$(pkg-config --static --libs sfdopt)
+assert_no_rotorsfd_deps "$sfdopt_shared" "pkg-config --cflags --libs sfdopt"
+assert_no_rotorsfd_deps "$sfdopt_static" "pkg-config --static --libs sfdopt"
+undefined=$(nm -u "$libdir/libsfdopt.a" | grep -e ' gsl_' -e ' json_' || true)
+assert_no_rotorsfd_deps "$undefined" "libsfdopt.a's undefined symbols"
+# shellcheck disable=SC2086
+"$cc" -std=c99 -o "$tmp/pc_sfdopt_shared" "$src/consumer_sfdopt.c" $sfdopt_shared
+assert_no_rotorsfd_deps "$(LD_LIBRARY_PATH="$libdir" ldd "$tmp/pc_sfdopt_shared")" \
+  "the pkg-config sfdopt consumer's libraries"
+LD_LIBRARY_PATH="$libdir" "$tmp/pc_sfdopt_shared"
+deps=$(printf '%s\n' $sfdopt_static | grep -v -e '^-lsfdopt$' | tr '\n' ' ')
+# shellcheck disable=SC2046,SC2086
+"$cc" -std=c99 -o "$tmp/pc_sfdopt_static" "$src/consumer_sfdopt.c" $(pkg-config --cflags sfdopt) \
+  "$libdir/libsfdopt.a" $deps
+assert_static "$tmp/pc_sfdopt_static" "the pkg-config --static sfdopt consumer"
+assert_no_rotorsfd_deps "$(ldd "$tmp/pc_sfdopt_static")" \
+  "the pkg-config --static sfdopt consumer's libraries"
+"$tmp/pc_sfdopt_static"
+
 "$cmake" -S "$src" -B "$tmp/cmake-build" -DCMAKE_PREFIX_PATH="$prefix" \
   -DCMAKE_C_COMPILER="$cc" >"$tmp/cmake.log" || { cat "$tmp/cmake.log"; exit 1; }
 "$cmake" --build "$tmp/cmake-build" >"$tmp/build.log" || { cat "$tmp/build.log"; exit 1; }
 LD_LIBRARY_PATH="$libdir" "$tmp/cmake-build/consumer_shared"
 assert_static "$tmp/cmake-build/consumer_static" "rotorsfd::rotorsfd_static"
 "$tmp/cmake-build/consumer_static"
-echo "install_consumers: pkg-config (shared, static) and find_package (shared, static) consumers ran"
+for kind in shared static; do
+  exe=$tmp/cmake-build/consumer_sfdopt_$kind
+  assert_no_rotorsfd_deps "$(cat "$tmp/cmake-build/CMakeFiles/consumer_sfdopt_$kind.dir/link.txt")" \
+    "rotorsfd::sfdopt's $kind link line"
+  assert_no_rotorsfd_deps "$(LD_LIBRARY_PATH="$libdir" ldd "$exe")" "consumer_sfdopt_$kind's libraries"
+  LD_LIBRARY_PATH="$libdir" "$exe"
+done
+assert_static "$tmp/cmake-build/consumer_sfdopt_static" "rotorsfd::sfdopt_static"
+echo "install_consumers: pkg-config (shared, static) and find_package (shared, static) consumers" \
+  "of both libraries and of libsfdopt alone ran"
