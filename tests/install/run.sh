@@ -12,7 +12,7 @@ prefix=$tmp/prefix
 "$cmake" --install "$build" --prefix "$prefix" >"$tmp/install.log"
 libdir=$(dirname "$(find "$prefix" -name rotorsfd.pc | head -n 1)")/..
 libdir=$(cd "$libdir" && pwd)
-test -f "$prefix/include/rotorsfd/rotorsfd.h"
+test -f "$prefix/include/rotorsfd/rotorsfd.h" && test -f "$prefix/include/rotorsfd/sfdopt/sfdopt.h"
 test -f "$libdir/librotorsfd.so.0" && test -f "$libdir/libsfdopt.so.0"
 test -f "$libdir/librotorsfd.a" && test -f "$libdir/libsfdopt.a"
 test -f "$prefix/share/rotorsfd/models/reference.json"
