@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rotorsfd/sfdopt_status.h"
+#include "rotorsfd/sfdopt/status.h"
 #include "sqp_internal.h"
 
 /* Everything a run allocates, in one block of doubles plus the QP, and the
@@ -69,7 +69,7 @@ static int status_of(sfdopt_sqp_reason r) {
     case SFDOPT_SQP_CONVERGED_XTOL: return SFDOPT_OK;
     case SFDOPT_SQP_QP_INFEASIBLE: return SFDOPT_EINFEASIBLE;
     case SFDOPT_SQP_QP_FAILED: return SFDOPT_ELINALG;
-    case SFDOPT_SQP_STOPPED: return SFDOPT_STOPPED;
+    case SFDOPT_SQP_CANCELLED: return SFDOPT_ECANCELLED;
     case SFDOPT_SQP_CALLBACK_ERROR: return SFDOPT_ECALLBACK;
     case SFDOPT_SQP_NONFINITE: return SFDOPT_ENONFINITE;
     default: return SFDOPT_ENOCONVERGE;
