@@ -149,6 +149,13 @@ RSFD_API int rsfd_sim_max_eccentricity(const rsfd_sim *s, int element, double *e
  * removed; see rsfd_spectrum_amplitude_at. */
 RSFD_API int rsfd_sim_harmonic(const rsfd_sim *s, double order, rsfd_window window,
                                double *amplitude);
+/* The same harmonic's phasor (m): re_im[0] + i re_im[1], as
+ * rsfd_spectrum_phasor_at gives it, with t = 0 at the record's start, so the
+ * component reads re_im[0] cos(w t) - re_im[1] sin(w t). One direct sum: its
+ * modulus, hypot(re_im[0], re_im[1]), is rsfd_sim_harmonic's amplitude bit
+ * for bit. re_im is written only on success; same status codes. */
+RSFD_API int rsfd_sim_harmonic_phasor(const rsfd_sim *s, double order, rsfd_window window,
+                                      double re_im[2]);
 
 RSFD_EXTERN_C_END
 

@@ -14,6 +14,7 @@
 
 #include "rotorsfd/reference.h"
 #include "rotorsfd/sim.h"
+#include "rotorsfd/spectrum.h"
 #include "rotorsfd/status.h"
 #include "test_util.h"
 
@@ -140,6 +141,54 @@ static void rk4_matches_exact_steady_state(void **state) {
   assert_int_equal(rsfd_sim_harmonic(s, 1.0, RSFD_WINDOW_RECTANGULAR, &a1), RSFD_OK);
   assert_close(a1, hypot(lapack_complex_double_real(X[1]), lapack_complex_double_imag(X[1])),
                1e-6, 0);
+  rsfd_sim_destroy(s);
+}
+
+/* The phasor of a recorded harmonic against the closed form: the linear
+ * rotor's steady response at the response station is a pure sinusoid,
+ * Re(X e^(i w t)) in x and Re(-i X e^(i w t)) in y, of known amplitude and
+ * phase; the record starts after a whole number of revolutions, so its phase
+ * from the record's start is X's. The phasor is rsfd_spectrum_phasor_at's on
+ * the same channel bit for bit, and its modulus rsfd_sim_harmonic's. */
+static void harmonic_phasor_matches_exact(void **state) {
+  (void)state;
+  lapack_complex_double X[NS];
+  exact_phasors(X);
+  rsfd_sim *s = run_linear(RSFD_INTEGRATOR_RK4, 256, 200, 10);
+  double dir = -1, station = -1, c[2] = {0, 0}, a = 0, ref[2], t0, dt;
+  rsfd_model *m = rsfd_sim_model(s);
+  rsfd_model_get(m, RSFD_MODEL_RESPONSE_DIRECTION, &dir);
+  rsfd_model_get(m, RSFD_MODEL_RESPONSE_STATION, &station);
+  const int st = (int)station;
+  const double re = lapack_complex_double_real(X[st]), im = lapack_complex_double_imag(X[st]);
+  const double want[2] = {dir == 1 ? im : re, dir == 1 ? -re : im}; /* -i X for y */
+  assert_int_equal(rsfd_sim_harmonic_phasor(s, 1.0, RSFD_WINDOW_RECTANGULAR, c), RSFD_OK);
+  const double A = hypot(re, im);
+  assert_true(fabs(c[0] - want[0]) <= 1e-6 * A && fabs(c[1] - want[1]) <= 1e-6 * A);
+  const double *x;
+  size_t n;
+  double w = 0;
+  rsfd_model_get(m, RSFD_MODEL_SPEED, &w);
+  assert_int_equal(rsfd_sim_record_data(s, 0, (rsfd_channel)(int)dir, &x, &n), RSFD_OK);
+  assert_int_equal(rsfd_sim_record_timing(s, 0, &t0, &dt), RSFD_OK);
+  assert_int_equal(rsfd_spectrum_phasor_at(x, n, dt, 1.0 * w, RSFD_WINDOW_RECTANGULAR, ref),
+                   RSFD_OK);
+  assert_true(c[0] == ref[0] && c[1] == ref[1]);
+  assert_int_equal(rsfd_sim_harmonic(s, 1.0, RSFD_WINDOW_RECTANGULAR, &a), RSFD_OK);
+  assert_true(a == hypot(c[0], c[1]));
+  /* and any order, the Hann window too: one sum for both calls */
+  for (int k = 0; k < 2; ++k) {
+    const rsfd_window win = k ? RSFD_WINDOW_HANN : RSFD_WINDOW_RECTANGULAR;
+    assert_int_equal(rsfd_sim_harmonic_phasor(s, 2.7, win, c), RSFD_OK);
+    assert_int_equal(rsfd_sim_harmonic(s, 2.7, win, &a), RSFD_OK);
+    assert_true(a == hypot(c[0], c[1]));
+  }
+  /* the amplitude's rules: bad arguments leave re_im as it was */
+  c[0] = c[1] = 7;
+  assert_int_equal(rsfd_sim_harmonic_phasor(s, -1.0, RSFD_WINDOW_RECTANGULAR, c), RSFD_EINVAL);
+  assert_int_equal(rsfd_sim_harmonic_phasor(NULL, 1.0, RSFD_WINDOW_RECTANGULAR, c), RSFD_EINVAL);
+  assert_int_equal(rsfd_sim_harmonic_phasor(s, 1.0, RSFD_WINDOW_RECTANGULAR, NULL), RSFD_EINVAL);
+  assert_true(c[0] == 7 && c[1] == 7);
   rsfd_sim_destroy(s);
 }
 
@@ -430,6 +479,7 @@ static void sleeve_coupling_matches_harmonic_balance(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(rk4_matches_exact_steady_state),
+      cmocka_unit_test(harmonic_phasor_matches_exact),
       cmocka_unit_test(rk4_fourth_order),
       cmocka_unit_test(adaptive_match_exact),
       cmocka_unit_test(banded_chain_matches_exact),
