@@ -12,28 +12,36 @@ endforeach()
 add_executable(sfdopt_lhs_example tutorials/sfdopt_lhs_example.c)
 target_link_libraries(sfdopt_lhs_example PRIVATE sfdopt ${RSFD_LIBM})
 
-# ---- helpers shared by the study's report and the CLI (common/) -----------
-add_library(example_common STATIC common/gnuplot_util.c)
+# ---- helpers shared by the study and the CLI (common/): output paths, what
+# they read off a model, gnuplot ------------------------------------------
+add_library(example_common STATIC common/path_util.c common/model_util.c common/gnuplot_util.c)
 target_include_directories(example_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(example_common PUBLIC rotorsfd ${RSFD_LIBM})
 
 # ---- the paper's study (study/study.h, docs/study.md): one pipeline on both
 # libraries, shared by `rotorsfd study`, the C example and the benchmark ----
-add_library(study_pipeline STATIC study/study_settings.c study/study_simulate.c
-  study/study_surrogate.c study/study_pipeline.c study/study_paper.c study/study_findings.c)
+add_library(study_pipeline STATIC study/study_vars.c study/study_settings.c
+  study/study_simulate.c study/study_surrogate.c study/study_pipeline.c study/study_paper.c
+  study/study_findings.c)
 target_include_directories(study_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
-target_link_libraries(study_pipeline PUBLIC rotorsfd sfdopt Threads::Threads ${RSFD_LIBM})
+target_link_libraries(study_pipeline PUBLIC example_common rotorsfd sfdopt Threads::Threads
+  ${RSFD_LIBM})
+# its report directory (study/study_report.h): CSVs, JSON, figures, markdown
+add_library(study_report STATIC study/study_report.c study/study_report_csv.c
+  study/study_report_json.c study/study_report_md.c study/study_plot.c)
+target_link_libraries(study_report PUBLIC study_pipeline example_common PkgConfig::JANSSON)
 add_executable(study_example tutorials/study_example.c)
 target_link_libraries(study_example PRIVATE study_pipeline)
 
 # ---- the command-line program, installed as `rotorsfd` (docs/cli.md) -------
-add_executable(rotorsfd_cli cli/rotorsfd.c cli/rotorsfd_args.c cli/rotorsfd_output.c
-  cli/rotorsfd_plot.c cli/rotorsfd_study.c study/study_plot.c study/study_report_csv.c
-  study/study_report_json.c study/study_report_md.c)
+add_executable(rotorsfd_cli cli/rotorsfd.c cli/rotorsfd_args.c cli/rotorsfd_names.c
+  cli/rotorsfd_model.c cli/rotorsfd_simulate.c cli/rotorsfd_output.c cli/rotorsfd_plot.c
+  cli/rotorsfd_study.c)
 target_include_directories(rotorsfd_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 # installed next to its library under any prefix: find it relative to bin/
 set_target_properties(rotorsfd_cli PROPERTIES OUTPUT_NAME rotorsfd
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(rotorsfd_cli PRIVATE study_pipeline example_common rotorsfd
+target_link_libraries(rotorsfd_cli PRIVATE study_report study_pipeline example_common rotorsfd
   PkgConfig::JANSSON ${RSFD_LIBM})
 install(TARGETS rotorsfd_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -1,8 +1,12 @@
 /* rotorsfd — the command-line program: what its parts share.
  *
- * rotorsfd.c parses the command line, builds the model and runs the
- * simulation; rotorsfd_output.c writes the JSON object and the CSV files;
- * rotorsfd_plot.c draws the figures with gnuplot. Documented in docs/cli.md. */
+ * rotorsfd.c dispatches to the commands; rotorsfd_simulate.c is `rotorsfd
+ * simulate` (parses its options, builds the model, runs the simulation),
+ * whose outputs rotorsfd_output.c (the JSON object, the CSV files) and
+ * rotorsfd_plot.c (the figures, by gnuplot) write; rotorsfd_study.c is
+ * `rotorsfd study`, on the study library (examples/study/). Options are
+ * parsed by rotorsfd_args.c, enum values named by rotorsfd_names.c, models
+ * changed by rotorsfd_model.c. Documented in docs/cli.md. */
 #ifndef ROTORSFD_CLI_H
 #define ROTORSFD_CLI_H
 
@@ -71,25 +75,24 @@ typedef struct cli_report {
   size_t samples;           /* points of the record */
 } cli_report;
 
-/* Names of enum values as the command line spells them. */
-const char *cli_integrator_name(int integrator);
+/* ---- names of enum values as the command line spells them (rotorsfd_names.c);
+ * the parsers return 0 or CLI_EXIT_USAGE as cli_parse_choice. */
+enum { CLI_N_INTEGRATORS = 3, CLI_N_WINDOWS = 2, CLI_N_STATES = 3 };
+const char *cli_integrator_name(int integrator); /* "?" for an unknown value */
 const char *cli_window_name(int window);
-/* "sleeve" | "projection" for an rsfd_coupling_kinematics, "?" otherwise. */
-const char *cli_coupling_name(int kinematics);
-/* --coupling's value into *out (an rsfd_coupling_kinematics); 0 or the exit status. */
+int cli_parse_integrator(const char *cmd, const char *opt, const char *s, int *out);
+int cli_parse_window(const char *cmd, const char *opt, const char *s, int *out);
+/* A fault state by rsfd_fault_state_name's spelling. */
+int cli_parse_state(const char *cmd, const char *opt, const char *s, int *out);
+/* --coupling's value into *out (an rsfd_coupling_kinematics). */
 int cli_parse_coupling(const char *cmd, const char *opt, const char *s, int *out);
+
+/* ---- models (rotorsfd_model.c) */
 /* Give every coupling of m the kinematics; 0, or CLI_EXIT_USAGE (message
  * naming opt on stderr) when m has no coupling. */
 int cli_set_coupling(rsfd_model *m, const char *opt, int kinematics);
-/* The kinematics of m's first coupling, or -1 if it has none. */
-int cli_coupling_of(const rsfd_model *m);
 /* The name of element i, or "element<i>" when it has none (buf: CLI_NAME_LEN). */
 const char *cli_element_label(const rsfd_model *m, int i, char *buf);
-
-/* mkdir -p; 0 on success, else a message on stderr and -1. */
-int cli_make_dir(const char *path, const char *option);
-/* DIR/NAME into buf (size n); -1 (and a message on stderr) if too long. */
-int cli_join_path(char *buf, size_t n, const char *dir, const char *name);
 
 /* ---- command-line parsing (rotorsfd_args.c); cmd names the command for the
  * "see 'rotorsfd CMD --help'" hint. Errors go to stderr as one line and
@@ -111,8 +114,12 @@ int cli_parse_choice(const char *cmd, const char *opt, const char *s, const char
 /* n comma-separated numbers. */
 int cli_parse_list(const char *cmd, const char *opt, const char *s, size_t n, double *out);
 
-/* `rotorsfd study` (rotorsfd_study.c). */
+/* ---- the commands: `rotorsfd simulate` (rotorsfd_simulate.c), `rotorsfd
+ * study` (rotorsfd_study.c); each returns the exit status. */
+int cli_simulate(int argc, char **argv);
 int cli_study(int argc, char **argv);
+
+/* ---- the outputs of `rotorsfd simulate` (rotorsfd_output.c, rotorsfd_plot.c) */
 
 /* Print the JSON object to stdout; 0 or -1 (message on stderr). */
 int cli_write_json(const cli_report *r);

@@ -7,51 +7,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/types.h>
 
 #include <jansson.h>
 
+#include "model_util.h"
+#include "path_util.h"
 #include "rotorsfd_cli.h"
-
-/* ---- files and directories --------------------------------------------------- */
-
-int cli_join_path(char *buf, size_t n, const char *dir, const char *name) {
-  int len = snprintf(buf, n, "%s/%s", dir, name);
-  if (len < 0 || (size_t)len >= n) {
-    fprintf(stderr, "rotorsfd: path too long: %s/%s\n", dir, name);
-    return -1;
-  }
-  return 0;
-}
-
-int cli_make_dir(const char *path, const char *option) {
-  char buf[4096];
-  size_t len = strlen(path);
-  if (len == 0 || len >= sizeof buf) {
-    fprintf(stderr, "rotorsfd: %s: bad directory name '%s'\n", option, path);
-    return -1;
-  }
-  memcpy(buf, path, len + 1);
-  /* every prefix ending before a '/', then the whole path */
-  for (size_t i = 1; i <= len; ++i) {
-    if (buf[i] != '/' && buf[i] != '\0') continue;
-    char c = buf[i];
-    buf[i] = '\0';
-    if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
-      fprintf(stderr, "rotorsfd: %s: cannot create directory %s: %s\n", option, buf,
-              strerror(errno));
-      return -1;
-    }
-    buf[i] = c;
-  }
-  struct stat st;
-  if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) {
-    fprintf(stderr, "rotorsfd: %s: %s is not a directory\n", option, path);
-    return -1;
-  }
-  return 0;
-}
+#include "study_vars.h"
 
 /* ---- JSON -------------------------------------------------------------------- */
 
@@ -84,11 +46,14 @@ int cli_write_json(const cli_report *r) {
   }
   PUT(root, "model", o->model_path ? str(o->model_path) : json_string("reference"));
   PUT(root, "state", r->state_name ? json_string(r->state_name) : json_null());
-  PUT(root, "coupling", r->coupling >= 0 ? json_string(cli_coupling_name(r->coupling)) : json_null());
-  PUT(root, "design",
-      r->have_design ? json_pack("{s:f,s:f,s:f}", "cs", r->design.clearance, "ka",
-                                 r->design.cage_stiffness, "mu", r->design.viscosity)
-                     : json_null());
+  PUT(root, "coupling", r->coupling >= 0 ? json_string(model_coupling_kind_name(r->coupling)) : json_null());
+  json_t *design = r->have_design ? json_object() : json_null();
+  if (r->have_design) {
+    double x[STUDY_NV];
+    study_design_of(&r->design, x);
+    for (int j = 0; j < STUDY_NV; ++j) PUT(design, study_vars[j].name, json_real(x[j]));
+  }
+  PUT(root, "design", design);
   PUT(root, "speed", num(r->speed));
   PUT(root, "gravity", num(r->gravity));
   PUT(root, "integrator", json_string(cli_integrator_name(r->integrator)));
@@ -164,7 +129,7 @@ oom:
 /* ---- CSV --------------------------------------------------------------------- */
 
 static FILE *open_out(const char *dir, const char *name, char *path, size_t n) {
-  if (cli_join_path(path, n, dir, name)) return NULL;
+  if (path_join(path, n, dir, name)) return NULL;
   FILE *f = fopen(path, "w");
   if (!f) fprintf(stderr, "rotorsfd: cannot write %s: %s\n", path, strerror(errno));
   return f;

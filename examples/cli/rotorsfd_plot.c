@@ -16,6 +16,7 @@
 #include <sys/stat.h>
 
 #include "gnuplot_util.h"
+#include "path_util.h"
 #include "rotorsfd_cli.h"
 
 /* Highest order in the spectrum figure. */
@@ -45,7 +46,7 @@ static void title(FILE *f, const cli_report *r, const char *what) {
 }
 
 static FILE *open_out(const char *dir, const char *name, char *path, size_t n) {
-  if (cli_join_path(path, n, dir, name)) return NULL;
+  if (path_join(path, n, dir, name)) return NULL;
   FILE *f = fopen(path, "w");
   if (!f) fprintf(stderr, "rotorsfd: --plot: cannot write %s: %s\n", path, strerror(errno));
   return f;

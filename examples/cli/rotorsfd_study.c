@@ -11,11 +11,13 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "path_util.h"
 #include "rotorsfd_cli.h"
 #include "study.h"
 #include "study_findings.h"
 #include "study_plot.h"
 #include "study_report.h"
+#include "study_vars.h"
 
 static const char CMD[] = "study";
 
@@ -124,7 +126,6 @@ typedef struct study_cli {
 } study_cli;
 
 static int parse_states(const char *opt, const char *val, study_settings *s) {
-  static const char *const STATES[] = {"normal", "misalignment", "misalignment-rubbing"};
   char buf[128];
   if (strlen(val) >= sizeof buf) return cli_usage_error(CMD, "%s: value too long", opt);
   strcpy(buf, val);
@@ -133,7 +134,7 @@ static int parse_states(const char *opt, const char *val, study_settings *s) {
     char *sep = strchr(p, ',');
     if (sep) *sep = '\0';
     int st;
-    if (cli_parse_choice(CMD, opt, p, STATES, 3, &st)) return CLI_EXIT_USAGE;
+    if (cli_parse_state(CMD, opt, p, &st)) return CLI_EXIT_USAGE;
     for (size_t j = 0; j < s->n_states; ++j)
       if (s->states[j] == st) return cli_usage_error(CMD, "%s: '%s' is given twice", opt, p);
     s->states[s->n_states++] = st;
@@ -143,8 +144,12 @@ static int parse_states(const char *opt, const char *val, study_settings *s) {
   return 0;
 }
 
+/* --log: a comma list of the variables' names (study_vars.h), all or none. */
 static int parse_log(const char *opt, const char *val, study_settings *s) {
-  static const char *const VARS[] = {"cs", "ka", "mu", "all", "none"};
+  const char *vars[STUDY_NV + 2];
+  for (int j = 0; j < STUDY_NV; ++j) vars[j] = study_vars[j].name;
+  vars[STUDY_NV] = "all";
+  vars[STUDY_NV + 1] = "none";
   char buf[64];
   if (strlen(val) >= sizeof buf) return cli_usage_error(CMD, "%s: value too long", opt);
   strcpy(buf, val);
@@ -153,9 +158,9 @@ static int parse_log(const char *opt, const char *val, study_settings *s) {
     char *sep = strchr(p, ',');
     if (sep) *sep = '\0';
     int v;
-    if (cli_parse_choice(CMD, opt, p, VARS, 5, &v)) return CLI_EXIT_USAGE;
+    if (cli_parse_choice(CMD, opt, p, vars, STUDY_NV + 2, &v)) return CLI_EXIT_USAGE;
     for (int j = 0; j < STUDY_NV; ++j)
-      if (v == j || v == 3) s->lhs_log[j] = 1;
+      if (v == j || v == STUDY_NV) s->lhs_log[j] = 1;
     if (!sep) break;
     p = sep + 1;
   }
@@ -219,9 +224,9 @@ static int parse(int argc, char **argv, study_cli *c) {
         break;
       case S_SAMPLES: rc = parse_size(opt, val, 8, 100000, &s->samples); break;
       case S_VALIDATION: rc = parse_size(opt, val, 2, 100000, &s->validation); break;
-      case S_CS_RANGE: rc = parse_range(opt, val, s, 0); break;
-      case S_KA_RANGE: rc = parse_range(opt, val, s, 1); break;
-      case S_MU_RANGE: rc = parse_range(opt, val, s, 2); break;
+      case S_CS_RANGE: /* in the order of study_vars */
+      case S_KA_RANGE:
+      case S_MU_RANGE: rc = parse_range(opt, val, s, id - S_CS_RANGE); break;
       case S_LOG: rc = parse_log(opt, val, s); break;
       case S_SEED:
         rc = cli_parse_long(CMD, opt, val, 0, 2147483647L, &l);
@@ -324,8 +329,11 @@ static void print_summary(const study_result *r) {
       printf(" (not finished)\n");
       continue;
     }
-    printf("; optimum CS %.3g m, Ka %.3g N/m, mu_s %.3g Pa s\n", R->optimum[0], R->optimum[1],
-           R->optimum[2]);
+    printf("; optimum");
+    for (int j = 0; j < STUDY_NV; ++j)
+      printf("%s %s %.3g %s", j ? "," : "", study_vars[j].symbol, R->optimum[j],
+             study_vars[j].unit);
+    printf("\n");
     if (R->before.status != RSFD_OK || R->after.status != RSFD_OK) {
       printf("  verification failed: %s\n",
              R->before.status != RSFD_OK ? R->before.why : R->after.why);
@@ -362,24 +370,6 @@ static void command_line(int argc, char **argv, char *buf, size_t n) {
   }
 }
 
-static int write_report(const char *dir, const study_result *r, const study_report_info *info) {
-  if (study_report_csv(dir, r) || study_report_json(dir, r, info) ||
-      study_report_timings(dir, r, info))
-    return -1;
-  for (size_t i = 0; info->plots && i < r->n_states; ++i) {
-    const study_state_result *R = &r->st[i];
-    if (!R->complete || R->before.status != RSFD_OK || R->after.status != RSFD_OK) continue;
-    char sub[4200], title[256];
-    if (cli_join_path(sub, sizeof sub, dir, rsfd_fault_state_name(R->state))) return -1;
-    snprintf(title, sizeof title, "%s, %s", rsfd_fault_state_name(R->state),
-             r->settings.model_label);
-    const study_plot_info pi = {sub, title, R->n_front > 0, R->after_rec.vc_order,
-                                R->after_rec.direction, R->after_rec.steps_per_rev};
-    if (study_plot_state(&pi)) return -1;
-  }
-  return study_report_markdown(dir, r, info);
-}
-
 int cli_study(int argc, char **argv) {
   const double t_start = study_now();
   study_cli c;
@@ -403,7 +393,7 @@ int cli_study(int argc, char **argv) {
       return CLI_EXIT_USAGE;
     }
     /* the study changes these: a model without them cannot be studied */
-    const rsfd_sfd_design d = {s->start[0], s->start[1], s->start[2]};
+    const rsfd_sfd_design d = study_sfd_design(s->start);
     if (rsfd_reference_set_design(m, &d) != RSFD_OK || rsfd_reference_set_state(m, s->states[0]) != RSFD_OK) {
       fprintf(stderr, "rotorsfd: --model %s: %s\n", c.model_path, rsfd_model_errmsg(m));
       rsfd_model_destroy(m);
@@ -424,7 +414,7 @@ int cli_study(int argc, char **argv) {
     }
     s->model = m;
   }
-  if (cli_make_dir(c.out, "--out")) {
+  if (path_make_dir(c.out, "--out")) {
     rsfd_model_destroy(m);
     return CLI_EXIT_FAILURE;
   }
@@ -453,7 +443,7 @@ int cli_study(int argc, char **argv) {
   command_line(argc, argv, cmdline, sizeof cmdline);
   const study_report_info info = {cmdline, c.plots, study_now() - t_start};
   if (!c.quiet) print_summary(&r);
-  if (write_report(c.out, &r, &info)) status = CLI_EXIT_FAILURE;
+  if (study_report_write(c.out, &r, &info)) status = CLI_EXIT_FAILURE;
   else if (!c.quiet) printf("report: %s/report.md\n", c.out);
   if (fflush(stdout) != 0 && status == CLI_EXIT_OK) status = CLI_EXIT_FAILURE;
   study_result_free(&r);

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 
 #include "gnuplot_util.h"
+#include "path_util.h"
 
 int gnuplot_available(void) { return system("gnuplot --version >/dev/null 2>&1") == 0; }
 
@@ -23,11 +24,7 @@ void gnuplot_terminal(FILE *f, int width, int height) {
 int gnuplot_run(const char *dir, const char *script, const char *png, const char *prefix) {
   char path[4200];
   struct stat sb;
-  const int len = snprintf(path, sizeof path, "%s/%s", dir, png);
-  if (len < 0 || (size_t)len >= sizeof path) {
-    fprintf(stderr, "%spath too long: %s/%s\n", prefix, dir, png);
-    return -1;
-  }
+  if (path_join(path, sizeof path, dir, png)) return -1;
   remove(path);
   FILE *p = popen("gnuplot", "w");
   if (!p) {

@@ -8,6 +8,7 @@
 
 #include "study_findings.h"
 #include "study_paper.h"
+#include "study_vars.h"
 
 #define PI 3.14159265358979323846
 
@@ -266,7 +267,6 @@ const char *study_verdict_name(study_verdict v) {
 #define ORDER_TOL 0.1    /* optima "equal": within this fraction of the variable's range */
 
 static const char *const H[STUDY_FINDING_ORDERS] = {"1X", "2X", "3X", "4X", "5X"};
-static const char *const VAR[STUDY_NV] = {"CS", "Ka", "μs"};
 
 typedef struct ctx {
   const study_result *r;
@@ -676,14 +676,14 @@ static void sensitivity(ctx *c, int st) {
       if (!isfinite(g[j])) measured = 0;
       if (g[j] > g[best]) best = j;
     }
-    add(f->ours, "%s%s: %s ×%.3g (", k ? "; " : "", H[k], VAR[best], g[best]);
+    add(f->ours, "%s%s: %s ×%.3g (", k ? "; " : "", H[k], study_vars[best].symbol_md, g[best]);
     for (int j = 0, first = 1; j < STUDY_NV; ++j)
-      if (j != best) add(f->ours, "%s%s ×%.3g", first ? "" : ", ", VAR[j], g[j]), first = 0;
+      if (j != best) add(f->ours, "%s%s ×%.3g", first ? "" : ", ", study_vars[j].symbol_md, g[j]), first = 0;
     add(f->ours, ")%s", best == want[k] ? "" : " ≠ the paper's");
     if (best != want[k]) {
       all = 0;
       snprintf(differ + strlen(differ), sizeof differ - strlen(differ), "%s%s (%s, the paper %s)",
-               differ[0] ? ", " : "", H[k], VAR[best], VAR[want[k]]);
+               differ[0] ? ", " : "", H[k], study_vars[best].symbol_md, study_vars[want[k]].symbol_md);
     }
   }
   judge(f, measured, all);
@@ -754,7 +754,7 @@ static void optimum_order(ctx *c, int j) {
   const double tol = ORDER_TOL * (c->r->settings.hi[j] - c->r->settings.lo[j]);
   snprintf(f->rule, sizeof f->rule, "the three states' optima of %s compared pairwise, equal "
            "when within %g%% of its range (%.3g): agree if every pair is ordered as in the "
-           "paper", VAR[j], 100 * ORDER_TOL, tol);
+           "paper", study_vars[j].symbol_md, 100 * ORDER_TOL, tol);
   static const char *const KEY[STUDY_MAX_STATES] = {"normal", "misalignment",
                                                     "misalignment_rubbing"};
   int ok = 1;

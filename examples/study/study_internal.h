@@ -3,6 +3,7 @@
 #define ROTORSFD_STUDY_INTERNAL_H
 
 #include "study.h"
+#include "study_vars.h"
 
 /* The built-in simulator of a batch of designs, in one fault state. */
 typedef struct study_sim_ctx {
@@ -15,14 +16,21 @@ typedef struct study_sim_ctx {
                               which stops at a NaN, rank them last instead */
 } study_sim_ctx;
 
-/* A sfdopt_nsga2_batch_fn: X is n x 3 designs (CS, Ka, mu_s), F receives
- * n x 3 amplitudes (1X, 2X, 3X, m), ctx->failed_value for a design that
- * failed; G unused. With ctx->designs, their status, reason and phasors are
- * filled in too. The simulations run on up to s->threads threads (fewer if
- * threads cannot be started); results are kept by design index, so they do
- * not depend on the thread count. Returns 0; SFDOPT_ENOMEM; or, once a stop
- * is requested (s->stop), SFDOPT_ECALLBACK with the designs not run marked
- * RSFD_ECANCELLED, so that an NSGA-II run it drives ends there. */
+/* Simulate designs d[0 .. n) of ctx's state in place: each one's status, why,
+ * amp and phasor (NaN if it failed). The simulations run on up to s->threads
+ * threads (fewer if threads cannot be started), each thread with one
+ * simulation reused from design to design; each result is written to its
+ * own design only, so the results do not depend on the thread count.
+ * Returns 0; or, once a stop is requested (s->stop), SFDOPT_ECALLBACK with
+ * the designs not run marked RSFD_ECANCELLED. ctx->designs is not used. */
+int study_simulate_designs(const study_sim_ctx *ctx, size_t n, study_design *d);
+
+/* study_simulate_designs as a sfdopt_nsga2_batch_fn: X is n x 3 designs (CS,
+ * Ka, mu_s), F receives n x 3 amplitudes (1X, 2X, 3X, m),
+ * ctx->failed_value for a design that failed; G unused. With ctx->designs,
+ * those n designs receive the results (status, reason, phasors too). Returns
+ * as study_simulate_designs, or SFDOPT_ENOMEM; so an NSGA-II run it drives
+ * ends at a stop. */
 int study_simulate_batch(void *ctx, size_t n, const double *X, double *F, double *G);
 
 /* Simulate one design in state st and keep its record (verification). */
@@ -44,9 +52,5 @@ int study_surrogate_predict(const study_settings *s, const study_surrogate *sur,
 int study_surrogate_loo(const study_surrogate *sur, size_t n, const double *amp,
                         const double *ph, int k, double *pred);
 void study_surrogate_free(study_surrogate *sur);
-
-/* Unit coordinates <-> physical designs (linear in each variable). */
-void study_to_physical(const study_settings *s, const double u[STUDY_NV], double x[STUDY_NV]);
-void study_to_unit(const study_settings *s, const double x[STUDY_NV], double u[STUDY_NV]);
 
 #endif /* ROTORSFD_STUDY_INTERNAL_H */

@@ -42,29 +42,18 @@ static int latin_hypercube(const study_settings *s, size_t n, uint64_t seed, stu
   return rc == SFDOPT_OK ? 0 : -1;
 }
 
-/* Step 2 (and 4's simulations): the designs' amplitudes through the batch
- * callback; counts the failures and the designs not run. */
+/* Step 2 (and 4's simulations): the designs simulated in place; counts the
+ * failures and the designs not run. */
 static int simulate(const study_settings *s, int st, const char *phase, size_t n,
                     study_design *d, size_t *failed, size_t *cancelled, char *msg, size_t msgn) {
-  double *X = calloc(STUDY_NV * (n ? n : 1), sizeof(double));
-  double *F = calloc(STUDY_NH * (n ? n : 1), sizeof(double));
-  if (!X || !F) {
-    free(X);
-    free(F);
-    return FAIL("out of memory for %zu designs", n);
-  }
-  for (size_t i = 0; i < n; ++i) memcpy(&X[STUDY_NV * i], d[i].x, sizeof d[i].x);
-  study_sim_ctx c = {s, st, phase, d, NAN};
-  int rc = study_simulate_batch(&c, n, X, F, NULL);
+  const study_sim_ctx c = {s, st, phase, NULL, NAN};
+  int rc = study_simulate_designs(&c, n, d);
   if (rc == SFDOPT_ECALLBACK && stopped(s)) rc = SFDOPT_OK; /* a stop: the caller sees it */
   *failed = *cancelled = 0;
   for (size_t i = 0; rc == SFDOPT_OK && i < n; ++i) {
-    memcpy(d[i].amp, &F[STUDY_NH * i], sizeof d[i].amp);
     if (d[i].status == RSFD_ECANCELLED) ++*cancelled;
     else if (d[i].status != RSFD_OK) ++*failed;
   }
-  free(X);
-  free(F);
   return rc == SFDOPT_OK ? 0 : FAIL("the simulations: %s", sfdopt_strerror(rc));
 }
 
@@ -158,7 +147,7 @@ typedef struct objective {
 static int sqp_objective(void *ud, const double *u, double *f, double *grad) {
   const objective *o = ud;
   double x[STUDY_NV], a;
-  study_to_physical(o->s, u, x);
+  study_to_physical(o->s, NULL, u, x);
   int rc = study_surrogate_predict(o->s, &o->R->sur[0], x, &a, grad);
   if (rc != SFDOPT_OK) return rc;
   const int ln = o->R->sur[0].output == STUDY_LOG;
@@ -174,7 +163,7 @@ static int nsga2_objectives(void *ud, size_t n, const double *U, double *F, doub
   const objective *o = ud;
   for (size_t i = 0; i < n; ++i) {
     double x[STUDY_NV];
-    study_to_physical(o->s, &U[STUDY_NV * i], x);
+    study_to_physical(o->s, NULL, &U[STUDY_NV * i], x);
     int rc = predict_all(o->s, o->R, x, &F[STUDY_NH * i]);
     if (rc != SFDOPT_OK) return rc;
   }
@@ -216,9 +205,9 @@ static int sqp_from(objective *o, study_state_result *R, const char *label, doub
 static int optimise_sqp(const study_settings *s, study_state_result *R, char *msg, size_t msgn) {
   objective o = {s, R, 1};
   double u[2][STUDY_NV], f[2], x0[STUDY_NV];
-  study_to_unit(s, R->start, u[0]);
+  study_to_unit(s, NULL, R->start, u[0]);
   clamp_unit(u[0]);
-  study_to_physical(s, u[0], x0);
+  study_to_physical(s, NULL, u[0], x0);
   if (study_surrogate_predict(s, &R->sur[0], x0, &o.a0, NULL) != SFDOPT_OK || !(o.a0 != 0))
     return FAIL("SQP: the 1X surrogate is zero or cannot be evaluated at the start design");
   o.a0 = fabs(o.a0);
@@ -227,12 +216,12 @@ static int optimise_sqp(const study_settings *s, study_state_result *R, char *ms
     if (R->designs[i].status == RSFD_OK &&
         (R->designs[best].status != RSFD_OK || R->designs[i].amp[0] < R->designs[best].amp[0]))
       best = i;
-  study_to_unit(s, R->designs[best].x, u[1]);
+  study_to_unit(s, NULL, R->designs[best].x, u[1]);
   snprintf(R->optimiser, sizeof R->optimiser, "SQP");
   static const char *const FROM[2] = {"from the start design", "from the best training design"};
   for (int i = 0; i < 2; ++i)
     if (sqp_from(&o, R, FROM[i], u[i], &f[i], msg, msgn)) return -1;
-  study_to_physical(s, u[f[1] < f[0]], R->optimum);
+  study_to_physical(s, NULL, u[f[1] < f[0]], R->optimum);
   return 0;
 }
 
@@ -326,7 +315,7 @@ static int optimise_nsga2(const study_settings *s, study_state_result *R, char *
   }
   R->n_front = nf;
   for (size_t i = 0; i < nf; ++i) {
-    study_to_physical(s, &X[STUDY_NV * front[i]], &R->front_x[STUDY_NV * i]);
+    study_to_physical(s, NULL, &X[STUDY_NV * front[i]], &R->front_x[STUDY_NV * i]);
     memcpy(&R->front_pred[STUDY_NH * i], &F[STUDY_NH * front[i]], sizeof(double) * STUDY_NH);
   }
   double start[STUDY_NH];
@@ -365,10 +354,12 @@ static int sensitivity(const study_settings *s, study_state_result *R, char *msg
     if (!(R->sens[j] = malloc(sizeof(double) * 4 * np))) return FAIL("out of memory");
     for (size_t i = 0; i < np; ++i) {
       const double t = (double)i / (double)(np - 1);
-      double x[STUDY_NV];
+      /* along variable j, laid out as its designs are; the others at the optimum */
+      const double u[STUDY_NV] = {t, t, t};
+      double x[STUDY_NV], xt[STUDY_NV];
+      study_to_physical(s, s->lhs_log, u, xt);
       memcpy(x, R->optimum, sizeof x);
-      x[j] = s->lhs_log[j] ? exp(log(s->lo[j]) + t * (log(s->hi[j]) - log(s->lo[j])))
-                           : s->lo[j] + t * (s->hi[j] - s->lo[j]);
+      x[j] = xt[j];
       double *row = &R->sens[j][4 * i];
       row[0] = x[j];
       if (predict_all(s, R, x, row + 1) != SFDOPT_OK)

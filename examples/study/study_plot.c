@@ -21,7 +21,10 @@
 #include <sys/stat.h>
 
 #include "gnuplot_util.h"
+#include "path_util.h"
 #include "study_plot.h"
+#include "study_report.h"
+#include "study_vars.h"
 
 #define ERR "rotorsfd study: plot: "
 #define PATH_LEN 4200
@@ -30,15 +33,6 @@
 #define LINE_ROWS 20000L /* rows drawn as lines in the phase figure, about */
 
 int study_plot_have_gnuplot(void) { return gnuplot_available(); }
-
-static int join(char *buf, size_t n, const char *dir, const char *name) {
-  int len = snprintf(buf, n, "%s/%s", dir, name);
-  if (len < 0 || (size_t)len >= n) {
-    fprintf(stderr, ERR "path too long: %s/%s\n", dir, name);
-    return -1;
-  }
-  return 0;
-}
 
 /* ---- reading the CSVs ---- */
 
@@ -100,7 +94,7 @@ static long scan_csv(const char *dir, const char *name, int nc, const char *cons
                      int col[], row_fn fn, void *ctx) {
   char path[PATH_LEN], line[LINE_LEN];
   double v[16];
-  if (nc > (int)(sizeof v / sizeof v[0]) || join(path, sizeof path, dir, name)) return -1;
+  if (nc > (int)(sizeof v / sizeof v[0]) || path_join(path, sizeof path, dir, name)) return -1;
   FILE *f = fopen(path, "r");
   if (!f) {
     fprintf(stderr, ERR "cannot read %s: %s\n", path, strerror(errno));
@@ -288,7 +282,7 @@ static FILE *script(const char *dir, const char *name, const char *about, int wi
                     char *path, size_t n) {
   char file[64];
   snprintf(file, sizeof file, "%s.gp", name);
-  if (join(path, n, dir, file)) return NULL;
+  if (path_join(path, n, dir, file)) return NULL;
   FILE *f = fopen(path, "w");
   if (!f) {
     fprintf(stderr, ERR "cannot write %s: %s\n", path, strerror(errno));
@@ -522,13 +516,17 @@ static int surrogate(const study_plot_info *in) {
 }
 
 static int sensitivity(const study_plot_info *in) {
-  static const char *const on[] = {"cs_m", "ka_n_per_m", "mu_pa_s"};
   static const char *const sn[] = {"value", "pred_1x_m", "pred_2x_m", "pred_3x_m"};
-  static const char *const file[3] = {"sensitivity_cs.csv", "sensitivity_ka.csv",
-                                      "sensitivity_mu.csv"};
-  static const char *const label[3] = {"C_S (µm)", "K_a (MN/m)", "μ_s (Pa s)"};
-  static const char *const what[3] = {"clearance C_S", "stiffness K_a", "viscosity μ_s"};
-  static const double scale[3] = {1e6, 1e-6, 1};
+  const char *on[STUDY_NV], *label[STUDY_NV], *what[STUDY_NV];
+  char file[STUDY_NV][64];
+  double scale[STUDY_NV];
+  for (int j = 0; j < STUDY_NV; ++j) {
+    on[j] = study_vars[j].key;
+    label[j] = study_vars[j].plot_label;
+    what[j] = study_vars[j].plot_what;
+    scale[j] = study_vars[j].plot_scale;
+    study_report_sensitivity_file(j, file[j], sizeof file[j]);
+  }
   int oc[3], sc[3][4];
   span s[3][2];
   first_row opt = {{0}, 0};

@@ -17,6 +17,12 @@ typedef struct study_report_info {
   double wall_seconds; /* of the whole command */
 } study_report_info;
 
+/* The whole report directory dir (created): the CSVs, report.json,
+ * timings.json, the figures of every verified state (info->plots, by
+ * gnuplot) and report.md, in that order (the figures are drawn from the
+ * CSVs). 0, or -1 with a message on stderr. */
+int study_report_write(const char *dir, const study_result *r, const study_report_info *info);
+
 /* Each writes into dir (which exists); 0, or -1 with a message on stderr. */
 int study_report_csv(const char *dir, const study_result *r);
 int study_report_json(const char *dir, const study_result *r, const study_report_info *info);
@@ -26,6 +32,11 @@ int study_report_markdown(const char *dir, const study_result *r, const study_re
  * points (order, amplitude) into *out (malloc'd). */
 int study_report_spectrum(const study_record *rec, int direction, double max_order, double **out,
                           size_t *n_out);
+/* The CSV columns of a design, "cs_m,ka_n_per_m,mu_pa_s" (study_vars.h's
+ * keys), and the file of variable j's sensitivity curve,
+ * "sensitivity_<name>.csv"; buf of n bytes. */
+void study_report_var_columns(char *buf, size_t n);
+void study_report_sensitivity_file(int j, char *buf, size_t n);
 /* A design's status as the report writes it: "ok", "not-run" or "failed". */
 const char *study_report_status(int status);
 /* The gear coupling's kinematics the study ran with: "sleeve" or "projection"

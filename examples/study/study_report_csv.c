@@ -7,13 +7,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rotorsfd/rotorsfd.h"
-#include "rotorsfd_cli.h"
+#include "path_util.h"
 #include "study_report.h"
+#include "study_vars.h"
 
 static FILE *open_csv(const char *dir, const char *name, const char *header, char *path,
                       size_t n) {
-  if (cli_join_path(path, n, dir, name)) return NULL;
+  if (path_join(path, n, dir, name)) return NULL;
   FILE *f = fopen(path, "w");
   if (!f) fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));
   else fprintf(f, "%s\n", header);
@@ -25,6 +25,14 @@ static int close_csv(FILE *f, const char *path) {
   if (fclose(f) != 0) bad = 1;
   if (bad) fprintf(stderr, "rotorsfd study: error writing %s\n", path);
   return bad ? -1 : 0;
+}
+
+void study_report_var_columns(char *buf, size_t n) {
+  snprintf(buf, n, "%s,%s,%s", study_vars[0].key, study_vars[1].key, study_vars[2].key);
+}
+
+void study_report_sensitivity_file(int j, char *buf, size_t n) {
+  snprintf(buf, n, "sensitivity_%s.csv", study_vars[j].name);
 }
 
 const char *study_report_status(int status) {
@@ -39,11 +47,11 @@ static void num(FILE *f, double v) {
 
 static int designs_csv(const char *dir, const char *name, const char *pred, size_t n,
                        const study_design *d) {
-  char path[4300], header[256];
+  char path[4300], header[256], vars[128];
+  study_report_var_columns(vars, sizeof vars);
   snprintf(header, sizeof header,
-           "index,cs_m,ka_n_per_m,mu_pa_s,status,sim_1x_m,sim_2x_m,sim_3x_m,%s_1x_m,%s_2x_m,"
-           "%s_3x_m",
-           pred, pred, pred);
+           "index,%s,status,sim_1x_m,sim_2x_m,sim_3x_m,%s_1x_m,%s_2x_m,%s_3x_m", vars, pred,
+           pred, pred);
   FILE *f = open_csv(dir, name, header, path, sizeof path);
   if (!f) return -1;
   for (size_t i = 0; i < n; ++i) {
@@ -108,10 +116,11 @@ static int state_csvs(const char *dir, const study_state_result *R) {
       designs_csv(dir, "validation.csv", "pred", R->n_validation, R->validation))
     return -1;
   if (!R->complete) return 0;
-  static const char *const SENS[STUDY_NV] = {"sensitivity_cs.csv", "sensitivity_ka.csv",
-                                             "sensitivity_mu.csv"};
+  char vars[128], header[256], name[64];
+  study_report_var_columns(vars, sizeof vars);
   for (int j = 0; j < STUDY_NV; ++j) {
-    FILE *f = open_csv(dir, SENS[j], "value,pred_1x_m,pred_2x_m,pred_3x_m", path, sizeof path);
+    study_report_sensitivity_file(j, name, sizeof name);
+    FILE *f = open_csv(dir, name, "value,pred_1x_m,pred_2x_m,pred_3x_m", path, sizeof path);
     if (!f) return -1;
     for (size_t i = 0; i < R->n_sens; ++i) {
       const double *row = &R->sens[j][4 * i];
@@ -121,10 +130,9 @@ static int state_csvs(const char *dir, const study_state_result *R) {
     }
     if (close_csv(f, path)) return -1;
   }
-  FILE *f = open_csv(dir, "optimum.csv",
-                     "cs_m,ka_n_per_m,mu_pa_s,pred_1x_m,pred_2x_m,pred_3x_m,sim_1x_m,sim_2x_m,"
-                     "sim_3x_m",
-                     path, sizeof path);
+  snprintf(header, sizeof header, "%s,pred_1x_m,pred_2x_m,pred_3x_m,sim_1x_m,sim_2x_m,sim_3x_m",
+           vars);
+  FILE *f = open_csv(dir, "optimum.csv", header, path, sizeof path);
   if (!f) return -1;
   fprintf(f, "%.10g,%.10g,%.10g", R->optimum[0], R->optimum[1], R->optimum[2]);
   for (int k = 0; k < STUDY_NH; ++k) num(f, R->optimum_pred[k]);
@@ -132,8 +140,8 @@ static int state_csvs(const char *dir, const study_state_result *R) {
   fputc('\n', f);
   if (close_csv(f, path)) return -1;
   if (R->n_front) {
-    if (!(f = open_csv(dir, "pareto.csv", "cs_m,ka_n_per_m,mu_pa_s,pred_1x_m,pred_2x_m,pred_3x_m,chosen",
-                       path, sizeof path)))
+    snprintf(header, sizeof header, "%s,pred_1x_m,pred_2x_m,pred_3x_m,chosen", vars);
+    if (!(f = open_csv(dir, "pareto.csv", header, path, sizeof path)))
       return -1;
     for (size_t i = 0; i < R->n_front; ++i) {
       const double *x = &R->front_x[STUDY_NV * i], *p = &R->front_pred[STUDY_NH * i];
@@ -151,8 +159,8 @@ int study_report_csv(const char *dir, const study_result *r) {
   for (size_t i = 0; i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
     char sub[4200];
-    if (cli_join_path(sub, sizeof sub, dir, rsfd_fault_state_name(R->state)) ||
-        cli_make_dir(sub, "--out") || state_csvs(sub, R))
+    if (path_join(sub, sizeof sub, dir, rsfd_fault_state_name(R->state)) ||
+        path_make_dir(sub, "the report directory") || state_csvs(sub, R))
       return -1;
   }
   return 0;

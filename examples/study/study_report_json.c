@@ -11,10 +11,12 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include "model_util.h"
+#include "path_util.h"
 #include "study_findings.h"
 #include "study_paper.h"
-#include "rotorsfd_cli.h"
 #include "study_report.h"
+#include "study_vars.h"
 
 static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
 
@@ -27,9 +29,11 @@ static json_t *nums(const double *v, size_t n) {
   return a;
 }
 
+/* A design by its variables' keys (study_vars.h). */
 static json_t *design_obj(const double x[STUDY_NV]) {
-  return json_pack("{s:o, s:o, s:o}", "cs_m", num(x[0]), "ka_n_per_m", num(x[1]), "mu_pa_s",
-                   num(x[2]));
+  json_t *o = json_object();
+  for (int j = 0; j < STUDY_NV; ++j) json_object_set_new(o, study_vars[j].key, num(x[j]));
+  return o;
 }
 
 static json_t *harmonics(const double a[STUDY_NH]) {
@@ -164,12 +168,11 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
     else json_decref(rules);
   }
   json_object_set_new(o, "verification", ver);
-  static const char *const VAR[STUDY_NV] = {"cs_m", "ka_n_per_m", "mu_pa_s"};
   json_t *sens = json_object();
   for (int j = 0; j < STUDY_NV; ++j) {
     json_t *rows = json_array();
     for (size_t i = 0; i < R->n_sens; ++i) json_array_append_new(rows, nums(&R->sens[j][4 * i], 4));
-    json_object_set_new(sens, VAR[j], rows);
+    json_object_set_new(sens, study_vars[j].key, rows);
   }
   json_object_set_new(o, "sensitivity_value_1x_2x_3x", sens);
   json_object_set_new(o, "paper", paper(R->state));
@@ -208,7 +211,7 @@ static int dump(json_t *root, const char *dir, const char *name) {
     fprintf(stderr, "rotorsfd study: could not build %s (out of memory?)\n", name);
     return -1;
   }
-  if (cli_join_path(path, sizeof path, dir, name)) return -1;
+  if (path_join(path, sizeof path, dir, name)) return -1;
   const int rc = json_dump_file(root, path, JSON_INDENT(1) | JSON_REAL_PRECISION(12) | JSON_PRESERVE_ORDER);
   json_decref(root);
   if (rc != 0) fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));
@@ -253,14 +256,14 @@ int study_report_json(const char *dir, const study_result *r, const study_report
 
 const char *study_report_coupling(const study_settings *s) {
   if (s->model) {
-    const int k = cli_coupling_of(s->model);
-    return k < 0 ? "none" : cli_coupling_name(k);
+    const int k = model_coupling_of(s->model);
+    return k < 0 ? "none" : model_coupling_kind_name(k);
   }
   rsfd_coupling *c = NULL;
   double v = -1;
   if (rsfd_coupling_create(&c) == RSFD_OK) rsfd_coupling_get(c, RSFD_COUPLING_KINEMATICS, &v);
   rsfd_coupling_destroy(c);
-  return cli_coupling_name((int)v);
+  return model_coupling_kind_name((int)v);
 }
 
 void study_report_machine(char *buf, size_t n) {

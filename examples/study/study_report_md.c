@@ -6,10 +6,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "path_util.h"
 #include "study_findings.h"
 #include "study_paper.h"
-#include "rotorsfd_cli.h"
 #include "study_report.h"
+#include "study_vars.h"
 
 static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
 
@@ -37,6 +38,21 @@ static void pair_cell(FILE *f, double ours, double paper) {
   else fputs(" – / ", f);
   if (isfinite(paper)) fprintf(f, "%.2f%% |", paper);
   else fputs("– |", f);
+}
+
+/* "VAR1 a UNIT1, VAR2 b UNIT2, VAR3 c UNIT3" of three values per variable
+ * (the format fmt is one variable's, e.g. "%s %g %s"). */
+static void var_list(FILE *f, const char *fmt, const double x[STUDY_NV]) {
+  for (int j = 0; j < STUDY_NV; ++j) {
+    if (j) fputs(", ", f);
+    fprintf(f, fmt, study_vars[j].symbol_md, x[j], study_vars[j].unit_md);
+  }
+}
+
+/* The design columns' headers: " CS (m) | Ka (N/m) | μs (Pa·s) |". */
+static void design_headers(FILE *f) {
+  for (int j = 0; j < STUDY_NV; ++j)
+    fprintf(f, " %s (%s) |", study_vars[j].symbol_md, study_vars[j].unit_md);
 }
 
 static void design_cells(FILE *f, const double x[STUDY_NV]) {
@@ -85,8 +101,10 @@ static void method_md(FILE *f, const study_result *r) {
     if (s->states[i] == RSFD_STATE_NORMAL) normal = 1;
     else faulted = 1;
   }
-  fprintf(f, "The damper design (oil film gap CS, squirrel cage stiffness Ka, oil viscosity μs) of "
-             "the rotor–ball bearing–squeeze film damper system of Appl. Sci. 2019, 9, 3628 "
+  fputs("The damper design (", f);
+  for (int j = 0; j < STUDY_NV; ++j)
+    fprintf(f, "%s%s %s", j ? ", " : "", study_vars[j].what, study_vars[j].symbol_md);
+  fprintf(f, ") of the rotor–ball bearing–squeeze film damper system of Appl. Sci. 2019, 9, 3628 "
              "(%s), optimised against its 1X, 2X and 3X vibration amplitudes in %zu fault "
              "state%s (docs/study.md). For each state: an optimal (maximin) Latin hypercube of "
              "designs; one RK4 simulation per design",
@@ -123,16 +141,21 @@ static void settings_md(FILE *f, const study_result *r, const study_report_info 
   for (size_t i = 0; i < s->n_states; ++i)
     fprintf(f, "%s%s", i ? ", " : "", rsfd_fault_state_name(s->states[i]));
   fprintf(f, "%s |\n", s->chain ? " (chained: each starts from the previous optimum)" : "");
-  fprintf(f, "| start design | CS %g m, Ka %g N/m, μs %g Pa·s |\n", s->start[0], s->start[1],
-          s->start[2]);
+  fputs("| start design | ", f);
+  var_list(f, "%s %g %s", s->start);
+  fputs(" |\n", f);
   fprintf(f, "| designs | %zu training + %zu validation per state, maximin Latin hypercubes "
              "(seeds %llu and %llu) |\n",
           s->samples, s->validation, (unsigned long long)s->seed,
           (unsigned long long)s->seed + 1000);
-  fprintf(f, "| ranges | CS %g–%g m, Ka %g–%g N/m, μs %g–%g Pa·s |\n", s->lo[0], s->hi[0],
-          s->lo[1], s->hi[1], s->lo[2], s->hi[2]);
-  fprintf(f, "| layout | CS %s, Ka %s, μs %s |\n", s->lhs_log[0] ? "log" : "linear",
-          s->lhs_log[1] ? "log" : "linear", s->lhs_log[2] ? "log" : "linear");
+  fputs("| ranges |", f);
+  for (int j = 0; j < STUDY_NV; ++j)
+    fprintf(f, "%s %s %g–%g %s", j ? "," : "", study_vars[j].symbol_md, s->lo[j], s->hi[j],
+            study_vars[j].unit_md);
+  fputs(" |\n| layout |", f);
+  for (int j = 0; j < STUDY_NV; ++j)
+    fprintf(f, "%s %s %s", j ? "," : "", study_vars[j].symbol_md, s->lhs_log[j] ? "log" : "linear");
+  fputs(" |\n", f);
   fprintf(f, "| surrogate | kernel %s, output %s, inputs %s |\n",
           s->kernel == STUDY_AUTO ? "auto (leave-one-out)" : study_kernel_name(s->kernel),
           s->output_transform == STUDY_AUTO ? TRI[0] : study_output_name(s->output_transform),
@@ -198,8 +221,9 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
           R->lhs_min_distance);
   for (size_t i = 0; i < R->n_designs; ++i)
     if (R->designs[i].status != RSFD_OK && R->designs[i].status != RSFD_ECANCELLED)
-      fprintf(f, "- design %zu (%g m, %g N/m, %g Pa·s) failed: %s\n", i, R->designs[i].x[0],
-              R->designs[i].x[1], R->designs[i].x[2], R->designs[i].why);
+      fprintf(f, "- design %zu (%g %s, %g %s, %g %s) failed: %s\n", i, R->designs[i].x[0],
+              study_vars[0].unit_md, R->designs[i].x[1], study_vars[1].unit_md,
+              R->designs[i].x[2], study_vars[2].unit_md, R->designs[i].why);
   span_md(f, R);
   fputc('\n', f);
   if (!R->complete) {
@@ -232,7 +256,9 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
   if (R->n_front)
     fprintf(f, "; %zu designs on the first front, design %zu chosen (%s)", R->n_front, R->chosen,
             study_choice_name(r->settings.choice));
-  fprintf(f, ".\n\n| design | CS (m) | Ka (N/m) | μs (Pa·s) |\n|---|---|---|---|\n| start |");
+  fputs(".\n\n| design |", f);
+  design_headers(f);
+  fputs("\n|---|---|---|---|\n| start |", f);
   design_cells(f, R->start);
   fprintf(f, "\n| optimum (ours) |");
   design_cells(f, R->optimum);
@@ -256,9 +282,10 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
     fprintf(f, " %.4g |\n", R->optimum_pred[k]);
   }
   if (R->n_alt) {
-    fprintf(f, "\nWhat each rule takes from the front, simulated (the first is the one verified above):"
-               "\n\n| rule | CS (m) | Ka (N/m) | μs (Pa·s) | 1X (m) | 2X (m) | 3X (m) |\n"
-               "|---|---|---|---|---|---|---|\n");
+    fputs("\nWhat each rule takes from the front, simulated (the first is the one verified above):"
+          "\n\n| rule |", f);
+    design_headers(f);
+    fputs(" 1X (m) | 2X (m) | 3X (m) |\n|---|---|---|---|---|---|---|\n", f);
     for (size_t i = 0; i < R->n_alt; ++i) {
       const study_design *d = &R->alt[i].d;
       fprintf(f, "| %s |", study_choice_name(R->alt[i].choice));
@@ -314,8 +341,11 @@ static void summary_md(FILE *f, const study_result *r) {
       fputs(warned++ ? "" : "\n", f);
       warning_md(f, &r->st[i], 1);
     }
-  fprintf(f, "\n| state | optimum CS (m) ours / paper | Ka (N/m) ours / paper | μs (Pa·s) ours / paper "
-             "|\n|---|---|---|---|\n| before optimisation | %.3g / %.3g | %.4g / %.4g | %.3g / %.3g |\n",
+  fputs("\n| state |", f);
+  for (int j = 0; j < STUDY_NV; ++j)
+    fprintf(f, " %s%s (%s) ours / paper |", j ? "" : "optimum ", study_vars[j].symbol_md,
+            study_vars[j].unit_md);
+  fprintf(f, "\n|---|---|---|---|\n| before optimisation | %.3g / %.3g | %.4g / %.4g | %.3g / %.3g |\n",
           r->settings.start[0], study_paper_initial[0], r->settings.start[1],
           study_paper_initial[1], r->settings.start[2], study_paper_initial[2]);
   for (size_t i = 0; i < r->n_states; ++i) {
@@ -348,7 +378,6 @@ static void summary_md(FILE *f, const study_result *r) {
 
 /* Which variables of our optimum lie within 10% of their range of the paper's. */
 static void agreement(FILE *f, const study_result *r) {
-  static const char *const V[STUDY_NV] = {"CS", "Ka", "μs"};
   for (size_t i = 0; i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
     const study_paper_state *p = study_paper(R->state);
@@ -359,7 +388,7 @@ static void agreement(FILE *f, const study_result *r) {
           fabs(R->optimum[j] - p->optimum[j]) <= 0.1 * (r->settings.hi[j] - r->settings.lo[j]);
       char *list = agree ? yes : no;
       if (list[0]) strncat(list, ", ", 63 - strlen(list));
-      strncat(list, V[j], 63 - strlen(list));
+      strncat(list, study_vars[j].symbol_md, 63 - strlen(list));
     }
     fprintf(f, "- %s: %s%s%s%s%s.\n", rsfd_fault_state_name(R->state), yes[0] ? yes : "",
             yes[0] ? " as the paper's (within 10% of its range)" : "",
@@ -408,7 +437,7 @@ static void findings_md(FILE *f, const study_result *r) {
 
 int study_report_markdown(const char *dir, const study_result *r, const study_report_info *info) {
   char path[4300];
-  if (cli_join_path(path, sizeof path, dir, "report.md")) return -1;
+  if (path_join(path, sizeof path, dir, "report.md")) return -1;
   FILE *f = fopen(path, "w");
   if (!f) {
     fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));

@@ -1,10 +1,10 @@
-/* The study's settings: the paper's defaults (STUDY.md, MODEL.md's ranges)
- * and their checks. */
+/* The study's settings: the paper's defaults (docs/study.md; the ranges are
+ * study_vars.c's) and their checks. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "study.h"
+#include "study_vars.h"
 
 void study_settings_default(study_settings *s) {
   memset(s, 0, sizeof *s);
@@ -18,13 +18,11 @@ void study_settings_default(study_settings *s) {
   s->validation = 10;
   s->seed = 1;
   s->threads = 2;
-  const double lo[STUDY_NV] = {4e-5, 6e5, 0.005}, hi[STUDY_NV] = {2e-4, 1e7, 0.05};
   const rsfd_sfd_design d = rsfd_reference_initial_design();
-  const double x0[STUDY_NV] = {d.clearance, d.cage_stiffness, d.viscosity};
+  study_design_of(&d, s->start);
   for (int j = 0; j < STUDY_NV; ++j) {
-    s->lo[j] = lo[j];
-    s->hi[j] = hi[j];
-    s->start[j] = x0[j];
+    s->lo[j] = study_vars[j].lo;
+    s->hi[j] = study_vars[j].hi;
     s->lhs_log[j] = 0; /* the paper's Table 2 lays the designs out linearly */
   }
   s->kernel = STUDY_AUTO;
@@ -40,8 +38,6 @@ void study_settings_default(study_settings *s) {
   s->sensitivity_points = 41;
   s->steps_per_rev = s->transient_revs = s->record_revs = -1;
 }
-
-static const char *const VAR[STUDY_NV] = {"CS", "Ka", "mu_s"};
 
 int study_settings_check(const study_settings *s, char *msg, size_t n) {
 #define BAD(...) return snprintf(msg, n, __VA_ARGS__), -1
@@ -61,9 +57,9 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
   if (s->threads < 1 || s->threads > 256) BAD("threads = %d: must be 1 to 256", s->threads);
   for (int j = 0; j < STUDY_NV; ++j) {
     if (!(isfinite(s->lo[j]) && isfinite(s->hi[j]) && s->lo[j] > 0 && s->lo[j] < s->hi[j]))
-      BAD("range of %s: [%g, %g] must be finite with 0 < low < high", VAR[j], s->lo[j], s->hi[j]);
+      BAD("range of %s: [%g, %g] must be finite with 0 < low < high", study_vars[j].symbol, s->lo[j], s->hi[j]);
     if (!(s->start[j] >= s->lo[j] && s->start[j] <= s->hi[j]))
-      BAD("start design: %s = %g is outside its range [%g, %g]", VAR[j], s->start[j], s->lo[j],
+      BAD("start design: %s = %g is outside its range [%g, %g]", study_vars[j].symbol, s->start[j], s->lo[j],
           s->hi[j]);
   }
   if (s->kernel != STUDY_AUTO && !study_kernel_name(s->kernel)) BAD("kernel = %d is unknown", s->kernel);
@@ -146,12 +142,4 @@ int study_stop_requested(const study_settings *s) {
 #else
   return *s->stop != 0;
 #endif
-}
-
-void study_to_physical(const study_settings *s, const double u[STUDY_NV], double x[STUDY_NV]) {
-  for (int j = 0; j < STUDY_NV; ++j) x[j] = s->lo[j] + u[j] * (s->hi[j] - s->lo[j]);
-}
-
-void study_to_unit(const study_settings *s, const double x[STUDY_NV], double u[STUDY_NV]) {
-  for (int j = 0; j < STUDY_NV; ++j) u[j] = (x[j] - s->lo[j]) / (s->hi[j] - s->lo[j]);
 }

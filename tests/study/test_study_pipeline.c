@@ -136,7 +136,7 @@ static void surrogate_finds_power_law(void **state) {
   for (int i = 0; i < N; ++i) {
     const double u[STUDY_NV] = {fmod(0.37 * i + 0.1, 1.0), fmod(0.61 * i + 0.3, 1.0),
                                 fmod(0.83 * i + 0.7, 1.0)};
-    study_to_physical(&s, u, &x[STUDY_NV * i]);
+    study_to_physical(&s, NULL, u, &x[STUDY_NV * i]);
     const double *xi = &x[STUDY_NV * i];
     amp[STUDY_NH * i + 0] = 1e-5 * pow(xi[0] / 1e-4, -0.7) * pow(xi[1] / 3e6, 0.3) * pow(xi[2] / 0.02, 1.5);
     /* 2X: the phasor (1e-9 (x_cs - 1.2e-4) / 1e-4, 2e-10 (mu - 0.02) / 0.01), zero at

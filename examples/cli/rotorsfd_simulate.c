@@ -1,0 +1,569 @@
+/* rotorsfd simulate — one constant-speed simulation of the reference model
+ * or a model file, reporting the harmonic amplitudes of the response as a
+ * short summary, a JSON object, CSV files and gnuplot figures (docs/cli.md).
+ * This file parses the command's options, builds the model and runs it; the
+ * outputs are rotorsfd_output.c and rotorsfd_plot.c. */
+#define _POSIX_C_SOURCE 200809L
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "model_util.h"
+#include "path_util.h"
+#include "rotorsfd_cli.h"
+#include "study_vars.h"
+
+/* ---- help ------------------------------------------------------------------ */
+
+static void usage_simulate(FILE *f) {
+  fputs("Usage: rotorsfd simulate [OPTIONS]\n"
+        "\n"
+        "Run one constant-speed simulation and report the single-sided peak amplitudes\n"
+        "of the response at 1X, 2X, 3X and the bearing's varying-compliance (VC) order.\n"
+        "Options take their value as the next argument or after '=' (--cs=1e-4).\n"
+        "\n"
+        "Model:\n"
+        "  --model FILE           a JSON model file (docs/model-file.md); default: the\n"
+        "                         paper's reference model\n"
+        "  --state STATE          normal | misalignment | misalignment-rubbing\n"
+        "                         (default normal; with --model, switches the file's\n"
+        "                         'coupling' and 'rub' elements)\n"
+        "  --cs M                 damper oil film gap CS (radial clearance), m\n"
+        "                         (default 8e-5)\n"
+        "  --ka N_PER_M           squirrel cage stiffness Ka, N/m (default 3e6)\n"
+        "  --mu PA_S              oil viscosity mu_s, Pa s (default 0.02)\n"
+        "                         (--cs/--ka/--mu need the reference model's names\n"
+        "                         sfd1, sfd2, cage1, cage2 in a model file)\n"
+        "  --gravity on|off       g = 9.81 m/s^2 or 0 (default: the model's; on for\n"
+        "                         the reference model)\n"
+        "  --station NAME|INDEX   response station (default: the model's; Md1)\n"
+        "  --direction x|y        response direction (default: the model's; y)\n"
+        "  --coupling KIND        sleeve | projection: the gear coupling's kinematics\n"
+        "                         (every coupling of the model; default: the model's,\n"
+        "                         sleeve for the reference model: the floating sleeve\n"
+        "                         with its 2X forcing; projection: the earlier isotropic\n"
+        "                         spring, docs/model.md)\n"
+        "\n"
+        "Integration:\n"
+        "  --integrator NAME      rk4 | rkf45 | rk8pd (default rk4, fixed step)\n"
+        "  --steps-per-rev N      grid points per revolution, 4..65536 (default 256)\n"
+        "  --transient-revs N     revolutions discarded, >= 0 (default 200)\n"
+        "  --record-revs N        revolutions recorded, >= 1 (default 200)\n"
+        "  --rtol X               relative tolerance of rkf45/rk8pd (default 1e-9)\n"
+        "  --atol X               absolute tolerance of rkf45/rk8pd (default 1e-14)\n"
+        "\n"
+        "Output:\n"
+        "  --window NAME          rectangular | hann, for the amplitudes and the\n"
+        "                         spectrum (default rectangular)\n"
+        "  --json                 print one JSON object (one line) on stdout instead\n"
+        "                         of the summary\n"
+        "  --csv DIR              write timeseries.csv, spectrum.csv, orbit.csv to DIR\n"
+        "  --plot DIR             draw spectrum.png and phase.png in DIR with gnuplot\n"
+        "                         (scripts and data files are kept there)\n"
+        "  --quiet                print no summary\n"
+        "  -h, --help             show this help and exit\n",
+        f);
+}
+
+/* ---- messages -------------------------------------------------------------- */
+
+/* A one-line usage error on stderr; returns CLI_EXIT_USAGE. */
+static int usage_error(const char *fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  int rc = cli_vusage_error("simulate", fmt, ap);
+  va_end(ap);
+  return rc;
+}
+
+/* A one-line error about the model (no hint: the fix is in the file or the
+ * values); returns CLI_EXIT_USAGE. */
+static int input_error(const char *fmt, ...) {
+  va_list ap;
+  fputs("rotorsfd: ", stderr);
+  va_start(ap, fmt);
+  vfprintf(stderr, fmt, ap);
+  va_end(ap);
+  fputc('\n', stderr);
+  return CLI_EXIT_USAGE;
+}
+
+/* ---- values ---------------------------------------------------------------- */
+
+/* A finite number > 0. */
+static int parse_positive(const char *opt, const char *s, const char *unit, double *out) {
+  char *end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (!s[0] || isspace((unsigned char)s[0]) || end == s || *end)
+    return usage_error("%s: '%s' is not a number", opt, s);
+  if (!isfinite(v) || !(v > 0) || errno == ERANGE)
+    return usage_error("%s: %s must be a finite number > 0 (%s)", opt, s, unit);
+  *out = v;
+  return 0;
+}
+
+/* A decimal integer within the bounds of a simulation parameter. */
+static int parse_count(const char *opt, const char *s, rsfd_sim_param p, long *out) {
+  double lo = 0, hi = 0;
+  rsfd_sim_param_bounds(p, &lo, &hi);
+  char *end;
+  errno = 0;
+  long v = strtol(s, &end, 10);
+  if (!s[0] || isspace((unsigned char)s[0]) || end == s || *end)
+    return usage_error("%s: '%s' is not an integer", opt, s);
+  if (errno == ERANGE || (double)v < lo || (double)v > hi)
+    return usage_error("%s: %s is out of range (%.0f..%.0f)", opt, s, lo, hi);
+  *out = v;
+  return 0;
+}
+
+/* A tolerance within the bounds of RSFD_SIM_RTOL / RSFD_SIM_ATOL. */
+static int parse_tolerance(const char *opt, const char *s, rsfd_sim_param p, double *out) {
+  double lo = 0, hi = 0, v = 0;
+  int rc = parse_positive(opt, s, "a tolerance", &v);
+  if (rc) return rc;
+  rsfd_sim_param_bounds(p, &lo, &hi);
+  if (v < lo || v > hi) return usage_error("%s: %s is out of range (%g..%g)", opt, s, lo, hi);
+  *out = v;
+  return 0;
+}
+
+static int parse_choice(const char *opt, const char *s, const char *const *names, int n,
+                        int *out) {
+  return cli_parse_choice("simulate", opt, s, names, n, out);
+}
+
+/* ---- the command line of `simulate` ------------------------------------------- */
+
+enum {
+  O_HELP, O_MODEL, O_STATE, O_CS, O_KA, O_MU, O_GRAVITY, O_STEPS, O_TRANSIENT, O_RECORD,
+  O_INTEGRATOR, O_RTOL, O_ATOL, O_STATION, O_DIRECTION, O_COUPLING, O_WINDOW, O_JSON, O_CSV,
+  O_PLOT, O_QUIET
+};
+
+static const cli_option OPTIONS[] = {
+    {"--help", O_HELP, 0},          {"-h", O_HELP, 0},
+    {"--model", O_MODEL, 1},        {"--state", O_STATE, 1},
+    {"--cs", O_CS, 1},              {"--ka", O_KA, 1},
+    {"--mu", O_MU, 1},              {"--gravity", O_GRAVITY, 1},
+    {"--steps-per-rev", O_STEPS, 1}, {"--transient-revs", O_TRANSIENT, 1},
+    {"--record-revs", O_RECORD, 1}, {"--integrator", O_INTEGRATOR, 1},
+    {"--rtol", O_RTOL, 1},          {"--atol", O_ATOL, 1},
+    {"--station", O_STATION, 1},    {"--direction", O_DIRECTION, 1},
+    {"--coupling", O_COUPLING, 1},
+    {"--window", O_WINDOW, 1},      {"--json", O_JSON, 0},
+    {"--csv", O_CSV, 1},            {"--plot", O_PLOT, 1},
+    {"--quiet", O_QUIET, 0},
+};
+#define NOPTIONS ((int)(sizeof OPTIONS / sizeof OPTIONS[0]))
+
+/* Parse argv[0..argc) into o. Returns -1 to go on, else the exit status
+ * (0 after --help). */
+static int parse_simulate(int argc, char **argv, cli_options *o) {
+  static const char *const ONOFF[] = {"off", "on"};
+  static const char *const XY[] = {"x", "y"};
+  memset(o, 0, sizeof *o);
+  o->state = RSFD_STATE_NORMAL;
+  o->window = RSFD_WINDOW_RECTANGULAR;
+  for (int i = 0; i < argc; ++i) {
+    const char *opt, *val;
+    const int id = cli_next_option("simulate", OPTIONS, NOPTIONS, argc, argv, &i, &opt, &val);
+    if (id < 0) return CLI_EXIT_USAGE;
+    int rc = 0, choice = 0;
+    switch (id) {
+      case O_HELP: usage_simulate(stdout); return CLI_EXIT_OK;
+      case O_MODEL: o->model_path = val; break;
+      case O_STATE:
+        rc = cli_parse_state("simulate", opt, val, &o->state);
+        o->state_set = 1;
+        break;
+      case O_CS: rc = parse_positive(opt, val, "m", &o->cs); o->cs_set = 1; break;
+      case O_KA: rc = parse_positive(opt, val, "N/m", &o->ka); o->ka_set = 1; break;
+      case O_MU: rc = parse_positive(opt, val, "Pa s", &o->mu); o->mu_set = 1; break;
+      case O_GRAVITY:
+        rc = parse_choice(opt, val, ONOFF, 2, &o->gravity);
+        o->gravity_set = 1;
+        break;
+      case O_STEPS:
+        rc = parse_count(opt, val, RSFD_SIM_STEPS_PER_REV, &o->steps_per_rev);
+        o->steps_per_rev_set = 1;
+        break;
+      case O_TRANSIENT:
+        rc = parse_count(opt, val, RSFD_SIM_TRANSIENT_REVS, &o->transient_revs);
+        o->transient_revs_set = 1;
+        break;
+      case O_RECORD:
+        rc = parse_count(opt, val, RSFD_SIM_RECORD_REVS, &o->record_revs);
+        o->record_revs_set = 1;
+        break;
+      case O_INTEGRATOR:
+        rc = cli_parse_integrator("simulate", opt, val, &o->integrator);
+        o->integrator_set = 1;
+        break;
+      case O_RTOL: rc = parse_tolerance(opt, val, RSFD_SIM_RTOL, &o->rtol); o->rtol_set = 1; break;
+      case O_ATOL: rc = parse_tolerance(opt, val, RSFD_SIM_ATOL, &o->atol); o->atol_set = 1; break;
+      case O_STATION: o->station = val; break;
+      case O_DIRECTION:
+        rc = parse_choice(opt, val, XY, 2, &o->direction);
+        o->direction_set = 1;
+        break;
+      case O_COUPLING:
+        rc = cli_parse_coupling("simulate", opt, val, &o->coupling);
+        o->coupling_set = 1;
+        break;
+      case O_WINDOW:
+        rc = cli_parse_window("simulate", opt, val, &choice);
+        o->window = choice;
+        break;
+      case O_JSON: o->json = 1; break;
+      case O_CSV: o->csv_dir = val; break;
+      case O_PLOT: o->plot_dir = val; break;
+      case O_QUIET: o->quiet = 1; break;
+      default: break;
+    }
+    if (rc) return rc;
+  }
+  return -1;
+}
+
+/* ---- the model ------------------------------------------------------------- */
+
+/* The response station named or numbered by s, or -1 (message printed). */
+static int find_station(const rsfd_model *m, const char *s) {
+  const int n = rsfd_model_station_count(m);
+  int idx = rsfd_model_find(m, RSFD_ITEM_STATION, s);
+  if (idx >= 0) return idx;
+  char *end;
+  errno = 0;
+  long v = strtol(s, &end, 10);
+  if (isdigit((unsigned char)s[0]) && !*end && errno == 0 && v >= 0 && v < n) return (int)v;
+  char names[400] = "";
+  size_t used = 0;
+  for (int i = 0; i < n && used + RSFD_NAME_MAX + 8 < sizeof names; ++i) {
+    const char *nm = rsfd_model_get_name(m, RSFD_ITEM_STATION, i);
+    if (nm && nm[0]) used += (size_t)snprintf(names + used, sizeof names - used, "%s%s",
+                                              used ? ", " : "", nm);
+  }
+  usage_error("--station: the model has no station '%s' (indices 0..%d%s%s)", s, n - 1,
+              used ? "; names " : "", names);
+  return -1;
+}
+
+/* Build the model the options describe into *out; 0 or an exit status. */
+static int build_model(const cli_options *o, rsfd_model **out) {
+  rsfd_model *m = NULL;
+  int rc;
+  *out = NULL;
+  if (o->model_path) {
+    char msg[RSFD_MODEL_FILE_MSG_MAX] = "";
+    rc = rsfd_model_load_json(&m, o->model_path, msg);
+    if (rc != RSFD_OK) {
+      if (msg[0])
+        fprintf(stderr, "rotorsfd: --model: %s\n", msg);
+      else
+        fprintf(stderr, "rotorsfd: --model %s: %s\n", o->model_path, rsfd_strerror(rc));
+      return rc == RSFD_ENOMEM ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
+    }
+    if (o->state_set && rsfd_reference_set_state(m, (rsfd_fault_state)o->state) != RSFD_OK) {
+      input_error("--state with --model %s: %s", o->model_path, rsfd_model_errmsg(m));
+      rsfd_model_destroy(m);
+      return CLI_EXIT_USAGE;
+    }
+  } else {
+    rc = rsfd_reference_create(&m, (rsfd_fault_state)o->state, NULL);
+    if (rc != RSFD_OK) {
+      fprintf(stderr, "rotorsfd: cannot build the reference model: %s\n", rsfd_strerror(rc));
+      return CLI_EXIT_FAILURE;
+    }
+  }
+  if (o->cs_set || o->ka_set || o->mu_set) {
+    rsfd_sfd_design d;
+    if (rsfd_reference_get_design(m, &d) != RSFD_OK) d = rsfd_reference_initial_design();
+    if (o->cs_set) d.clearance = o->cs;
+    if (o->ka_set) d.cage_stiffness = o->ka;
+    if (o->mu_set) d.viscosity = o->mu;
+    if (rsfd_reference_set_design(m, &d) != RSFD_OK) {
+      const char *which = o->cs_set ? "--cs" : o->ka_set ? "--ka" : "--mu";
+      input_error("%s: %s", which, rsfd_model_errmsg(m));
+      rsfd_model_destroy(m);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  if (o->coupling_set && cli_set_coupling(m, "--coupling", o->coupling) != 0) {
+    rsfd_model_destroy(m);
+    return CLI_EXIT_USAGE;
+  }
+  if (o->gravity_set && rsfd_model_set(m, RSFD_MODEL_GRAVITY, o->gravity ? 9.81 : 0.0) != RSFD_OK) {
+    input_error("--gravity: %s", rsfd_model_errmsg(m));
+    rsfd_model_destroy(m);
+    return CLI_EXIT_USAGE;
+  }
+  if (o->station) {
+    int st = find_station(m, o->station);
+    if (st < 0 || rsfd_model_set(m, RSFD_MODEL_RESPONSE_STATION, st) != RSFD_OK) {
+      if (st >= 0) input_error("--station: %s", rsfd_model_errmsg(m));
+      rsfd_model_destroy(m);
+      return CLI_EXIT_USAGE;
+    }
+  }
+  if (o->direction_set && rsfd_model_set(m, RSFD_MODEL_RESPONSE_DIRECTION, o->direction) != RSFD_OK) {
+    input_error("--direction: %s", rsfd_model_errmsg(m));
+    rsfd_model_destroy(m);
+    return CLI_EXIT_USAGE;
+  }
+  *out = m;
+  return 0;
+}
+
+/* The fault state a reference-like model is in (its "coupling" and "rub"
+ * elements), or NULL. */
+static const char *model_state(const rsfd_model *m) {
+  int cp = rsfd_model_find(m, RSFD_ITEM_ELEMENT, "coupling");
+  int rb = rsfd_model_find(m, RSFD_ITEM_ELEMENT, "rub");
+  int c = 0, r = 0;
+  if (cp < 0 || rb < 0 || rsfd_model_get_element_enabled(m, cp, &c) != RSFD_OK ||
+      rsfd_model_get_element_enabled(m, rb, &r) != RSFD_OK)
+    return NULL;
+  if (!c && !r) return rsfd_fault_state_name(RSFD_STATE_NORMAL);
+  if (c && !r) return rsfd_fault_state_name(RSFD_STATE_MISALIGNMENT);
+  if (c && r) return rsfd_fault_state_name(RSFD_STATE_MISALIGNMENT_RUBBING);
+  return NULL;
+}
+
+/* ---- the run --------------------------------------------------------------- */
+
+static int set_param(rsfd_sim *s, rsfd_sim_param p, double v, const char *opt) {
+  if (rsfd_sim_set(s, p, v) == RSFD_OK) return 0;
+  return usage_error("%s: %s", opt, rsfd_sim_errmsg(s));
+}
+
+static double sim_get(const rsfd_sim *s, rsfd_sim_param p) {
+  double v = NAN;
+  rsfd_sim_get(s, p, &v);
+  return v;
+}
+
+static double elapsed(const struct timespec *a, const struct timespec *b) {
+  return (double)(b->tv_sec - a->tv_sec) + 1e-9 * (double)(b->tv_nsec - a->tv_nsec);
+}
+
+/* Harmonics, bearing figures and counters of a finished run into r. */
+static int collect(cli_report *r) {
+  const cli_options *o = r->opt;
+  rsfd_model *m = r->model;
+  for (int k = 0; k < 3; ++k) {
+    int rc = rsfd_sim_harmonic(r->sim, k + 1.0, (rsfd_window)o->window, &r->harmonic[k]);
+    if (rc != RSFD_OK) {
+      fprintf(stderr, "rotorsfd: the %dX amplitude: %s\n", k + 1, rsfd_strerror(rc));
+      return -1;
+    }
+  }
+  r->clearance = r->vc_order = r->vc_frequency = r->vc_amplitude = NAN;
+  const double vc_order = model_vc_order(m, &r->bearing);
+  if (r->bearing >= 0) {
+    const rsfd_bearing *b = rsfd_model_bearing(m, r->bearing);
+    rsfd_bearing_get(b, RSFD_BEARING_CLEARANCE, &r->clearance);
+    r->vc_order = vc_order;
+    r->vc_frequency = rsfd_bearing_vc_frequency(b, r->speed);
+    int rc = rsfd_sim_harmonic(r->sim, r->vc_order, (rsfd_window)o->window, &r->vc_amplitude);
+    if (rc != RSFD_OK) {
+      fprintf(stderr, "rotorsfd: the VC amplitude: %s\n", rsfd_strerror(rc));
+      return -1;
+    }
+  }
+  return 0;
+}
+
+static void print_summary(const cli_report *r) {
+  const cli_options *o = r->opt;
+  printf("rotorsfd %s: %s", rsfd_version_string(), o->model_path ? o->model_path : "reference model");
+  if (r->state_name) printf(", state %s", r->state_name);
+  printf("\n");
+  if (r->have_design) {
+    double x[STUDY_NV];
+    study_design_of(&r->design, x);
+    printf("  design    ");
+    for (int j = 0; j < STUDY_NV; ++j)
+      printf("%s %s = %g %s", j ? "," : "", study_vars[j].symbol, x[j], study_vars[j].unit);
+    printf("\n");
+  }
+  printf("  run        %s, %ld steps/rev, %ld + %ld revolutions, omega = %g rad/s, g = %g m/s^2\n",
+         cli_integrator_name(r->integrator), r->steps_per_rev, r->transient_revs, r->record_revs,
+         r->speed, r->gravity);
+  if (r->coupling >= 0) printf("  coupling   %s kinematics%s\n", model_coupling_kind_name(r->coupling),
+                               r->coupling_enabled ? "" : " (switched off)");
+  printf("  response   %s %s (station %d), %s window\n", r->station_name,
+         r->direction ? "y" : "x", r->station, cli_window_name(o->window));
+  static const char *const H[3] = {"1X", "2X", "3X"};
+  for (int k = 0; k < 3; ++k) {
+    printf("  %-10s %.4e m", H[k], r->harmonic[k]);
+    if (r->bearing >= 0 && r->clearance > 0)
+      printf("   (%.4g x bearing clearance)", r->harmonic[k] / r->clearance);
+    printf("\n");
+  }
+  if (r->bearing >= 0) {
+    char buf[16];
+    snprintf(buf, sizeof buf, "VC %.4gX", r->vc_order);
+    printf("  %-10s %.4e m", buf, r->vc_amplitude);
+    if (r->clearance > 0) printf("   (%.4g x bearing clearance)", r->vc_amplitude / r->clearance);
+    printf("\n");
+  }
+  const int nel = rsfd_model_element_count(r->model);
+  int any = 0;
+  for (int i = 0; i < nel; ++i) {
+    double eps;
+    char buf[CLI_NAME_LEN];
+    if (rsfd_model_element_kind(r->model, i) != RSFD_ELEMENT_SFD ||
+        rsfd_sim_max_eccentricity(r->sim, i, &eps) != RSFD_OK)
+      continue;
+    printf("%s%s %.4f", any ? ", " : "  max eps    ", cli_element_label(r->model, i, buf), eps);
+    any = 1;
+  }
+  if (any) printf("\n");
+  printf("  cost       %.0f steps, %.0f rhs evaluations, %.3f s\n", r->steps, r->rhs_evaluations,
+         r->seconds);
+}
+
+int cli_simulate(int argc, char **argv) {
+  cli_options o;
+  int rc = parse_simulate(argc, argv, &o);
+  if (rc >= 0) return rc;
+
+  if (o.plot_dir && !cli_have_gnuplot()) {
+    fprintf(stderr, "rotorsfd: --plot needs gnuplot (Debian package gnuplot-nox)\n");
+    return CLI_EXIT_FAILURE;
+  }
+  rsfd_model *m;
+  if ((rc = build_model(&o, &m)) != 0) return rc;
+
+  rsfd_sim *sim = NULL;
+  rc = rsfd_sim_create(&sim, m);
+  rsfd_model_destroy(m);
+  if (rc != RSFD_OK) {
+    fprintf(stderr, "rotorsfd: cannot create the simulation: %s\n", rsfd_strerror(rc));
+    return CLI_EXIT_FAILURE;
+  }
+  if ((o.integrator_set && set_param(sim, RSFD_SIM_INTEGRATOR, o.integrator, "--integrator")) ||
+      (o.steps_per_rev_set &&
+       set_param(sim, RSFD_SIM_STEPS_PER_REV, (double)o.steps_per_rev, "--steps-per-rev")) ||
+      (o.transient_revs_set &&
+       set_param(sim, RSFD_SIM_TRANSIENT_REVS, (double)o.transient_revs, "--transient-revs")) ||
+      (o.record_revs_set &&
+       set_param(sim, RSFD_SIM_RECORD_REVS, (double)o.record_revs, "--record-revs")) ||
+      (o.rtol_set && set_param(sim, RSFD_SIM_RTOL, o.rtol, "--rtol")) ||
+      (o.atol_set && set_param(sim, RSFD_SIM_ATOL, o.atol, "--atol"))) {
+    rsfd_sim_destroy(sim);
+    return CLI_EXIT_USAGE;
+  }
+  /* output directories first: a run is not wasted on an unwritable one */
+  if ((o.csv_dir && path_make_dir(o.csv_dir, "--csv")) ||
+      (o.plot_dir && path_make_dir(o.plot_dir, "--plot"))) {
+    rsfd_sim_destroy(sim);
+    return CLI_EXIT_FAILURE;
+  }
+
+  cli_report r;
+  memset(&r, 0, sizeof r);
+  r.opt = &o;
+  r.sim = sim;
+  r.model = rsfd_sim_model(sim);
+  rsfd_model_get(r.model, RSFD_MODEL_GRAVITY, &r.gravity);
+  rsfd_model_get(r.model, RSFD_MODEL_SPEED, &r.speed);
+  double v = 0;
+  rsfd_model_get(r.model, RSFD_MODEL_RESPONSE_STATION, &v);
+  r.station = (int)v;
+  rsfd_model_get(r.model, RSFD_MODEL_RESPONSE_DIRECTION, &v);
+  r.direction = (int)v;
+  model_station_label(r.model, r.station, r.station_name, sizeof r.station_name);
+  r.state_name = model_state(r.model);
+  r.have_design = rsfd_reference_get_design(r.model, &r.design) == RSFD_OK;
+  r.coupling = model_coupling_of(r.model);
+  for (int i = 0; i < rsfd_model_element_count(r.model); ++i) {
+    int on = 0;
+    if (rsfd_model_element_kind(r.model, i) == RSFD_ELEMENT_COUPLING &&
+        rsfd_model_get_element_enabled(r.model, i, &on) == RSFD_OK && on)
+      r.coupling_enabled = 1;
+  }
+  r.integrator = (int)sim_get(sim, RSFD_SIM_INTEGRATOR);
+  r.steps_per_rev = (long)sim_get(sim, RSFD_SIM_STEPS_PER_REV);
+  r.transient_revs = (long)sim_get(sim, RSFD_SIM_TRANSIENT_REVS);
+  r.record_revs = (long)sim_get(sim, RSFD_SIM_RECORD_REVS);
+  r.rtol = sim_get(sim, RSFD_SIM_RTOL);
+  r.atol = sim_get(sim, RSFD_SIM_ATOL);
+  r.bearing = -1;
+
+  struct timespec t0, t1;
+  clock_gettime(CLOCK_MONOTONIC, &t0);
+  r.status = rsfd_sim_run(sim);
+  clock_gettime(CLOCK_MONOTONIC, &t1);
+  r.seconds = elapsed(&t0, &t1);
+
+  double fe = -1;
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_RHS_EVALUATIONS, &r.rhs_evaluations);
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_STEPS, &r.steps);
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_REJECTED_STEPS, &r.rejected_steps);
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_END_TIME, &r.end_time);
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_FAILED_ELEMENT, &fe);
+  r.failed_element = (int)fe;
+  double sug = 0;
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV, &sug);
+  r.suggested_steps_per_rev = (long)sug;
+  const double *data;
+  if (rsfd_sim_record_data(sim, 0, RSFD_CHANNEL_X, &data, &r.samples) != RSFD_OK) r.samples = 0;
+
+  int exit_status = CLI_EXIT_OK;
+  if (r.status != RSFD_OK) {
+    /* the library's message usually carries the status text already */
+    const char *msg = rsfd_sim_errmsg(sim), *what = rsfd_strerror(r.status);
+    /* the step caused it: the failure's cause from the library's message, then
+     * the advice in the command line's terms in place of the library's */
+    const char *coarse = strstr(msg, "; the step is too coarse");
+    if (r.suggested_steps_per_rev > 0)
+      fprintf(stderr,
+              "rotorsfd: the simulation failed: %.*s; the step is too coarse for this model (try "
+              "--steps-per-rev %ld or an adaptive integrator)\n",
+              (int)(coarse ? (size_t)(coarse - msg) : strlen(msg)), msg,
+              r.suggested_steps_per_rev);
+    else if (!msg[0])
+      fprintf(stderr, "rotorsfd: the simulation failed: %s\n", what);
+    else if (strstr(msg, what))
+      fprintf(stderr, "rotorsfd: the simulation failed: %s\n", msg);
+    else
+      fprintf(stderr, "rotorsfd: the simulation failed: %s (%s)\n", msg, what);
+    exit_status = CLI_EXIT_FAILURE;
+  } else if (collect(&r) != 0) {
+    r.status = RSFD_EINVAL;
+    exit_status = CLI_EXIT_FAILURE;
+  }
+  if (o.json) {
+    if (cli_write_json(&r) != 0) exit_status = CLI_EXIT_FAILURE;
+  } else if (!o.quiet && exit_status == CLI_EXIT_OK) {
+    print_summary(&r);
+  }
+  if (exit_status == CLI_EXIT_OK && o.csv_dir) {
+    if (cli_write_csv(&r, o.csv_dir) != 0)
+      exit_status = CLI_EXIT_FAILURE;
+    else if (!o.quiet && !o.json)
+      printf("  wrote      %s/{timeseries,spectrum,orbit}.csv\n", o.csv_dir);
+  }
+  if (exit_status == CLI_EXIT_OK && o.plot_dir) {
+    if (cli_write_plots(&r, o.plot_dir) != 0)
+      exit_status = CLI_EXIT_FAILURE;
+    else if (!o.quiet && !o.json)
+      printf("  wrote      %s/{spectrum,phase}.png\n", o.plot_dir);
+  }
+  if (fflush(stdout) != 0 && exit_status == CLI_EXIT_OK) {
+    fprintf(stderr, "rotorsfd: cannot write to stdout\n");
+    exit_status = CLI_EXIT_FAILURE;
+  }
+  rsfd_sim_destroy(sim);
+  return exit_status;
+}
+

@@ -1,0 +1,43 @@
+/* What the programs read off a model (model_util.h). */
+#include <math.h>
+#include <stdio.h>
+
+#include "model_util.h"
+
+const char *const model_coupling_kinds[MODEL_N_COUPLING_KINDS] = {"sleeve", "projection"};
+
+const char *model_coupling_kind_name(int kinematics) {
+  return kinematics >= 0 && kinematics < MODEL_N_COUPLING_KINDS ? model_coupling_kinds[kinematics]
+                                                                : "?";
+}
+
+int model_coupling_of(const rsfd_model *m) {
+  for (int i = 0; i < rsfd_model_element_count(m); ++i) {
+    const rsfd_coupling *c = rsfd_model_coupling((rsfd_model *)m, i);
+    double v;
+    if (c && rsfd_coupling_get(c, RSFD_COUPLING_KINEMATICS, &v) == RSFD_OK) return (int)v;
+  }
+  return -1;
+}
+
+double model_vc_order(const rsfd_model *m, int *bearing) {
+  const int nel = rsfd_model_element_count(m);
+  for (int i = 0; i < nel; ++i)
+    if (rsfd_model_element_kind(m, i) == RSFD_ELEMENT_BEARING) {
+      const rsfd_bearing *b = rsfd_model_bearing((rsfd_model *)m, i);
+      double balls = NAN;
+      rsfd_bearing_get(b, RSFD_BEARING_BALLS, &balls);
+      if (bearing) *bearing = i;
+      return balls * rsfd_bearing_cage_ratio(b);
+    }
+  if (bearing) *bearing = -1;
+  return -1;
+}
+
+void model_station_label(const rsfd_model *m, int station, char *buf, size_t n) {
+  const char *nm = rsfd_model_get_name(m, RSFD_ITEM_STATION, station);
+  if (nm && nm[0])
+    snprintf(buf, n, "%s", nm);
+  else
+    snprintf(buf, n, "station%d", station);
+}
