@@ -1,7 +1,7 @@
 /* The study's surrogates (study.h, step 3): for each output, RBF candidates
  * over kernels, what is fitted (ln A, A, or the phasor's real and imaginary
- * parts) and input maps (ln x or x, both then scaled to the unit cube over
- * the study's ranges) are fitted to the designs that succeeded, and the one
+ * parts) and input maps (ln x or x, both scaled to the unit cube over the
+ * study's ranges by study_to_unit) are fitted to the designs that succeeded, and the one
  * whose leave-one-out predictions (Rippa's formula, no refits) have the least
  * mean relative error in the amplitude is kept. The criterion is the
  * validation's own measure, taken on the training designs, so the validation
@@ -17,9 +17,12 @@
 
 #include "study_internal.h"
 
-/* The surrogate's input: x, or ln x, per the map. */
-static void input_of(int input_log, const double x[STUDY_NV], double z[STUDY_NV]) {
-  for (int j = 0; j < STUDY_NV; ++j) z[j] = input_log ? log(x[j]) : x[j];
+/* The surrogate's input: the design in the unit cube, laid out as the input
+ * map says (ln x or x, study_to_unit); the RBF is fitted on [0, 1]^3. */
+static void input_of(const study_settings *s, int input_log, const double x[STUDY_NV],
+                     double u[STUDY_NV]) {
+  const int log_[STUDY_NV] = {input_log, input_log, input_log};
+  study_to_unit(s, log_, x, u);
 }
 
 void study_surrogate_free(study_surrogate *sur) {
@@ -81,11 +84,9 @@ static void rel_errors(size_t n, const double *amp, int k, const double *pred, d
 }
 
 /* Fit one candidate; on success *out owns the handle. */
-static int fit_candidate(const study_settings *s, size_t n, const double *z, const double *y,
-                         int q, int kernel, int input_log, sfdopt_rbf **out, double *eps) {
-  double lo[STUDY_NV], hi[STUDY_NV];
-  input_of(input_log, s->lo, lo);
-  input_of(input_log, s->hi, hi);
+static int fit_candidate(size_t n, const double *z, const double *y, int q, int kernel,
+                         sfdopt_rbf **out, double *eps) {
+  static const double lo[STUDY_NV] = {0, 0, 0}, hi[STUDY_NV] = {1, 1, 1};
   sfdopt_rbf *r;
   int rc = sfdopt_rbf_create(&r, STUDY_NV, (size_t)q);
   if (rc != SFDOPT_OK) return rc;
@@ -116,7 +117,7 @@ int study_surrogate_fit(const study_settings *s, size_t n, const double *x, cons
   int rc = (z && y && e && pred) ? SFDOPT_OK : SFDOPT_ENOMEM, last = SFDOPT_OK;
   for (int il = 0; rc == SFDOPT_OK && il < 2; ++il) {
     if (s->input_map != STUDY_AUTO && s->input_map != il) continue;
-    for (size_t i = 0; i < n; ++i) input_of(il, &x[STUDY_NV * i], &z[STUDY_NV * i]);
+    for (size_t i = 0; i < n; ++i) input_of(s, il, &x[STUDY_NV * i], &z[STUDY_NV * i]);
     for (size_t oi = 0; rc == SFDOPT_OK && oi < sizeof OUTPUTS / sizeof OUTPUTS[0]; ++oi) {
       const int out = OUTPUTS[oi];
       if (s->output_transform != STUDY_AUTO && s->output_transform != out) continue;
@@ -125,7 +126,7 @@ int study_surrogate_fit(const study_settings *s, size_t n, const double *x, cons
         if (s->kernel != STUDY_AUTO && s->kernel != KERNELS[kk]) continue;
         sfdopt_rbf *r = NULL;
         double eps = 1, mean, max;
-        int frc = fit_candidate(s, n, z, y, n_out(out), KERNELS[kk], il, &r, &eps);
+        int frc = fit_candidate(n, z, y, n_out(out), KERNELS[kk], &r, &eps);
         if (frc == SFDOPT_OK) frc = loo_amplitudes(r, out, n, y, e, pred);
         if (frc == SFDOPT_ENOMEM) rc = frc;
         if (frc != SFDOPT_OK) { /* singular for this kernel: not a candidate */
@@ -181,7 +182,7 @@ int study_surrogate_predict(const study_settings *s, const study_surrogate *sur,
                             const double x[STUDY_NV], double *amp, double grad_u[STUDY_NV]) {
   double z[STUDY_NV], v[2], g[2 * STUDY_NV];
   const int q = n_out(sur->output);
-  input_of(sur->input_log, x, z);
+  input_of(s, sur->input_log, x, z);
   int rc = sfdopt_rbf_predict(sur->rbf, z, v);
   if (rc == SFDOPT_OK && grad_u) rc = sfdopt_rbf_gradient(sur->rbf, z, g);
   if (rc != SFDOPT_OK) return rc;
@@ -189,15 +190,17 @@ int study_surrogate_predict(const study_settings *s, const study_surrogate *sur,
   if (!isfinite(*amp)) return SFDOPT_ENONFINITE;
   if (grad_u)
     for (int j = 0; j < STUDY_NV; ++j) {
-      /* chain rule: dz_j/du_j = (hi - lo) for z = x, (hi - lo) / x for z = ln x;
-       * g[j * q + c] = d v_c / d z_j */
-      const double dz = (s->hi[j] - s->lo[j]) / (sur->input_log ? x[j] : 1.0);
-      double da;
+      /* chain rule from the RBF's cube (g[j * q + c] = d v_c / d z_j) to the
+       * optimisers' linear one (u_j): z_j = (y - y_lo) / w with y = ln x or x,
+       * w = y_hi - y_lo, so dz_j/du_j = (1 / w) dy/dx (hi - lo), dy/dx = 1/x or 1 */
+      const double w = sur->input_log ? log(s->hi[j]) - log(s->lo[j]) : s->hi[j] - s->lo[j];
+      const double dy = (s->hi[j] - s->lo[j]) / (sur->input_log ? x[j] : 1.0);
+      double gy[2] = {g[j * q] / w, q > 1 ? g[j * q + 1] / w : 0.0}, da;
       if (sur->output == STUDY_PHASOR) /* d|v| = (v . dv) / |v|; 0 at v = 0 */
-        da = *amp > 0 ? (v[0] * g[j * q] + v[1] * g[j * q + 1]) / *amp : 0.0;
+        da = *amp > 0 ? (v[0] * gy[0] + v[1] * gy[1]) / *amp : 0.0;
       else
-        da = (sur->output == STUDY_LOG ? *amp : 1.0) * g[j * q];
-      grad_u[j] = da * dz;
+        da = (sur->output == STUDY_LOG ? *amp : 1.0) * gy[0];
+      grad_u[j] = da * dy;
     }
   return SFDOPT_OK;
 }
