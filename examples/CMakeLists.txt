@@ -31,7 +31,7 @@ add_library(study_report STATIC study/study_report.c study/study_report_csv.c
   study/study_report_json.c study/study_report_md.c study/study_plot.c)
 target_link_libraries(study_report PUBLIC study_pipeline example_common PkgConfig::JANSSON)
 add_executable(study_example tutorials/study_example.c)
-target_link_libraries(study_example PRIVATE study_pipeline)
+target_link_libraries(study_example PRIVATE study_report)
 
 # ---- the command-line program, installed as `rotorsfd` (docs/cli.md) -------
 add_executable(rotorsfd_cli cli/rotorsfd.c cli/rotorsfd_args.c cli/rotorsfd_names.c

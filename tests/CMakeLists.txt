@@ -76,6 +76,10 @@ endif()
 # tests/cli/study.sh, check the same pipeline's report in depth) -------------
 if(TARGET study_example)
   add_test(NAME example_study COMMAND study_example 8 2)
+  # and its report, written by the study library without the CLI
+  add_test(NAME example_study_report
+    COMMAND sh -c "rm -rf \"$1\" && \"$0\" 8 2 1 2 \"$1\" >/dev/null && test -s \"$1/report.json\" && test -s \"$1/report.md\" && test -s \"$1/normal/designs.csv\""
+            $<TARGET_FILE:study_example> ${CMAKE_CURRENT_BINARY_DIR}/example-study-report)
 endif()
 # the pipeline's parts (tests/study/test_study_pipeline.c)
 if(TARGET study_pipeline)
@@ -86,6 +90,14 @@ if(TARGET study_pipeline)
   add_executable(test_study_findings study/test_study_findings.c)
   target_link_libraries(test_study_findings PRIVATE study_pipeline PkgConfig::CMOCKA ${RSFD_LIBM})
   add_test(NAME unit_study_findings COMMAND test_study_findings)
+  # the design variables' table and the unit-cube map (tests/study/test_study_vars.c)
+  add_executable(test_study_vars study/test_study_vars.c)
+  target_link_libraries(test_study_vars PRIVATE study_report PkgConfig::CMOCKA ${RSFD_LIBM})
+  add_test(NAME unit_study_vars COMMAND test_study_vars)
+  # the helpers the CLI and the study share (tests/study/test_example_common.c)
+  add_executable(test_example_common study/test_example_common.c)
+  target_link_libraries(test_example_common PRIVATE example_common PkgConfig::CMOCKA ${RSFD_LIBM})
+  add_test(NAME unit_example_common COMMAND test_example_common)
 endif()
 
 # ---- the rotorsfd command ---------------------------------------------------

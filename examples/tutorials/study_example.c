@@ -1,14 +1,25 @@
-/* The paper's optimisation study (../shared/spec/STUDY.md) from C: the
- * pipeline of examples/study/study.h on the reference model, its results printed.
- * `rotorsfd study` runs the same pipeline and writes the full report.
+/* The paper's optimisation study (docs/study.md) from C: the pipeline of
+ * examples/study/study.h on the reference model, its results printed, and
+ * with REPORT_DIR its report written there by the study library alone
+ * (study_report.h, without the figures). `rotorsfd study` runs the same
+ * pipeline and writes the same report, figures included.
  *
- *   study_example [DESIGNS (80) [VALIDATION (10) [SEED (1) [THREADS]]]] */
+ *   study_example [DESIGNS (80) [VALIDATION (10) [SEED (1) [THREADS [REPORT_DIR]]]]] */
 #define _POSIX_C_SOURCE 200809L /* sysconf */
 #include <stdio.h>
 #include <stdlib.h>
 #include <unistd.h>
 
 #include "study.h"
+#include "study_report.h"
+#include "study_vars.h"
+
+static void print_design(const char *what, const double x[STUDY_NV]) {
+  printf("  %s", what);
+  for (int j = 0; j < STUDY_NV; ++j)
+    printf("%s %s %.3g %s", j ? "," : "", study_vars[j].symbol, x[j], study_vars[j].unit);
+  printf("\n");
+}
 
 static void print_state(const study_state_result *R) {
   static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
@@ -29,10 +40,9 @@ static void print_state(const study_state_result *R) {
   }
   printf("  %s: %s, %zu surrogate evaluations", R->optimiser, R->termination, R->evaluations);
   if (R->n_front) printf(", %zu designs on the front", R->n_front);
-  printf("\n  before: CS %.3g m, Ka %.3g N/m, mu_s %.3g Pa s\n", R->start[0], R->start[1],
-         R->start[2]);
-  printf("  after:  CS %.3g m, Ka %.3g N/m, mu_s %.3g Pa s\n", R->optimum[0], R->optimum[1],
-         R->optimum[2]);
+  printf("\n");
+  print_design("before:", R->start);
+  print_design("after: ", R->optimum);
   if (R->before.status != RSFD_OK || R->after.status != RSFD_OK) {
     printf("  verification failed: %s\n",
            R->before.status != RSFD_OK ? R->before.why : R->after.why);
@@ -54,15 +64,17 @@ int main(int argc, char **argv) {
   if (argc > 3) s.seed = (uint64_t)atoll(argv[3]);
   if (argc > 4) s.threads = atoi(argv[4]);
   char msg[256];
-  if (argc > 5 || study_settings_check(&s, msg, sizeof msg)) {
-    if (argc <= 5) fprintf(stderr, "study_example: %s\n", msg);
-    fprintf(stderr, "usage: study_example [DESIGNS [VALIDATION [SEED [THREADS]]]]\n");
+  if (argc > 6 || study_settings_check(&s, msg, sizeof msg)) {
+    if (argc <= 6) fprintf(stderr, "study_example: %s\n", msg);
+    fprintf(stderr, "usage: study_example [DESIGNS [VALIDATION [SEED [THREADS [REPORT_DIR]]]]]\n");
     return 2;
   }
   study_result r;
   const int rc = study_run(&s, &r);
   for (size_t i = 0; i < r.n_states; ++i) print_state(&r.st[i]);
   if (rc != 0) fprintf(stderr, "study_example: %s\n", r.msg);
+  const study_report_info info = {"study_example", 0, r.t_total};
+  const int wrc = argc > 5 ? study_report_write(argv[5], &r, &info) : 0;
   study_result_free(&r);
-  return rc != 0;
+  return rc != 0 || wrc != 0;
 }
