@@ -108,8 +108,8 @@ static void batch_independent_of_threads(void **state) {
     for (int k = 0; k < STUDY_NH; ++k) {
       const double a = F[0][STUDY_NH * i + k];
       assert_int_equal(isnan(a), i == 3);
-      /* the phasor's modulus is the amplitude */
-      if (i != 3) assert_true(fabs(hypot(d[0][i].phasor[k][0], d[0][i].phasor[k][1]) - a) <= 1e-12 * a);
+      /* the phasor's modulus is the amplitude: one sum gives both */
+      if (i != 3) assert_true(hypot(d[0][i].phasor[k][0], d[0][i].phasor[k][1]) == a);
       assert_memory_equal(d[0][i].phasor, d[1][i].phasor, sizeof d[0][i].phasor);
     }
   }
@@ -120,6 +120,39 @@ static void batch_independent_of_threads(void **state) {
   assert_non_null(strstr(why, "; the step is too coarse for this model (try "));
   assert_true(strlen(why) > strlen(tail) &&
               strcmp(why + strlen(why) - strlen(tail), tail) == 0);
+}
+
+/* One simulation reused from design to design (one thread) gives each
+ * design the bits of a fresh simulation of it alone, also after a design
+ * that failed mid-run: nothing of one run (its state, records, statistics,
+ * static solution) leaks into the next. */
+static void reused_simulation_matches_fresh(void **state) {
+  (void)state;
+  enum { N = 4 };
+  study_settings s;
+  short_settings(&s);
+  s.threads = 1;
+  study_design d[N];
+  const double X[N][STUDY_NV] = {{2e-4, 1e7, 0.005}, {3e-6, 6e5, 0.005}, /* fails */
+                                 {8e-5, 3e6, 0.02}, {8e-5, 3e6, 0.02}};
+  for (int i = 0; i < N; ++i) memcpy(d[i].x, X[i], sizeof d[i].x);
+  const study_sim_ctx c = {&s, RSFD_STATE_MISALIGNMENT_RUBBING, "designs", NULL, NAN};
+  assert_int_equal(study_simulate_designs(&c, N, d), SFDOPT_OK);
+  assert_int_not_equal(d[1].status, RSFD_OK);
+  for (int i = 0; i < N; ++i) {
+    study_design f;
+    study_record rec;
+    memcpy(f.x, X[i], sizeof f.x);
+    const int rc = study_simulate_record(&s, RSFD_STATE_MISALIGNMENT_RUBBING, &f, &rec);
+    assert_int_equal(rc, d[i].status);
+    assert_string_equal(f.why, d[i].why);
+    if (rc == RSFD_OK) {
+      assert_memory_equal(f.amp, d[i].amp, sizeof f.amp);
+      assert_memory_equal(f.phasor, d[i].phasor, sizeof f.phasor);
+    }
+    study_record_free(&rec);
+  }
+  assert_memory_equal(d[2].amp, d[3].amp, sizeof d[2].amp); /* the same design twice */
 }
 
 /* A power law A = a CS^p Ka^q mu^r is linear in ln A and ln x: the candidate
@@ -291,6 +324,7 @@ int main(void) {
       cmocka_unit_test(batch_drives_nsga2),
       cmocka_unit_test(batch_penalty_for_failures),
       cmocka_unit_test(batch_independent_of_threads),
+      cmocka_unit_test(reused_simulation_matches_fresh),
       cmocka_unit_test(surrogate_finds_power_law),
       cmocka_unit_test(choice_rules),
       cmocka_unit_test(settings_checked),
