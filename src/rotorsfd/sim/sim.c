@@ -569,35 +569,22 @@ int rsfd_sim_max_eccentricity(const rsfd_sim *s, int element, double *eps) {
   return RSFD_OK;
 }
 
-/* The response channel of record 0 and the angular frequency of `order`:
- * what rsfd_sim_harmonic and rsfd_sim_harmonic_phasor both sum over. */
-static int harmonic_input(const rsfd_sim *s, double order, const double **x, size_t *n,
-                          double *dt, double *w) {
-  if (!s || !(order >= 0) || !isfinite(order)) return RSFD_EINVAL;
-  const record *r = &s->rec[0];
-  if (!r->ch[0] || r->n < 2) return RSFD_EINVAL;
-  *x = r->ch[(int)s->m->v[RSFD_MODEL_RESPONSE_DIRECTION]];
-  *n = r->n;
-  *dt = r->dt;
-  *w = order * s->m->v[RSFD_MODEL_SPEED];
-  return RSFD_OK;
-}
-
-int rsfd_sim_harmonic(const rsfd_sim *s, double order, rsfd_window window, double *amplitude) {
-  const double *x;
-  size_t n;
-  double dt, w;
-  if (!amplitude) return RSFD_EINVAL;
-  int rc = harmonic_input(s, order, &x, &n, &dt, &w);
-  return rc == RSFD_OK ? rsfd_spectrum_amplitude_at(x, n, dt, w, window, amplitude) : rc;
-}
-
 int rsfd_sim_harmonic_phasor(const rsfd_sim *s, double order, rsfd_window window,
                              double re_im[2]) {
-  const double *x;
-  size_t n;
-  double dt, w;
-  if (!re_im) return RSFD_EINVAL;
-  int rc = harmonic_input(s, order, &x, &n, &dt, &w);
-  return rc == RSFD_OK ? rsfd_spectrum_phasor_at(x, n, dt, w, window, re_im) : rc;
+  if (!s || !re_im || !(order >= 0) || !isfinite(order)) return RSFD_EINVAL;
+  const record *r = &s->rec[0];
+  if (!r->ch[0] || r->n < 2) return RSFD_EINVAL;
+  const int dir = (int)s->m->v[RSFD_MODEL_RESPONSE_DIRECTION];
+  const double w = order * s->m->v[RSFD_MODEL_SPEED];
+  return rsfd_spectrum_phasor_at(r->ch[dir], r->n, r->dt, w, window, re_im);
+}
+
+/* The phasor's modulus, as rsfd_spectrum_amplitude_at takes it from the same
+ * direct sum. */
+int rsfd_sim_harmonic(const rsfd_sim *s, double order, rsfd_window window, double *amplitude) {
+  double c[2];
+  if (!amplitude) return RSFD_EINVAL;
+  const int rc = rsfd_sim_harmonic_phasor(s, order, window, c);
+  if (rc == RSFD_OK) *amplitude = hypot(c[0], c[1]);
+  return rc;
 }
