@@ -27,7 +27,7 @@ target_include_directories(study_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/stu
 target_link_libraries(study_pipeline PUBLIC example_common rotorsfd sfdopt Threads::Threads
   ${RSFD_LIBM})
 # its report directory (study/study_report.h): CSVs, JSON, figures, markdown
-add_library(study_report STATIC study/study_report.c study/study_report_csv.c
+add_library(study_report STATIC study/study_report_write.c study/study_report_csv.c
   study/study_report_json.c study/study_report_md.c study/study_plot.c)
 target_link_libraries(study_report PUBLIC study_pipeline example_common PkgConfig::JANSSON)
 add_executable(study_example tutorials/study_example.c)

@@ -1,4 +1,5 @@
-/* The study's report directory (study_report.h): every part in order. */
+/* study_report_write: the study's report directory (study_report.h), every
+ * part in order. */
 #include <stdio.h>
 
 #include "path_util.h"
