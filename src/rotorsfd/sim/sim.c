@@ -569,11 +569,22 @@ int rsfd_sim_max_eccentricity(const rsfd_sim *s, int element, double *eps) {
   return RSFD_OK;
 }
 
-int rsfd_sim_harmonic(const rsfd_sim *s, double order, rsfd_window window, double *amplitude) {
-  if (!s || !amplitude || !(order >= 0) || !isfinite(order)) return RSFD_EINVAL;
+int rsfd_sim_harmonic_phasor(const rsfd_sim *s, double order, rsfd_window window,
+                             double re_im[2]) {
+  if (!s || !re_im || !(order >= 0) || !isfinite(order)) return RSFD_EINVAL;
   const record *r = &s->rec[0];
   if (!r->ch[0] || r->n < 2) return RSFD_EINVAL;
   const int dir = (int)s->m->v[RSFD_MODEL_RESPONSE_DIRECTION];
   const double w = order * s->m->v[RSFD_MODEL_SPEED];
-  return rsfd_spectrum_amplitude_at(r->ch[dir], r->n, r->dt, w, window, amplitude);
+  return rsfd_spectrum_phasor_at(r->ch[dir], r->n, r->dt, w, window, re_im);
+}
+
+/* The phasor's modulus, as rsfd_spectrum_amplitude_at takes it from the same
+ * direct sum. */
+int rsfd_sim_harmonic(const rsfd_sim *s, double order, rsfd_window window, double *amplitude) {
+  double c[2];
+  if (!amplitude) return RSFD_EINVAL;
+  const int rc = rsfd_sim_harmonic_phasor(s, order, window, c);
+  if (rc == RSFD_OK) *amplitude = hypot(c[0], c[1]);
+  return rc;
 }
