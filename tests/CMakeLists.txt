@@ -28,6 +28,8 @@ foreach(lib rotorsfd sfdopt)
 endforeach()
 # test_api checks both libraries' version calls
 target_link_libraries(test_api PRIVATE sfdopt)
+# test_deprecated uses the deprecated names on purpose
+target_compile_options(test_deprecated PRIVATE -Wno-deprecated-declarations)
 
 # ---- every public header compiles alone, as C99 and as C++ ---------------
 file(GLOB RSFD_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include

@@ -23,7 +23,7 @@
 
 typedef struct variant {
   const char *name;
-  rsfd_fault_state state;
+  rsfd_reference_state state;
   int integrator;
   int gauss_legendre; /* 0: closed form; else the number of points (unsplit, the paper's way) */
 } variant;
@@ -155,7 +155,8 @@ static int naive_setup(naive *n, rsfd_model *m) {
     int on;
     rsfd_model_get_element_enabled(m, e, &on);
     if (!on) continue;
-    const int k = rsfd_model_element_kind(m, e);
+    rsfd_element_kind k;
+    rsfd_model_get_element_kind(m, e, &k);
     n->kind[n->nel] = k;
     rsfd_model_element_stations(m, e, n->st[n->nel]);
     n->h[n->nel] = k == RSFD_ELEMENT_BEARING    ? (const void *)rsfd_model_bearing(m, e)

@@ -52,7 +52,8 @@ int main(int argc, char **argv) {
   for (size_t i = 0; i < r.n_states; ++i)
     printf("%s\n    {\"state\": \"%s\", \"design_s\": %.3f, \"simulation_s\": %.3f, "
            "\"surrogate_s\": %.3f, \"optimisation_s\": %.3f}",
-           i ? "," : "", rsfd_fault_state_name((rsfd_fault_state)r.st[i].state), r.st[i].t_design,
+           i ? "," : "", rsfd_reference_state_name((rsfd_reference_state)r.st[i].state),
+           r.st[i].t_design,
            r.st[i].t_simulation, r.st[i].t_surrogate, r.st[i].t_optimisation);
   printf("\n  ]\n}\n");
   study_result_free(&r);

@@ -354,20 +354,20 @@ static int build_model(const cli_options *o, rsfd_model **out) {
         fprintf(stderr, "rotorsfd: --model %s: %s\n", o->model_path, rsfd_strerror(rc));
       return rc == RSFD_ENOMEM ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
     }
-    if (o->state_set && rsfd_reference_set_state(m, (rsfd_fault_state)o->state) != RSFD_OK) {
+    if (o->state_set && rsfd_reference_set_state(m, (rsfd_reference_state)o->state) != RSFD_OK) {
       input_error("--state with --model %s: %s", o->model_path, rsfd_model_errmsg(m));
       rsfd_model_destroy(m);
       return CLI_EXIT_USAGE;
     }
   } else {
-    rc = rsfd_reference_create(&m, (rsfd_fault_state)o->state, NULL);
+    rc = rsfd_reference_create(&m, (rsfd_reference_state)o->state, NULL);
     if (rc != RSFD_OK) {
       fprintf(stderr, "rotorsfd: cannot build the reference model: %s\n", rsfd_strerror(rc));
       return CLI_EXIT_FAILURE;
     }
   }
   if (o->cs_set || o->ka_set || o->mu_set) {
-    rsfd_sfd_design d;
+    rsfd_reference_design d;
     if (rsfd_reference_get_design(m, &d) != RSFD_OK) d = rsfd_reference_initial_design();
     if (o->cs_set) d.clearance = o->cs;
     if (o->ka_set) d.cage_stiffness = o->ka;
@@ -451,8 +451,10 @@ static int collect(cli_report *r) {
   r->bearing = -1;
   r->clearance = r->vc_order = r->vc_frequency = r->vc_amplitude = NAN;
   const int nel = rsfd_model_element_count(m);
+  rsfd_element_kind k;
   for (int i = 0; i < nel && r->bearing < 0; ++i)
-    if (rsfd_model_element_kind(m, i) == RSFD_ELEMENT_BEARING) r->bearing = i;
+    if (rsfd_model_get_element_kind(m, i, &k) == RSFD_OK && k == RSFD_ELEMENT_BEARING)
+      r->bearing = i;
   if (r->bearing >= 0) {
     const rsfd_bearing *b = rsfd_model_bearing(m, r->bearing);
     double balls = NAN;
@@ -503,7 +505,8 @@ static void print_summary(const cli_report *r) {
   for (int i = 0; i < nel; ++i) {
     double eps;
     char buf[CLI_NAME_LEN];
-    if (rsfd_model_element_kind(r->model, i) != RSFD_ELEMENT_SFD ||
+    rsfd_element_kind k;
+    if (rsfd_model_get_element_kind(r->model, i, &k) != RSFD_OK || k != RSFD_ELEMENT_SFD ||
         rsfd_sim_max_eccentricity(r->sim, i, &eps) != RSFD_OK)
       continue;
     printf("%s%s %.4f", any ? ", " : "  max eps    ", cli_element_label(r->model, i, buf), eps);
@@ -574,7 +577,8 @@ static int cmd_simulate(int argc, char **argv) {
   r.coupling = cli_coupling_of(r.model);
   for (int i = 0; i < rsfd_model_element_count(r.model); ++i) {
     int on = 0;
-    if (rsfd_model_element_kind(r.model, i) == RSFD_ELEMENT_COUPLING &&
+    rsfd_element_kind k;
+    if (rsfd_model_get_element_kind(r.model, i, &k) == RSFD_OK && k == RSFD_ELEMENT_COUPLING &&
         rsfd_model_get_element_enabled(r.model, i, &on) == RSFD_OK && on)
       r.coupling_enabled = 1;
   }

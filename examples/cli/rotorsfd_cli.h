@@ -24,7 +24,7 @@ enum {
 /* The options of `rotorsfd simulate`. A *_set flag says the option was given. */
 typedef struct cli_options {
   const char *model_path; /* --model, NULL for the reference model */
-  int state, state_set;   /* --state, an rsfd_fault_state */
+  int state, state_set;   /* --state, an rsfd_reference_state */
   double cs, ka, mu;      /* --cs, --ka, --mu */
   int cs_set, ka_set, mu_set;
   int gravity, gravity_set; /* --gravity: 1 on, 0 off */
@@ -50,7 +50,7 @@ typedef struct cli_report {
   double seconds;  /* wall time of rsfd_sim_run */
   const char *state_name; /* fault state the model is in, NULL if not a reference-like model */
   int have_design;
-  rsfd_sfd_design design;
+  rsfd_reference_design design;
   double gravity, speed;
   int integrator;
   long steps_per_rev, transient_revs, record_revs;

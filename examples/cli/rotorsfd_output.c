@@ -133,7 +133,8 @@ int cli_write_json(const cli_report *r) {
     const int nel = rsfd_model_element_count(r->model);
     for (int i = 0; eps && i < nel; ++i) {
       double e;
-      if (rsfd_model_element_kind(r->model, i) != RSFD_ELEMENT_SFD ||
+      rsfd_element_kind k;
+      if (rsfd_model_get_element_kind(r->model, i, &k) != RSFD_OK || k != RSFD_ELEMENT_SFD ||
           rsfd_sim_max_eccentricity(r->sim, i, &e) != RSFD_OK)
         continue;
       PUT(eps, cli_element_label(r->model, i, buf), num(e));

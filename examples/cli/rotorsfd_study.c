@@ -318,7 +318,7 @@ static void print_summary(const study_result *r) {
   static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
   for (size_t i = 0; i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
-    printf("%s: %zu designs, %zu failed", rsfd_fault_state_name((rsfd_fault_state)R->state),
+    printf("%s: %zu designs, %zu failed", rsfd_reference_state_name((rsfd_reference_state)R->state),
            R->n_designs, R->n_failed);
     if (!R->complete) {
       printf(" (not finished)\n");
@@ -370,8 +370,8 @@ static int write_report(const char *dir, const study_result *r, const study_repo
     const study_state_result *R = &r->st[i];
     if (!R->complete || R->before.status != RSFD_OK || R->after.status != RSFD_OK) continue;
     char sub[4200], title[256];
-    if (cli_join_path(sub, sizeof sub, dir, rsfd_fault_state_name(R->state))) return -1;
-    snprintf(title, sizeof title, "%s, %s", rsfd_fault_state_name(R->state),
+    if (cli_join_path(sub, sizeof sub, dir, rsfd_reference_state_name(R->state))) return -1;
+    snprintf(title, sizeof title, "%s, %s", rsfd_reference_state_name(R->state),
              r->settings.model_label);
     const study_plot_info pi = {sub, title, R->n_front > 0, R->after_rec.vc_order,
                                 R->after_rec.direction, R->after_rec.steps_per_rev};
@@ -403,7 +403,7 @@ int cli_study(int argc, char **argv) {
       return CLI_EXIT_USAGE;
     }
     /* the study changes these: a model without them cannot be studied */
-    const rsfd_sfd_design d = {s->start[0], s->start[1], s->start[2]};
+    const rsfd_reference_design d = {s->start[0], s->start[1], s->start[2]};
     if (rsfd_reference_set_design(m, &d) != RSFD_OK || rsfd_reference_set_state(m, s->states[0]) != RSFD_OK) {
       fprintf(stderr, "rotorsfd: --model %s: %s\n", c.model_path, rsfd_model_errmsg(m));
       rsfd_model_destroy(m);
@@ -414,7 +414,7 @@ int cli_study(int argc, char **argv) {
   }
   if (c.coupling >= 0) {
     /* the reference model, or the file's, with the coupling's kinematics changed */
-    if (!m && rsfd_reference_create(&m, (rsfd_fault_state)s->states[0], NULL) != RSFD_OK) {
+    if (!m && rsfd_reference_create(&m, (rsfd_reference_state)s->states[0], NULL) != RSFD_OK) {
       fprintf(stderr, "rotorsfd: study: cannot build the reference model\n");
       return CLI_EXIT_FAILURE;
     }

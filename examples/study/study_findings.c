@@ -276,7 +276,9 @@ typedef struct ctx {
   size_t n, max;
 } ctx;
 
-static const char *state_name(int st) { return rsfd_fault_state_name((rsfd_fault_state)st); }
+static const char *state_name(int st) {
+  return rsfd_reference_state_name((rsfd_reference_state)st);
+}
 
 /* Append to buf (of STUDY_FINDING_TEXT). */
 static void add(char *buf, const char *fmt, ...) {

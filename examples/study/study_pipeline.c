@@ -408,7 +408,7 @@ static void verify(const study_settings *s, study_state_result *R) {
   predict_all(s, R, R->before.x, R->before.pred);
   predict_all(s, R, R->after.x, R->after.pred);
   for (size_t i = 1; s->progress && i <= 2; ++i)
-    s->progress(s->progress_data, rsfd_fault_state_name(R->state), "verification", i, 2);
+    s->progress(s->progress_data, rsfd_reference_state_name(R->state), "verification", i, 2);
 }
 
 /* The other rules' picks from the front, simulated in one batch; a design
@@ -425,7 +425,7 @@ static int alternatives(const study_settings *s, study_state_result *R, char *ms
   if (n && simulate(s, R->state, "alternatives", n, d, &failed, &cancelled, msg, msgn)) return -1;
   /* the picks not simulated again count as done for the progress line */
   for (size_t i = n + 1; s->progress && i < R->n_alt; ++i)
-    s->progress(s->progress_data, rsfd_fault_state_name(R->state), "alternatives", n, n);
+    s->progress(s->progress_data, rsfd_reference_state_name(R->state), "alternatives", n, n);
   if (R->n_alt) {
     memcpy(R->alt[0].d.amp, R->after.amp, sizeof R->after.amp);
     R->alt[0].d.status = R->after.status;

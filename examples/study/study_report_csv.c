@@ -151,7 +151,7 @@ int study_report_csv(const char *dir, const study_result *r) {
   for (size_t i = 0; i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
     char sub[4200];
-    if (cli_join_path(sub, sizeof sub, dir, rsfd_fault_state_name(R->state)) ||
+    if (cli_join_path(sub, sizeof sub, dir, rsfd_reference_state_name(R->state)) ||
         cli_make_dir(sub, "--out") || state_csvs(sub, R))
       return -1;
   }

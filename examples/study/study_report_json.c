@@ -83,7 +83,7 @@ static json_t *paper(int st) {
 
 static json_t *state_obj(const study_settings *s, const study_state_result *R) {
   json_t *o = json_object();
-  json_object_set_new(o, "state", json_string(rsfd_fault_state_name(R->state)));
+  json_object_set_new(o, "state", json_string(rsfd_reference_state_name(R->state)));
   json_object_set_new(o, "complete", json_boolean(R->complete));
   json_object_set_new(o, "start", design_obj(R->start));
   json_object_set_new(o, "designs", json_pack("{s:I, s:I, s:I, s:o, s:o}", "count",
@@ -179,7 +179,7 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
 static json_t *settings_obj(const study_settings *s) {
   json_t *st = json_array();
   for (size_t i = 0; i < s->n_states; ++i)
-    json_array_append_new(st, json_string(rsfd_fault_state_name(s->states[i])));
+    json_array_append_new(st, json_string(rsfd_reference_state_name(s->states[i])));
   json_t *lhs_log = json_array();
   for (int j = 0; j < STUDY_NV; ++j) json_array_append_new(lhs_log, json_boolean(s->lhs_log[j]));
   const char *tri[3] = {"auto", "linear", "log"};
@@ -295,7 +295,8 @@ int study_report_timings(const char *dir, const study_result *r, const study_rep
     sur += R->t_surrogate;
     opt += R->t_optimisation;
     json_array_append_new(st, json_pack("{s:s, s:f, s:f, s:f, s:f}", "state",
-                                        rsfd_fault_state_name(R->state), "design_s", R->t_design,
+                                        rsfd_reference_state_name(R->state), "design_s",
+                                        R->t_design,
                                         "simulation_s",
                                         R->t_simulation, "surrogate_s", R->t_surrogate,
                                         "optimisation_s", R->t_optimisation));

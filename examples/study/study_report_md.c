@@ -121,7 +121,7 @@ static void settings_md(FILE *f, const study_result *r, const study_report_info 
           : strcmp(kin, "projection") == 0 ? " (the isotropic spring of rev 2, docs/model.md)"
                                            : "");
   for (size_t i = 0; i < s->n_states; ++i)
-    fprintf(f, "%s%s", i ? ", " : "", rsfd_fault_state_name(s->states[i]));
+    fprintf(f, "%s%s", i ? ", " : "", rsfd_reference_state_name(s->states[i]));
   fprintf(f, "%s |\n", s->chain ? " (chained: each starts from the previous optimum)" : "");
   fprintf(f, "| start design | CS %g m, Ka %g N/m, μs %g Pa·s |\n", s->start[0], s->start[1],
           s->start[2]);
@@ -184,12 +184,12 @@ static int any_above(const study_state_result *R) {
 static void warning_md(FILE *f, const study_state_result *R, int with_state) {
   char w[1024];
   if (!study_worse_warning(R, w, sizeof w)) return;
-  if (with_state) fprintf(f, "- **Warning (%s):** %s.\n", rsfd_fault_state_name(R->state), w);
+  if (with_state) fprintf(f, "- **Warning (%s):** %s.\n", rsfd_reference_state_name(R->state), w);
   else fprintf(f, "\n**Warning:** %s.\n", w);
 }
 
 static void state_md(FILE *f, const study_result *r, const study_state_result *R) {
-  const char *name = rsfd_fault_state_name(R->state);
+  const char *name = rsfd_reference_state_name(R->state);
   const study_paper_state *p = study_paper(R->state);
   fprintf(f, "## %s\n\n", name);
   fprintf(f, "%zu designs simulated, %zu failed, %zu not run (the Latin hypercube's minimum "
@@ -303,7 +303,7 @@ static void summary_md(FILE *f, const study_result *r) {
     const study_paper_state *p = study_paper(R->state);
     if (!verified(R)) continue;
     for (int k = 0; k < STUDY_NH; ++k) {
-      fprintf(f, "| %s | %s |", rsfd_fault_state_name(R->state), H[k]);
+      fprintf(f, "| %s | %s |", rsfd_reference_state_name(R->state), H[k]);
       change_cells(f, R, p, k);
       fputc('\n', f);
     }
@@ -322,7 +322,7 @@ static void summary_md(FILE *f, const study_result *r) {
     const study_state_result *R = &r->st[i];
     const study_paper_state *p = study_paper(R->state);
     if (!R->complete || !p) continue;
-    fprintf(f, "| %s |", rsfd_fault_state_name(R->state));
+    fprintf(f, "| %s |", rsfd_reference_state_name(R->state));
     for (int j = 0; j < STUDY_NV; ++j)
       fprintf(f, j == 1 ? " %.4g / %.4g |" : " %.3g / %.3g |", R->optimum[j], p->optimum[j]);
     fputc('\n', f);
@@ -335,7 +335,7 @@ static void summary_md(FILE *f, const study_result *r) {
     const study_paper_state *p = study_paper(R->state);
     if (!R->complete) continue;
     for (int k = 0; k < STUDY_NH; ++k) {
-      fprintf(f, "| %s | %s |", rsfd_fault_state_name(R->state), H[k]);
+      fprintf(f, "| %s | %s |", rsfd_reference_state_name(R->state), H[k]);
       pair_cell(f, 100 * R->val_mean[k], p ? p->err_mean[k] : NAN);
       pair_cell(f, 100 * R->val_max[k], p ? p->err_max[k] : NAN);
       fputc('\n', f);
@@ -361,7 +361,7 @@ static void agreement(FILE *f, const study_result *r) {
       if (list[0]) strncat(list, ", ", 63 - strlen(list));
       strncat(list, V[j], 63 - strlen(list));
     }
-    fprintf(f, "- %s: %s%s%s%s%s.\n", rsfd_fault_state_name(R->state), yes[0] ? yes : "",
+    fprintf(f, "- %s: %s%s%s%s%s.\n", rsfd_reference_state_name(R->state), yes[0] ? yes : "",
             yes[0] ? " as the paper's (within 10% of its range)" : "",
             yes[0] && no[0] ? "; " : "", no[0] ? no : "", no[0] ? " away from the paper's" : "");
   }

@@ -19,7 +19,7 @@ void study_settings_default(study_settings *s) {
   s->seed = 1;
   s->threads = 2;
   const double lo[STUDY_NV] = {4e-5, 6e5, 0.005}, hi[STUDY_NV] = {2e-4, 1e7, 0.05};
-  const rsfd_sfd_design d = rsfd_reference_initial_design();
+  const rsfd_reference_design d = rsfd_reference_initial_design();
   const double x0[STUDY_NV] = {d.clearance, d.cage_stiffness, d.viscosity};
   for (int j = 0; j < STUDY_NV; ++j) {
     s->lo[j] = lo[j];
@@ -47,11 +47,12 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
 #define BAD(...) return snprintf(msg, n, __VA_ARGS__), -1
   if (s->n_states < 1 || s->n_states > STUDY_MAX_STATES) BAD("states: 1 to 3 fault states");
   for (size_t i = 0; i < s->n_states; ++i) {
-    if (!rsfd_fault_state_name((rsfd_fault_state)s->states[i]))
+    if (!rsfd_reference_state_name((rsfd_reference_state)s->states[i]))
       BAD("states: %d is not a fault state", s->states[i]);
     for (size_t j = 0; j < i; ++j)
       if (s->states[j] == s->states[i])
-        BAD("states: %s is given twice", rsfd_fault_state_name((rsfd_fault_state)s->states[i]));
+        BAD("states: %s is given twice",
+            rsfd_reference_state_name((rsfd_reference_state)s->states[i]));
   }
   /* the LHS wants n >= 2; an RBF with a linear tail in 3-D wants at least
    * 4 points, and leave-one-out one more */

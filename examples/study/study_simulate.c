@@ -33,8 +33,8 @@ static int cancel_on_stop(void *userdata, double fraction) {
  * reference model. */
 static int make_model(const study_settings *s, int st, rsfd_model **m, char *why) {
   int rc = s->model ? rsfd_model_clone(s->model, m)
-                    : rsfd_reference_create(m, (rsfd_fault_state)st, NULL);
-  if (rc == RSFD_OK) rc = rsfd_reference_set_state(*m, (rsfd_fault_state)st);
+                    : rsfd_reference_create(m, (rsfd_reference_state)st, NULL);
+  if (rc == RSFD_OK) rc = rsfd_reference_set_state(*m, (rsfd_reference_state)st);
   if (rc != RSFD_OK)
     snprintf(why, STUDY_WHY, "the model: %s", *m ? rsfd_model_errmsg(*m) : rsfd_strerror(rc));
   return rc;
@@ -73,7 +73,7 @@ static int phasors(rsfd_sim *sim, double ph[STUDY_NH][2]) {
  * amplitudes and phasors of 1X, 2X, 3X (NaN if it fails). */
 static int run_design(const study_settings *s, rsfd_model *m, const double x[STUDY_NV],
                       rsfd_sim **simp, double amp[STUDY_NH], double ph[STUDY_NH][2], char *why) {
-  const rsfd_sfd_design d = {x[0], x[1], x[2]};
+  const rsfd_reference_design d = {x[0], x[1], x[2]};
   rsfd_sim *sim = NULL;
   int rc = rsfd_reference_set_design(m, &d);
   if (rc != RSFD_OK) {
@@ -147,7 +147,7 @@ static void *worker(void *arg) {
     pthread_mutex_lock(&p->lock);
     ++p->done;
     if (s->progress && rc != RSFD_ECANCELLED)
-      s->progress(s->progress_data, rsfd_fault_state_name((rsfd_fault_state)p->c->state),
+      s->progress(s->progress_data, rsfd_reference_state_name((rsfd_reference_state)p->c->state),
                   p->c->phase, p->done, p->n);
     pthread_mutex_unlock(&p->lock);
   }
@@ -238,8 +238,9 @@ int study_simulate_record(const study_settings *s, int st, study_design *d, stud
   /* the first bearing's VC line: n_balls x cage ratio */
   rec->vc_order = -1;
   const int nel = rsfd_model_element_count(sm);
+  rsfd_element_kind k;
   for (int i = 0; i < nel; ++i)
-    if (rsfd_model_element_kind(sm, i) == RSFD_ELEMENT_BEARING) {
+    if (rsfd_model_get_element_kind(sm, i, &k) == RSFD_OK && k == RSFD_ELEMENT_BEARING) {
       const rsfd_bearing *b = rsfd_model_bearing(sm, i);
       double balls = NAN;
       rsfd_bearing_get(b, RSFD_BEARING_BALLS, &balls);

@@ -12,7 +12,7 @@
 
 static void print_state(const study_state_result *R) {
   static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
-  printf("%s\n", rsfd_fault_state_name((rsfd_fault_state)R->state));
+  printf("%s\n", rsfd_reference_state_name((rsfd_reference_state)R->state));
   printf("  %zu of %zu designs simulated (%zu failed)\n", R->n_designs - R->n_failed - R->n_cancelled,
          R->n_designs, R->n_failed);
   if (!R->complete) {

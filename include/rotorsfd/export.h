@@ -30,6 +30,17 @@
 #  define SFDOPT_API
 #endif
 
+/* RSFD_DEPRECATED("use rsfd_...") marks a name kept for compatibility
+ * (docs/api-conventions.md, "Deprecated names"): it still works, and GCC and
+ * Clang warn where it is used. */
+#if defined(__GNUC__) && (__GNUC__ > 4 || (__GNUC__ == 4 && __GNUC_MINOR__ >= 5))
+#  define RSFD_DEPRECATED(msg) __attribute__((deprecated(msg)))
+#elif defined(__clang__)
+#  define RSFD_DEPRECATED(msg) __attribute__((deprecated(msg)))
+#else
+#  define RSFD_DEPRECATED(msg)
+#endif
+
 #ifdef __cplusplus
 #  define RSFD_EXTERN_C_BEGIN extern "C" {
 #  define RSFD_EXTERN_C_END }

@@ -141,8 +141,13 @@ RSFD_API int rsfd_model_add_user_force(rsfd_model *m, const int *stations, int n
                                        rsfd_user_force_fn fn, void *userdata, int *index);
 
 RSFD_API int rsfd_model_element_count(const rsfd_model *m);
-/* The kind of element `index`, or 0 if there is none. */
-RSFD_API int rsfd_model_element_kind(const rsfd_model *m, int index);
+/* The kind of element `index` into *kind; RSFD_EINVAL (and *kind untouched)
+ * for a NULL pointer or an index that is no element. */
+RSFD_API int rsfd_model_get_element_kind(const rsfd_model *m, int index,
+                                         rsfd_element_kind *kind);
+/* The kind of element `index` as an int, or 0 if there is none. */
+RSFD_API int rsfd_model_element_kind(const rsfd_model *m, int index)
+    RSFD_DEPRECATED("use rsfd_model_get_element_kind");
 /* The stations an element acts between: st[0] = first body (inner ring,
  * journal, hub A, the rub's or 2X model's station), st[1] = second body or
  * RSFD_GROUND. A user element reports its first two stations. */

@@ -459,6 +459,13 @@ static rsfd_element *element_at(const rsfd_model *m, int index) {
   return m && index >= 0 && index < m->nel ? &m->el[index] : NULL;
 }
 
+int rsfd_model_get_element_kind(const rsfd_model *m, int index, rsfd_element_kind *kind) {
+  const rsfd_element *e = element_at(m, index);
+  if (!e || !kind) return RSFD_EINVAL;
+  *kind = (rsfd_element_kind)e->kind;
+  return RSFD_OK;
+}
+
 int rsfd_model_element_kind(const rsfd_model *m, int index) {
   const rsfd_element *e = element_at(m, index);
   return e ? e->kind : 0;

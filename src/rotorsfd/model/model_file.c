@@ -60,6 +60,12 @@ static const kind_desc *kind_by_id(int kind) {
   return NULL;
 }
 
+/* the descriptor of element i of m, NULL if there is none */
+static const kind_desc *kind_of_element(const rsfd_model *m, int i) {
+  rsfd_element_kind k;
+  return rsfd_model_get_element_kind(m, i, &k) == RSFD_OK ? kind_by_id((int)k) : NULL;
+}
+
 static const kind_desc *kind_by_type(const char *type) {
   for (size_t i = 0; i < NKINDS; ++i)
     if (strcmp(KINDS[i].type, type) == 0) return &KINDS[i];
@@ -1032,7 +1038,7 @@ static json_t *build_elements(builder *b) {
   json_t *arr = json_array();
   const int n = rsfd_model_element_count(b->m);
   for (int i = 0; arr && i < n; ++i) {
-    const kind_desc *k = kind_by_id(rsfd_model_element_kind(b->m, i));
+    const kind_desc *k = kind_of_element(b->m, i);
     const void *h = k ? h_of_model(b->m, k->kind, i) : NULL;
     int st[2] = {0, RSFD_GROUND}, enabled = 1, in_static = 0;
     if (!h || rsfd_model_element_stations(b->m, i, st) != RSFD_OK ||
@@ -1091,7 +1097,7 @@ int rsfd_model_save_json(const rsfd_model *m, const char *path) {
   const int n = rsfd_model_element_count(m);
   /* user elements (callbacks) have no JSON form; check before writing */
   for (int i = 0; i < n; ++i)
-    if (!kind_by_id(rsfd_model_element_kind(m, i))) return RSFD_EINVAL;
+    if (!kind_of_element(m, i)) return RSFD_EINVAL;
   builder b = {m, 0};
   json_t *root = build_model(&b);
   if (!root || b.bad) {

@@ -20,18 +20,22 @@ enum { MS1 = 0, MD1 = 1, MS3 = 3, MS4 = 4, MD2 = 6, MS6 = 7, MO1 = 8, MO2 = 9 };
 
 #define SHAFT_K 2.5e7 /* shaft springs between consecutive stations 0..7 (assumed) */
 
-rsfd_sfd_design rsfd_reference_initial_design(void) {
-  rsfd_sfd_design d = {8e-5, 3e6, 0.02};
+rsfd_reference_design rsfd_reference_initial_design(void) {
+  rsfd_reference_design d = {8e-5, 3e6, 0.02};
   return d;
 }
 
-const char *rsfd_fault_state_name(rsfd_fault_state state) {
+const char *rsfd_reference_state_name(rsfd_reference_state state) {
   switch (state) {
     case RSFD_STATE_NORMAL: return "normal";
     case RSFD_STATE_MISALIGNMENT: return "misalignment";
     case RSFD_STATE_MISALIGNMENT_RUBBING: return "misalignment-rubbing";
     default: return NULL;
   }
+}
+
+const char *rsfd_fault_state_name(rsfd_reference_state state) {
+  return rsfd_reference_state_name(state);
 }
 
 /* Build into m; any failure is returned (m is then destroyed by the caller). */
@@ -111,11 +115,11 @@ static int need(rsfd_model *m, rsfd_item item, const char *name, const char *fun
   return i;
 }
 
-int rsfd_reference_set_state(rsfd_model *m, rsfd_fault_state state) {
+int rsfd_reference_set_state(rsfd_model *m, rsfd_reference_state state) {
   static const char F[] = "rsfd_reference_set_state";
   if (!m) return RSFD_EINVAL;
-  if (!rsfd_fault_state_name(state)) {
-    rsfd_errmsg_set(m->msg, "%s: state = %d is not an rsfd_fault_state", F, (int)state);
+  if (!rsfd_reference_state_name(state)) {
+    rsfd_errmsg_set(m->msg, "%s: state = %d is not an rsfd_reference_state", F, (int)state);
     return RSFD_EINVAL;
   }
   int cp, rb;
@@ -127,7 +131,7 @@ int rsfd_reference_set_state(rsfd_model *m, rsfd_fault_state state) {
   return RSFD_OK;
 }
 
-static int check_design(rsfd_model *m, const rsfd_sfd_design *d, const char *F) {
+static int check_design(rsfd_model *m, const rsfd_reference_design *d, const char *F) {
   if (!d) {
     rsfd_errmsg_set(m->msg, "%s: design is NULL", F);
     return RSFD_EINVAL;
@@ -146,7 +150,7 @@ static int check_design(rsfd_model *m, const rsfd_sfd_design *d, const char *F) 
   return RSFD_OK;
 }
 
-int rsfd_reference_set_design(rsfd_model *m, const rsfd_sfd_design *d) {
+int rsfd_reference_set_design(rsfd_model *m, const rsfd_reference_design *d) {
   static const char F[] = "rsfd_reference_set_design";
   if (!m) return RSFD_EINVAL;
   if (check_design(m, d, F)) return RSFD_EINVAL;
@@ -177,7 +181,7 @@ int rsfd_reference_set_design(rsfd_model *m, const rsfd_sfd_design *d) {
   return RSFD_OK;
 }
 
-int rsfd_reference_get_design(const rsfd_model *m, rsfd_sfd_design *d) {
+int rsfd_reference_get_design(const rsfd_model *m, rsfd_reference_design *d) {
   if (!m || !d) return RSFD_EINVAL;
   int s1 = rsfd_model_find(m, RSFD_ITEM_ELEMENT, "sfd1");
   int c1 = rsfd_model_find(m, RSFD_ITEM_SPRING, "cage1");
@@ -189,15 +193,15 @@ int rsfd_reference_get_design(const rsfd_model *m, rsfd_sfd_design *d) {
   return RSFD_OK;
 }
 
-int rsfd_reference_create(rsfd_model **out, rsfd_fault_state state,
-                          const rsfd_sfd_design *design) {
+int rsfd_reference_create(rsfd_model **out, rsfd_reference_state state,
+                          const rsfd_reference_design *design) {
   if (!out) return RSFD_EINVAL;
   *out = NULL;
-  if (!rsfd_fault_state_name(state)) return RSFD_EINVAL;
+  if (!rsfd_reference_state_name(state)) return RSFD_EINVAL;
   rsfd_model *m;
   int rc = rsfd_model_create(&m);
   if (rc != RSFD_OK) return rc;
-  rsfd_sfd_design d0 = rsfd_reference_initial_design();
+  rsfd_reference_design d0 = rsfd_reference_initial_design();
   if ((rc = build(m)) == RSFD_OK && (rc = rsfd_reference_set_state(m, state)) == RSFD_OK)
     rc = rsfd_reference_set_design(m, design ? design : &d0);
   if (rc != RSFD_OK) {

@@ -556,7 +556,9 @@ static void element_kinds_and_flags(void **state) {
   assert_int_equal(rsfd_model_element_count(m), 8);
   for (int i = 0; i < 8; ++i) {
     int st[2] = {-9, -9}, en = -1, is = -1;
-    assert_int_equal(rsfd_model_element_kind(m, i), E[i].kind);
+    rsfd_element_kind k = (rsfd_element_kind)0;
+    assert_int_equal(rsfd_model_get_element_kind(m, i, &k), RSFD_OK);
+    assert_int_equal(k, E[i].kind);
     assert_int_equal(rsfd_model_element_stations(m, i, st), RSFD_OK);
     assert_int_equal(st[0], E[i].s0);
     assert_int_equal(st[1], E[i].s1);
@@ -574,9 +576,12 @@ static void element_kinds_and_flags(void **state) {
   }
   /* missing elements */
   int st[2], fl;
-  assert_int_equal(rsfd_model_element_kind(m, 8), 0);
-  assert_int_equal(rsfd_model_element_kind(m, -1), 0);
-  assert_int_equal(rsfd_model_element_kind(NULL, 0), 0);
+  rsfd_element_kind k = RSFD_ELEMENT_USER; /* untouched by every failure */
+  assert_int_equal(rsfd_model_get_element_kind(m, 8, &k), RSFD_EINVAL);
+  assert_int_equal(rsfd_model_get_element_kind(m, -1, &k), RSFD_EINVAL);
+  assert_int_equal(rsfd_model_get_element_kind(NULL, 0, &k), RSFD_EINVAL);
+  assert_int_equal(rsfd_model_get_element_kind(m, 0, NULL), RSFD_EINVAL);
+  assert_int_equal(k, RSFD_ELEMENT_USER);
   assert_int_equal(rsfd_model_element_stations(m, 8, st), RSFD_EINVAL);
   assert_int_equal(rsfd_model_element_stations(m, 0, NULL), RSFD_EINVAL);
   assert_null(rsfd_model_bearing(m, 8));
@@ -949,9 +954,12 @@ static void clone_copies_everything(void **state) {
   double f[2];
   rsfd_model_get_force(c, 0, f);
   assert_true(f[0] == 1.0 && f[1] == 2.0);
-  assert_int_equal(rsfd_model_element_kind(c, 0), RSFD_ELEMENT_RUB);
-  assert_int_equal(rsfd_model_element_kind(c, 1), RSFD_ELEMENT_SFD);
-  assert_int_equal(rsfd_model_element_kind(c, 2), RSFD_ELEMENT_USER);
+  static const rsfd_element_kind CK[3] = {RSFD_ELEMENT_RUB, RSFD_ELEMENT_SFD, RSFD_ELEMENT_USER};
+  for (int i = 0; i < 3; ++i) {
+    rsfd_element_kind k;
+    assert_int_equal(rsfd_model_get_element_kind(c, i, &k), RSFD_OK);
+    assert_int_equal(k, CK[i]);
+  }
   rsfd_model_get_element_enabled(c, 2, &fl);
   assert_int_equal(fl, 0);
   assert_string_equal(rsfd_model_get_name(c, RSFD_ITEM_STATION, 0), "s0");
@@ -1250,7 +1258,9 @@ static void grows_past_capacity(void **state) {
                               RSFD_ELEMENT_RUB, RSFD_ELEMENT_MISALIGN2X, RSFD_ELEMENT_USER};
   for (int i = 0; i < NE; ++i) {
     int st[2];
-    assert_int_equal(rsfd_model_element_kind(m, i), KIND[i % 6]);
+    rsfd_element_kind k;
+    assert_int_equal(rsfd_model_get_element_kind(m, i, &k), RSFD_OK);
+    assert_int_equal(k, KIND[i % 6]);
     rsfd_model_element_stations(m, i, st);
     assert_int_equal(st[0], i % NS);
     const int has_second = KIND[i % 6] == RSFD_ELEMENT_BEARING ||

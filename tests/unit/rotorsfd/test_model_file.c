@@ -149,8 +149,10 @@ static void assert_models_equal(rsfd_model *a, rsfd_model *b) {
   const int nel = rsfd_model_element_count(a);
   assert_int_equal(nel, rsfd_model_element_count(b));
   for (int i = 0; i < nel; ++i) {
-    const int kind = rsfd_model_element_kind(a, i);
-    assert_int_equal(kind, rsfd_model_element_kind(b, i));
+    rsfd_element_kind kind, kind_b;
+    assert_int_equal(rsfd_model_get_element_kind(a, i, &kind), RSFD_OK);
+    assert_int_equal(rsfd_model_get_element_kind(b, i, &kind_b), RSFD_OK);
+    assert_int_equal(kind, kind_b);
     int sa[2], sb[2], ea, eb, ta, tb;
     assert_int_equal(rsfd_model_element_stations(a, i, sa), RSFD_OK);
     assert_int_equal(rsfd_model_element_stations(b, i, sb), RSFD_OK);
@@ -385,7 +387,7 @@ static void round_trip_reference_states(void **state) {
   (void)state;
   for (int s = RSFD_STATE_NORMAL; s <= RSFD_STATE_MISALIGNMENT_RUBBING; ++s) {
     rsfd_model *m;
-    assert_int_equal(rsfd_reference_create(&m, (rsfd_fault_state)s, NULL), RSFD_OK);
+    assert_int_equal(rsfd_reference_create(&m, (rsfd_reference_state)s, NULL), RSFD_OK);
     round_trip(m);
     rsfd_model_destroy(m);
   }
@@ -482,7 +484,9 @@ static void small_file_contents(void **state) {
   assert_int_equal(rsfd_model_get_force(m, 0, f), RSFD_OK);
   assert_same(f[0], 0);
   assert_same(f[1], -3);
-  assert_int_equal(rsfd_model_element_kind(m, 0), RSFD_ELEMENT_SFD);
+  rsfd_element_kind kind;
+  assert_int_equal(rsfd_model_get_element_kind(m, 0, &kind), RSFD_OK);
+  assert_int_equal(kind, RSFD_ELEMENT_SFD);
   assert_int_equal(rsfd_model_element_stations(m, 0, st), RSFD_OK);
   assert_int_equal(st[0], 1);
   assert_int_equal(st[1], RSFD_GROUND);

@@ -11,10 +11,10 @@
 
 #define G 9.81
 
-static const rsfd_fault_state STATES[3] = {RSFD_STATE_NORMAL, RSFD_STATE_MISALIGNMENT,
-                                           RSFD_STATE_MISALIGNMENT_RUBBING};
+static const rsfd_reference_state STATES[3] = {RSFD_STATE_NORMAL, RSFD_STATE_MISALIGNMENT,
+                                               RSFD_STATE_MISALIGNMENT_RUBBING};
 
-static rsfd_model *make(rsfd_fault_state s, const rsfd_sfd_design *d) {
+static rsfd_model *make(rsfd_reference_state s, const rsfd_reference_design *d) {
   rsfd_model *m = NULL;
   assert_int_equal(rsfd_reference_create(&m, s, d), RSFD_OK);
   assert_non_null(m);
@@ -151,7 +151,9 @@ static void elements_per_state(void **state) {
     for (int i = 0; i < 6; ++i) {
       const int e = elem(m, E[i].name);
       int st[2], en, is;
-      assert_int_equal(rsfd_model_element_kind(m, e), E[i].kind);
+      rsfd_element_kind k;
+      assert_int_equal(rsfd_model_get_element_kind(m, e, &k), RSFD_OK);
+      assert_int_equal(k, E[i].kind);
       assert_int_equal(rsfd_model_element_stations(m, e, st), RSFD_OK);
       assert_int_equal(st[0], E[i].s0);
       assert_int_equal(st[1], E[i].s1);
@@ -159,7 +161,8 @@ static void elements_per_state(void **state) {
       assert_int_equal(is, E[i].in_static);
       assert_int_equal(rsfd_model_get_element_enabled(m, e, &en), RSFD_OK);
       if (en != E[i].on[s])
-        fail_msg("state %s: element %s enabled = %d, expected %d", rsfd_fault_state_name(STATES[s]),
+        fail_msg("state %s: element %s enabled = %d, expected %d",
+                 rsfd_reference_state_name(STATES[s]),
                  E[i].name, en, E[i].on[s]);
     }
     /* set_state moves an existing model through the other states */
@@ -252,7 +255,7 @@ static void element_parameters(void **state) {
 
 /* The damper design of both dampers and both cages, read through the model's
  * own getters (rsfd_reference_get_design reads one of each only). */
-static void check_design_everywhere(rsfd_model *m, rsfd_sfd_design d) {
+static void check_design_everywhere(rsfd_model *m, rsfd_reference_design d) {
   const char *sfds[2] = {"sfd1", "sfd2"}, *cages[2] = {"cage1", "cage2"};
   for (int i = 0; i < 2; ++i) {
     double c, mu, k, damp;
@@ -266,7 +269,7 @@ static void check_design_everywhere(rsfd_model *m, rsfd_sfd_design d) {
                k, d.clearance, d.viscosity, d.cage_stiffness);
     assert_true(damp == 0.0); /* the cage keeps its (zero) dashpot */
   }
-  rsfd_sfd_design g = {0, 0, 0};
+  rsfd_reference_design g = {0, 0, 0};
   assert_int_equal(rsfd_reference_get_design(m, &g), RSFD_OK);
   assert_true(g.clearance == d.clearance && g.cage_stiffness == d.cage_stiffness &&
               g.viscosity == d.viscosity);
@@ -277,12 +280,12 @@ static void check_design_everywhere(rsfd_model *m, rsfd_sfd_design d) {
  * and both cages, and set/get round-trip. */
 static void design_round_trip(void **state) {
   (void)state;
-  const rsfd_sfd_design d0 = rsfd_reference_initial_design();
+  const rsfd_reference_design d0 = rsfd_reference_initial_design();
   assert_true(d0.clearance == 8e-5 && d0.cage_stiffness == 3e6 && d0.viscosity == 0.02);
   for (int s = 0; s < 3; ++s) {
     rsfd_model *m = make(STATES[s], NULL);
     check_design_everywhere(m, d0);
-    const rsfd_sfd_design d1 = {1.2e-4, 7.5e6, 0.045};
+    const rsfd_reference_design d1 = {1.2e-4, 7.5e6, 0.045};
     assert_int_equal(rsfd_reference_set_design(m, &d1), RSFD_OK);
     check_design_everywhere(m, d1);
     /* the state is untouched by a design change */
@@ -293,12 +296,12 @@ static void design_round_trip(void **state) {
     check_design_everywhere(m, d0);
     rsfd_model_destroy(m);
   }
-  const rsfd_sfd_design d2 = {4e-5, 6e5, 0.005}; /* the corner of Table 1's box */
+  const rsfd_reference_design d2 = {4e-5, 6e5, 0.005}; /* the corner of Table 1's box */
   rsfd_model *m = make(RSFD_STATE_MISALIGNMENT, &d2);
   check_design_everywhere(m, d2);
   rsfd_model_destroy(m);
   /* get_design's argument errors */
-  rsfd_sfd_design g;
+  rsfd_reference_design g;
   assert_int_equal(rsfd_reference_get_design(NULL, &g), RSFD_EINVAL);
   m = make(RSFD_STATE_NORMAL, NULL);
   assert_int_equal(rsfd_reference_get_design(m, NULL), RSFD_EINVAL);
@@ -313,11 +316,11 @@ static void design_rejects(void **state) {
   (void)state;
   const double bad[5] = {0.0, -1.0, NAN, INFINITY, -INFINITY};
   const char *field[3] = {"clearance", "cage_stiffness", "viscosity"};
-  const rsfd_sfd_design d1 = {1e-4, 5e6, 0.03};
+  const rsfd_reference_design d1 = {1e-4, 5e6, 0.03};
   rsfd_model *m = make(RSFD_STATE_NORMAL, &d1);
   for (int f = 0; f < 3; ++f)
     for (int k = 0; k < 5; ++k) {
-      rsfd_sfd_design d = d1;
+      rsfd_reference_design d = d1;
       double *p = f == 0 ? &d.clearance : f == 1 ? &d.cage_stiffness : &d.viscosity;
       *p = bad[k];
       assert_int_equal(rsfd_reference_set_design(m, &d), RSFD_EINVAL);
@@ -336,22 +339,22 @@ static void design_rejects(void **state) {
 
 /* ---- fault state ------------------------------------------------------------ */
 
-/* Only the three rsfd_fault_state values are states: others are rejected by
+/* Only the three rsfd_reference_state values are states: others are rejected by
  * create (*out NULL) and set_state (the message names the state, the flags
  * are unchanged); a NULL out or model is rejected. */
 static void state_rejects(void **state) {
   (void)state;
   rsfd_model *o = (rsfd_model *)&o;
-  assert_int_equal(rsfd_reference_create(&o, (rsfd_fault_state)3, NULL), RSFD_EINVAL);
+  assert_int_equal(rsfd_reference_create(&o, (rsfd_reference_state)3, NULL), RSFD_EINVAL);
   assert_null(o);
   o = (rsfd_model *)&o;
-  assert_int_equal(rsfd_reference_create(&o, (rsfd_fault_state)-1, NULL), RSFD_EINVAL);
+  assert_int_equal(rsfd_reference_create(&o, (rsfd_reference_state)-1, NULL), RSFD_EINVAL);
   assert_null(o);
   assert_int_equal(rsfd_reference_create(NULL, RSFD_STATE_NORMAL, NULL), RSFD_EINVAL);
   rsfd_model *m = make(RSFD_STATE_MISALIGNMENT, NULL);
-  assert_int_equal(rsfd_reference_set_state(m, (rsfd_fault_state)3), RSFD_EINVAL);
+  assert_int_equal(rsfd_reference_set_state(m, (rsfd_reference_state)3), RSFD_EINVAL);
   assert_contains(rsfd_model_errmsg(m), "state");
-  assert_int_equal(rsfd_reference_set_state(m, (rsfd_fault_state)-1), RSFD_EINVAL);
+  assert_int_equal(rsfd_reference_set_state(m, (rsfd_reference_state)-1), RSFD_EINVAL);
   assert_contains(rsfd_model_errmsg(m), "state");
   int en;
   rsfd_model_get_element_enabled(m, elem(m, "coupling"), &en);
@@ -367,7 +370,7 @@ static void state_rejects(void **state) {
  * message naming a missing item, and nothing changed. */
 static void missing_names(void **state) {
   (void)state;
-  const rsfd_sfd_design d0 = rsfd_reference_initial_design();
+  const rsfd_reference_design d0 = rsfd_reference_initial_design();
   rsfd_model *e;
   assert_int_equal(rsfd_model_create(&e), RSFD_OK);
   assert_int_equal(rsfd_reference_set_state(e, RSFD_STATE_NORMAL), RSFD_EINVAL);
@@ -379,7 +382,7 @@ static void missing_names(void **state) {
   if (!strstr(msg, "sfd1") && !strstr(msg, "sfd2") && !strstr(msg, "cage1") &&
       !strstr(msg, "cage2"))
     fail_msg("message \"%s\" names none of sfd1, sfd2, cage1, cage2", msg);
-  rsfd_sfd_design g;
+  rsfd_reference_design g;
   assert_int_equal(rsfd_reference_get_design(e, &g), RSFD_EINVAL);
   rsfd_model_destroy(e);
 
@@ -394,7 +397,7 @@ static void missing_names(void **state) {
       {RSFD_ITEM_ELEMENT, "sfd1", 0},     {RSFD_ITEM_ELEMENT, "sfd2", 0},
       {RSFD_ITEM_SPRING, "cage1", 0},     {RSFD_ITEM_SPRING, "cage2", 0},
   };
-  const rsfd_sfd_design d1 = {1.5e-4, 8e6, 0.04};
+  const rsfd_reference_design d1 = {1.5e-4, 8e6, 0.04};
   for (int i = 0; i < 6; ++i) {
     rsfd_model *m = make(RSFD_STATE_MISALIGNMENT, NULL);
     const int idx = rsfd_model_find(m, N[i].item, N[i].name);
@@ -446,13 +449,13 @@ static void missing_names(void **state) {
 /* reference.h's names of the states; NULL for anything else. */
 static void state_names(void **state) {
   (void)state;
-  assert_string_equal(rsfd_fault_state_name(RSFD_STATE_NORMAL), "normal");
-  assert_string_equal(rsfd_fault_state_name(RSFD_STATE_MISALIGNMENT), "misalignment");
-  assert_string_equal(rsfd_fault_state_name(RSFD_STATE_MISALIGNMENT_RUBBING),
+  assert_string_equal(rsfd_reference_state_name(RSFD_STATE_NORMAL), "normal");
+  assert_string_equal(rsfd_reference_state_name(RSFD_STATE_MISALIGNMENT), "misalignment");
+  assert_string_equal(rsfd_reference_state_name(RSFD_STATE_MISALIGNMENT_RUBBING),
                       "misalignment-rubbing");
-  assert_null(rsfd_fault_state_name((rsfd_fault_state)3));
-  assert_null(rsfd_fault_state_name((rsfd_fault_state)-1));
-  assert_null(rsfd_fault_state_name((rsfd_fault_state)100));
+  assert_null(rsfd_reference_state_name((rsfd_reference_state)3));
+  assert_null(rsfd_reference_state_name((rsfd_reference_state)-1));
+  assert_null(rsfd_reference_state_name((rsfd_reference_state)100));
 }
 
 /* ---- static equilibrium ---------------------------------------------------- */
@@ -465,7 +468,7 @@ static void state_names(void **state) {
  * the same equilibrium (to 1e-12), and each damper's static force is 0. */
 static void static_preloads_independent_of_design(void **state) {
   (void)state;
-  const rsfd_sfd_design lo = {4e-5, 6e5, 0.005}, hi = {2e-4, 1e7, 0.05};
+  const rsfd_reference_design lo = {4e-5, 6e5, 0.005}, hi = {2e-4, 1e7, 0.05};
   double p[2][2][2], q[2][20];
   for (int k = 0; k < 2; ++k) {
     rsfd_model *m = make(RSFD_STATE_NORMAL, k ? &hi : &lo);

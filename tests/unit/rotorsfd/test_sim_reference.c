@@ -9,7 +9,7 @@
 #include "rotorsfd/status.h"
 #include "test_util.h"
 
-static rsfd_sim *reference_run(rsfd_fault_state st, int integrator) {
+static rsfd_sim *reference_run(rsfd_reference_state st, int integrator) {
   rsfd_model *m;
   assert_int_equal(rsfd_reference_create(&m, st, NULL), RSFD_OK);
   rsfd_sim *s;
@@ -21,7 +21,7 @@ static rsfd_sim *reference_run(rsfd_fault_state st, int integrator) {
     rsfd_sim_set(s, RSFD_SIM_ATOL, 1e-15);
   }
   int rc = rsfd_sim_run(s);
-  if (rc != RSFD_OK) fail_msg("%s: %s", rsfd_fault_state_name(st), rsfd_sim_errmsg(s));
+  if (rc != RSFD_OK) fail_msg("%s: %s", rsfd_reference_state_name(st), rsfd_sim_errmsg(s));
   return s;
 }
 
@@ -32,14 +32,15 @@ static rsfd_sim *reference_run(rsfd_fault_state st, int integrator) {
 static void rk4_agrees_with_adaptive(void **state) {
   (void)state;
   for (int st = RSFD_STATE_NORMAL; st <= RSFD_STATE_MISALIGNMENT_RUBBING; ++st) {
-    rsfd_sim *a = reference_run((rsfd_fault_state)st, RSFD_INTEGRATOR_RK4);
-    rsfd_sim *b = reference_run((rsfd_fault_state)st, RSFD_INTEGRATOR_RK8PD);
+    rsfd_sim *a = reference_run((rsfd_reference_state)st, RSFD_INTEGRATOR_RK4);
+    rsfd_sim *b = reference_run((rsfd_reference_state)st, RSFD_INTEGRATOR_RK8PD);
     for (int k = 1; k <= 3; ++k) {
       double ha, hb;
       assert_int_equal(rsfd_sim_harmonic(a, k, RSFD_WINDOW_RECTANGULAR, &ha), RSFD_OK);
       assert_int_equal(rsfd_sim_harmonic(b, k, RSFD_WINDOW_RECTANGULAR, &hb), RSFD_OK);
       print_message("%-20s %dX: rk4 %.10e rk8pd %.10e (%.1e)\n",
-                    rsfd_fault_state_name((rsfd_fault_state)st), k, ha, hb, fabs(ha - hb) / hb);
+                    rsfd_reference_state_name((rsfd_reference_state)st), k, ha, hb,
+                    fabs(ha - hb) / hb);
       assert_close(ha, hb, 1e-5, 0);
     }
     rsfd_sim_destroy(a);
@@ -110,7 +111,7 @@ static void faults_change_the_spectrum(void **state) {
   (void)state;
   double h[3][3];
   for (int st = 0; st < 3; ++st) {
-    rsfd_sim *s = reference_run((rsfd_fault_state)st, RSFD_INTEGRATOR_RK4);
+    rsfd_sim *s = reference_run((rsfd_reference_state)st, RSFD_INTEGRATOR_RK4);
     for (int k = 0; k < 3; ++k) rsfd_sim_harmonic(s, k + 1, RSFD_WINDOW_RECTANGULAR, &h[st][k]);
     rsfd_sim_destroy(s);
   }

@@ -30,7 +30,7 @@ static rsfd_sim *sim_of(rsfd_model *m, int spr, int transient, int record) {
   return s;
 }
 
-static rsfd_model *reference(rsfd_fault_state st) {
+static rsfd_model *reference(rsfd_reference_state st) {
   rsfd_model *m;
   assert_int_equal(rsfd_reference_create(&m, st, NULL), RSFD_OK);
   return m;
@@ -291,7 +291,7 @@ static void message_bound(void **state) {
      * 4 um damper at 256 steps */
     if (k == 1) assert_int_equal(rsfd_model_set_unbalance(m, 0, 15.0, 4e-3, 0.0), RSFD_OK);
     if (k == 2) {
-      rsfd_sfd_design d = rsfd_reference_initial_design();
+      rsfd_reference_design d = rsfd_reference_initial_design();
       d.clearance = 4e-6;
       assert_int_equal(rsfd_reference_set_design(m, &d), RSFD_OK);
     }
