@@ -53,7 +53,9 @@ RSFD_API int rsfd_bearing_get(const rsfd_bearing *b, rsfd_bearing_param p, doubl
 /* Inclusive bounds of a parameter (a strictly positive parameter has the
  * smallest normal double as its lower bound). */
 RSFD_API int rsfd_bearing_param_bounds(rsfd_bearing_param p, double *lo, double *hi);
-/* Message of the last failed call on b ("" if none). Valid until the next call. */
+/* Message of the last call on b that failed ("" until one fails); a call that
+ * succeeds leaves it as it was (docs/api-conventions.md, "Status codes and
+ * messages"). The pointer stays valid until b is destroyed. */
 RSFD_API const char *rsfd_bearing_errmsg(const rsfd_bearing *b);
 
 /* Force on the inner ring, f[0] = x, f[1] = y, in N, for the relative

@@ -73,8 +73,10 @@ RSFD_API int rsfd_model_create(rsfd_model **out);
 RSFD_API void rsfd_model_destroy(rsfd_model *m);
 /* A deep copy (user callbacks and their userdata pointers are shared). */
 RSFD_API int rsfd_model_clone(const rsfd_model *m, rsfd_model **out);
-/* Message of the last failed call on m ("" if none), naming the argument or
- * parameter at fault. Valid until the next call on m. */
+/* Message of the last call on m that failed, whatever its status ("" until
+ * one fails), naming the argument or parameter at fault. A call that succeeds
+ * leaves it as it was; calls on a const model report through their status
+ * alone. The pointer stays valid until m is destroyed. */
 RSFD_API const char *rsfd_model_errmsg(const rsfd_model *m);
 
 RSFD_API int rsfd_model_set(rsfd_model *m, rsfd_model_param p, double value);

@@ -106,6 +106,10 @@ typedef int (*rsfd_progress_fn)(void *userdata, double fraction);
 /* Create a simulation of a copy of m. */
 RSFD_API int rsfd_sim_create(rsfd_sim **out, const rsfd_model *m);
 RSFD_API void rsfd_sim_destroy(rsfd_sim *s);
+/* Message of the last call on s that failed (a setter, a run), whatever its
+ * status ("" until one fails); a call that succeeds, a successful run
+ * included, leaves it as it was. The pointer stays valid until s is
+ * destroyed. */
 RSFD_API const char *rsfd_sim_errmsg(const rsfd_sim *s);
 /* The simulation's own model: change it between runs (not during one). */
 RSFD_API rsfd_model *rsfd_sim_model(rsfd_sim *s);

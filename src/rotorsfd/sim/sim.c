@@ -151,6 +151,7 @@ int rsfd_sim_set_initial_state(rsfd_sim *s, const double *q, const double *v, in
   if (!nq || !nv) {
     free(nq);
     free(nv);
+    rsfd_errmsg_set(s->msg, "%s: out of memory", F);
     return RSFD_ENOMEM;
   }
   free(s->q0);
@@ -187,7 +188,9 @@ int rsfd_sim_add_record(rsfd_sim *s, int station, int every, int *index) {
     rsfd_errmsg_set(s->msg, "%s: every = %d must be >= 1", F, every);
     return RSFD_EINVAL;
   }
-  return add_record(s, station, every, index);
+  const int rc = add_record(s, station, every, index);
+  if (rc != RSFD_OK) rsfd_errmsg_set(s->msg, "%s: out of memory", F);
+  return rc;
 }
 
 int rsfd_sim_record_count(const rsfd_sim *s) { return s ? s->nrec : 0; }
@@ -454,7 +457,6 @@ int rsfd_sim_run(rsfd_sim *s) {
   for (int i = 0; i < s->nrec; ++i) s->rec[i].n = 0; /* buffers kept for reuse */
   for (int i = 1; i <= NSTAT; ++i) s->stat[i] = 0;
   s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
-  s->msg[0] = 0;
   free(s->maxeps);
   s->maxeps = NULL;
   int rc = RSFD_OK;

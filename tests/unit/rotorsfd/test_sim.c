@@ -421,8 +421,34 @@ static void eccentricity_only_when_measured(void **state) {
   rsfd_sim_destroy(s);
 }
 
+/* The message is the last failed call's (docs/api-conventions.md): a failed
+ * run then a successful one keeps it, a successful setter too; the next
+ * failure replaces it. */
+static void message_lifetime(void **state) {
+  (void)state;
+  rsfd_sim *s = sim_of(oscillator());
+  assert_string_equal(rsfd_sim_errmsg(s), "");
+  rsfd_sim_set(s, RSFD_SIM_TRANSIENT_REVS, 0);
+  rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 2);
+  assert_string_equal(rsfd_sim_errmsg(s), "");
+  rsfd_sim_set(s, RSFD_SIM_START, RSFD_START_GIVEN);
+  assert_int_equal(rsfd_sim_run(s), RSFD_EINVAL);
+  const char *msg = rsfd_sim_errmsg(s);
+  assert_contains(msg, "rsfd_sim_run: RSFD_START_GIVEN");
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_START, RSFD_START_REST), RSFD_OK);
+  assert_int_equal(rsfd_sim_run(s), RSFD_OK);
+  assert_ptr_equal(rsfd_sim_errmsg(s), msg);
+  assert_contains(rsfd_sim_errmsg(s), "rsfd_sim_run: RSFD_START_GIVEN");
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_STEPS_PER_REV, 3), RSFD_EINVAL);
+  assert_contains(rsfd_sim_errmsg(s), "rsfd_sim_set: RSFD_SIM_STEPS_PER_REV");
+  assert_int_equal(rsfd_sim_run(s), RSFD_OK);
+  assert_contains(rsfd_sim_errmsg(s), "rsfd_sim_set: RSFD_SIM_STEPS_PER_REV");
+  rsfd_sim_destroy(s);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
+      cmocka_unit_test(message_lifetime),
       cmocka_unit_test(options),          cmocka_unit_test(oscillator_steady_state),
       cmocka_unit_test(callbacks),        cmocka_unit_test(user_elements),
       cmocka_unit_test(divergence_and_touch), cmocka_unit_test(start_states),

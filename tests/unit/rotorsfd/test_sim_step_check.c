@@ -116,7 +116,8 @@ static void reference_at_16_steps(void **state) {
   assert_int_equal(set_steps(s, n), RSFD_OK);
   assert_int_equal(rsfd_sim_run(s), RSFD_OK);
   assert_true(stat(s, RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV) == 0);
-  assert_string_equal(rsfd_sim_errmsg(s), "");
+  /* the message stays the failed run's: a call that succeeds leaves it */
+  assert_contains(rsfd_sim_errmsg(s), "element 2 \"sfd1\" touches its housing at t = ");
   rsfd_sim_destroy(s);
 }
 
