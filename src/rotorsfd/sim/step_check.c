@@ -2,8 +2,9 @@
  * docs/simulation.md "When a fixed-step run fails").
  *
  * The stability check linearises the dynamic system at the start state by
- * central differences of rsfd_system_forces: DQ = 1e-9 m on every
- * displacement, DV = 1e-6 m/s on every velocity. The model's displacements
+ * central differences of rsfd_system_forces (jacobian_fd.h, shared with
+ * rsfd_sim_jacobian): RSFD_FD_DQ = 1e-9 m on every displacement, RSFD_FD_DV =
+ * 1e-6 m/s on every velocity. The model's displacements
  * are of the order of its clearances (1e-6 .. 1e-4 m) and its velocities of
  * w times those (1e-3 .. 1e-1 m/s at w ~ 1e3 rad/s), so both steps are 1e-3
  * or less of what they perturb (the forces are linear to that accuracy, and
@@ -24,11 +25,10 @@
 #include <string.h>
 
 #include "integrator.h"
+#include "jacobian_fd.h"
 #include "core/mathconst.h"
 #include "rotorsfd/status.h"
 
-#define DQ 1e-9 /* m */
-#define DV 1e-6 /* m/s */
 /* A mode with Re lambda <= TOL_RE |lambda| is physically stable: an undamped
  * mode has Re lambda = 0, which the differences and dgeev reproduce to
  * rounding (1e-10 |lambda| or less, from the figures above); a mode growing
@@ -103,25 +103,13 @@ static int linearise(const rsfd_step_run *r, modes *md) {
   const int nd = sys->ndof, n = 2 * nd;
   if (n > MAX_ORDER) return RSFD_ERANGE;
   const size_t N = (size_t)n;
-  double *A = calloc(N * N, sizeof *A), *y = malloc(N * sizeof *y);
+  double *A = malloc(N * N * sizeof *A), *y = malloc(N * sizeof *y);
   double *Fp = malloc((size_t)nd * sizeof *Fp), *Fm = malloc((size_t)nd * sizeof *Fm);
   double *wr = malloc(N * sizeof *wr), *wi = malloc(N * sizeof *wi), *work = NULL;
   int rc = A && y && Fp && Fm && wr && wi ? RSFD_OK : RSFD_ENOMEM;
-  if (rc == RSFD_OK) memcpy(y, r->y0, N * sizeof *y);
-  /* column j of A: the slopes' derivatives with respect to y_j */
-  for (int j = 0; rc == RSFD_OK && j < n; ++j) {
-    const double d = j < nd ? DQ : DV, yj = y[j];
-    y[j] = yj + d;
-    rc = rsfd_system_forces(sys, 0.0, y, y + nd, Fp);
-    y[j] = yj - d;
-    if (rc == RSFD_OK) rc = rsfd_system_forces(sys, 0.0, y, y + nd, Fm);
-    y[j] = yj;
-    for (int i = 0; rc == RSFD_OK && i < nd; ++i) {
-      const double a = sys->minvd[i] * (Fp[i] - Fm[i]) / (2.0 * d);
-      if (!isfinite(a)) rc = RSFD_ENONFINITE;
-      A[(size_t)j * N + nd + i] = a;
-    }
-    if (j < nd) A[(size_t)(nd + j) * N + j] = 1.0; /* dq/dt = v */
+  if (rc == RSFD_OK) {
+    memcpy(y, r->y0, N * sizeof *y);
+    rc = rsfd_fd_jacobian(sys, 0.0, y, Fp, Fm, A, 1, N); /* column major, for dgeev */
   }
   double dummy = 0, q = 0;
   lapack_int info = 0;
