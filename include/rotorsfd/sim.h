@@ -134,6 +134,56 @@ RSFD_API int rsfd_sim_record_count(const rsfd_sim *s);
 /* Run. Returns the run's status; records hold what was recorded until then. */
 RSFD_API int rsfd_sim_run(rsfd_sim *s);
 
+/* ---- the right-hand side, for a host's own integrator -------------------
+ * The first-order system a run integrates, y' = f(t, y), so that a host code
+ * can drive the whole model with its own integrator (as a gsl_odeiv2_system
+ * or SUNDIALS' CVODE would). The state has n = 4 * stations values, in the
+ * order of model.h's q and v:
+ *     y[2i], y[2i + 1]            x, y displacement of station i (m)
+ *     y[N + 2i], y[N + 2i + 1]    x, y velocity of station i (m/s), N = 2 * stations
+ * and f = (v, M^-1 F(t, q, v)), F the forces of model.h's equations of motion
+ * (springs, damping, unbalance, gravity, constant forces and preloads, every
+ * enabled element), t the time (s) with the shaft angle w t.
+ *
+ * rsfd_sim_initial_state prepares the system from the simulation's model as
+ * it is then, as a run does (the static solve where RSFD_SIM_START, centred
+ * stations or rubs need it, then the preloads and rub centres of that
+ * solution), and writes the state a run would start from. Call it first, and
+ * again after changing the model: the right-hand side keeps evaluating the
+ * model as it was at the last call. Runs and the right-hand side do not
+ * disturb each other.
+ *
+ * rsfd_sim_rhs is the function the adaptive integrators (RSFD_INTEGRATOR_
+ * RKF45, RK8PD) call, bit for bit, and the RK4 integrator too except for the
+ * cosines and sines of the shaft and cage angles, which RK4 turns from step to
+ * step (docs/simulation.md, "The right-hand side"). It allocates nothing and
+ * keeps no state between calls that changes a result. The host checks its own
+ * divergence bound (the run's is RSFD_SIM_MAX_DISPLACEMENT).
+ *
+ * Statuses: RSFD_EINVAL for a NULL pointer, n that is not the state size or a
+ * t that is not finite (the message names the argument), or a call before
+ * rsfd_sim_initial_state; RSFD_ENONFINITE for a non-finite entry of y;
+ * RSFD_EDIVERGED for a non-finite slope from a finite state; an element's
+ * status (RSFD_ETOUCH: a damper journal touches its housing) or
+ * RSFD_ECALLBACK (a user element failed), with the element named in the
+ * message. Outputs are written only on success. */
+/* The state size n = 4 * stations of the simulation's model as it is now. */
+RSFD_API int rsfd_sim_state_size(const rsfd_sim *s, size_t *n);
+/* Prepare the right-hand side and write the start state y[0 .. n). */
+RSFD_API int rsfd_sim_initial_state(rsfd_sim *s, double *y, size_t n);
+/* dydt[0 .. n) = f(t, y). y and dydt may be the same array. */
+RSFD_API int rsfd_sim_rhs(rsfd_sim *s, double t, const double *y, double *dydt, size_t n);
+/* The Jacobian df/dy at (t, y) into dfdy, n x n row major (dfdy[i * n + j] =
+ * df_i / dy_j, as gsl_odeiv2_system's jacobian wants it), and df/dt into
+ * dfdt (may be NULL). There is no analytic Jacobian: both are central
+ * differences of f with the steps the step check uses, 1e-9 m on a
+ * displacement, 1e-6 m/s on a velocity and 1e-6 / w s on the time
+ * (docs/simulation.md), 2 n + 2 evaluations of the forces. The first call
+ * after rsfd_sim_initial_state allocates the n x n work matrix
+ * (RSFD_ENOMEM). */
+RSFD_API int rsfd_sim_jacobian(rsfd_sim *s, double t, const double *y, double *dfdy,
+                               double *dfdt, size_t n);
+
 RSFD_API int rsfd_sim_get_stat(const rsfd_sim *s, rsfd_sim_stat stat, double *value);
 /* One channel of a record of the last run: *data points into the simulation
  * (valid until the next run or destroy), *n samples, taken at t0 + i * dt. */

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "integrator.h"
+#include "sim_internal.h"
 #include "core/mathconst.h"
 #include "model/model_internal.h"
 #include "core/param_table.h"
@@ -16,33 +17,8 @@
 #include "step_check.h"
 #include "rotorsfd/status.h"
 
-#define NPARAM 8
-#define NSTAT 7
-
-typedef struct record {
-  int station; /* -1 for record 0 until a run resolves the response station */
-  int every;
-  double *ch[4];
-  size_t n, cap; /* samples held, and room for (kept across runs) */
-  double t0, dt;
-} record;
-
-struct rsfd_sim {
-  rsfd_model *m;
-  double v[NPARAM + 1];
-  double *q0, *v0;
-  int n0;
-  rsfd_sample_fn sample;
-  void *sample_ud;
-  rsfd_progress_fn progress;
-  void *progress_ud;
-  record *rec;
-  int nrec, caprec;
-  double stat[NSTAT + 1];
-  double *maxeps; /* per model element, NaN for non-dampers */
-  int nmaxeps;
-  char msg[RSFD_ERRMSG_LEN];
-};
+#define NPARAM RSFD_SIM_NPARAM
+#define NSTAT RSFD_SIM_NSTAT
 
 static const rsfd_param_spec SPEC[NPARAM] = {
     {RSFD_SIM_INTEGRATOR, "RSFD_SIM_INTEGRATOR", "integrator (rsfd_integrator)", 0, 2, 1},
@@ -113,6 +89,7 @@ void rsfd_sim_destroy(rsfd_sim *s) {
   free(s->q0);
   free(s->v0);
   free(s->maxeps);
+  rsfd_sim_rhs_free(s);
   rsfd_model_destroy(s->m);
   free(s);
 }
@@ -431,24 +408,36 @@ static void diagnose(run *r, int rc) {
   step_message(r, rc, &v);
 }
 
-static int start_state(run *r) {
-  rsfd_sim *s = r->s;
-  const int start = (int)s->v[RSFD_SIM_START];
-  double *q = r->y, *v = r->y + r->nd;
-  memset(r->y, 0, (size_t)(2 * r->nd) * sizeof *r->y);
+int rsfd_sim_start_state(rsfd_sim *s, double *y, const char *func) {
+  const int start = (int)s->v[RSFD_SIM_START], nd = 2 * s->m->nst;
+  double *q = y, *v = y + nd;
+  if (start == RSFD_START_GIVEN && s->n0 != nd) {
+    rsfd_errmsg_set(s->msg, "%s: RSFD_START_GIVEN needs an initial state of %d dofs (have %d)",
+                    func, nd, s->n0);
+    return RSFD_EINVAL;
+  }
+  memset(y, 0, (size_t)(2 * nd) * sizeof *y);
   if (start == RSFD_START_STATIC) {
-    memcpy(q, s->m->qstatic, (size_t)r->nd * sizeof *q);
+    memcpy(q, s->m->qstatic, (size_t)nd * sizeof *q);
   } else if (start == RSFD_START_GIVEN) {
-    if (s->n0 != r->nd) {
-      rsfd_errmsg_set(s->msg,
-                      "rsfd_sim_run: RSFD_START_GIVEN needs an initial state of %d dofs (have %d)",
-                      r->nd, s->n0);
-      return RSFD_EINVAL;
-    }
-    memcpy(q, s->q0, (size_t)r->nd * sizeof *q);
-    memcpy(v, s->v0, (size_t)r->nd * sizeof *v);
+    memcpy(q, s->q0, (size_t)nd * sizeof *q);
+    memcpy(v, s->v0, (size_t)nd * sizeof *v);
   }
   return RSFD_OK;
+}
+
+int rsfd_sim_solve_static(rsfd_sim *s, const char *func) {
+  rsfd_model *m = s->m;
+  /* the static problem gives the start, the preloads of centred stations and
+   * the rubs' centres; a run from rest or a given state needs it only for
+   * the last two */
+  int need_static = (int)s->v[RSFD_SIM_START] == RSFD_START_STATIC;
+  for (int i = 0; !need_static && i < m->nst; ++i) need_static = m->st[i].centred;
+  for (int i = 0; !need_static && i < m->nel; ++i)
+    need_static = m->el[i].enabled && m->el[i].kind == RSFD_ELEMENT_RUB;
+  const int rc = need_static ? rsfd_model_solve_static(m) : RSFD_OK;
+  if (rc != RSFD_OK) rsfd_errmsg_set(s->msg, "%s: %s", func, rsfd_model_errmsg(m));
+  return rc;
 }
 
 int rsfd_sim_run(rsfd_sim *s) {
@@ -478,17 +467,8 @@ int rsfd_sim_run(rsfd_sim *s) {
     }
   if (rc != RSFD_OK) return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
   s->rec[0].station = resp;
-  /* the static problem gives the start, the preloads of centred stations and
-   * the rubs' centres; a run from rest or a given state needs it only for
-   * the last two */
-  int need_static = (int)s->v[RSFD_SIM_START] == RSFD_START_STATIC;
-  for (int i = 0; !need_static && i < m->nst; ++i) need_static = m->st[i].centred;
-  for (int i = 0; !need_static && i < m->nel; ++i)
-    need_static = m->el[i].enabled && m->el[i].kind == RSFD_ELEMENT_RUB;
-  if (need_static && (rc = rsfd_model_solve_static(m)) != RSFD_OK) {
-    rsfd_errmsg_set(s->msg, "rsfd_sim_run: %s", rsfd_model_errmsg(m));
+  if ((rc = rsfd_sim_solve_static(s, "rsfd_sim_run")) != RSFD_OK)
     return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
-  }
   run r;
   memset(&r, 0, sizeof r);
   r.s = s;
@@ -513,7 +493,7 @@ int rsfd_sim_run(rsfd_sim *s) {
   if (rc == RSFD_OK) {
     /* NaN until the record window measures it (enabled dampers only) */
     for (int i = 0; i < m->nel; ++i) s->maxeps[i] = NAN;
-    if ((rc = start_state(&r)) == RSFD_OK) rc = integrate(&r);
+    if ((rc = rsfd_sim_start_state(s, r.y, "rsfd_sim_run")) == RSFD_OK) rc = integrate(&r);
     s->stat[RSFD_SIM_STAT_RHS_EVALUATIONS] = (double)r.sys.nrhs;
     if ((rc == RSFD_ETOUCH || rc == RSFD_EDIVERGED) && r.ck) diagnose(&r, rc);
     for (int i = 0; i < r.sys.nel; ++i) {
