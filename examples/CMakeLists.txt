@@ -9,6 +9,9 @@ foreach(ex forces host_integrator sfd_quadrature_error)
   add_executable(${ex} tutorials/${ex}.c)
   target_link_libraries(${ex} PRIVATE rotorsfd ${RSFD_LIBM})
 endforeach()
+# a host's own GSL integrator on the public right-hand side
+add_executable(host_odeiv2 tutorials/host_odeiv2.c)
+target_link_libraries(host_odeiv2 PRIVATE rotorsfd rsfd_deps ${RSFD_LIBM})
 add_executable(sfdopt_lhs_example tutorials/sfdopt_lhs_example.c)
 target_link_libraries(sfdopt_lhs_example PRIVATE sfdopt ${RSFD_LIBM})
 

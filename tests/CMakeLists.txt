@@ -79,6 +79,12 @@ endif()
 if(TARGET study_example)
   add_test(NAME example_study COMMAND study_example 8 2)
 endif()
+# a host's GSL integrator on the public right-hand side gives the run's bits
+if(TARGET host_odeiv2)
+  add_test(NAME example_host_odeiv2 COMMAND host_odeiv2 8)
+  set_tests_properties(example_host_odeiv2 PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"relative_difference_1x\": 0.00e\\+00, \"relative_difference_2x\": 0.00e\\+00")
+endif()
 # the pipeline's parts (tests/study/test_study_pipeline.c)
 if(TARGET study_pipeline)
   add_executable(test_study_pipeline study/test_study_pipeline.c)

@@ -8,7 +8,8 @@
  * Prints one JSON object: the disk's steady orbit radius and the damper's
  * largest eccentricity ratio. Stations: 0 disk (15 kg), 1 bearing inner ring
  * (1 kg), 2 bearing outer ring (1 kg); state (x0, y0, x1, y1, x2, y2, then the
- * velocities). Gravity is left out to keep the example short. */
+ * velocities). Gravity is left out to keep the example short. To drive a
+ * whole rsfd_model with a host integrator instead, see host_odeiv2.c. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
