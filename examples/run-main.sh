@@ -42,6 +42,8 @@ echo
 echo
 "$build/examples/host_integrator"
 echo
+"$build/examples/host_odeiv2"
+echo
 "$build/examples/sfd_quadrature_error"
 echo
 "$build/examples/bench_study"
