@@ -35,6 +35,8 @@ endforeach()
 target_link_libraries(test_api PRIVATE sfdopt)
 # the test of libsfdopt's deprecated names calls them on purpose
 target_compile_options(test_sfdopt_deprecated PRIVATE -Wno-deprecated-declarations)
+# test_deprecated uses the deprecated names on purpose
+target_compile_options(test_deprecated PRIVATE -Wno-deprecated-declarations)
 
 # ---- every public header compiles alone, as C99 and as C++ ---------------
 # (librotorsfd's, libsfdopt's under rotorsfd/sfdopt/, and the forwarding
@@ -91,6 +93,12 @@ if(TARGET study_example)
   add_test(NAME example_study_report
     COMMAND sh -c "rm -rf \"$1\" && \"$0\" 8 2 1 2 \"$1\" >/dev/null && test -s \"$1/report.json\" && test -s \"$1/report.md\" && test -s \"$1/normal/designs.csv\""
             $<TARGET_FILE:study_example> ${CMAKE_CURRENT_BINARY_DIR}/example-study-report)
+endif()
+# a host's GSL integrator on the public right-hand side gives the run's bits
+if(TARGET host_odeiv2)
+  add_test(NAME example_host_odeiv2 COMMAND host_odeiv2 8)
+  set_tests_properties(example_host_odeiv2 PROPERTIES
+    PASS_REGULAR_EXPRESSION "\"relative_difference_1x\": 0.00e\\+00, \"relative_difference_2x\": 0.00e\\+00")
 endif()
 # the pipeline's parts (tests/study/test_study_pipeline.c)
 if(TARGET study_pipeline)

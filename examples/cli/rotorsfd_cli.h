@@ -28,7 +28,7 @@ enum {
 /* The options of `rotorsfd simulate`. A *_set flag says the option was given. */
 typedef struct cli_options {
   const char *model_path; /* --model, NULL for the reference model */
-  int state, state_set;   /* --state, an rsfd_fault_state */
+  int state, state_set;   /* --state, an rsfd_reference_state */
   double cs, ka, mu;      /* --cs, --ka, --mu */
   int cs_set, ka_set, mu_set;
   int gravity, gravity_set; /* --gravity: 1 on, 0 off */
@@ -54,7 +54,7 @@ typedef struct cli_report {
   double seconds;  /* wall time of rsfd_sim_run */
   const char *state_name; /* fault state the model is in, NULL if not a reference-like model */
   int have_design;
-  rsfd_sfd_design design;
+  rsfd_reference_design design;
   double gravity, speed;
   int integrator;
   long steps_per_rev, transient_revs, record_revs;
@@ -82,7 +82,7 @@ const char *cli_integrator_name(int integrator); /* "?" for an unknown value */
 const char *cli_window_name(int window);
 int cli_parse_integrator(const char *cmd, const char *opt, const char *s, int *out);
 int cli_parse_window(const char *cmd, const char *opt, const char *s, int *out);
-/* A fault state by rsfd_fault_state_name's spelling. */
+/* A fault state by rsfd_reference_state_name's spelling. */
 int cli_parse_state(const char *cmd, const char *opt, const char *s, int *out);
 /* --coupling's value into *out (an rsfd_coupling_kinematics). */
 int cli_parse_coupling(const char *cmd, const char *opt, const char *s, int *out);

@@ -1,6 +1,6 @@
 /* rotorsfd — the names of enum values as the command line spells them, and
  * their parsing (rotorsfd_cli.h). The fault states are the library's
- * (rsfd_fault_state_name), the coupling kinematics model_util.h's. */
+ * (rsfd_reference_state_name), the coupling kinematics model_util.h's. */
 #include <stddef.h>
 
 #include "model_util.h"
@@ -28,7 +28,7 @@ int cli_parse_window(const char *cmd, const char *opt, const char *s, int *out) 
 
 int cli_parse_state(const char *cmd, const char *opt, const char *s, int *out) {
   const char *names[CLI_N_STATES];
-  for (int i = 0; i < CLI_N_STATES; ++i) names[i] = rsfd_fault_state_name((rsfd_fault_state)i);
+  for (int i = 0; i < CLI_N_STATES; ++i) names[i] = rsfd_reference_state_name((rsfd_reference_state)i);
   return cli_parse_choice(cmd, opt, s, names, CLI_N_STATES, out);
 }
 

@@ -20,10 +20,15 @@ int model_coupling_of(const rsfd_model *m) {
   return -1;
 }
 
+int model_element_is(const rsfd_model *m, int i, rsfd_element_kind k) {
+  rsfd_element_kind kind;
+  return rsfd_model_get_element_kind(m, i, &kind) == RSFD_OK && kind == k;
+}
+
 double model_vc_order(const rsfd_model *m, int *bearing) {
   const int nel = rsfd_model_element_count(m);
   for (int i = 0; i < nel; ++i)
-    if (rsfd_model_element_kind(m, i) == RSFD_ELEMENT_BEARING) {
+    if (model_element_is(m, i, RSFD_ELEMENT_BEARING)) {
       const rsfd_bearing *b = rsfd_model_bearing((rsfd_model *)m, i);
       double balls = NAN;
       rsfd_bearing_get(b, RSFD_BEARING_BALLS, &balls);

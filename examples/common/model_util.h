@@ -16,6 +16,9 @@ const char *model_coupling_kind_name(int kinematics);
 /* The kinematics of m's first coupling, or -1 if it has none. */
 int model_coupling_of(const rsfd_model *m);
 
+/* Whether element i of m is of kind k (0 for an index out of range). */
+int model_element_is(const rsfd_model *m, int i, rsfd_element_kind k);
+
 /* The order of the first bearing's VC line, n_balls x cage ratio
  * (include/rotorsfd/bearing.h), and that bearing's element index in
  * *bearing (if non-NULL); -1 for both when m has no bearing. */

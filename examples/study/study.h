@@ -55,7 +55,7 @@ typedef struct study_settings {
   const rsfd_model *model; /* NULL: the reference model; else a model with its names
                               (sfd1, sfd2, cage1, cage2, coupling, rub) */
   const char *model_label; /* how the report names the model */
-  int states[STUDY_MAX_STATES]; /* rsfd_fault_state values, run in this order */
+  int states[STUDY_MAX_STATES]; /* rsfd_reference_state values, run in this order */
   size_t n_states;
   int chain;               /* 1: each state starts from the previous optimum */
   size_t samples, validation;
@@ -126,7 +126,7 @@ typedef struct study_record {
 } study_record;
 
 typedef struct study_state_result {
-  int state;            /* rsfd_fault_state */
+  int state;            /* rsfd_reference_state */
   int complete;         /* all six steps done */
   size_t n_designs, n_failed, n_cancelled;
   double lhs_min_distance, validation_min_distance; /* maximin criterion, unit cube */

@@ -270,13 +270,15 @@ static const char *const H[STUDY_FINDING_ORDERS] = {"1X", "2X", "3X", "4X", "5X"
 
 typedef struct ctx {
   const study_result *r;
-  const study_state_result *st[STUDY_MAX_STATES]; /* by rsfd_fault_state; NULL if not run */
+  const study_state_result *st[STUDY_MAX_STATES]; /* by rsfd_reference_state; NULL if not run */
   study_record_measures before[STUDY_MAX_STATES], after[STUDY_MAX_STATES];
   study_finding *f, scratch;
   size_t n, max;
 } ctx;
 
-static const char *state_name(int st) { return rsfd_fault_state_name((rsfd_fault_state)st); }
+static const char *state_name(int st) {
+  return rsfd_reference_state_name((rsfd_reference_state)st);
+}
 
 /* Append to buf (of STUDY_FINDING_TEXT). */
 static void add(char *buf, const char *fmt, ...) {

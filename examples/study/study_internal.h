@@ -8,7 +8,7 @@
 /* The built-in simulator of a batch of designs, in one fault state. */
 typedef struct study_sim_ctx {
   const study_settings *s;
-  int state;               /* rsfd_fault_state */
+  int state;               /* rsfd_reference_state */
   const char *phase;       /* for the progress callback */
   study_design *designs;   /* if non-NULL: n entries receive status and why */
   double failed_value;     /* F of a design that fails: NaN for the study (it leaves such

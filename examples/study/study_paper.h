@@ -6,7 +6,7 @@
 #include "study.h"
 
 typedef struct study_paper_state {
-  int state;                    /* rsfd_fault_state */
+  int state;                    /* rsfd_reference_state */
   double before[STUDY_NH], after[STUDY_NH], change[STUDY_NH]; /* unitless amplitudes, % */
   double optimum[STUDY_NV];     /* CS (m), Ka (N/m), mu_s (Pa s) */
   double err_mean[STUDY_NH], err_max[STUDY_NH]; /* surrogate errors, % */

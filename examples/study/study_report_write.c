@@ -14,8 +14,8 @@ int study_report_write(const char *dir, const study_result *r, const study_repor
     const study_state_result *R = &r->st[i];
     if (!R->complete || R->before.status != RSFD_OK || R->after.status != RSFD_OK) continue;
     char sub[4200], title[256];
-    if (path_join(sub, sizeof sub, dir, rsfd_fault_state_name(R->state))) return -1;
-    snprintf(title, sizeof title, "%s, %s", rsfd_fault_state_name(R->state),
+    if (path_join(sub, sizeof sub, dir, rsfd_reference_state_name(R->state))) return -1;
+    snprintf(title, sizeof title, "%s, %s", rsfd_reference_state_name(R->state),
              r->settings.model_label);
     const study_plot_info pi = {sub, title, R->n_front > 0, R->after_rec.vc_order,
                                 R->after_rec.direction, R->after_rec.steps_per_rev};

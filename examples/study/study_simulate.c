@@ -54,8 +54,8 @@ static int make_sim(const study_settings *s, int st, rsfd_sim **simp, char *why)
   rsfd_sim *sim = NULL;
   *simp = NULL;
   int rc = s->model ? rsfd_model_clone(s->model, &m)
-                    : rsfd_reference_create(&m, (rsfd_fault_state)st, NULL);
-  if (rc == RSFD_OK) rc = rsfd_reference_set_state(m, (rsfd_fault_state)st);
+                    : rsfd_reference_create(&m, (rsfd_reference_state)st, NULL);
+  if (rc == RSFD_OK) rc = rsfd_reference_set_state(m, (rsfd_reference_state)st);
   if (rc != RSFD_OK) {
     snprintf(why, STUDY_WHY, "the model: %s", m ? rsfd_model_errmsg(m) : rsfd_strerror(rc));
     rsfd_model_destroy(m);
@@ -81,7 +81,7 @@ static int make_sim(const study_settings *s, int st, rsfd_sim **simp, char *why)
 static int run_design(rsfd_sim *sim, const double x[STUDY_NV], double amp[STUDY_NH],
                       double ph[STUDY_NH][2], char *why) {
   rsfd_model *m = rsfd_sim_model(sim);
-  const rsfd_sfd_design d = study_sfd_design(x);
+  const rsfd_reference_design d = study_sfd_design(x);
   why[0] = '\0';
   int rc = rsfd_reference_set_design(m, &d);
   if (rc != RSFD_OK) {
@@ -145,7 +145,7 @@ static void *worker(void *arg) {
     pthread_mutex_lock(&p->lock);
     ++p->done;
     if (s->progress && rc != RSFD_ECANCELLED)
-      s->progress(s->progress_data, rsfd_fault_state_name((rsfd_fault_state)p->c->state),
+      s->progress(s->progress_data, rsfd_reference_state_name((rsfd_reference_state)p->c->state),
                   p->c->phase, p->done, p->n);
     pthread_mutex_unlock(&p->lock);
   }

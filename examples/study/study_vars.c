@@ -33,12 +33,12 @@ void study_to_physical(const study_settings *s, const int log_[STUDY_NV], const 
                            : s->lo[j] + u[j] * (s->hi[j] - s->lo[j]);
 }
 
-rsfd_sfd_design study_sfd_design(const double x[STUDY_NV]) {
-  const rsfd_sfd_design d = {x[0], x[1], x[2]};
+rsfd_reference_design study_sfd_design(const double x[STUDY_NV]) {
+  const rsfd_reference_design d = {x[0], x[1], x[2]};
   return d;
 }
 
-void study_design_of(const rsfd_sfd_design *d, double x[STUDY_NV]) {
+void study_design_of(const rsfd_reference_design *d, double x[STUDY_NV]) {
   x[0] = d->clearance;
   x[1] = d->cage_stiffness;
   x[2] = d->viscosity;

@@ -2,7 +2,7 @@
  * order of every design x[STUDY_NV] of the study, with every name the
  * options, the report's files and its figures give them, their units and
  * default ranges; the one map between designs and the unit cube; and the one
- * conversion to the library's rsfd_sfd_design. */
+ * conversion to the library's rsfd_reference_design. */
 #ifndef ROTORSFD_STUDY_VARS_H
 #define ROTORSFD_STUDY_VARS_H
 
@@ -36,8 +36,8 @@ void study_to_unit(const study_settings *s, const int log[STUDY_NV], const doubl
 void study_to_physical(const study_settings *s, const int log[STUDY_NV], const double u[STUDY_NV],
                        double x[STUDY_NV]);
 
-/* A design x as the library's rsfd_sfd_design, and back. */
-rsfd_sfd_design study_sfd_design(const double x[STUDY_NV]);
-void study_design_of(const rsfd_sfd_design *d, double x[STUDY_NV]);
+/* A design x as the library's rsfd_reference_design, and back. */
+rsfd_reference_design study_sfd_design(const double x[STUDY_NV]);
+void study_design_of(const rsfd_reference_design *d, double x[STUDY_NV]);
 
 #endif /* ROTORSFD_STUDY_VARS_H */

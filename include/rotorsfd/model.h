@@ -73,8 +73,10 @@ RSFD_API int rsfd_model_create(rsfd_model **out);
 RSFD_API void rsfd_model_destroy(rsfd_model *m);
 /* A deep copy (user callbacks and their userdata pointers are shared). */
 RSFD_API int rsfd_model_clone(const rsfd_model *m, rsfd_model **out);
-/* Message of the last failed call on m ("" if none), naming the argument or
- * parameter at fault. Valid until the next call on m. */
+/* Message of the last call on m that failed, whatever its status ("" until
+ * one fails), naming the argument or parameter at fault. A call that succeeds
+ * leaves it as it was; calls on a const model report through their status
+ * alone. The pointer stays valid until m is destroyed. */
 RSFD_API const char *rsfd_model_errmsg(const rsfd_model *m);
 
 RSFD_API int rsfd_model_set(rsfd_model *m, rsfd_model_param p, double value);
@@ -141,8 +143,13 @@ RSFD_API int rsfd_model_add_user_force(rsfd_model *m, const int *stations, int n
                                        rsfd_user_force_fn fn, void *userdata, int *index);
 
 RSFD_API int rsfd_model_element_count(const rsfd_model *m);
-/* The kind of element `index`, or 0 if there is none. */
-RSFD_API int rsfd_model_element_kind(const rsfd_model *m, int index);
+/* The kind of element `index` into *kind; RSFD_EINVAL (and *kind untouched)
+ * for a NULL pointer or an index that is no element. */
+RSFD_API int rsfd_model_get_element_kind(const rsfd_model *m, int index,
+                                         rsfd_element_kind *kind);
+/* The kind of element `index` as an int, or 0 if there is none. */
+RSFD_API int rsfd_model_element_kind(const rsfd_model *m, int index)
+    RSFD_DEPRECATED("use rsfd_model_get_element_kind");
 /* The stations an element acts between: st[0] = first body (inner ring,
  * journal, hub A, the rub's or 2X model's station), st[1] = second body or
  * RSFD_GROUND. A user element reports its first two stations. */

@@ -52,11 +52,12 @@ static void model_queries(void **state) {
   int b = -2;
   const double vc = model_vc_order(m, &b);
   assert_true(b >= 0);
-  assert_int_equal(rsfd_model_element_kind(m, b), RSFD_ELEMENT_BEARING);
+  assert_true(model_element_is(m, b, RSFD_ELEMENT_BEARING));
   double balls = 0;
   rsfd_bearing_get(rsfd_model_bearing(m, b), RSFD_BEARING_BALLS, &balls);
   assert_true(vc == balls * rsfd_bearing_cage_ratio(rsfd_model_bearing(m, b)));
-  for (int i = 0; i < b; ++i) assert_int_not_equal(rsfd_model_element_kind(m, i), RSFD_ELEMENT_BEARING);
+  for (int i = 0; i < b; ++i) assert_false(model_element_is(m, i, RSFD_ELEMENT_BEARING));
+  assert_false(model_element_is(m, -1, RSFD_ELEMENT_BEARING));
   assert_true(model_vc_order(m, NULL) == vc);
   /* the coupling's kinematics by name */
   const int k = model_coupling_of(m);

@@ -72,13 +72,13 @@ static void unit_map_round_trip(void **state) {
 }
 
 /* One table: the settings' defaults, the options' names, the report's keys,
- * columns and files, and the library's rsfd_sfd_design all follow it. */
+ * columns and files, and the library's rsfd_reference_design all follow it. */
 static void names_table(void **state) {
   (void)state;
   static const char *const NAME[STUDY_NV] = {"cs", "ka", "mu"};
   study_settings s;
   study_settings_default(&s);
-  const rsfd_sfd_design d0 = rsfd_reference_initial_design();
+  const rsfd_reference_design d0 = rsfd_reference_initial_design();
   char buf[128];
   for (int j = 0; j < STUDY_NV; ++j) {
     const study_var *v = &study_vars[j];
@@ -98,12 +98,12 @@ static void names_table(void **state) {
   assert_int_equal(study_var_find("none"), -1);
   study_report_var_columns(buf, sizeof buf);
   assert_string_equal(buf, "cs_m,ka_n_per_m,mu_pa_s");
-  /* the table's order is rsfd_sfd_design's */
+  /* the table's order is rsfd_reference_design's */
   double x[STUDY_NV];
   study_design_of(&d0, x);
   assert_true(x[0] == d0.clearance && x[1] == d0.cage_stiffness && x[2] == d0.viscosity);
   assert_memory_equal(s.start, x, sizeof x);
-  const rsfd_sfd_design d = study_sfd_design((const double[STUDY_NV]){1e-4, 2e6, 0.03});
+  const rsfd_reference_design d = study_sfd_design((const double[STUDY_NV]){1e-4, 2e6, 0.03});
   assert_true(d.clearance == 1e-4 && d.cage_stiffness == 2e6 && d.viscosity == 0.03);
   /* and the settings' messages name the variable by its symbol */
   char msg[256];
