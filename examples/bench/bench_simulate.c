@@ -1,4 +1,4 @@
-/* Benchmark: the reference simulation (MODEL.md: 200 + 200 revolutions of
+/* Benchmark: the reference simulation (docs/simulation.md: 200 + 200 revolutions of
  * 256 RK4 steps, all faults on) and its cost per right-hand-side
  * evaluation, printed as JSON. Each figure is the median of REPEATS runs in
  * this process (the machine is shared and noisy; compare figures within one

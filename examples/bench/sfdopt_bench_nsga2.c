@@ -1,4 +1,4 @@
-/* NSGA-II quality and speed on the issue-5 settings: ZDT1, 2, 3, 4, 6 and
+/* NSGA-II quality and speed at the default settings: ZDT1, 2, 3, 4, 6 and
  * DTLZ2, population 100, 250 generations, pc 0.9, eta_c 20, pm 1/n,
  * eta_m 20, seeds 1..11. Prints JSON: per problem the final population's
  * hypervolume (reference point 1.1 in every objective) relative to the exact

@@ -1,4 +1,4 @@
-/* The paper's optimisation study (../shared/spec/STUDY.md, docs/study.md) as a
+/* The paper's optimisation study (its Section 4; docs/study.md) as a
  * pipeline shared by `rotorsfd study` and examples/tutorials/study_example.c.
  *
  * For each fault state, chained as in the paper (a state starts from the
@@ -78,7 +78,7 @@ typedef struct study_settings {
   volatile sig_atomic_t *stop; /* non-NULL and set: stop soon, keep what was done */
 } study_settings;
 
-/* The paper's settings (STUDY.md) on the reference model, 2 threads. */
+/* The paper's settings (docs/study.md, "What it does") on the reference model, 2 threads. */
 void study_settings_default(study_settings *s);
 /* 0, or -1 with a message naming the bad setting in msg[0 .. n). */
 int study_settings_check(const study_settings *s, char *msg, size_t n);

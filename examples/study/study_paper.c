@@ -1,5 +1,5 @@
-/* The paper's figures, as STUDY.md transcribes them (its Tables 4-7 and the
- * text of its Section 4). */
+/* The paper's figures, transcribed from its Tables 4-7 and the text of its
+ * Section 4 (docs/study.md sets them beside ours). */
 #include <math.h>
 #include <stddef.h>
 

@@ -1,4 +1,4 @@
-/* The paper's figures (Appl. Sci. 2019, 9, 3628; ../shared/spec/STUDY.md),
+/* The paper's figures (Appl. Sci. 2019, 9, 3628, Tables 4-7 and Section 4),
  * set beside the study's own in its report. NAN where the paper gives none. */
 #ifndef ROTORSFD_STUDY_PAPER_H
 #define ROTORSFD_STUDY_PAPER_H

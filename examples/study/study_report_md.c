@@ -318,7 +318,7 @@ static int verified(const study_state_result *R) {
   return R->complete && R->before.status == RSFD_OK && R->after.status == RSFD_OK;
 }
 
-/* STUDY.md's three tables, ours beside the paper's: the changes, the optimum
+/* The paper's three result tables (its Tables 4-7, docs/study.md), ours beside them: the changes, the optimum
  * designs, the surrogate errors. */
 static void summary_md(FILE *f, const study_result *r) {
   fprintf(f, "## Summary beside the paper\n\n"

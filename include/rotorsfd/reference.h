@@ -1,4 +1,4 @@
-/* rotorsfd — the paper's reference model (docs/model.md, MODEL.md): ten
+/* rotorsfd — the paper's reference model (docs/model.md): ten
  * stations, two Hertzian ball bearings on squirrel cages with squeeze film
  * dampers, a gear coupling and a rub at disk 1, gravity on.
  *

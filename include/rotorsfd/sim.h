@@ -14,8 +14,8 @@
  * every grid point.
  *
  * Record 0 always exists: the model's response station (RSFD_MODEL_RESPONSE_
- * STATION), every grid point of the record window. MODEL.md's response
- * measure is its RSFD_MODEL_RESPONSE_DIRECTION channel: with the defaults,
+ * STATION), every grid point of the record window. The paper's response
+ * measure (docs/simulation.md) is its RSFD_MODEL_RESPONSE_DIRECTION channel: with the defaults,
  * 256 steps per revolution, 200 + 200 revolutions.
  *
  * A run ends early, with its status and the time it happened

@@ -34,7 +34,8 @@ SFDOPT_EXTERN_C_BEGIN
 
 typedef struct sfdopt_nsga2 sfdopt_nsga2;
 
-/* Options (values stable). Defaults are the issue's study settings.
+/* Options (values stable). Each option's default is the last
+ * figure of its line (docs/sfdopt-nsga2.md).
  * sfdopt_nsga2_param_bounds gives the interval [lo, hi]; two options accept
  * only part of theirs: SFDOPT_NSGA2_POPULATION must also be even, and
  * SFDOPT_NSGA2_MUTATION_PROB is either in [0, 1] or exactly the sentinel -1
