@@ -3,7 +3,7 @@
  * extensions: on x86-64 one SSE2 register per value, elsewhere whatever the
  * target has, and the arithmetic is IEEE lane by lane, so a lane gives the
  * bits the scalar code gives. RSFD_HAVE_V2 is 0 for other compilers, whose
- * callers keep their scalar code. */
+ * kernels run one element at a time (rsfd_lanes below). */
 #ifndef RSFD_SIMD2_H
 #define RSFD_SIMD2_H
 
@@ -95,6 +95,58 @@ static inline rsfd_v2 rsfd_v2_max0(rsfd_v2 x) {
 
 #else
 #define RSFD_HAVE_V2 0
+#endif
+
+/* The lanes of the force kernels written once for one element or two
+ * (forces/sfd_kernel.h, bearing_kernel.h): a two-lane vector where there is
+ * one, else a double (and only one element at a time). Arithmetic and
+ * comparisons are the operators on both; what differs is here. A
+ * comparison gives a rsfd_lanes_mask, lane by lane. A one-element kernel
+ * run in a vector's lane 0 gives the bits the same operations on doubles
+ * give. */
+#if RSFD_HAVE_V2
+#define RSFD_MAX_LANES 2
+typedef rsfd_v2 rsfd_lanes;
+typedef rsfd_v2i rsfd_lanes_mask;
+
+static inline rsfd_lanes rsfd_lanes_dup(double a) { return rsfd_v2_dup(a); }
+/* lanes 0 and 1 (b unused where there is one) */
+static inline rsfd_lanes rsfd_lanes_set(double a, double b) { return rsfd_v2_set(a, b); }
+static inline double rsfd_lanes_at(rsfd_lanes x, int l) { return x[l]; }
+static inline int rsfd_lanes_mask_at(rsfd_lanes_mask m, int l) { return m[l] != 0; }
+static inline rsfd_lanes rsfd_lanes_sqrt(rsfd_lanes x) { return rsfd_v2_sqrt(x); }
+static inline int rsfd_lanes_any_positive(rsfd_lanes x) { return rsfd_v2_any_positive(x); }
+static inline rsfd_lanes rsfd_lanes_and(rsfd_lanes_mask m, rsfd_lanes x) { return rsfd_v2_and(m, x); }
+static inline rsfd_lanes rsfd_lanes_max0(rsfd_lanes x) { return rsfd_v2_max0(x); }
+/* m ? a : b, lane by lane */
+static inline rsfd_lanes rsfd_lanes_select(rsfd_lanes_mask m, rsfd_lanes a, rsfd_lanes b) {
+  return (rsfd_lanes)((m & (rsfd_v2i)a) | (~m & (rsfd_v2i)b));
+}
+#else
+#define RSFD_MAX_LANES 1
+typedef double rsfd_lanes;
+typedef int rsfd_lanes_mask;
+
+static inline rsfd_lanes rsfd_lanes_dup(double a) { return a; }
+static inline rsfd_lanes rsfd_lanes_set(double a, double b) {
+  (void)b;
+  return a;
+}
+static inline double rsfd_lanes_at(rsfd_lanes x, int l) {
+  (void)l;
+  return x;
+}
+static inline int rsfd_lanes_mask_at(rsfd_lanes_mask m, int l) {
+  (void)l;
+  return m != 0;
+}
+static inline rsfd_lanes rsfd_lanes_sqrt(rsfd_lanes x) { return sqrt(x); }
+static inline int rsfd_lanes_any_positive(rsfd_lanes x) { return x > 0; }
+static inline rsfd_lanes rsfd_lanes_and(rsfd_lanes_mask m, rsfd_lanes x) { return m ? x : 0.0; }
+static inline rsfd_lanes rsfd_lanes_max0(rsfd_lanes x) { return x > 0 ? x : 0.0; }
+static inline rsfd_lanes rsfd_lanes_select(rsfd_lanes_mask m, rsfd_lanes a, rsfd_lanes b) {
+  return m ? a : b;
+}
 #endif
 
 #endif /* RSFD_SIMD2_H */

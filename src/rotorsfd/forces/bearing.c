@@ -1,9 +1,11 @@
-/* Hertzian ball bearing, paper eq. 15. */
+/* Hertzian ball bearing, paper eq. 15: the handle and its parameters. The
+ * force is bearing_kernel.h's. */
 #include "rotorsfd/bearing.h"
 
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "kernels.h"
 #include "core/mathconst.h"
@@ -18,9 +20,10 @@
 struct rsfd_bearing {
   double v[NPARAM + 1]; /* parameters, indexed by rsfd_bearing_param */
   double cos_alpha;
-  /* ball angles 2 pi i / n at cage angle 0: the force is summed in the frame
-   * turning with the cage, where they are constants */
-  double cos0[MAX_BALLS], sin0[MAX_BALLS];
+  /* ball directions (cos, sin)(2 pi i / n) at cage angle 0, in every lane:
+   * the force is summed in the frame turning with the cage, where they are
+   * constants */
+  rsfd_lanes dir[2 * MAX_BALLS];
   char msg[RSFD_ERRMSG_LEN];
 };
 
@@ -41,8 +44,8 @@ const rsfd_param_spec *rsfd_bearing_param_specs(size_t *n) {
 static void update_derived(rsfd_bearing *b) {
   const int n = (int)b->v[RSFD_BEARING_BALLS];
   for (int i = 0; i < n; ++i) {
-    b->cos0[i] = cos(RSFD_TWO_PI * i / n);
-    b->sin0[i] = sin(RSFD_TWO_PI * i / n);
+    b->dir[2 * i] = rsfd_lanes_dup(cos(RSFD_TWO_PI * i / n));
+    b->dir[2 * i + 1] = rsfd_lanes_dup(sin(RSFD_TWO_PI * i / n));
   }
   b->cos_alpha = cos(b->v[RSFD_BEARING_CONTACT_ANGLE]);
 }
@@ -99,66 +102,22 @@ double rsfd_bearing_vc_frequency(const rsfd_bearing *b, double omega) {
   return b->v[RSFD_BEARING_BALLS] * omega * rsfd_bearing_cage_ratio(b);
 }
 
-/* Sum over the balls in the cage frame: with (u, w) the displacement turned
- * by minus the cage angle, ball i at angle a_i = 2 pi i / n deflects by
- * delta_i = (u cos a_i + w sin a_i) cos(alpha) - gamma; the sums
- * A = sum q_i cos a_i, B = sum q_i sin a_i, q_i = Cb delta_i^1.5 H(delta_i),
- * turned back by the cage angle give F. The loop has no trigonometry and no
- * dependency between balls (it vectorises). jac may be NULL. */
-static void bearing_sum(const rsfd_bearing *b, double x, double y, double cc, double sc,
-                        double f[2], double jac[4]) {
-  const int n = (int)b->v[RSFD_BEARING_BALLS];
-  const double cb = b->v[RSFD_BEARING_CB], gamma = b->v[RSFD_BEARING_CLEARANCE];
-  const double ca = b->cos_alpha;
-  const double u = (x * cc + y * sc) * ca, w = (y * cc - x * sc) * ca;
-  double A = 0, B = 0;
-  for (int i = 0; i < n; ++i) {
-    const double delta = u * b->cos0[i] + w * b->sin0[i] - gamma;
-    const double d = delta > 0 ? delta : 0.0;
-    const double q = cb * d * sqrt(d);
-    A += q * b->cos0[i];
-    B += q * b->sin0[i];
-  }
-  /* the inner ring receives -F */
-  f[0] = -(cc * A - sc * B);
-  f[1] = -(sc * A + cc * B);
-  if (jac) {
-    /* d q_i / d(x cos t_i + y sin t_i) = 1.5 Cb sqrt(delta) cos(alpha), summed
-     * as the tensor t_i t_i^T in the cage frame, then turned back */
-    double kuu = 0, kuw = 0, kww = 0;
-    for (int i = 0; i < n; ++i) {
-      const double delta = u * b->cos0[i] + w * b->sin0[i] - gamma;
-      if (delta <= 0) continue;
-      const double dq = 1.5 * cb * sqrt(delta) * ca;
-      kuu += dq * b->cos0[i] * b->cos0[i];
-      kuw += dq * b->cos0[i] * b->sin0[i];
-      kww += dq * b->sin0[i] * b->sin0[i];
-    }
-    /* K = R Kc R^T with R the rotation by the cage angle */
-    const double kxx = cc * cc * kuu - 2 * cc * sc * kuw + sc * sc * kww;
-    const double kyy = sc * sc * kuu + 2 * cc * sc * kuw + cc * cc * kww;
-    const double kxy = cc * sc * (kuu - kww) + (cc * cc - sc * sc) * kuw;
-    jac[0] = -kxx;
-    jac[1] = -kxy;
-    jac[2] = -kxy;
-    jac[3] = -kyy;
-  }
-}
-
 void rsfd_bearing_eval(const rsfd_bearing *b, double x, double y, double cc, double sc,
                        double f[2]) {
-  bearing_sum(b, x, y, cc, sc, f, NULL);
+  rsfd_lanes fx, fy;
+  rsfd_bearing_kernel_force(rsfd_lanes_dup(b->v[RSFD_BEARING_CB]),
+                            rsfd_lanes_dup(b->v[RSFD_BEARING_CLEARANCE]),
+                            rsfd_lanes_dup(b->cos_alpha), b->dir, (int)b->v[RSFD_BEARING_BALLS],
+                            rsfd_lanes_dup(x), rsfd_lanes_dup(y), cc, sc, &fx, &fy);
+  f[0] = rsfd_lanes_at(fx, 0);
+  f[1] = rsfd_lanes_at(fy, 0);
 }
 
 int rsfd_bearing_balls(const rsfd_bearing *b) { return (int)b->v[RSFD_BEARING_BALLS]; }
 
 #if RSFD_HAVE_V2
 void rsfd_bearing_pair_table(const rsfd_bearing *b, rsfd_v2 *tab) {
-  const int n = (int)b->v[RSFD_BEARING_BALLS];
-  for (int i = 0; i < n; ++i) {
-    tab[2 * i] = rsfd_v2_dup(b->cos0[i]);
-    tab[2 * i + 1] = rsfd_v2_dup(b->sin0[i]);
-  }
+  memcpy(tab, b->dir, (size_t)(2 * (int)b->v[RSFD_BEARING_BALLS]) * sizeof *tab);
 }
 
 void rsfd_bearing_hot_params(const rsfd_bearing *b, double *cb, double *gamma, double *ca) {
@@ -172,8 +131,12 @@ static int bearing_eval(const rsfd_bearing *b, double x, double y, double shaft_
                         double f[2], double jac[4]) {
   if (!b || !f) return RSFD_EINVAL;
   if (!isfinite(x) || !isfinite(y) || !isfinite(shaft_angle)) return RSFD_ENONFINITE;
-  const double cage = shaft_angle * rsfd_bearing_cage_ratio(b);
-  bearing_sum(b, x, y, cos(cage), sin(cage), f, jac);
+  const double cage = shaft_angle * rsfd_bearing_cage_ratio(b), cc = cos(cage), sc = sin(cage);
+  rsfd_bearing_eval(b, x, y, cc, sc, f);
+  if (jac)
+    rsfd_bearing_kernel_jacobian(b->v[RSFD_BEARING_CB], b->v[RSFD_BEARING_CLEARANCE],
+                                 b->cos_alpha, b->dir, (int)b->v[RSFD_BEARING_BALLS], x, y, cc,
+                                 sc, jac);
   return RSFD_OK;
 }
 

@@ -1,8 +1,11 @@
-/* Internal: the force models' evaluation kernels, without argument checks
+/* Internal: the force elements' evaluation calls, without argument checks
  * and with the trigonometry of the shaft and cage angles done by the caller
  * (a right-hand side evaluates each angle once for all elements, and an RK4
  * step has only two new times). The public rsfd_*_force calls check their
- * arguments and call these. */
+ * arguments and call these. The forces themselves are written once each, in
+ * sfd_kernel.h, bearing_kernel.h, coupling_kernel.h and rub_kernel.h, which
+ * these calls and the right-hand side's inlined kernels (pair_kernels.h,
+ * single_kernels.h) share. */
 #ifndef RSFD_KERNELS_H
 #define RSFD_KERNELS_H
 
@@ -11,7 +14,10 @@
 #include "rotorsfd/misalign2x.h"
 #include "rotorsfd/rub.h"
 #include "rotorsfd/sfd.h"
+#include "bearing_kernel.h"
 #include "coupling_kernel.h"
+#include "rub_kernel.h"
+#include "sfd_kernel.h"
 #include "core/simd2.h"
 
 /* cc, sc: cosine and sine of the cage angle (shaft angle * cage ratio). */
@@ -27,18 +33,11 @@ void rsfd_bearing_pair_table(const rsfd_bearing *b, rsfd_v2 *tab);
 #endif
 /* What a bearing pair's kernel (pair_kernels.h) needs of each bearing. */
 void rsfd_bearing_hot_params(const rsfd_bearing *b, double *cb, double *gamma, double *ca);
-/* Below e = RSFD_SFD_EPS_LINEAR c a damper's force is its e -> 0 limit. */
-#define RSFD_SFD_EPS_LINEAR 1e-12
 /* What a damper pair's kernel needs: 1 / c, K, and (returned) whether the
  * closed-form pi-film hot path applies. */
 int rsfd_sfd_hot_params(const rsfd_sfd *s, double *rc, double *k);
 /* RSFD_ETOUCH for e >= c; inputs are assumed finite. */
 int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, double f[2]);
-/* Two dampers at once (in: x, y, vx, vy of each; f: fx, fy of each; rc:
- * each one's status): the same forces as two rsfd_sfd_eval calls, in less
- * time than two. */
-void rsfd_sfd_eval_pair(const rsfd_sfd *s0, const rsfd_sfd *s1, const double in[8], double f[4],
-                        int rc[2]);
 /* What the inlined kernels (single_kernels.h) need: of a coupling its
  * kernel's parameters (coupling_kernel.h, copied by the system); of a rub
  * its gap, friction coefficient and stiffness. */

@@ -1,4 +1,5 @@
-/* Coulomb rub-impact, paper eqs. 3–4. */
+/* Coulomb rub-impact, paper eqs. 3–4: the handle and its parameters. The
+ * force is rub_kernel.h's. */
 #include "rotorsfd/rub.h"
 
 #include <float.h>
@@ -70,17 +71,8 @@ void rsfd_rub_hot_params(const rsfd_rub *r, double p[3]) {
 }
 
 void rsfd_rub_eval(const rsfd_rub *r, double x, double y, double f[2]) {
-  const double e2 = x * x + y * y;
-  const double e = e2 < 1e300 && e2 > 1e-300 ? sqrt(e2) : hypot(x, y);
-  const double delta = r->v[RSFD_RUB_GAP];
-  if (!(e >= delta) || e == 0) { /* no contact (eq. 3) */
-    f[0] = f[1] = 0.0;
-    return;
-  }
-  const double fr = r->v[RSFD_RUB_FRICTION];
-  const double g = r->v[RSFD_RUB_STIFFNESS] * (e - delta) / e; /* FN / e */
-  f[0] = -g * (x - fr * y); /* eq. 4 */
-  f[1] = -g * (fr * x + y);
+  rsfd_rub_kernel_force(r->v[RSFD_RUB_GAP], r->v[RSFD_RUB_FRICTION], r->v[RSFD_RUB_STIFFNESS], x,
+                        y, f);
 }
 
 int rsfd_rub_force(const rsfd_rub *r, double x, double y, double f[2]) {

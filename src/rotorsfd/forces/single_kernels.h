@@ -1,13 +1,10 @@
 /* Internal: the right-hand side's kernels for single couplings and rubs,
  * inlined into it like the pairs' (pair_kernels.h): they read the state and
  * add into F themselves, from parameters the system copied out of the
- * handles once. The coupling's force is coupling_kernel.h's, the body
- * rsfd_coupling_eval calls too; the rub's has the same operations in the
- * same order as rsfd_rub_eval (the same bits). */
+ * handles once. The forces are coupling_kernel.h's and rub_kernel.h's, the
+ * bodies rsfd_coupling_eval and rsfd_rub_eval call too (the same bits). */
 #ifndef RSFD_SINGLE_KERNELS_H
 #define RSFD_SINGLE_KERNELS_H
-
-#include <math.h>
 
 #include "kernels.h"
 #include "core/simd2.h"
@@ -50,13 +47,11 @@ static inline void rsfd_coupling_hot_add(const rsfd_coupling_hot *c, const doubl
 }
 
 static inline void rsfd_rub_hot_add(const rsfd_rub_hot *r, const double *q, double *F) {
-  const double x = q[r->d0] - r->centre[0], y = q[r->d0 + 1] - r->centre[1];
-  const double e2 = x * x + y * y;
-  const double e = e2 < 1e300 && e2 > 1e-300 ? sqrt(e2) : hypot(x, y);
-  const double delta = r->p[0];
-  if (!(e >= delta) || e == 0) return; /* no contact: no force */
-  const double fr = r->p[1], g = r->p[2] * (e - delta) / e;
-  rsfd_single_apply(F, r->d0, r->d1, -g * (x - fr * y), -g * (fr * x + y));
+  double f[2];
+  /* no contact: no force, and F is left as it is */
+  if (rsfd_rub_kernel_force(r->p[0], r->p[1], r->p[2], q[r->d0] - r->centre[0],
+                            q[r->d0 + 1] - r->centre[1], f))
+    rsfd_single_apply(F, r->d0, r->d1, f[0], f[1]);
 }
 
 #endif /* RSFD_SINGLE_KERNELS_H */

@@ -409,6 +409,7 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
     se->fn = e->fn;
     se->userdata = e->userdata;
   }
+#if RSFD_HAVE_V2
   /* pair the dampers: two film forces computed side by side overlap their
    * long chains of square roots, divisions and atan */
   for (int i = 0, open_ = -1; i < sys->nel; ++i) {
@@ -421,7 +422,6 @@ int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
       open_ = -1;
     }
   }
-#if RSFD_HAVE_V2
   /* pair the bearings of one ball count and cage angle: their ball sums run
    * in the two lanes of one vector */
   for (int i = 0; i < sys->nel; ++i) {
@@ -669,26 +669,6 @@ static int forces_at(rsfd_system *sys, double t, const double *sc, const double 
       sys->failed_element = sys->sp[j].index[l];
       return rc;
     }
-  }
-#else
-  for (int j = 0; j < sys->nspair; ++j) {
-    const rsfd_sys_element *e = &sys->el[sys->spair[j]], *p = &sys->el[e->partner];
-    double in[8], f[4], r[2];
-    int rc[2];
-    relative(q, e->d0, e->d1, in);
-    relative(v, e->d0, e->d1, r);
-    in[2] = r[0], in[3] = r[1];
-    relative(q, p->d0, p->d1, in + 4);
-    relative(v, p->d0, p->d1, r);
-    in[6] = r[0], in[7] = r[1];
-    rsfd_sfd_eval_pair(e->h, p->h, in, f, rc);
-    for (int l = 0; l < 2; ++l)
-      if (rc[l] != RSFD_OK) {
-        sys->failed_element = (l ? p : e)->index;
-        return rc[l];
-      }
-    apply_pair(F, e->d0, e->d1, f);
-    apply_pair(F, p->d0, p->d1, f + 2);
   }
 #endif
   for (int j = 0; j < sys->ncoup; ++j) rsfd_coupling_hot_add(&sys->coup[j], q, sc[0], ss[0], F);
