@@ -194,13 +194,8 @@ static inline int rsfd_sfd_kernel_hot(const int lanes, rsfd_lanes rc, rsfd_lanes
                                       rsfd_lanes vx, rsfd_lanes vy, rsfd_lanes *fx,
                                       rsfd_lanes *fy, int ok[]) {
   typedef rsfd_lanes V;
-  int any = 0;
-  for (int l = 0; l < lanes; ++l) any |= closed_pi[l];
-  *fx = *fy = rsfd_lanes_dup(0.0);
-  if (!any) {
-    for (int l = 0; l < lanes; ++l) ok[l] = 0;
-    return 0;
-  }
+  *fx = *fy = rsfd_lanes_dup(0.0); /* lanes not ok: defined, unused */
+  if (lanes == 1 && !closed_pi[0]) return ok[0] = 0; /* spared the square roots and atan */
   const V e2 = x * x + y * y, v2 = vx * vx + vy * vy, eps2 = e2 * rc * rc, ev2 = e2 * v2;
   const rsfd_lanes_mask reg =
       (eps2 < rsfd_lanes_dup(0.81)) &
@@ -215,7 +210,7 @@ static inline int rsfd_sfd_kernel_hot(const int lanes, rsfd_lanes rc, rsfd_lanes
   const V ct = -tng * rr, st = rad * rr;
   const V dpsi = rsfd_sfd_kernel_dpsi(lanes, eps, st, rb);
   const rsfd_lanes_mask wide = dpsi >= rsfd_lanes_dup(2.0);
-  any = 0;
+  int any = 0;
   for (int l = 0; l < lanes; ++l)
     any |= ok[l] = closed_pi[l] & rsfd_lanes_mask_at(reg, l) & rsfd_lanes_mask_at(wide, l);
   if (!any) return 0;
