@@ -136,6 +136,204 @@ void rsfd_system_prepare_step(rsfd_system *sys, double t, double tm, double t1) 
   }
 }
 
+/* ---- Building: the model compiled into flat arrays, step by step --------- */
+
+/* Every array the steps below fill, at its final size (at least one entry
+ * each, so that an empty model allocates like any other). */
+static int alloc_arrays(rsfd_system *sys, const rsfd_model *m) {
+  const size_t nn = (size_t)(m->nst > 0 ? m->nst : 1), nsp = (size_t)(m->nsp > 0 ? m->nsp : 1);
+  const size_t nub = (size_t)(m->nub > 0 ? m->nub : 1), nel = (size_t)(m->nel > 0 ? m->nel : 1);
+  sys->f0 = calloc(2 * nn, sizeof *sys->f0);
+  sys->spa = malloc(nsp * sizeof *sys->spa);
+  sys->spb = malloc(nsp * sizeof *sys->spb);
+  sys->spk = malloc(nsp * sizeof *sys->spk);
+  sys->spc = malloc(nsp * sizeof *sys->spc);
+  sys->ubd = malloc(nub * sizeof *sys->ubd);
+  sys->uba = malloc(nub * sizeof *sys->uba);
+  sys->ubc = malloc(nub * sizeof *sys->ubc);
+  sys->ubs = malloc(nub * sizeof *sys->ubs);
+  sys->el = calloc(nel, sizeof *sys->el);
+  sys->kdd = calloc(2 * nn, sizeof *sys->kdd);
+  sys->cdd = calloc(2 * nn, sizeof *sys->cdd);
+  sys->minvd = malloc(2 * nn * sizeof *sys->minvd);
+  sys->rowp = calloc(nn + 1, sizeof *sys->rowp);
+  sys->col = malloc(2 * nsp * sizeof *sys->col);
+  sys->ko = malloc(2 * nsp * sizeof *sys->ko);
+  sys->co = malloc(2 * nsp * sizeof *sys->co);
+  /* the user elements' scratch: x, v and f of the one with most stations */
+  int maxun = 1;
+  for (int i = 0; i < m->nel; ++i)
+    if (m->el[i].kind == RSFD_ELEMENT_USER && m->el[i].un > maxun) maxun = m->el[i].un;
+  sys->ubuf = malloc((size_t)maxun * 6 * sizeof *sys->ubuf);
+  if (!sys->f0 || !sys->spa || !sys->spb || !sys->spk || !sys->spc || !sys->ubd || !sys->uba ||
+      !sys->ubc || !sys->ubs || !sys->el || !sys->ubuf || !sys->rowp || !sys->col || !sys->ko ||
+      !sys->co || !sys->kdd || !sys->cdd || !sys->minvd)
+    return RSFD_ENOMEM;
+  return RSFD_OK;
+}
+
+/* Per station: 1 / mass, damping to ground, and the constant forces
+ * (gravity, the caller's, and in a dynamic run the preload that holds a
+ * centred station where the static solution put it). A static system has
+ * no damping: it solves for the equilibrium, where v = 0. */
+static int add_stations(rsfd_system *sys, const rsfd_model *m, int mode) {
+  const double g = m->v[RSFD_MODEL_GRAVITY];
+  for (int i = 0; i < m->nst; ++i) {
+    const rsfd_station *s = &m->st[i];
+    sys->minvd[2 * i] = sys->minvd[2 * i + 1] = 1.0 / s->mass;
+    sys->cdd[2 * i] = sys->cdd[2 * i + 1] = mode == RSFD_SYS_DYNAMIC ? s->damping : 0.0;
+    sys->f0[2 * i] = s->force[0];
+    sys->f0[2 * i + 1] = s->force[1] - s->mass * g;
+    if (mode == RSFD_SYS_DYNAMIC && s->centred) {
+      sys->f0[2 * i] += s->preload[0];
+      sys->f0[2 * i + 1] += s->preload[1];
+    }
+  }
+  return RSFD_OK;
+}
+
+/* The springs one by one (the static Jacobian's list), their sums on the
+ * diagonal, and how many neighbours each station's row will hold (rowp,
+ * counted one entry ahead for the prefix sum of build_rows). */
+static int add_springs(rsfd_system *sys, const rsfd_model *m, int mode) {
+  sys->nsp = m->nsp;
+  for (int i = 0; i < m->nsp; ++i) {
+    const rsfd_spring *sp = &m->sp[i];
+    const double c = mode == RSFD_SYS_DYNAMIC ? sp->c : 0.0;
+    sys->spa[i] = dof_of(sp->a);
+    sys->spb[i] = dof_of(sp->b);
+    sys->spk[i] = sp->k;
+    sys->spc[i] = c;
+    for (int d = 0; d < 2; ++d) {
+      sys->kdd[2 * sp->a + d] += sp->k;
+      sys->cdd[2 * sp->a + d] += c;
+      if (sp->b >= 0) {
+        sys->kdd[2 * sp->b + d] += sp->k;
+        sys->cdd[2 * sp->b + d] += c;
+      }
+    }
+    sys->rowp[sp->a + 1]++;
+    if (sp->b >= 0) sys->rowp[sp->b + 1]++;
+  }
+  return RSFD_OK;
+}
+
+/* The rows (rsfd_system.rowp, col, ko, co): each spring between two
+ * stations is a neighbour in both rows, so that the right-hand side gathers
+ * each station's force in one pass instead of scattering spring by spring. */
+static int build_rows(rsfd_system *sys, const rsfd_model *m) {
+  const int n = m->nst;
+  for (int i = 0; i < n; ++i) sys->rowp[i + 1] += sys->rowp[i];
+  int *fill = calloc((size_t)(n > 0 ? n : 1), sizeof *fill);
+  if (!fill) return RSFD_ENOMEM;
+  for (int i = 0; i < m->nsp; ++i) {
+    const rsfd_spring *sp = &m->sp[i];
+    if (sp->b < 0) continue;
+    const double c = sys->spc[i];
+    int ka = sys->rowp[sp->a] + fill[sp->a]++, kb = sys->rowp[sp->b] + fill[sp->b]++;
+    sys->col[ka] = sp->b;
+    sys->ko[ka] = sp->k;
+    sys->co[ka] = c;
+    sys->col[kb] = sp->a;
+    sys->ko[kb] = sp->k;
+    sys->co[kb] = c;
+  }
+  /* ground springs took a row slot each without a neighbour: close the gaps */
+  int at = 0;
+  for (int i = 0; i < n; ++i) {
+    const int start = sys->rowp[i];
+    sys->rowp[i] = at;
+    for (int k = 0; k < fill[i]; ++k, ++at) {
+      sys->col[at] = sys->col[start + k];
+      sys->ko[at] = sys->ko[start + k];
+      sys->co[at] = sys->co[start + k];
+    }
+  }
+  sys->rowp[n] = at;
+  free(fill);
+  return RSFD_OK;
+}
+
+/* The banded form of the rows (rsfd_system.kb, cb, kbl), when every spring
+ * joins stations at most RSFD_SYS_MAX_BAND apart: loops over the dofs
+ * without indices, which vectorise (a shaft's chain is one band). */
+static int build_bands(rsfd_system *sys, const rsfd_model *m) {
+  const int n = m->nst;
+  const size_t nn = (size_t)(n > 0 ? n : 1);
+  int band = 0;
+  for (int i = 0; i < m->nsp; ++i)
+    if (m->sp[i].b >= 0) {
+      const int width = abs(m->sp[i].a - m->sp[i].b);
+      if (width > band) band = width;
+    }
+  if (band > RSFD_SYS_MAX_BAND) return RSFD_OK; /* the rows serve */
+  for (int j = 0; j < band; ++j) {
+    sys->kb[j] = calloc(2 * nn, sizeof *sys->kb[j]);
+    sys->cb[j] = calloc(2 * nn, sizeof *sys->cb[j]);
+    if (!sys->kb[j] || !sys->cb[j]) return RSFD_ENOMEM;
+  }
+  for (int i = 0; i < m->nsp; ++i) {
+    const rsfd_spring *sp = &m->sp[i];
+    if (sp->b < 0) continue;
+    const int lo = sp->a < sp->b ? sp->a : sp->b, j = abs(sp->a - sp->b) - 1;
+    for (int d = 0; d < 2; ++d) {
+      sys->kb[j][2 * lo + d] += sp->k;
+      sys->cb[j][2 * lo + d] += sys->spc[i];
+    }
+    if (sys->spc[i] != 0) sys->band_damped = 1;
+  }
+  sys->band = band;
+  /* the first band seen from the other end, for the one-pass chain */
+  sys->kbl = calloc(2 * nn, sizeof *sys->kbl);
+  if (!sys->kbl) return RSFD_ENOMEM;
+  if (band >= 1)
+    for (int d = 2; d < 2 * n; ++d) sys->kbl[d] = sys->kb[0][d - 2];
+  return RSFD_OK;
+}
+
+/* The unbalances (dynamic runs only): m e w^2 and the phase's cosine and
+ * sine, so that each evaluation needs only the shaft angle's. */
+static int add_unbalances(rsfd_system *sys, const rsfd_model *m, int mode) {
+  const double w = sys->omega;
+  sys->nub = mode == RSFD_SYS_DYNAMIC ? m->nub : 0;
+  for (int i = 0; i < sys->nub; ++i) {
+    const rsfd_unbalance *u = &m->ub[i];
+    sys->ubd[i] = dof_of(u->station);
+    sys->uba[i] = u->mass * u->ecc * w * w;
+    sys->ubc[i] = cos(u->phase);
+    sys->ubs[i] = sin(u->phase);
+  }
+  return RSFD_OK;
+}
+
+/* The elements the run has (enabled, and in a static run those marked for
+ * it), with their dofs, and what their evaluation needs beyond the handle:
+ * a rub's stator centre (the static position), a bearing's cage angle slot. */
+static int add_elements(rsfd_system *sys, const rsfd_model *m, int mode) {
+  for (int i = 0; i < m->nel; ++i) {
+    const rsfd_element *e = &m->el[i];
+    if (!e->enabled || (mode == RSFD_SYS_STATIC && !e->in_static)) continue;
+    rsfd_sys_element *se = &sys->el[sys->nel++];
+    se->kind = e->kind;
+    se->index = i;
+    se->d0 = dof_of(e->st[0]);
+    se->d1 = dof_of(e->st[1]);
+    se->h = e->h;
+    if (e->kind == RSFD_ELEMENT_RUB && e->st[0] >= 0) {
+      se->centre[0] = m->qstatic[2 * e->st[0]];
+      se->centre[1] = m->qstatic[2 * e->st[0] + 1];
+    }
+    if (e->kind == RSFD_ELEMENT_SFD) rsfd_sfd_get(e->h, RSFD_SFD_CLEARANCE, &se->clearance);
+    if (e->kind == RSFD_ELEMENT_BEARING) se->slot = angle_slot(sys, rsfd_bearing_cage_ratio(e->h));
+    se->partner = -1;
+    se->ust = e->ust;
+    se->un = e->un;
+    se->fn = e->fn;
+    se->userdata = e->userdata;
+  }
+  return RSFD_OK;
+}
+
 #if RSFD_HAVE_V2
 /* bytes at a 16-byte boundary (two-lane vectors); *mem the allocation */
 static void *alloc16b(size_t bytes, void **mem) {
@@ -145,19 +343,66 @@ static void *alloc16b(size_t bytes, void **mem) {
 }
 
 static double *alloc16(size_t n, void **mem) { return alloc16b(n * sizeof(double), mem); }
+
+/* Partners for the two lanes of the pair kernels (pair_kernels.h): the
+ * dampers in order, two film forces side by side overlapping their long
+ * chains of square roots, divisions and atan; the bearings of one ball count
+ * and cage angle, whose ball sums run in one loop, with their table of ball
+ * directions. */
+static int pair_elements(rsfd_system *sys) {
+  for (int i = 0, open_ = -1; i < sys->nel; ++i) {
+    if (sys->el[i].kind != RSFD_ELEMENT_SFD) continue;
+    if (open_ < 0) {
+      open_ = i;
+    } else {
+      sys->el[open_].partner = i;
+      sys->el[i].follower = 1;
+      open_ = -1;
+    }
+  }
+  for (int i = 0; i < sys->nel; ++i) {
+    rsfd_sys_element *a = &sys->el[i];
+    if (a->kind != RSFD_ELEMENT_BEARING || a->slot < 0 || a->follower || a->partner >= 0)
+      continue;
+    const int nb = rsfd_bearing_balls(a->h);
+    for (int j = i + 1; j < sys->nel; ++j) {
+      rsfd_sys_element *b = &sys->el[j];
+      if (b->kind != RSFD_ELEMENT_BEARING || b->slot != a->slot || b->follower ||
+          rsfd_bearing_balls(b->h) != nb)
+        continue;
+      void *mem;
+      rsfd_v2 *tab = alloc16b((size_t)(2 * nb) * sizeof *tab, &mem);
+      if (!tab) return RSFD_ENOMEM;
+      rsfd_bearing_pair_table(a->h, tab);
+      a->tabmem = mem;
+      a->tab = tab;
+      a->partner = j;
+      b->follower = 1;
+      break;
+    }
+  }
+  return RSFD_OK;
+}
+#else
+/* Without vectors every element is evaluated on its own. */
+static int pair_elements(rsfd_system *sys) {
+  (void)sys;
+  return RSFD_OK;
+}
 #endif
 
-/* The evaluation order (rsfd_system.bpair, spair, single) and the chain's
- * coefficients, once the elements are paired. */
-static int build_plan(rsfd_system *sys) {
+/* The evaluation order: the bearing pairs, the damper pairs, the couplings
+ * and rubs (with their kernels' parameters copied out of the handles), then
+ * the elements of other kinds one by one; the right-hand side runs one loop
+ * per list rather than a switch per element. */
+static int plan_order(rsfd_system *sys) {
   const size_t nel = (size_t)(sys->nel > 0 ? sys->nel : 1);
   sys->bpair = malloc(nel * sizeof *sys->bpair);
   sys->spair = malloc(nel * sizeof *sys->spair);
   sys->single = malloc(nel * sizeof *sys->single);
-  if (!sys->bpair || !sys->spair || !sys->single) return RSFD_ENOMEM;
   sys->coup = malloc(nel * sizeof *sys->coup);
   sys->rub = malloc(nel * sizeof *sys->rub);
-  if (!sys->coup || !sys->rub) return RSFD_ENOMEM;
+  if (!sys->bpair || !sys->spair || !sys->single || !sys->coup || !sys->rub) return RSFD_ENOMEM;
   for (int i = 0; i < sys->nel; ++i) {
     const rsfd_sys_element *e = &sys->el[i];
     if (e->follower) continue;
@@ -180,17 +425,13 @@ static int build_plan(rsfd_system *sys) {
     else
       sys->spair[sys->nspair++] = i;
   }
+  return RSFD_OK;
+}
+
 #if RSFD_HAVE_V2
-  {
-    rsfd_v2 *u = alloc16b((size_t)(3 * (sys->nub ? sys->nub : 1)) * sizeof *u, &sys->ubvmem);
-    if (!u) return RSFD_ENOMEM;
-    for (int i = 0; i < sys->nub; ++i) {
-      u[3 * i] = rsfd_v2_dup(sys->ubc[i]);
-      u[3 * i + 1] = rsfd_v2_set(-sys->ubs[i], sys->ubs[i]);
-      u[3 * i + 2] = rsfd_v2_dup(sys->uba[i]);
-    }
-    sys->ubv = u;
-  }
+/* The pairs' parameters in the lanes of vectors (rsfd_bearing_pair,
+ * rsfd_sfd_pair), in the order of bpair and spair. */
+static int plan_pairs(rsfd_system *sys) {
   sys->bp = alloc16b((size_t)(sys->nbpair ? sys->nbpair : 1) * sizeof *sys->bp, &sys->bpmem);
   sys->sp = alloc16b((size_t)(sys->nspair ? sys->nspair : 1) * sizeof *sys->sp, &sys->spmem);
   if (!sys->bp || !sys->sp) return RSFD_ENOMEM;
@@ -224,236 +465,62 @@ static int build_plan(rsfd_system *sys) {
     p->rc = rsfd_v2_set(rc[0], rc[1]);
     p->k = rsfd_v2_set(k[0], k[1]);
   }
-  const int nd = sys->ndof;
-  if (sys->band == 1 && !sys->band_damped && nd >= 4) {
-    double *c = alloc16((size_t)(5 * nd), &sys->chainmem);
-    if (!c) return RSFD_ENOMEM;
-    for (int i = 0; i < sys->nst; ++i)
-      for (int d = 0; d < 2; ++d) {
-        const int k = 2 * i + d;
-        c[10 * i + d] = sys->f0[k];
-        c[10 * i + 2 + d] = sys->kdd[k];
-        c[10 * i + 4 + d] = sys->cdd[k];
-        c[10 * i + 6 + d] = sys->kb[0][k];
-        c[10 * i + 8 + d] = sys->kbl[k];
-      }
-    sys->chain = c;
-  }
-#endif
   return RSFD_OK;
 }
+
+/* The linear part's terms as (x, y) vectors: the unbalances' (cos a,
+ * (-sin a, sin a), m e w^2), and for a chain (band 1, no dashpots between
+ * stations) per station the pairs of f0, kdd, cdd, kb[0] and kbl, five
+ * aligned vectors read in one pass. */
+static int plan_linear_vectors(rsfd_system *sys) {
+  rsfd_v2 *u = alloc16b((size_t)(3 * (sys->nub ? sys->nub : 1)) * sizeof *u, &sys->ubvmem);
+  if (!u) return RSFD_ENOMEM;
+  for (int i = 0; i < sys->nub; ++i) {
+    u[3 * i] = rsfd_v2_dup(sys->ubc[i]);
+    u[3 * i + 1] = rsfd_v2_set(-sys->ubs[i], sys->ubs[i]);
+    u[3 * i + 2] = rsfd_v2_dup(sys->uba[i]);
+  }
+  sys->ubv = u;
+  if (!(sys->band == 1 && !sys->band_damped && sys->ndof >= 4)) return RSFD_OK;
+  double *c = alloc16((size_t)(5 * sys->ndof), &sys->chainmem);
+  if (!c) return RSFD_ENOMEM;
+  for (int i = 0; i < sys->nst; ++i)
+    for (int d = 0; d < 2; ++d) {
+      const int k = 2 * i + d;
+      c[10 * i + d] = sys->f0[k];
+      c[10 * i + 2 + d] = sys->kdd[k];
+      c[10 * i + 4 + d] = sys->cdd[k];
+      c[10 * i + 6 + d] = sys->kb[0][k];
+      c[10 * i + 8 + d] = sys->kbl[k];
+    }
+  sys->chain = c;
+  return RSFD_OK;
+}
+#endif
 
 int rsfd_system_build(rsfd_system *sys, const rsfd_model *m, int mode) {
   memset(sys, 0, sizeof *sys);
   angle_slot(sys, 1.0); /* slot 0: the shaft */
-  const int n = m->nst, nd = 2 * n;
-  sys->nst = n;
-  sys->ndof = nd;
+  sys->nst = m->nst;
+  sys->ndof = 2 * m->nst;
   sys->omega = m->v[RSFD_MODEL_SPEED];
   sys->failed_element = -1;
-  const size_t nn = (size_t)(n > 0 ? n : 1), nsp = (size_t)(m->nsp > 0 ? m->nsp : 1);
-  const size_t nub = (size_t)(m->nub > 0 ? m->nub : 1), nel = (size_t)(m->nel > 0 ? m->nel : 1);
-  sys->f0 = calloc(2 * nn, sizeof *sys->f0);
-  sys->spa = malloc(nsp * sizeof *sys->spa);
-  sys->spb = malloc(nsp * sizeof *sys->spb);
-  sys->spk = malloc(nsp * sizeof *sys->spk);
-  sys->spc = malloc(nsp * sizeof *sys->spc);
-  sys->ubd = malloc(nub * sizeof *sys->ubd);
-  sys->uba = malloc(nub * sizeof *sys->uba);
-  sys->ubc = malloc(nub * sizeof *sys->ubc);
-  sys->ubs = malloc(nub * sizeof *sys->ubs);
-  sys->el = calloc(nel, sizeof *sys->el);
-  sys->kdd = calloc(2 * nn, sizeof *sys->kdd);
-  sys->cdd = calloc(2 * nn, sizeof *sys->cdd);
-  sys->minvd = malloc(2 * nn * sizeof *sys->minvd);
-  sys->rowp = calloc(nn + 1, sizeof *sys->rowp);
-  sys->col = malloc(2 * nsp * sizeof *sys->col);
-  sys->ko = malloc(2 * nsp * sizeof *sys->ko);
-  sys->co = malloc(2 * nsp * sizeof *sys->co);
-  int maxun = 1;
-  for (int i = 0; i < m->nel; ++i)
-    if (m->el[i].kind == RSFD_ELEMENT_USER && m->el[i].un > maxun) maxun = m->el[i].un;
-  sys->ubuf = malloc((size_t)maxun * 6 * sizeof *sys->ubuf);
-  if (!sys->f0 || !sys->spa || !sys->spb || !sys->spk || !sys->spc || !sys->ubd || !sys->uba ||
-      !sys->ubc || !sys->ubs || !sys->el || !sys->ubuf || !sys->rowp || !sys->col || !sys->ko ||
-      !sys->co || !sys->kdd || !sys->cdd || !sys->minvd) {
-    rsfd_system_free(sys);
-    return RSFD_ENOMEM;
-  }
-  const double g = m->v[RSFD_MODEL_GRAVITY], w = sys->omega;
-  for (int i = 0; i < n; ++i) {
-    const rsfd_station *s = &m->st[i];
-    sys->minvd[2 * i] = sys->minvd[2 * i + 1] = 1.0 / s->mass;
-    sys->cdd[2 * i] = sys->cdd[2 * i + 1] = mode == RSFD_SYS_DYNAMIC ? s->damping : 0.0;
-    sys->f0[2 * i] = s->force[0];
-    sys->f0[2 * i + 1] = s->force[1] - s->mass * g;
-    if (mode == RSFD_SYS_DYNAMIC && s->centred) {
-      sys->f0[2 * i] += s->preload[0];
-      sys->f0[2 * i + 1] += s->preload[1];
-    }
-  }
-  sys->nsp = m->nsp;
-  for (int i = 0; i < m->nsp; ++i) {
-    const rsfd_spring *sp = &m->sp[i];
-    const double c = mode == RSFD_SYS_DYNAMIC ? sp->c : 0.0;
-    sys->spa[i] = dof_of(sp->a);
-    sys->spb[i] = dof_of(sp->b);
-    sys->spk[i] = sp->k;
-    sys->spc[i] = c;
-    for (int d = 0; d < 2; ++d) {
-      sys->kdd[2 * sp->a + d] += sp->k;
-      sys->cdd[2 * sp->a + d] += c;
-      if (sp->b >= 0) {
-        sys->kdd[2 * sp->b + d] += sp->k;
-        sys->cdd[2 * sp->b + d] += c;
-      }
-    }
-    sys->rowp[sp->a + 1]++;
-    if (sp->b >= 0) sys->rowp[sp->b + 1]++;
-  }
-  for (int i = 0; i < n; ++i) sys->rowp[i + 1] += sys->rowp[i];
-  {
-    int *fill = calloc(nn, sizeof *fill);
-    if (!fill) {
-      rsfd_system_free(sys);
-      return RSFD_ENOMEM;
-    }
-    for (int i = 0; i < m->nsp; ++i) {
-      const rsfd_spring *sp = &m->sp[i];
-      if (sp->b < 0) continue;
-      const double c = sys->spc[i];
-      int ka = sys->rowp[sp->a] + fill[sp->a]++, kb = sys->rowp[sp->b] + fill[sp->b]++;
-      sys->col[ka] = sp->b;
-      sys->ko[ka] = sp->k;
-      sys->co[ka] = c;
-      sys->col[kb] = sp->a;
-      sys->ko[kb] = sp->k;
-      sys->co[kb] = c;
-    }
-    /* ground springs took a row slot each without a neighbour: close the gaps */
-    int at = 0;
-    for (int i = 0; i < n; ++i) {
-      const int start = sys->rowp[i];
-      sys->rowp[i] = at;
-      for (int k = 0; k < fill[i]; ++k, ++at) {
-        sys->col[at] = sys->col[start + k];
-        sys->ko[at] = sys->ko[start + k];
-        sys->co[at] = sys->co[start + k];
-      }
-    }
-    sys->rowp[n] = at;
-    free(fill);
-  }
-  /* the banded form, when the springs allow it */
-  int band = 0;
-  for (int i = 0; i < m->nsp; ++i)
-    if (m->sp[i].b >= 0) {
-      const int width = abs(m->sp[i].a - m->sp[i].b);
-      if (width > band) band = width;
-    }
-  if (band <= RSFD_SYS_MAX_BAND) {
-    for (int j = 0; j < band; ++j) {
-      sys->kb[j] = calloc(2 * nn, sizeof *sys->kb[j]);
-      sys->cb[j] = calloc(2 * nn, sizeof *sys->cb[j]);
-      if (!sys->kb[j] || !sys->cb[j]) {
-        rsfd_system_free(sys);
-        return RSFD_ENOMEM;
-      }
-    }
-    for (int i = 0; i < m->nsp; ++i) {
-      const rsfd_spring *sp = &m->sp[i];
-      if (sp->b < 0) continue;
-      const int lo = sp->a < sp->b ? sp->a : sp->b, j = abs(sp->a - sp->b) - 1;
-      for (int d = 0; d < 2; ++d) {
-        sys->kb[j][2 * lo + d] += sp->k;
-        sys->cb[j][2 * lo + d] += sys->spc[i];
-      }
-      if (sys->spc[i] != 0) sys->band_damped = 1;
-    }
-    sys->band = band;
-    /* the first band seen from the other end, for the one-pass chain */
-    sys->kbl = calloc(2 * nn, sizeof *sys->kbl);
-    if (!sys->kbl) {
-      rsfd_system_free(sys);
-      return RSFD_ENOMEM;
-    }
-    if (band >= 1)
-      for (int d = 2; d < 2 * n; ++d) sys->kbl[d] = sys->kb[0][d - 2];
-  }
-  sys->nub = mode == RSFD_SYS_DYNAMIC ? m->nub : 0;
-  for (int i = 0; i < sys->nub; ++i) {
-    const rsfd_unbalance *u = &m->ub[i];
-    sys->ubd[i] = dof_of(u->station);
-    sys->uba[i] = u->mass * u->ecc * w * w;
-    sys->ubc[i] = cos(u->phase);
-    sys->ubs[i] = sin(u->phase);
-  }
-  for (int i = 0; i < m->nel; ++i) {
-    const rsfd_element *e = &m->el[i];
-    if (!e->enabled || (mode == RSFD_SYS_STATIC && !e->in_static)) continue;
-    rsfd_sys_element *se = &sys->el[sys->nel++];
-    se->kind = e->kind;
-    se->index = i;
-    se->d0 = dof_of(e->st[0]);
-    se->d1 = dof_of(e->st[1]);
-    se->h = e->h;
-    if (e->kind == RSFD_ELEMENT_RUB && e->st[0] >= 0) {
-      se->centre[0] = m->qstatic[2 * e->st[0]];
-      se->centre[1] = m->qstatic[2 * e->st[0] + 1];
-    }
-    if (e->kind == RSFD_ELEMENT_SFD) rsfd_sfd_get(e->h, RSFD_SFD_CLEARANCE, &se->clearance);
-    if (e->kind == RSFD_ELEMENT_BEARING) se->slot = angle_slot(sys, rsfd_bearing_cage_ratio(e->h));
-    se->partner = -1;
-    se->ust = e->ust;
-    se->un = e->un;
-    se->fn = e->fn;
-    se->userdata = e->userdata;
-  }
+  /* the linear part, the elements, then how the right-hand side runs them */
+  int rc = alloc_arrays(sys, m);
+  if (rc == RSFD_OK) rc = add_stations(sys, m, mode);
+  if (rc == RSFD_OK) rc = add_springs(sys, m, mode);
+  if (rc == RSFD_OK) rc = build_rows(sys, m);
+  if (rc == RSFD_OK) rc = build_bands(sys, m);
+  if (rc == RSFD_OK) rc = add_unbalances(sys, m, mode);
+  if (rc == RSFD_OK) rc = add_elements(sys, m, mode);
+  if (rc == RSFD_OK) rc = pair_elements(sys);
+  if (rc == RSFD_OK) rc = plan_order(sys);
 #if RSFD_HAVE_V2
-  /* pair the dampers: two film forces computed side by side overlap their
-   * long chains of square roots, divisions and atan */
-  for (int i = 0, open_ = -1; i < sys->nel; ++i) {
-    if (sys->el[i].kind != RSFD_ELEMENT_SFD) continue;
-    if (open_ < 0) {
-      open_ = i;
-    } else {
-      sys->el[open_].partner = i;
-      sys->el[i].follower = 1;
-      open_ = -1;
-    }
-  }
-  /* pair the bearings of one ball count and cage angle: their ball sums run
-   * in the two lanes of one vector */
-  for (int i = 0; i < sys->nel; ++i) {
-    rsfd_sys_element *a = &sys->el[i];
-    if (a->kind != RSFD_ELEMENT_BEARING || a->slot < 0 || a->follower || a->partner >= 0)
-      continue;
-    const int nb = rsfd_bearing_balls(a->h);
-    for (int j = i + 1; j < sys->nel; ++j) {
-      rsfd_sys_element *b = &sys->el[j];
-      if (b->kind != RSFD_ELEMENT_BEARING || b->slot != a->slot || b->follower ||
-          rsfd_bearing_balls(b->h) != nb)
-        continue;
-      unsigned char *mem = malloc((size_t)(2 * nb) * sizeof(rsfd_v2) + 15);
-      if (!mem) {
-        rsfd_system_free(sys);
-        return RSFD_ENOMEM;
-      }
-      rsfd_v2 *tab = (rsfd_v2 *)(void *)(mem + (16 - (uintptr_t)mem % 16) % 16);
-      rsfd_bearing_pair_table(a->h, tab);
-      a->tabmem = mem;
-      a->tab = tab;
-      a->partner = j;
-      b->follower = 1;
-      break;
-    }
-  }
+  if (rc == RSFD_OK) rc = plan_pairs(sys);
+  if (rc == RSFD_OK) rc = plan_linear_vectors(sys);
 #endif
-  if (build_plan(sys) != RSFD_OK) {
-    rsfd_system_free(sys);
-    return RSFD_ENOMEM;
-  }
-  return RSFD_OK;
+  if (rc != RSFD_OK) rsfd_system_free(sys);
+  return rc;
 }
 
 /* Relative displacement of body d0 with respect to d1 (ground: 0). */

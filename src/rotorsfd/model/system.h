@@ -18,7 +18,8 @@ typedef struct rsfd_sys_element {
   int slot;         /* bearings: their cage angle's slot in rsfd_system.ang */
   int partner;      /* dampers, bearings: the next one of its kind (bearings: of
                        its ball count and cage angle), evaluated together with
-                       this one by the right-hand side (-1: none) */
+                       this one by the right-hand side's pair kernels, where
+                       there are vectors (-1: none) */
   int follower;     /* 1: evaluated with its partner, skipped on its own */
   const void *tab;  /* a bearing pair's table (rsfd_bearing_pair_table), 16-byte aligned */
   void *tabmem;     /* its allocation */
