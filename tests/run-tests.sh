@@ -3,6 +3,9 @@
 #   sh tests/run-tests.sh            build dir: ./build (or $RSFD_BUILD_DIR)
 #   RSFD_SANITIZE=address,undefined sh tests/run-tests.sh
 #                                    the same under the sanitizers (own build dir)
+#   RSFD_BUILD_DIR=build-scalar CFLAGS=-DRSFD_NO_VECTORS sh tests/run-tests.sh
+#                                    the kernels' scalar path (CMake reads CFLAGS
+#                                    when it first configures a build dir)
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 san=${RSFD_SANITIZE:-}
