@@ -569,10 +569,17 @@ static int user_element(rsfd_system *sys, const rsfd_sys_element *e, double t, d
 }
 
 /* Element i's force added into F; sc, ss hold the cosine and sine of every
- * angle slot at t. Inlined into the right-hand side's loop;
+ * angle slot at t. Inlined into the right-hand side's loop (forced: with the
+ * pair kernels inlined there GCC keeps it out of line, a call per single
+ * element per evaluation, 1-3 % of a reference simulation);
  * rsfd_system_element_force is the out-of-line version for the static
  * Jacobian. */
-static inline int element_force(rsfd_system *sys, int i, double t, const double *q,
+#if defined(__GNUC__) || defined(__clang__)
+#define RSFD_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define RSFD_ALWAYS_INLINE inline
+#endif
+static RSFD_ALWAYS_INLINE int element_force(rsfd_system *sys, int i, double t, const double *q,
                                 const double *v, double *F, const double *sc,
                                 const double *ss) {
   const rsfd_sys_element *e = &sys->el[i];
