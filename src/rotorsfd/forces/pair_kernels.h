@@ -15,7 +15,8 @@
 
 #if RSFD_HAVE_V2
 
-/* Two bearings of one ball count and cage angle (rsfd_bearing_eval). */
+/* Two bearings of one ball count and cage angle: rsfd_bearing_kernel_force's
+ * parameters, one bearing a lane. */
 typedef struct rsfd_bearing_pair {
   rsfd_v2 cb, gamma, ca; /* Hertz constant, clearance, cos(contact angle) of each */
   const rsfd_v2 *tab;    /* rsfd_bearing_pair_table, 2 n entries */
@@ -23,7 +24,7 @@ typedef struct rsfd_bearing_pair {
   int d0[2], d1[2];      /* each one's first dof of its two bodies (-1: ground) */
 } rsfd_bearing_pair;
 
-/* Two dampers (rsfd_sfd_eval). */
+/* Two dampers: rsfd_sfd_kernel_hot's parameters, one damper a lane. */
 typedef struct rsfd_sfd_pair {
   rsfd_v2 rc, k;          /* 1 / c and K of each */
   const rsfd_sfd *h[2];   /* for the lanes off the hot path */

@@ -15,7 +15,7 @@ typedef struct rsfd_coupling_hot {
 } rsfd_coupling_hot;
 
 typedef struct rsfd_rub_hot {
-  double p[3];      /* rsfd_rub_hot_params */
+  double p[3];      /* gap, friction, stiffness (rsfd_rub_hot_params) */
   double centre[2]; /* the stator's centre */
   int d0, d1;
 } rsfd_rub_hot;
