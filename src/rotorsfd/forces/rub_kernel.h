@@ -8,13 +8,15 @@
 
 #include <math.h>
 
+#include "core/norm2.h"
+
 /* The force on the rotor at (x, y) from the stator's centre: gap delta,
  * friction coefficient fr, contact stiffness ks. Returns 0 out of contact
  * (f is then zero: eq. 3), 1 in contact. */
 static inline int rsfd_rub_kernel_force(double delta, double fr, double ks, double x, double y,
                                         double f[2]) {
   const double e2 = x * x + y * y;
-  const double e = e2 < 1e300 && e2 > 1e-300 ? sqrt(e2) : hypot(x, y);
+  const double e = rsfd_norm2(x, y, e2);
   if (!(e >= delta) || e == 0) {
     f[0] = f[1] = 0.0;
     return 0;

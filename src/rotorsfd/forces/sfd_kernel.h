@@ -13,6 +13,7 @@
 #include <math.h>
 
 #include "core/mathconst.h"
+#include "core/norm2.h"
 #include "core/simd2.h"
 #include "rotorsfd/status.h"
 
@@ -243,8 +244,7 @@ static inline int rsfd_sfd_kernel_general(const rsfd_sfd_kernel *p, rsfd_sfd_hal
                                           double vy, double f[2]) {
   const double c = p->c, k = p->k;
   const double e2 = x * x + y * y;
-  /* hypot's care only where the squares over- or underflow */
-  const double e = e2 < 1e300 && e2 > 1e-300 ? sqrt(e2) : hypot(x, y);
+  const double e = rsfd_norm2(x, y, e2);
   if (e >= c) return RSFD_ETOUCH;
   if (e < RSFD_SFD_EPS_LINEAR * c) {
     /* I1 = I3 = pi/2 (pi-film) or pi (full film), I2 = 0: a linear damper */
@@ -258,7 +258,7 @@ static inline int rsfd_sfd_kernel_general(const rsfd_sfd_kernel *p, rsfd_sfd_hal
    * hot path, the norm |v| by its own square root */
   const double rad = x * vx + y * vy, tng = x * vy - y * vx;
   const double v2 = vx * vx + vy * vy;
-  const double vn = v2 < 1e300 && v2 > 1e-300 ? sqrt(v2) : hypot(vx, vy);
+  const double vn = rsfd_norm2(vx, vy, v2);
   double Ik[3];
   if (vn > 0) {
     const double rr = re / vn;
