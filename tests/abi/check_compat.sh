@@ -4,17 +4,20 @@
 # public headers only). Any removed or changed function or variable fails
 # (abidiff's exit status alone flags only some of them as incompatible, a
 # changed parameter type among those it does not); pure additions pass.
+# --exported-interfaces-only as in update-baseline.sh: every exported
+# function is compared with its declaration.
 set -u
 inc=$1 base=$2
 shift 2
 status=0
 for lib in "$@"; do
   name=$(basename "$lib" | sed 's/\.so.*//')
-  out=$(abidiff --headers-dir1 "$inc" --headers-dir2 "$inc" "$base/$name.so.0.abi" "$lib" 2>&1)
+  out=$(abidiff --exported-interfaces-only --headers-dir1 "$inc" --headers-dir2 "$inc" "$base/$name.so.0.abi" "$lib" 2>&1)
   rc=$?
-  # "Functions changes summary: R Removed, C Changed (F filtered out), A Added functions"
-  broken=$(echo "$out" | sed -n 's/.*changes summary: \([0-9]*\) Removed[^,]*, \([0-9]*\) Changed.*/\1 \2/p' |
-           awk '{ n += $1 + $2 } END { print n + 0 }')
+  # "Functions changes summary: R Removed, C Changed (F filtered out), A Added functions",
+  # "Function symbols changes summary: R Removed, A Added function symbols not referenced by debug info"
+  broken=$(echo "$out" | grep 'changes summary:' | grep -oE '[0-9]+ (Removed|Changed)' |
+           awk '{ n += $1 } END { print n + 0 }')
   if [ $((rc & 3)) -ne 0 ]; then
     echo "FAIL: $name: abidiff could not compare (exit $rc):"; echo "$out"; status=1
   elif [ $((rc & 8)) -ne 0 ] || [ "$broken" -ne 0 ]; then
