@@ -57,17 +57,41 @@ foreach(h ${RSFD_PUBLIC_HEADERS})
             ${CMAKE_CURRENT_SOURCE_DIR}/headers/include_one.c -DRSFD_HEADER=<${h}>)
 endforeach()
 
-# ---- only prefixed symbols are exported, SONAMEs are .so.0 ---------------
+# ---- the ABI (tests/abi/README.md) ------------------------------------------
+# Exports: only prefixed symbols, all in the version node (RSFD_0, SFDOPT_0),
+# SONAMEs .so.0; and the check fails libraries linked the wrong way.
 add_test(NAME abi_exports
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_exports.sh
-          $<TARGET_FILE:rotorsfd> rsfd_ $<TARGET_FILE:sfdopt> sfdopt_)
+          $<TARGET_FILE:rotorsfd> rsfd_ RSFD_0 $<TARGET_FILE:sfdopt> sfdopt_ SFDOPT_0)
+add_test(NAME abi_exports_mutation
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/exports_mutation.sh ${CMAKE_C_COMPILER})
 
-# ---- the ABI has not changed incompatibly since the recorded baseline ------
-# (libabigail; skipped in sanitizer builds, whose instrumentation differs)
+# The public constants' values (every enumerator, the integer macros) against
+# tests/abi/enums.txt, and the check fails a renumbered or removed one. They
+# depend on the headers only, so they run in every build.
+find_program(RSFD_PYTHON3 python3 HINTS /usr/bin)
+if(RSFD_PYTHON3)
+  add_test(NAME abi_enums
+    COMMAND ${RSFD_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/abi/enum_values.py check
+            ${PROJECT_SOURCE_DIR}/include ${CMAKE_C_COMPILER} ${CMAKE_CURRENT_SOURCE_DIR}/abi/enums.txt)
+  add_test(NAME abi_enums_mutation
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/enum_mutation.sh ${PROJECT_SOURCE_DIR}/include
+            ${CMAKE_CURRENT_SOURCE_DIR}/abi/enums.txt ${CMAKE_C_COMPILER} ${RSFD_PYTHON3})
+else()
+  message(STATUS "python3 not found: the public constants' ABI test is skipped")
+endif()
+
+# Functions and types: no incompatible change since the recorded baseline
+# (libabigail; skipped in sanitizer builds, whose instrumentation differs),
+# and the check fails a library that lost a recorded function.
 find_program(RSFD_ABIDIFF abidiff)
 if(RSFD_ABIDIFF AND NOT RSFD_SANITIZE)
   add_test(NAME abi_compat
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/check_compat.sh
+            ${PROJECT_SOURCE_DIR}/include/rotorsfd ${CMAKE_CURRENT_SOURCE_DIR}/abi
+            $<TARGET_FILE:rotorsfd> $<TARGET_FILE:sfdopt>)
+  add_test(NAME abi_compat_mutation
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/abi/compat_mutation.sh
             ${PROJECT_SOURCE_DIR}/include/rotorsfd ${CMAKE_CURRENT_SOURCE_DIR}/abi
             $<TARGET_FILE:rotorsfd> $<TARGET_FILE:sfdopt>)
 elseif(NOT RSFD_ABIDIFF)

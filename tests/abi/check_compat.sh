@@ -21,7 +21,7 @@ for lib in "$@"; do
   if [ $((rc & 3)) -ne 0 ]; then
     echo "FAIL: $name: abidiff could not compare (exit $rc):"; echo "$out"; status=1
   elif [ $((rc & 8)) -ne 0 ] || [ "$broken" -ne 0 ]; then
-    echo "FAIL: $name: ABI incompatible with tests/abi/$name.so.0.abi:"; echo "$out"; status=1
+    echo "FAIL: $name: ABI incompatible with $base/$name.so.0.abi:"; echo "$out"; status=1
   elif [ $((rc & 4)) -ne 0 ]; then
     echo "ok: $name: compatible additions since the baseline:"; echo "$out"
   else

@@ -40,5 +40,5 @@ cc=${CC:-cc}
 {
   echo "# NAME VALUE of every public enumerator and integer macro (tests/abi/enum_values.py);"
   echo "# recorded by tests/abi/update-baseline.sh, never edited by hand"
-  python3 "$here/enum_values.py" list "$root/include" "$cc"
+  "${PYTHON3:-python3}" "$here/enum_values.py" list "$root/include" "$cc"
 } > "$here/enums.txt"
