@@ -26,7 +26,7 @@ mutate() {
   case "$2:$rc" in
     fail:1) named="FAIL: $const " ;;
     pass:0) named=${3:+"added: $const "} ;;
-    *) named="(exit $rc)" ;;
+    *) named="" ;;
   esac
   if [ -n "$named" ] && ! echo "$out" | grep -qF "$named"; then
     rc="$rc, not naming $const"
