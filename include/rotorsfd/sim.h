@@ -22,7 +22,9 @@
  * (RSFD_SIM_STAT_END_TIME), when the state turns non-finite or a displacement
  * exceeds RSFD_SIM_MAX_DISPLACEMENT (RSFD_EDIVERGED), a damper reaches
  * eps >= 1 (RSFD_ETOUCH; RSFD_SIM_STAT_FAILED_ELEMENT names it), a callback
- * fails (RSFD_ECALLBACK) or the progress callback cancels (RSFD_ECANCELLED).
+ * fails (RSFD_ECALLBACK), the progress callback cancels (RSFD_ECANCELLED), or
+ * the step budget or the time limit runs out (RSFD_ELIMIT; RSFD_SIM_MAX_STEPS,
+ * RSFD_SIM_TIME_LIMIT, the message says which).
  * An RK4 run that touches or diverges is checked for whether its step was the
  * cause (RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV). */
 #ifndef ROTORSFD_SIM_H
@@ -63,7 +65,20 @@ typedef enum rsfd_sim_param {
                                     (m and m/s alike) */
   RSFD_SIM_MAX_DISPLACEMENT = 7, /* divergence bound on |x|, |y| of every station,
                                     m, > 0, default 0.01 */
-  RSFD_SIM_START = 8             /* an rsfd_start, default RSFD_START_STATIC */
+  RSFD_SIM_START = 8,            /* an rsfd_start, default RSFD_START_STATIC */
+  /* The step budget of a run: accepted + rejected steps, integer in
+   * [0, 2^53], default 0 = automatic, 1000 steps per grid point of the run
+   * ((transient + record) * steps_per_rev; the reference model's adaptive
+   * runs take 2 to 4 per grid point, 20 at rtol 1e-13 and atol 1e-18). Checked before every step (an adaptive
+   * step's rejected trials are taken together, so a run may overrun it by
+   * those few); RK4 takes one step per grid point and never meets the
+   * automatic budget. A run that meets it ends with RSFD_ELIMIT. */
+  RSFD_SIM_MAX_STEPS = 9,
+  /* Wall-clock limit of a run (s, CLOCK_MONOTONIC from the call of
+   * rsfd_sim_run, the static solve included), [0, 1e9], default 0 = none;
+   * looked at every 1024 steps. A run that meets it ends with RSFD_ELIMIT,
+   * at a time that depends on the machine. */
+  RSFD_SIM_TIME_LIMIT = 10
 } rsfd_sim_param;
 
 /* Counters and results of the last run. */
@@ -99,8 +114,11 @@ typedef enum rsfd_channel {
  * on, non-zero to end the run with RSFD_ECALLBACK. */
 typedef int (*rsfd_sample_fn)(void *userdata, double t, const double *q, const double *v,
                               int ndof);
-/* Called once per revolution with the fraction done, in (0, 1]. Return 0 to go
- * on, non-zero to cancel (RSFD_ECANCELLED). */
+/* Called once per revolution with the fraction of the run's time done, in
+ * (0, 1], and, with the adaptive integrators, also every 1024 steps (accepted
+ * + rejected) between grid points, so that a stiff run whose steps shrink can
+ * be cancelled before it reaches a revolution. Return 0 to go on, non-zero to
+ * cancel (RSFD_ECANCELLED). */
 typedef int (*rsfd_progress_fn)(void *userdata, double fraction);
 
 /* Create a simulation of a copy of m. */

@@ -39,7 +39,11 @@ typedef enum rsfd_status {
   RSFD_ESINGULAR = -10,
   /* A model file could not be read or is not a valid model; the message names
    * the line or the JSON path. */
-  RSFD_EFILE = -11
+  RSFD_EFILE = -11,
+  /* A step or time budget of the run ran out: a simulation's
+   * RSFD_SIM_MAX_STEPS or RSFD_SIM_TIME_LIMIT; the message says which, its
+   * value and the time reached. */
+  RSFD_ELIMIT = -12
 } rsfd_status;
 
 /* A short English description of a status code; never NULL (unknown codes

@@ -14,6 +14,7 @@ const char *rsfd_strerror(int status) {
     case RSFD_ENOCONVERGE: return "iteration did not converge";
     case RSFD_ESINGULAR: return "singular linear system";
     case RSFD_EFILE: return "model file unreadable or invalid";
+    case RSFD_ELIMIT: return "a step or time budget of the run ran out";
     default: return "unknown status";
   }
 }

@@ -7,6 +7,7 @@
 
 #include "core/simd2.h"
 #include "model/system.h"
+#include "run_budget.h"
 
 typedef struct rsfd_rk4 {
   int n;
@@ -59,9 +60,10 @@ typedef struct rsfd_adaptive rsfd_adaptive;
 int rsfd_adaptive_create(rsfd_adaptive **out, rsfd_system *sys, int kind, double rtol,
                          double atol, double h0);
 void rsfd_adaptive_destroy(rsfd_adaptive *a);
-/* Integrate from *t to t1 (stopping exactly there). On failure *t is the
- * time reached. */
-int rsfd_adaptive_advance(rsfd_adaptive *a, double *t, double t1, double *y);
+/* Integrate from *t to t1 (stopping exactly there), checking b before every
+ * step (GSL takes a step's rejected trials within one call, so the step
+ * budget may be overrun by those). On failure *t is the time reached. */
+int rsfd_adaptive_advance(rsfd_adaptive *a, double *t, double t1, double *y, rsfd_budget *b);
 void rsfd_adaptive_counts(const rsfd_adaptive *a, double *steps, double *rejected);
 
 #endif /* RSFD_INTEGRATOR_H */

@@ -74,8 +74,13 @@ void rsfd_adaptive_destroy(rsfd_adaptive *a) {
   free(a);
 }
 
-int rsfd_adaptive_advance(rsfd_adaptive *a, double *t, double t1, double *y) {
+int rsfd_adaptive_advance(rsfd_adaptive *a, double *t, double t1, double *y, rsfd_budget *b) {
   while (*t < t1) {
+    /* before every step, not once per grid point: a stiff model's steps can
+     * shrink until the next grid point is never reached (run_budget.h) */
+    const double steps = (double)a->evolve->count + (double)a->evolve->failed_steps;
+    const int rc = rsfd_budget_check(b, steps, *t);
+    if (rc != RSFD_OK) return rc;
     a->status = RSFD_OK;
     int s = gsl_odeiv2_evolve_apply(a->evolve, a->control, a->step, &a->gsys, t, t1, &a->h, y);
     if (s != GSL_SUCCESS) {

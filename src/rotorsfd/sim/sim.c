@@ -30,6 +30,11 @@ static const rsfd_param_spec SPEC[NPARAM] = {
     {RSFD_SIM_MAX_DISPLACEMENT, "RSFD_SIM_MAX_DISPLACEMENT", "divergence bound (m)", DBL_MIN,
      DBL_MAX, 0},
     {RSFD_SIM_START, "RSFD_SIM_START", "start state (rsfd_start)", 0, 2, 1},
+    /* 2^53: every integer up to it is a double */
+    {RSFD_SIM_MAX_STEPS, "RSFD_SIM_MAX_STEPS",
+     "step budget (accepted + rejected steps; 0: 1000 per grid point)", 0, 9007199254740992.0, 1},
+    {RSFD_SIM_TIME_LIMIT, "RSFD_SIM_TIME_LIMIT", "wall-clock limit of a run (s; 0: none)", 0, 1e9,
+     0},
 };
 
 static void records_free(rsfd_sim *s) {
@@ -77,6 +82,8 @@ int rsfd_sim_create(rsfd_sim **out, const rsfd_model *m) {
   s->v[RSFD_SIM_ATOL] = 1e-14;
   s->v[RSFD_SIM_MAX_DISPLACEMENT] = 0.01;
   s->v[RSFD_SIM_START] = RSFD_START_STATIC;
+  s->v[RSFD_SIM_MAX_STEPS] = 0;
+  s->v[RSFD_SIM_TIME_LIMIT] = 0;
   s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
   *out = s;
   return RSFD_OK;
@@ -181,6 +188,7 @@ typedef struct run {
   double *y;    /* (q, v) */
   long long spr, ktrans, ktotal;
   double dt, maxdisp;
+  double wall0; /* rsfd_budget_clock() when rsfd_sim_run was called */
   /* RK4: the state at the last two revolution boundaries (slot rev & 1) and
    * at the start (slot 2), for the step check of a failed run; NULL: none */
   double *ck;
@@ -292,6 +300,26 @@ static int element_failed(run *r, int rc, double t) {
   return rc;
 }
 
+/* The message of a run the budget ended (RSFD_ELIMIT: which limit, its
+ * value and the time reached) or the progress callback cancelled between
+ * grid points. */
+static void budget_message(run *r, const rsfd_budget *b, int rc, double t) {
+  rsfd_sim *s = r->s;
+  if (rc == RSFD_ECANCELLED)
+    rsfd_errmsg_set(s->msg, "rsfd_sim_run: cancelled by the progress callback at t = %.9g s", t);
+  else if (b->end == RSFD_BUDGET_TIME)
+    rsfd_errmsg_set(s->msg,
+                    "rsfd_sim_run: the time limit ran out: RSFD_SIM_TIME_LIMIT = %g s of wall "
+                    "clock, at t = %.9g s of %.9g s",
+                    b->time_limit, t, b->span);
+  else
+    rsfd_errmsg_set(s->msg,
+                    "rsfd_sim_run: the step budget ran out: %.0f steps (accepted + rejected; "
+                    "RSFD_SIM_MAX_STEPS%s), at t = %.9g s of %.9g s",
+                    b->max_steps, s->v[RSFD_SIM_MAX_STEPS] > 0 ? "" : " = 0: 1000 per grid point",
+                    t, b->span);
+}
+
 static int integrate(run *r) {
   rsfd_sim *s = r->s;
   const int kind = (int)s->v[RSFD_SIM_INTEGRATOR];
@@ -302,6 +330,17 @@ static int integrate(run *r) {
                : rsfd_adaptive_create(&ad, &r->sys, kind, s->v[RSFD_SIM_RTOL],
                                       s->v[RSFD_SIM_ATOL], r->dt);
   if (rc != RSFD_OK) return rc;
+  rsfd_budget b = {0};
+  b.max_steps = s->v[RSFD_SIM_MAX_STEPS] > 0 ? s->v[RSFD_SIM_MAX_STEPS]
+                                              : RSFD_BUDGET_STEPS_PER_POINT * (double)r->ktotal;
+  b.time_limit = s->v[RSFD_SIM_TIME_LIMIT];
+  b.wall0 = r->wall0;
+  b.next = RSFD_BUDGET_CHECK_EVERY;
+  b.span = (double)r->ktotal * r->dt;
+  if (kind != RSFD_INTEGRATOR_RK4) { /* RK4 reaches a revolution in at most 65536 steps */
+    b.progress = s->progress;
+    b.progress_ud = s->progress_ud;
+  }
   double tend = 0;
   long long k = 0, knext = 0; /* the next checkpoint's grid point */
   double *const ck = r->ck;
@@ -316,6 +355,11 @@ static int integrate(run *r) {
     const double t = (double)k * r->dt, t1 = (double)(k + 1) * r->dt;
     if (kind == RSFD_INTEGRATOR_RK4) {
       double tf = t;
+      if ((rc = rsfd_budget_check(&b, (double)k, t)) != RSFD_OK) {
+        tend = t;
+        budget_message(r, &b, rc, t);
+        break;
+      }
       rc = rsfd_rk4_step(&rk, &r->sys, t, t1, r->y, &tf);
       if (rc != RSFD_OK) {
         tend = tf;
@@ -325,10 +369,12 @@ static int integrate(run *r) {
       s->stat[RSFD_SIM_STAT_STEPS] += 1;
     } else {
       double tt = t;
-      rc = rsfd_adaptive_advance(ad, &tt, t1, r->y);
+      rc = rsfd_adaptive_advance(ad, &tt, t1, r->y, &b);
       if (rc != RSFD_OK) {
         tend = tt;
-        if (rc == RSFD_ENOCONVERGE)
+        if (rc == RSFD_ELIMIT || rc == RSFD_ECANCELLED)
+          budget_message(r, &b, rc, tt);
+        else if (rc == RSFD_ENOCONVERGE)
           rsfd_errmsg_set(s->msg,
                           "rsfd_sim_run: the adaptive step fell to round-off at t = %.9g s", tt);
         else if (rc == RSFD_EDIVERGED)
@@ -442,6 +488,7 @@ int rsfd_sim_solve_static(rsfd_sim *s, const char *func) {
 
 int rsfd_sim_run(rsfd_sim *s) {
   if (!s) return RSFD_EINVAL;
+  const double wall0 = rsfd_budget_clock();
   rsfd_model *m = s->m;
   for (int i = 0; i < s->nrec; ++i) s->rec[i].n = 0; /* buffers kept for reuse */
   for (int i = 1; i <= NSTAT; ++i) s->stat[i] = 0;
@@ -472,6 +519,7 @@ int rsfd_sim_run(rsfd_sim *s) {
   run r;
   memset(&r, 0, sizeof r);
   r.s = s;
+  r.wall0 = wall0;
   r.fail_dof = -1;
   r.nd = 2 * m->nst;
   r.spr = (long long)s->v[RSFD_SIM_STEPS_PER_REV];

@@ -9,7 +9,7 @@
 #include "model/system.h"
 #include "rotorsfd/sim.h"
 
-#define RSFD_SIM_NPARAM 8
+#define RSFD_SIM_NPARAM 10
 #define RSFD_SIM_NSTAT 7
 
 typedef struct record {
