@@ -19,7 +19,8 @@
 enum {
   CLI_EXIT_OK = 0,
   CLI_EXIT_FAILURE = 1, /* the run failed, or writing its output did */
-  CLI_EXIT_USAGE = 2    /* bad command line or bad model file */
+  CLI_EXIT_USAGE = 2,   /* bad command line or bad model file */
+  CLI_EXIT_LIMIT = 3    /* simulate: the run's step or time budget ran out (RSFD_ELIMIT) */
 };
 
 /* Most force elements (and so dampers) a summary reports by name. */
@@ -37,6 +38,9 @@ typedef struct cli_options {
   int integrator, integrator_set; /* an rsfd_integrator */
   double rtol, atol;
   int rtol_set, atol_set;
+  long max_steps;    /* --max-steps, RSFD_SIM_MAX_STEPS */
+  double time_limit; /* --time-limit, RSFD_SIM_TIME_LIMIT (s) */
+  int max_steps_set, time_limit_set;
   const char *station;   /* --station NAME|INDEX, NULL for the model's */
   int direction, direction_set; /* 0 x, 1 y */
   int coupling, coupling_set;    /* --coupling, an rsfd_coupling_kinematics */

@@ -57,6 +57,10 @@ static void usage_simulate(FILE *f) {
         "  --record-revs N        revolutions recorded, >= 1 (default 200)\n"
         "  --rtol X               relative tolerance of rkf45/rk8pd (default 1e-9)\n"
         "  --atol X               absolute tolerance of rkf45/rk8pd (default 1e-14)\n"
+        "  --max-steps N          step budget, accepted + rejected steps (default 0:\n"
+        "                         1000 per grid point); exit status 3 when it runs out\n"
+        "  --time-limit S         wall-clock limit of the run, s (default 0: none);\n"
+        "                         exit status 3 when it runs out\n"
         "\n"
         "Output:\n"
         "  --window NAME          rectangular | hann, for the amplitudes and the\n"
@@ -124,6 +128,21 @@ static int parse_count(const char *opt, const char *s, rsfd_sim_param p, long *o
   return 0;
 }
 
+/* A number of seconds >= 0 within the bounds of RSFD_SIM_TIME_LIMIT. */
+static int parse_seconds(const char *opt, const char *s, double *out) {
+  double lo = 0, hi = 0;
+  rsfd_sim_param_bounds(RSFD_SIM_TIME_LIMIT, &lo, &hi);
+  char *end;
+  errno = 0;
+  const double v = strtod(s, &end);
+  if (!s[0] || isspace((unsigned char)s[0]) || end == s || *end)
+    return usage_error("%s: '%s' is not a number", opt, s);
+  if (!(v >= lo && v <= hi) || errno == ERANGE)
+    return usage_error("%s: %s is out of range (%g..%g s)", opt, s, lo, hi);
+  *out = v;
+  return 0;
+}
+
 /* A tolerance within the bounds of RSFD_SIM_RTOL / RSFD_SIM_ATOL. */
 static int parse_tolerance(const char *opt, const char *s, rsfd_sim_param p, double *out) {
   double lo = 0, hi = 0, v = 0;
@@ -144,7 +163,7 @@ static int parse_choice(const char *opt, const char *s, const char *const *names
 
 enum {
   O_HELP, O_MODEL, O_STATE, O_CS, O_KA, O_MU, O_GRAVITY, O_STEPS, O_TRANSIENT, O_RECORD,
-  O_INTEGRATOR, O_RTOL, O_ATOL, O_STATION, O_DIRECTION, O_COUPLING, O_WINDOW, O_JSON, O_CSV,
+  O_INTEGRATOR, O_RTOL, O_ATOL, O_MAX_STEPS, O_TIME_LIMIT, O_STATION, O_DIRECTION, O_COUPLING, O_WINDOW, O_JSON, O_CSV,
   O_PLOT, O_QUIET
 };
 
@@ -156,6 +175,7 @@ static const cli_option OPTIONS[] = {
     {"--steps-per-rev", O_STEPS, 1}, {"--transient-revs", O_TRANSIENT, 1},
     {"--record-revs", O_RECORD, 1}, {"--integrator", O_INTEGRATOR, 1},
     {"--rtol", O_RTOL, 1},          {"--atol", O_ATOL, 1},
+    {"--max-steps", O_MAX_STEPS, 1}, {"--time-limit", O_TIME_LIMIT, 1},
     {"--station", O_STATION, 1},    {"--direction", O_DIRECTION, 1},
     {"--coupling", O_COUPLING, 1},
     {"--window", O_WINDOW, 1},      {"--json", O_JSON, 0},
@@ -209,6 +229,14 @@ static int parse_simulate(int argc, char **argv, cli_options *o) {
         break;
       case O_RTOL: rc = parse_tolerance(opt, val, RSFD_SIM_RTOL, &o->rtol); o->rtol_set = 1; break;
       case O_ATOL: rc = parse_tolerance(opt, val, RSFD_SIM_ATOL, &o->atol); o->atol_set = 1; break;
+      case O_MAX_STEPS:
+        rc = parse_count(opt, val, RSFD_SIM_MAX_STEPS, &o->max_steps);
+        o->max_steps_set = 1;
+        break;
+      case O_TIME_LIMIT:
+        rc = parse_seconds(opt, val, &o->time_limit);
+        o->time_limit_set = 1;
+        break;
       case O_STATION: o->station = val; break;
       case O_DIRECTION:
         rc = parse_choice(opt, val, XY, 2, &o->direction);
@@ -315,6 +343,20 @@ static int build_model(const cli_options *o, rsfd_model **out) {
   }
   if (o->direction_set && rsfd_model_set(m, RSFD_MODEL_RESPONSE_DIRECTION, o->direction) != RSFD_OK) {
     input_error("--direction: %s", rsfd_model_errmsg(m));
+    rsfd_model_destroy(m);
+    return CLI_EXIT_USAGE;
+  }
+  /* what a file may hold but a run cannot take: a bad model file (status 2),
+   * not a failed simulation */
+  const int nst = rsfd_model_station_count(m);
+  double resp = 0;
+  rsfd_model_get(m, RSFD_MODEL_RESPONSE_STATION, &resp);
+  if (nst < 1 || resp >= nst) {
+    if (nst < 1)
+      input_error("--model %s: the model has no stations", o->model_path);
+    else
+      input_error("--model %s: the response station %.0f is not a station of the model (0..%d)",
+                  o->model_path, resp, nst - 1);
     rsfd_model_destroy(m);
     return CLI_EXIT_USAGE;
   }
@@ -458,7 +500,10 @@ int cli_simulate(int argc, char **argv) {
       (o.record_revs_set &&
        set_param(sim, RSFD_SIM_RECORD_REVS, (double)o.record_revs, "--record-revs")) ||
       (o.rtol_set && set_param(sim, RSFD_SIM_RTOL, o.rtol, "--rtol")) ||
-      (o.atol_set && set_param(sim, RSFD_SIM_ATOL, o.atol, "--atol"))) {
+      (o.atol_set && set_param(sim, RSFD_SIM_ATOL, o.atol, "--atol")) ||
+      (o.max_steps_set &&
+       set_param(sim, RSFD_SIM_MAX_STEPS, (double)o.max_steps, "--max-steps")) ||
+      (o.time_limit_set && set_param(sim, RSFD_SIM_TIME_LIMIT, o.time_limit, "--time-limit"))) {
     rsfd_sim_destroy(sim);
     return CLI_EXIT_USAGE;
   }
@@ -525,7 +570,12 @@ int cli_simulate(int argc, char **argv) {
     /* the step caused it: the failure's cause from the library's message, then
      * the advice in the command line's terms in place of the library's */
     const char *coarse = strstr(msg, "; the step is too coarse");
-    if (r.suggested_steps_per_rev > 0)
+    if (r.status == RSFD_ELIMIT)
+      fprintf(stderr,
+              "rotorsfd: the simulation was stopped: %s (--max-steps and --time-limit set the "
+              "budget)\n",
+              msg[0] ? msg : what);
+    else if (r.suggested_steps_per_rev > 0)
       fprintf(stderr,
               "rotorsfd: the simulation failed: %.*s; the step is too coarse for this model (try "
               "--steps-per-rev %ld or an adaptive integrator)\n",
@@ -537,7 +587,7 @@ int cli_simulate(int argc, char **argv) {
       fprintf(stderr, "rotorsfd: the simulation failed: %s\n", msg);
     else
       fprintf(stderr, "rotorsfd: the simulation failed: %s (%s)\n", msg, what);
-    exit_status = CLI_EXIT_FAILURE;
+    exit_status = r.status == RSFD_ELIMIT ? CLI_EXIT_LIMIT : CLI_EXIT_FAILURE;
   } else if (collect(&r) != 0) {
     r.status = RSFD_EINVAL;
     exit_status = CLI_EXIT_FAILURE;

@@ -203,6 +203,41 @@ bad 2 --cs simulate --model "$TMP/tiny.json" --cs 1e-4
 bad 2 --state simulate --model "$TMP/tiny.json" --state misalignment
 bad 2 --coupling simulate --model "$TMP/tiny.json" --coupling sleeve
 bad 2 --coupling simulate --coupling oldham
+# a model file a run cannot take is a bad model file too: no stations, or a response
+# station it does not have (the model takes any index there)
+printf '{"format": "rotorsfd-model", "version": 1}\n' >"$TMP/empty.json"
+bad 2 "no stations" simulate --model "$TMP/empty.json"
+printf '{"format": "rotorsfd-model", "version": 1, "stations": [{"mass": 1}],\n "springs": [{"between": [0, "ground"], "stiffness": 1e6}], "response": {"station": 3}}\n' >"$TMP/response.json"
+bad 2 "response station 3" simulate --model "$TMP/response.json"
+run simulate --model "$TMP/response.json" --station 0 --transient-revs 1 --record-revs 1 --quiet
+[ $RC -eq 0 ] && pass || fail "--station 0 mends the response station: status $RC: $(cat "$TMP/err")"
+# the run's budget: out of range or malformed values are usage errors; a run it stops
+# exits with 3, the limit named
+bad 2 --max-steps simulate --max-steps -1
+bad 2 --max-steps simulate --max-steps 1.5
+bad 2 --time-limit simulate --time-limit abc
+bad 2 --time-limit simulate --time-limit -1
+bad 3 "RSFD_SIM_MAX_STEPS" simulate --max-steps 100 --transient-revs 1 --record-revs 1
+run simulate --max-steps 512 --transient-revs 1 --record-revs 1 --quiet
+[ $RC -eq 0 ] && pass || fail "--max-steps 512 (just the run's steps): status $RC: $(cat "$TMP/err")"
+# a stiff model (damper 1 5.011 m long) under rkf45: its automatic budget stops it at once
+"$PY" - "$SRC/examples/models/reference.json" "$TMP/stiff.json" <<'EOF'
+import json, sys
+m = json.load(open(sys.argv[1]))
+for e in m["elements"]:
+    if e.get("name") == "sfd1":
+        e["length"] = 5.011
+json.dump(m, open(sys.argv[2], "w"))
+EOF
+bad 3 "step budget ran out" simulate --model "$TMP/stiff.json" --integrator rkf45 --steps-per-rev 16 --transient-revs 0 --record-revs 1
+run simulate --model "$TMP/stiff.json" --integrator rkf45 --steps-per-rev 16 --transient-revs 0 --record-revs 1 --json
+if [ $RC -eq 3 ] && "$PY" - "$TMP/out" <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["status"] == -12 and "budget" in d["status_text"], d
+assert 0 < d["end_time"] < 6.3e-3 and d["steps"] + d["rejected_steps"] >= 16000, d
+EOF
+then pass; else fail "stiff model --json: status $RC or a JSON without the limit"; fi
 # a run that fails (the damper touches its housing): status 1, the element named
 bad 1 sfd1 simulate --cs 4e-6 --transient-revs 1 --record-revs 1
 
