@@ -11,6 +11,7 @@
 #include <float.h>
 #include <lapacke.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -148,6 +149,10 @@ static int jacobian(rsfd_system *sys, workspace *w, int *dbuf) {
       r[1] = w->q[e->d0 + 1] - (e->d1 >= 0 ? w->q[e->d1 + 1] : 0.0);
       int rc = rsfd_bearing_force_jacobian(e->h, r[0], r[1], 0.0, f, k);
       if (rc != RSFD_OK) return rc;
+      if (!(isfinite(k[0]) && isfinite(k[1]) && isfinite(k[2]) && isfinite(k[3]))) {
+        sys->failed_element = e->index;
+        return RSFD_ENONFINITE;
+      }
       add_pair_block(J, nd, e->d0, e->d1, k);
       continue;
     }
@@ -166,6 +171,12 @@ static int jacobian(rsfd_system *sys, workspace *w, int *dbuf) {
       if (rc != RSFD_OK) return rc;
       for (int r = 0; r < nds; ++r) {
         const int ir = dbuf[r];
+        /* a force that turns non-finite a differencing step away from an
+         * accepted iterate is the element's fault, not a singular problem */
+        if (!isfinite(w->Fp[ir]) || !isfinite(w->Fm[ir])) {
+          sys->failed_element = e->index;
+          return RSFD_ENONFINITE;
+        }
         J[(size_t)j * nd + ir] += (w->Fp[ir] - w->Fm[ir]) / (2 * FD_STEP);
       }
     }
@@ -258,6 +269,94 @@ static int fail(rsfd_model *m, int rc, const char *why, int dof) {
   return rc;
 }
 
+/* " \"name\"" of model element i, or "" when it has none. */
+static const char *quoted_name(const rsfd_model *m, int i, char buf[RSFD_NAME_MAX + 4]) {
+  const char *nm = i >= 0 && i < m->nel ? m->el[i].name : "";
+  buf[0] = 0;
+  if (nm[0]) snprintf(buf, RSFD_NAME_MAX + 4, " \"%s\"", nm);
+  return buf;
+}
+
+/* The representative of a's group (union-find, with path halving). */
+static int find_root(int *up, int a) {
+  while (up[a] != a) a = up[a] = up[up[a]];
+  return a;
+}
+
+/* A free group of stations: stations tied to one another (by springs and
+ * elements between them) but to neither the ground nor a centred station
+ * move as one rigid body, and as the forces between them cancel in pairs,
+ * such a group has an equilibrium only if its net constant load (gravity,
+ * forces) is zero. Found from the model's structure before Newton starts,
+ * because the iteration cannot find it promptly: its regularised steps send
+ * the group off while the stations on bearings settle, and |R| (the group's
+ * weight) then falls by round-off at every step, neither stalling nor
+ * converging. The ground ties counted are springs with k > 0 and every
+ * element on one station or with the ground as its second body (a user
+ * element counts as tying all its stations to ground: it is opaque), so a
+ * group is only reported when no force can hold it. Returns RSFD_OK,
+ * RSFD_ESINGULAR (message set) or RSFD_ENOMEM. */
+static int free_group_check(rsfd_model *m, const rsfd_system *sys, double load) {
+  const int nst = m->nst, ground = nst;
+  if (nst < 1 || !(load > 0)) return RSFD_OK;
+  int *up = malloc((size_t)(nst + 1) * sizeof *up);
+  double *net = calloc((size_t)(2 * (nst + 1)), sizeof *net);
+  if (!up || !net) {
+    free(up);
+    free(net);
+    return RSFD_ENOMEM;
+  }
+  for (int i = 0; i <= nst; ++i) up[i] = i;
+  for (int i = 0; i < nst; ++i)
+    if (m->st[i].centred) up[i] = ground;
+  for (int i = 0; i < sys->nsp; ++i) {
+    if (!(sys->spk[i] > 0)) continue;
+    const int a = find_root(up, sys->spa[i] >= 0 ? sys->spa[i] / 2 : ground);
+    const int b = find_root(up, sys->spb[i] >= 0 ? sys->spb[i] / 2 : ground);
+    up[a] = b;
+  }
+  for (int i = 0; i < sys->nel; ++i) {
+    const rsfd_sys_element *e = &sys->el[i];
+    if (e->kind == RSFD_ELEMENT_USER) {
+      for (int k = 0; k < e->un; ++k)
+        if (e->ust[k] >= 0) up[find_root(up, e->ust[k])] = find_root(up, ground);
+      continue;
+    }
+    if (e->d0 < 0) continue;
+    const int pair = e->d1 >= 0 && (e->kind == RSFD_ELEMENT_BEARING ||
+                                    e->kind == RSFD_ELEMENT_SFD ||
+                                    e->kind == RSFD_ELEMENT_COUPLING);
+    up[find_root(up, e->d0 / 2)] = find_root(up, pair ? e->d1 / 2 : ground);
+  }
+  for (int i = 0; i < nst; ++i) {
+    const int r = find_root(up, i);
+    net[2 * r] += sys->f0[2 * i];
+    net[2 * r + 1] += sys->f0[2 * i + 1];
+  }
+  /* far above the round-off of a converged solve (|R| <= 1e-12 load) */
+  const double tol = 1e-9 * load;
+  const int gr = find_root(up, ground);
+  int rc = RSFD_OK;
+  for (int i = 0; i < nst && rc == RSFD_OK; ++i) {
+    const int r = find_root(up, i);
+    if (r == gr || (fabs(net[2 * r]) <= tol && fabs(net[2 * r + 1]) <= tol)) continue;
+    int n = 0;
+    for (int j = 0; j < nst; ++j) n += find_root(up, j) == r;
+    const char *nm = m->st[i].name;
+    char more[48] = "";
+    if (n > 1) snprintf(more, sizeof more, " and the %d stations tied to it", n - 1);
+    rsfd_errmsg_set(m->msg,
+                    "rsfd_model_solve_static: singular static problem: a free rigid mode under "
+                    "load (station %d%s%s%s%s: no support, a net load of (%g, %g) N)",
+                    i, nm[0] ? " \"" : "", nm, nm[0] ? "\"" : "", more, net[2 * r],
+                    net[2 * r + 1]);
+    rc = RSFD_ESINGULAR;
+  }
+  free(up);
+  free(net);
+  return rc;
+}
+
 /* The static load at q = 0 is not finite: name the constant forces or the
  * element that make it so. */
 static int nonfinite_static(rsfd_model *m, rsfd_system *sys, workspace *w) {
@@ -274,8 +373,9 @@ static int nonfinite_static(rsfd_model *m, rsfd_system *sys, workspace *w) {
     if (rsfd_system_element_force(sys, e, 0.0, w->q, w->zero, w->Fp) != RSFD_OK) continue;
     for (int i = 0; i < w->nd; ++i)
       if (!isfinite(w->Fp[i])) {
-        rsfd_errmsg_set(m->msg, "rsfd_model_solve_static: element %d gives a non-finite force",
-                        sys->el[e].index);
+        char nb[RSFD_NAME_MAX + 4];
+        rsfd_errmsg_set(m->msg, "rsfd_model_solve_static: element %d%s gives a non-finite force",
+                        sys->el[e].index, quoted_name(m, sys->el[e].index, nb));
         return RSFD_ENONFINITE;
       }
   }
@@ -361,6 +461,7 @@ int rsfd_model_solve_static(rsfd_model *m) {
 
   rc = rsfd_system_forces(&sys, 0.0, w.q, w.zero, w.R);
   if (rc == RSFD_OK && !isfinite(free_norm(&w, w.R))) rc = nonfinite_static(m, &sys, &w);
+  if (rc == RSFD_OK) rc = free_group_check(m, &sys, load);
   int converged = 0, iter = 0, singular = 0, pivot = 0;
   while (rc == RSFD_OK && iter++ < MAX_ITER) {
     double rn = free_norm(&w, w.R);
@@ -368,7 +469,16 @@ int rsfd_model_solve_static(rsfd_model *m) {
       converged = 1;
       break;
     }
-    if ((rc = jacobian(&sys, &w, dbuf)) != RSFD_OK) break;
+    if ((rc = jacobian(&sys, &w, dbuf)) != RSFD_OK) {
+      if (rc == RSFD_ENONFINITE) {
+        char nb[RSFD_NAME_MAX + 4];
+        rsfd_errmsg_set(m->msg,
+                        "rsfd_model_solve_static: element %d%s returned a non-finite force "
+                        "during the solve (iteration %d)",
+                        sys.failed_element, quoted_name(m, sys.failed_element, nb), iter);
+      }
+      break;
+    }
     if ((rc = newton_step(&w, &singular, &pivot)) != RSFD_OK) {
       rc = fail(m, RSFD_ESINGULAR, "singular static problem", w.free[pivot]);
       break;

@@ -3,6 +3,7 @@
  * reference model's force balance. */
 #include <float.h>
 
+#include "rotorsfd/bearing.h"
 #include "rotorsfd/model.h"
 #include "rotorsfd/reference.h"
 #include "rotorsfd/status.h"
@@ -217,6 +218,83 @@ static void free_body_is_singular(void **state) {
   rsfd_model_destroy(m);
 }
 
+/* A user element that turns NaN mid-solve (finite at the start, NaN once
+ * the shaft sags 1 um, short of the 9.8 um the spring would give) is named as
+ * the element that returned a non-finite value, not taken for a singular
+ * problem at the station it acts on. */
+static int nan_below(void *ud, double t, double angle, int n, const double *x, const double *v,
+                     double *f) {
+  (void)ud, (void)t, (void)angle, (void)n, (void)v;
+  f[0] = 0;
+  f[1] = x[1] < -1e-6 ? NAN : 0.0;
+  return 0;
+}
+
+static void nonfinite_mid_solve_named(void **state) {
+  (void)state;
+  rsfd_model *m;
+  rsfd_model_create(&m);
+  rsfd_model_set(m, RSFD_MODEL_GRAVITY, G);
+  rsfd_model_add_station(m, 1.0, 0.0, NULL);
+  rsfd_model_set_name(m, RSFD_ITEM_STATION, 0, "Ms1");
+  rsfd_model_add_spring(m, 0, RSFD_GROUND, 1e6, 0, NULL);
+  const int st[1] = {0};
+  int e;
+  rsfd_model_add_user_force(m, st, 1, nan_below, NULL, &e);
+  rsfd_model_set_name(m, RSFD_ITEM_ELEMENT, e, "probe");
+  const int rc = rsfd_model_solve_static(m);
+  if (rc != RSFD_ENONFINITE) fail_msg("status %d: %s", rc, rsfd_model_errmsg(m));
+  assert_contains(rsfd_model_errmsg(m), "element 0 \"probe\"");
+  assert_contains(rsfd_model_errmsg(m), "non-finite");
+  if (strstr(rsfd_model_errmsg(m), "singular")) fail_msg("%s", rsfd_model_errmsg(m));
+  double q[2];
+  rsfd_model_get_static(m, q, 2);
+  assert_true(q[0] == 0 && q[1] == 0); /* the stored solution untouched */
+  rsfd_model_destroy(m);
+}
+
+/* The reference rotor's supports without its shaft springs: stations Ms1
+ * and Ms6 on ball bearings (clearance 3e-6 m, and c2 at bearing 2) whose
+ * outer rings are held centred on their cage springs, and the disks and shaft
+ * stations between them tied to nothing. Whatever the clearances, the disk hangs under gravity with
+ * no equilibrium: a free rigid mode under load, named at the disk and found
+ * before any Newton iteration (at c2 = 6e-6 the iteration, its Jacobian
+ * singular at every step, used to creep on for its 200 iterations and report
+ * "did not converge"). */
+static void free_mode_behind_clearance(void **state) {
+  (void)state;
+  const double c2[3] = {3e-6, 6e-6, 2e-5};
+  for (int i = 0; i < 3; ++i) {
+    rsfd_model *m;
+    rsfd_bearing *b;
+    rsfd_model_create(&m);
+    rsfd_model_set(m, RSFD_MODEL_GRAVITY, G);
+    /* the reference's stations, in its order: Ms1 Md1 Ms2..Ms5 Md2 Ms6 Mo1 Mo2 */
+    const double mass[10] = {1, 15, 1, 1, 1, 1, 12, 1, 1, 1};
+    for (int k = 0; k < 10; ++k) rsfd_model_add_station(m, mass[k], 0.0, NULL);
+    rsfd_model_set_name(m, RSFD_ITEM_STATION, 1, "Md1");
+    rsfd_model_add_spring(m, 8, RSFD_GROUND, 3e6, 0, NULL);
+    rsfd_model_add_spring(m, 9, RSFD_GROUND, 3e6, 0, NULL);
+    rsfd_model_set_centred(m, 8, 1); /* the outer rings held centred (the cage preload) */
+    rsfd_model_set_centred(m, 9, 1);
+    assert_int_equal(rsfd_bearing_create(&b), RSFD_OK);
+    assert_int_equal(rsfd_bearing_set(b, RSFD_BEARING_CLEARANCE, 3e-6), RSFD_OK);
+    rsfd_model_add_bearing(m, b, 0, 8, NULL);
+    assert_int_equal(rsfd_bearing_set(b, RSFD_BEARING_CLEARANCE, c2[i]), RSFD_OK);
+    rsfd_model_add_bearing(m, b, 7, 9, NULL);
+    rsfd_bearing_destroy(b);
+    const int rc = rsfd_model_solve_static(m);
+    if (rc != RSFD_ESINGULAR) fail_msg("c2 = %g: status %d: %s", c2[i], rc, rsfd_model_errmsg(m));
+    assert_contains(rsfd_model_errmsg(m), "free rigid mode under load");
+    assert_contains(rsfd_model_errmsg(m), "station 1 \"Md1\"");
+    /* the disk on its shaft springs: an equilibrium with both bearings in contact */
+    for (int k = 0; k < 7; ++k) rsfd_model_add_spring(m, k, k + 1, 2.5e7, 0, NULL);
+    if (rsfd_model_solve_static(m) != RSFD_OK)
+      fail_msg("c2 = %g with springs: %s", c2[i], rsfd_model_errmsg(m));
+    rsfd_model_destroy(m);
+  }
+}
+
 /* Argument errors of the static calls. */
 static void static_arguments(void **state) {
   (void)state;
@@ -238,6 +316,8 @@ int main(void) {
       cmocka_unit_test(reference_equilibrium),     cmocka_unit_test(free_body_is_singular),
       cmocka_unit_test(static_arguments),   cmocka_unit_test(light_loads_converge),
       cmocka_unit_test(nonfinite_load_named),
+      cmocka_unit_test(nonfinite_mid_solve_named),
+      cmocka_unit_test(free_mode_behind_clearance),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
