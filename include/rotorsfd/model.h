@@ -194,7 +194,11 @@ RSFD_API int rsfd_model_find(const rsfd_model *m, rsfd_item item, const char *na
  * Elements not in the static solve, unbalances and the rub are left out.
  * The result is stored in the model: simulations start from it and rubs are
  * centred on it. Returns RSFD_ESINGULAR when the problem has a free rigid
- * mode (e.g. a shaft without supports), RSFD_ENOCONVERGE if Newton fails. */
+ * mode (e.g. a shaft without supports, or a group of stations tied to
+ * neither ground nor a centred station under a net load), RSFD_ENONFINITE
+ * when an element (a user force) returns a non-finite force during the
+ * solve, RSFD_ENOCONVERGE if Newton fails. The message names the station or
+ * element. */
 RSFD_API int rsfd_model_solve_static(rsfd_model *m);
 /* The last static solution, q[0 .. 2 * stations) (zero before any solve). */
 RSFD_API int rsfd_model_get_static(const rsfd_model *m, double *q, int n);
