@@ -303,6 +303,9 @@ static void bad_parameters_rejected(void **state) {
   assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_ARM, 0), RSFD_EINVAL);
   assert_contains(rsfd_coupling_errmsg(c), "RSFD_COUPLING_ARM");
   assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_TORQUE, INFINITY), RSFD_EINVAL);
+  assert_contains(rsfd_coupling_errmsg(c), "RSFD_COUPLING_TORQUE (torque T (N m)) = inf, must be finite");
+  assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_TORQUE, -INFINITY), RSFD_EINVAL);
+  assert_contains(rsfd_coupling_errmsg(c), "= -inf, must be finite");
   assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_KINEMATICS, 2), RSFD_EINVAL);
   assert_contains(rsfd_coupling_errmsg(c), "RSFD_COUPLING_KINEMATICS");
   assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_KINEMATICS, 0.5), RSFD_EINVAL);

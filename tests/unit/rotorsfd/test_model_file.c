@@ -610,7 +610,7 @@ static void bad_parameter_value(void **state) {
   (void)state;
   load_fails(HEAD TWO_STATIONS ", \"elements\": [{\"type\": \"sfd\", \"journal\": \"A\", "
                                "\"clearance\": -1}]}",
-             "elements[0].clearance: ", "RSFD_SFD_CLEARANCE", "outside");
+             "elements[0].clearance: ", "RSFD_SFD_CLEARANCE", "must be > 0");
   load_fails(HEAD TWO_STATIONS ", \"elements\": [{\"type\": \"sfd\", \"journal\": \"A\", "
                                "\"method\": \"simpson\"}]}",
              "elements[0].method: ", "\"simpson\"", "gauss-legendre");

@@ -55,6 +55,7 @@ static void bad_parameters_rejected(void **state) {
   rsfd_rub *r = *state;
   assert_int_equal(rsfd_rub_set(r, RSFD_RUB_STIFFNESS, -1), RSFD_EINVAL);
   assert_contains(rsfd_rub_errmsg(r), "RSFD_RUB_STIFFNESS");
+  assert_contains(rsfd_rub_errmsg(r), "= -1, must be >= 0");
   assert_int_equal(rsfd_rub_set(r, RSFD_RUB_GAP, 0), RSFD_EINVAL);
   assert_contains(rsfd_rub_errmsg(r), "RSFD_RUB_GAP");
   assert_int_equal(rsfd_rub_set(r, RSFD_RUB_FRICTION, NAN), RSFD_EINVAL);

@@ -253,6 +253,13 @@ static void bad_parameters_rejected(void **state) {
   assert_contains(rsfd_sfd_errmsg(s), "RSFD_SFD_METHOD");
   assert_int_equal(rsfd_sfd_set(s, (rsfd_sfd_param)99, 1), RSFD_EINVAL);
   assert_contains(rsfd_sfd_errmsg(s), "99");
+  /* bounds at the end of the double range are said in words */
+  assert_int_equal(rsfd_sfd_set(s, RSFD_SFD_CLEARANCE, -1e-5), RSFD_EINVAL);
+  assert_contains(rsfd_sfd_errmsg(s), "RSFD_SFD_CLEARANCE (radial clearance c (m)) = -1e-05, must be > 0");
+  assert_int_equal(rsfd_sfd_set(s, RSFD_SFD_CLEARANCE, INFINITY), RSFD_EINVAL);
+  assert_contains(rsfd_sfd_errmsg(s), "= inf, must be finite");
+  assert_int_equal(rsfd_sfd_set(s, RSFD_SFD_METHOD, 2), RSFD_EINVAL);
+  assert_contains(rsfd_sfd_errmsg(s), "= 2 is outside [0, 1]");
   double lo, hi;
   assert_int_equal(rsfd_sfd_param_bounds(RSFD_SFD_CLEARANCE, &lo, &hi), RSFD_OK);
   assert_true(lo > 0 && hi > 1);

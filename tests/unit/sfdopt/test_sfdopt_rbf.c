@@ -92,7 +92,7 @@ static void defaults_and_bounds(void **state) {
     assert_true(before == after);
   }
   assert_int_equal(sfdopt_rbf_set(h, SFDOPT_RBF_EPSILON, -1), SFDOPT_EINVAL);
-  assert_contains(sfdopt_rbf_errmsg(h), "-1 is outside");
+  assert_contains(sfdopt_rbf_errmsg(h), "SFDOPT_RBF_EPSILON (shape parameter) = -1, must be > 0");
   assert_int_equal(sfdopt_rbf_set(h, SFDOPT_RBF_KERNEL, SFDOPT_RBF_CUBIC), SFDOPT_OK);
   assert_int_equal(sfdopt_rbf_get(h, SFDOPT_RBF_KERNEL, &v), SFDOPT_OK);
   assert_true(v == SFDOPT_RBF_CUBIC);
