@@ -23,11 +23,17 @@ typedef struct run_work {
   sfdopt_sqp_sub sub;
 } run_work;
 
+/* The doubles of run_work's block (within the bound sfdopt_sqp_sub_size
+ * checked at create). */
+static size_t work_doubles(const sfdopt_sqp *s) {
+  const size_t n = s->n, m = s->n_eq + s->n_ineq;
+  const size_t per_point = 2 * n + m + m * n;
+  return 2 * per_point + n * n + 4 * m + 6 * n;
+}
+
 static int work_alloc(run_work *r, sfdopt_sqp *s) {
   const size_t n = s->n, m = s->n_eq + s->n_ineq;
-  /* within the bound sfdopt_sqp_sub_size checked at create */
-  const size_t per_point = 2 * n + m + m * n;
-  const size_t total = 2 * per_point + n * n + 4 * m + 6 * n;
+  const size_t total = work_doubles(s);
   memset(r, 0, sizeof *r);
   r->block = calloc(total, sizeof *r->block); /* zero multipliers until a QP is solved */
   if (!r->block) return SFDOPT_ENOMEM;
@@ -188,6 +194,49 @@ static int solve_subproblem(sfdopt_sqp *s, run_work *r, const sfdopt_sqp_point *
   return SFDOPT_OK;
 }
 
+/* Whether p is a stationary point of the L1 violation
+ * v = sum_E |c_i| + sum_I max(0, -c_i) with v > ctol: its (projected)
+ * gradient negligible beside v / (1 + |x|). Asked only once a run has
+ * failed, so no run that converges can change. Near such a point the
+ * linearised constraints are consistent only through an ever longer step
+ * (x0^2 + x1^2 + 1 = 0 near 0 asks |d| ~ 1 / |x|), which the line search
+ * then cannot use or which overflows the callbacks: the problem is locally
+ * infeasible, whatever the failure that showed it. */
+static int violation_stationary(const sfdopt_sqp *s, const sfdopt_sqp_point *p, double ctol) {
+  const size_t n = s->n, m = s->n_eq + s->n_ineq;
+  double v = 0, gmax = 0;
+  for (size_t i = 0; i < m; ++i) v += i < s->n_eq ? fabs(p->c[i]) : fmax(0, -p->c[i]);
+  if (!(v > ctol)) return 0;
+  for (size_t j = 0; j < n; ++j) {
+    double gj = 0;
+    for (size_t i = 0; i < m; ++i) {
+      const double sgn = i < s->n_eq ? (p->c[i] > 0) - (p->c[i] < 0) : -(p->c[i] < 0);
+      gj += sgn * p->J[i * n + j];
+    }
+    /* at a bound, a gradient pushing outward is no descent */
+    if ((p->x[j] <= s->lo[j] && gj > 0) || (p->x[j] >= s->hi[j] && gj < 0)) gj = 0;
+    gmax = fmax(gmax, fabs(gj));
+  }
+  /* 1e-6: above a forward difference's error in J (~ sqrt(eps) |c''|) */
+  return gmax * (1 + norm_inf(n, p->x)) <= 1e-6 * v;
+}
+
+/* A line search that failed, or an overflow (of a callback at a trial point,
+ * of the BFGS matrix in the QP), at a stationary point of the violation:
+ * SFDOPT_SQP_QP_INFEASIBLE. */
+static void diagnose_infeasible(sfdopt_sqp *s, run_work *r, const sfdopt_sqp_point *cur,
+                                 size_t k) {
+  if (r->ev.reason != SFDOPT_SQP_LINESEARCH_FAILED && r->ev.reason != SFDOPT_SQP_NONFINITE)
+    return;
+  if (!violation_stationary(s, cur, s->opt[SFDOPT_SQP_CTOL])) return;
+  sfdopt_errmsg_set(s->errmsg,
+                    "sfdopt_sqp_run: the constraints are locally infeasible: at iteration %zu "
+                    "their violation %g is stationary (the linearised constraints are "
+                    "inconsistent but for an unbounded step)",
+                    k, sfdopt_sqp_violation_of(s, cur->c));
+  r->ev.reason = SFDOPT_SQP_QP_INFEASIBLE;
+}
+
 /* The iteration proper; the current point ends in *cur. */
 static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
   const size_t n = s->n, m = s->n_eq + s->n_ineq;
@@ -195,7 +244,10 @@ static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
   sfdopt_sqp_point *cur = *cur_io, *trial = cur == &r->pt[0] ? &r->pt[1] : &r->pt[0];
   sfdopt_sqp_bfgs_reset(n, r->B, 1);
   for (size_t k = 0;; ++k) {
-    if (solve_subproblem(s, r, cur, k)) break;
+    if (solve_subproblem(s, r, cur, k)) {
+      diagnose_infeasible(s, r, cur, k);
+      break;
+    }
     const double *d = r->sub.sol;
     const double viol = sfdopt_sqp_violation_of(s, cur->c);
     if (!r->sub.relaxed && viol <= ctol &&
@@ -223,7 +275,10 @@ static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
     const double D =
         sfdopt_dot(cur->g, d, n) - (1 - delta) * penalty_term(s, r->w, cur->c);
     double alpha;
-    if (sfdopt_sqp_line_search(&r->ev, cur, d, r->w, D, trial, &alpha)) break;
+    if (sfdopt_sqp_line_search(&r->ev, cur, d, r->w, D, trial, &alpha)) {
+      diagnose_infeasible(s, r, cur, k);
+      break;
+    }
     if (sfdopt_sqp_derivatives(&r->ev, trial)) break;
     ++r->iters;
 
@@ -278,7 +333,10 @@ int sfdopt_sqp_run(sfdopt_sqp *s, double *x, double *f) {
   if (st) return st;
   run_work r;
   if (work_alloc(&r, s)) {
-    sfdopt_errmsg_set(s->errmsg, "sfdopt_sqp_run: out of memory");
+    sfdopt_errmsg_set(s->errmsg,
+                      "sfdopt_sqp_run: out of memory for the workspace of %zu variables and "
+                      "%zu constraints (%zu bytes, and the QP's)",
+                      s->n, s->n_eq + s->n_ineq, work_doubles(s) * sizeof(double));
     return SFDOPT_ENOMEM;
   }
   const size_t n = s->n;

@@ -482,6 +482,43 @@ static void elastic_penalty_does_not_overflow(void **state) {
   sfdopt_sqp_destroy(s);
 }
 
+/* x0^2 + x1^2 + 1 = 0 has no root; from (1, 1) the linearisation is
+ * consistent, so the steps drive x towards the origin, where it stops being
+ * so: an infeasible problem is SFDOPT_EINFEASIBLE, not an overflow. */
+static int sum_obj(void *ud, const double *x, double *f, double *g) {
+  (void)ud;
+  *f = x[0] + x[1];
+  if (g) g[0] = g[1] = 1;
+  return 0;
+}
+static int circle_no_root_con(void *ud, const double *x, double *c, double *J) {
+  (void)ud;
+  c[0] = x[0] * x[0] + x[1] * x[1] + 1;
+  if (J) {
+    J[0] = 2 * x[0];
+    J[1] = 2 * x[1];
+  }
+  return 0;
+}
+static void infeasible_equality_is_infeasible(void **state) {
+  (void)state;
+  sfdopt_sqp *s = NULL;
+  for (int derivatives = 0; derivatives < 2; ++derivatives) {
+    double x[2] = {1, 1}, f;
+    assert_int_equal(sfdopt_sqp_create(&s, 2, 1, 0), SFDOPT_OK);
+    sfdopt_sqp_set_objective(s, sum_obj, derivatives, NULL);
+    sfdopt_sqp_set_constraints(s, circle_no_root_con, derivatives, NULL);
+    const int st = sfdopt_sqp_run(s, x, &f);
+    if (st != SFDOPT_EINFEASIBLE)
+      fail_msg("derivatives %d: status %d: %s", derivatives, st, sfdopt_sqp_errmsg(s));
+    assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_QP_INFEASIBLE);
+    assert_contains(sfdopt_sqp_errmsg(s), "infeasible");
+    assert_true(isfinite(x[0]) && isfinite(x[1]) && isfinite(f));
+    assert_true(sfdopt_sqp_violation(s) >= 1);
+    sfdopt_sqp_destroy(s);
+  }
+}
+
 /* The message is that of the last call that failed: a successful run does
  * not clear it (neither at its start nor at its end), a successful setter
  * neither; the next failure replaces it. */
@@ -661,6 +698,7 @@ int main(void) {
       cmocka_unit_test(start_failure_keeps_previous_results),
       cmocka_unit_test(first_qp_fails),
       cmocka_unit_test(elastic_penalty_does_not_overflow),
+      cmocka_unit_test(infeasible_equality_is_infeasible),
       cmocka_unit_test(errmsg_is_last_failure),
       cmocka_unit_test(nonfinite_jacobian),
       cmocka_unit_test(force_stop_from_signal_handler),
