@@ -7,7 +7,10 @@
  * do not dominate each other. All functions are pure (no state, no globals);
  * those that need scratch memory allocate it and return SFDOPT_ENOMEM when
  * that fails. Non-finite coordinates, NULL arrays or m == 0 give
- * SFDOPT_EINVAL; on any failure the outputs are left untouched. */
+ * SFDOPT_EINVAL; on any failure the outputs are left untouched. Finite
+ * coordinates far apart (+-1e308) are computed scaled where a difference or
+ * a product would overflow: the hypervolume and IGD are returned when they
+ * are finite themselves, SFDOPT_ENONFINITE when they exceed DBL_MAX. */
 #ifndef SFDOPT_PARETO_H
 #define SFDOPT_PARETO_H
 

@@ -4,6 +4,9 @@
  * with the 2-D front kept in a sorted array, and slicing along the last
  * objective above that (While, Hingston, Barone & Huband, "A faster
  * algorithm for calculating hypervolume", IEEE TEC 10(1), 2006: HSO). */
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -126,15 +129,42 @@ static int hv_points(const double *Q, size_t n, size_t m, const double *ref, dou
   return st;
 }
 
+/* The hypervolume of Q (q points) in the box below ref when the direct sum
+ * overflowed: every objective k scaled by 2^-e[k] (exact, so the sweep sees
+ * the same differences, scaled) to below 1/4 in magnitude, where no
+ * difference or product can overflow, and scaled back in the exponent. */
+static int hv_scaled(double *Q, size_t q, size_t m, const double *ref, double *rs, double *out) {
+  long total = 0;
+  for (size_t k = 0; k < m; ++k) {
+    double big = fabs(ref[k]);
+    for (size_t i = 0; i < q; ++i) big = fmax(big, fabs(Q[i * m + k]));
+    int e;
+    frexp(big, &e); /* big < 2^e */
+    e += 2;
+    total += e;
+    rs[k] = ldexp(ref[k], -e);
+    for (size_t i = 0; i < q; ++i) Q[i * m + k] = ldexp(Q[i * m + k], -e);
+  }
+  double v;
+  int st = hv_points(Q, q, m, rs, &v);
+  if (st != SFDOPT_OK) return st;
+  int ev;
+  const double mant = frexp(v, &ev);
+  if (v != 0 && total + ev > DBL_MAX_EXP) return SFDOPT_ENONFINITE;
+  *out = ldexp(mant, (int)(total + ev));
+  return isfinite(*out) ? SFDOPT_OK : SFDOPT_ENONFINITE;
+}
+
 int sfdopt_pareto_hypervolume(const double *F, size_t n, size_t m, const double *ref,
                               double *hv) {
   size_t nm;
   if (m == 0 || !ref || !hv || (n > 0 && !F) || !sfdopt_mul_ok(n, m, &nm) ||
-      sfdopt_first_nonfinite(ref, m) < m || (n > 0 && sfdopt_first_nonfinite(F, nm) < nm))
+      nm > SIZE_MAX - m || sfdopt_first_nonfinite(ref, m) < m ||
+      (n > 0 && sfdopt_first_nonfinite(F, nm) < nm))
     return SFDOPT_EINVAL;
   /* Keep the points strictly inside the reference box; the others bound a
-   * box of zero volume. */
-  double *Q = malloc((nm ? nm : 1) * sizeof *Q);
+   * box of zero volume. Q has room for a scaled ref after the points. */
+  double *Q = malloc((nm + m) * sizeof *Q);
   if (!Q) return SFDOPT_ENOMEM;
   size_t q = 0;
   for (size_t i = 0; i < n; ++i) {
@@ -144,6 +174,9 @@ int sfdopt_pareto_hypervolume(const double *F, size_t n, size_t m, const double 
   }
   double v = 0.0;
   int st = hv_points(Q, q, m, ref, &v);
+  /* finite coordinates far apart (+-1e308) overflow a difference or a
+   * product: the scaled sum says whether the volume itself is finite */
+  if (st == SFDOPT_OK && !isfinite(v)) st = hv_scaled(Q, q, m, ref, Q + nm, &v);
   free(Q);
   if (st == SFDOPT_OK) *hv = v;
   return st;

@@ -144,9 +144,13 @@ void sfdopt_pareto_front_crowding(const double *F, size_t m, size_t *idx, size_t
     sfdopt_pareto_argsort(idx, len, F + obj, m, tmp);
     double fmin = F[idx[0] * m + obj], span = F[idx[len - 1] * m + obj] - fmin;
     crowding[idx[0]] = crowding[idx[len - 1]] = INFINITY;
+    /* a span of finite values can overflow (-1e308 .. 1e308); halved, the
+     * differences are exact and their ratios the same */
+    const double h = isinf(span) ? 0.5 : 1.0;
+    if (h != 1.0) span = h * F[idx[len - 1] * m + obj] - h * fmin;
     if (span > 0)
       for (size_t k = 1; k + 1 < len; ++k)
-        crowding[idx[k]] += (F[idx[k + 1] * m + obj] - F[idx[k - 1] * m + obj]) / span;
+        crowding[idx[k]] += (h * F[idx[k + 1] * m + obj] - h * F[idx[k - 1] * m + obj]) / span;
   }
 }
 
@@ -177,18 +181,42 @@ void sfdopt_pareto_crowding_work(const double *F, size_t n, size_t m, const int 
   }
 }
 
-int sfdopt_pareto_igd(const double *F, size_t n, const double *R, size_t nr, size_t m,
-                      double *igd) {
-  if (n == 0 || nr == 0 || !set_ok(F, n, m) || !set_ok(R, nr, m) || !igd) return SFDOPT_EINVAL;
+/* The sum over R of the distance to the nearest point of F, all
+ * coordinates times scale (a power of two: exact). */
+static double igd_sum(const double *F, size_t n, const double *R, size_t nr, size_t m,
+                      double scale) {
   double sum = 0.0;
   for (size_t r = 0; r < nr; ++r) {
     double best = INFINITY;
     for (size_t i = 0; i < n; ++i) {
-      double d2 = sfdopt_dist2(F + i * m, R + r * m, m);
+      double d2 = 0.0;
+      for (size_t k = 0; k < m; ++k) {
+        const double t = scale * F[i * m + k] - scale * R[r * m + k];
+        d2 += t * t;
+      }
       if (d2 < best) best = d2;
     }
     sum += sqrt(best);
   }
-  *igd = sum / (double)nr;
+  return sum;
+}
+
+int sfdopt_pareto_igd(const double *F, size_t n, const double *R, size_t nr, size_t m,
+                      double *igd) {
+  if (n == 0 || nr == 0 || !set_ok(F, n, m) || !set_ok(R, nr, m) || !igd) return SFDOPT_EINVAL;
+  double v = igd_sum(F, n, R, nr, m, 1.0) / (double)nr;
+  if (!isfinite(v)) {
+    /* squares of finite coordinates overflow beyond 1e154: again with every
+     * coordinate scaled below 1 / (4 sqrt(m)), and scaled back */
+    double big = 0.0;
+    for (size_t i = 0; i < n * m; ++i) big = fmax(big, fabs(F[i]));
+    for (size_t i = 0; i < nr * m; ++i) big = fmax(big, fabs(R[i]));
+    int e;
+    frexp(big, &e); /* big < 2^e */
+    e += 2 + (int)ceil(0.5 * log2((double)m));
+    v = ldexp(igd_sum(F, n, R, nr, m, ldexp(1.0, -e)) / (double)nr, e);
+    if (!isfinite(v)) return SFDOPT_ENONFINITE;
+  }
+  *igd = v;
   return SFDOPT_OK;
 }

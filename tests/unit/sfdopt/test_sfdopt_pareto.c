@@ -296,6 +296,46 @@ static void bad_input(void **state) {
   assert_int_equal(sfdopt_pareto_crowding(ok, 2, 2, negrank, d), SFDOPT_EINVAL);
 }
 
+/* Finite coordinates far apart (+-1e308) overflow a difference, a square
+ * or a product: the result is the finite value it is, computed scaled, or
+ * SFDOPT_ENONFINITE with the output untouched, never inf or NaN. */
+static void huge_finite_values(void **state) {
+  (void)state;
+  double hv = -1;
+  const double big2[2] = {-1e308, -1e308}, ref2[2] = {1e308, 1e308};
+  assert_int_equal(sfdopt_pareto_hypervolume(big2, 1, 2, ref2, &hv), SFDOPT_ENONFINITE);
+  assert_true(hv == -1);
+  /* (2e308) (1e-300 + 1e-300) = 4e8 */
+  const double F2[2] = {-1e308, -1e-300}, r2[2] = {1e308, 1e-300};
+  assert_int_equal(sfdopt_pareto_hypervolume(F2, 1, 2, r2, &hv), SFDOPT_OK);
+  assert_close(hv, 4e8, 1e-15, 0);
+  /* 3-D and 4-D: two boxes 2e308 x 1e-300 x (1 or 1, 1), nested in the
+   * first objective only */
+  const double F3[6] = {-1e308, 0, 0, 0, -1e-300, 0}, r3[3] = {1e308, 1e-300, 1};
+  assert_int_equal(sfdopt_pareto_hypervolume(F3, 2, 3, r3, &hv), SFDOPT_OK);
+  assert_close(hv, 2e8 + 1e8, 1e-15, 0);
+  const double F4[8] = {-1e308, 0, 0, 0, 0, -1e-300, 0, 0}, r4[4] = {1e308, 1e-300, 1, 1};
+  assert_int_equal(sfdopt_pareto_hypervolume(F4, 2, 4, r4, &hv), SFDOPT_OK);
+  assert_close(hv, 3e8, 1e-15, 0);
+  const double F4b[4] = {-1e308, -1e308, -1e308, -1e308}, r4b[4] = {1e308, 1e308, 1, 1};
+  assert_int_equal(sfdopt_pareto_hypervolume(F4b, 1, 4, r4b, &hv), SFDOPT_ENONFINITE);
+
+  double igd = -1;
+  const double A[2] = {1e200, 0}, O[2] = {0, 0};
+  assert_int_equal(sfdopt_pareto_igd(A, 1, O, 1, 2, &igd), SFDOPT_OK);
+  assert_close(igd, 1e200, 1e-15, 0);
+  const double P[2] = {1e308, 1e308}, Q[2] = {-1e308, -1e308};
+  igd = -1;
+  assert_int_equal(sfdopt_pareto_igd(P, 1, Q, 1, 2, &igd), SFDOPT_ENONFINITE);
+  assert_true(igd == -1);
+
+  const double L[3] = {-1e308, 0, 1e308};
+  const int rank[3] = {0, 0, 0};
+  double cd[3];
+  assert_int_equal(sfdopt_pareto_crowding(L, 3, 1, rank, cd), SFDOPT_OK);
+  assert_true(cd[1] == 1.0 && isinf(cd[0]) && isinf(cd[2]));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(hv_2d_by_hand),
@@ -307,6 +347,7 @@ int main(void) {
       cmocka_unit_test(rank_random_vs_definition),
       cmocka_unit_test(crowding_by_hand),
       cmocka_unit_test(nondominated_and_igd_by_hand),
+      cmocka_unit_test(huge_finite_values),
       cmocka_unit_test(bad_input),
   };
   return cmocka_run_group_tests_name("sfdopt_pareto", tests, NULL, NULL);
