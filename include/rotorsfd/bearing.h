@@ -60,7 +60,8 @@ RSFD_API const char *rsfd_bearing_errmsg(const rsfd_bearing *b);
 
 /* Force on the inner ring, f[0] = x, f[1] = y, in N, for the relative
  * displacement (x, y) in m and the shaft angle in rad. Thread-safe on a shared
- * const bearing. Returns RSFD_ENONFINITE for non-finite inputs (f untouched). */
+ * const bearing. Returns RSFD_ENONFINITE for non-finite inputs or a force
+ * that overflows (Cb delta^1.5 for a large enough displacement), f untouched. */
 RSFD_API int rsfd_bearing_force(const rsfd_bearing *b, double x, double y,
                                 double shaft_angle, double f[2]);
 /* The same force and its Jacobian with respect to (x, y) of the force on the

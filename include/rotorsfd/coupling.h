@@ -80,7 +80,9 @@ RSFD_API int rsfd_coupling_get_tooth_stiffness(const rsfd_coupling *c, int tooth
 RSFD_API double rsfd_coupling_deflection_angle(const rsfd_coupling *c);
 
 /* Force on hub A (N) for the hubs' relative displacement (x, y) = (xA - xB,
- * yA - yB) in m (e0 is added inside) and the shaft angle in rad. */
+ * yA - yB) in m (e0 is added inside) and the shaft angle in rad.
+ * RSFD_ENONFINITE for non-finite inputs or a force that overflows (phi of
+ * eq. 6 for tooth stiffnesses near DBL_MIN), f untouched. */
 RSFD_API int rsfd_coupling_force(const rsfd_coupling *c, double x, double y,
                                  double shaft_angle, double f[2]);
 

@@ -43,7 +43,8 @@ RSFD_API const char *rsfd_misalign2x_errmsg(const rsfd_misalign2x *m);
 /* The radius dE (m) from the current parameters (NaN for NULL). */
 RSFD_API double rsfd_misalign2x_radius(const rsfd_misalign2x *m);
 
-/* Force on the hub (N) at the shaft angle (rad) and shaft speed omega (rad/s). */
+/* Force on the hub (N) at the shaft angle (rad) and shaft speed omega (rad/s).
+ * RSFD_ENONFINITE for non-finite inputs or a force that overflows, f untouched. */
 RSFD_API int rsfd_misalign2x_force(const rsfd_misalign2x *m, double shaft_angle,
                                    double omega, double f[2]);
 

@@ -33,7 +33,8 @@ RSFD_API int rsfd_rub_get(const rsfd_rub *r, rsfd_rub_param p, double *value);
 RSFD_API int rsfd_rub_param_bounds(rsfd_rub_param p, double *lo, double *hi);
 RSFD_API const char *rsfd_rub_errmsg(const rsfd_rub *r);
 
-/* Force on the rotor (N) at the displacement (x, y) (m) from the stator centre. */
+/* Force on the rotor (N) at the displacement (x, y) (m) from the stator centre.
+ * RSFD_ENONFINITE for non-finite inputs or a force that overflows, f untouched. */
 RSFD_API int rsfd_rub_force(const rsfd_rub *r, double x, double y, double f[2]);
 
 RSFD_EXTERN_C_END

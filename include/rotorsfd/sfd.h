@@ -71,7 +71,10 @@ RSFD_API const char *rsfd_sfd_errmsg(const rsfd_sfd *s);
 
 /* Film force on the journal (N) for its displacement (m) and velocity (m/s)
  * relative to the housing. RSFD_ETOUCH if e >= c, RSFD_ENONFINITE for
- * non-finite inputs; f is untouched on error. Thread-safe on a const handle. */
+ * non-finite inputs or a force that overflows (K = mu Rs L^3 / c^2 times a
+ * velocity up to DBL_MAX); f is untouched on error. Thread-safe on a const
+ * handle. rsfd_sfd_integrals and rsfd_sfd_linear_coefficients likewise
+ * return RSFD_ENONFINITE rather than an overflowed value. */
 RSFD_API int rsfd_sfd_force(const rsfd_sfd *s, double x, double y, double vx,
                             double vy, double f[2]);
 

@@ -16,7 +16,9 @@ typedef enum rsfd_status {
   RSFD_EINVAL = -1,
   /* Memory could not be allocated; nothing was changed. */
   RSFD_ENOMEM = -2,
-  /* An input to an evaluation is not finite (NaN or infinity). */
+  /* An input to an evaluation is not finite (NaN or infinity), or finite
+   * inputs and parameters made its result overflow; the outputs are left
+   * untouched. */
   RSFD_ENONFINITE = -3,
   /* Squeeze film damper: eccentricity ratio e/c >= 1, the journal touches the
    * housing and the short-bearing film force does not exist. */

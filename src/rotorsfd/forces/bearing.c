@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "kernels.h"
+#include "core/all_finite.h"
 #include "core/mathconst.h"
 #include "core/param_access.h"
 #include "core/param_table.h"
@@ -132,11 +133,18 @@ static int bearing_eval(const rsfd_bearing *b, double x, double y, double shaft_
   if (!b || !f) return RSFD_EINVAL;
   if (!isfinite(x) || !isfinite(y) || !isfinite(shaft_angle)) return RSFD_ENONFINITE;
   const double cage = shaft_angle * rsfd_bearing_cage_ratio(b), cc = cos(cage), sc = sin(cage);
-  rsfd_bearing_eval(b, x, y, cc, sc, f);
+  double out[6]; /* the force, then the Jacobian */
+  rsfd_bearing_eval(b, x, y, cc, sc, out);
   if (jac)
     rsfd_bearing_kernel_jacobian(b->v[RSFD_BEARING_CB], b->v[RSFD_BEARING_CLEARANCE],
                                  b->cos_alpha, b->dir, (int)b->v[RSFD_BEARING_BALLS], x, y, cc,
-                                 sc, jac);
+                                 sc, out + 2);
+  /* Cb delta^1.5 overflows for large enough displacements or Cb */
+  if (!rsfd_all_finite(out, jac ? 6 : 2)) return RSFD_ENONFINITE;
+  f[0] = out[0];
+  f[1] = out[1];
+  if (jac)
+    for (int i = 0; i < 4; ++i) jac[i] = out[2 + i];
   return RSFD_OK;
 }
 

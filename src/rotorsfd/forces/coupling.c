@@ -9,6 +9,7 @@
 #include <stdlib.h>
 
 #include "kernels.h"
+#include "core/all_finite.h"
 #include "core/mathconst.h"
 #include "core/param_access.h"
 #include "core/param_table.h"
@@ -112,7 +113,8 @@ static int set_teeth(rsfd_coupling *c, int z, double k) {
     free(kl);
     free(c0);
     free(s0);
-    rsfd_errmsg_set(c->msg, "rsfd_coupling_set: out of memory for %d teeth", z);
+    rsfd_errmsg_set(c->msg, "rsfd_coupling_set: out of memory for %d teeth (3 x %zu bytes)", z,
+                    (size_t)z * sizeof *kl);
     return RSFD_ENOMEM;
   }
   for (int i = 0; i < z; ++i) {
@@ -263,6 +265,11 @@ int rsfd_coupling_force(const rsfd_coupling *c, double x, double y, double shaft
                         double f[2]) {
   if (!c || !f) return RSFD_EINVAL;
   if (!isfinite(x) || !isfinite(y) || !isfinite(shaft_angle)) return RSFD_ENONFINITE;
-  rsfd_coupling_eval(c, x, y, cos(shaft_angle), sin(shaft_angle), f);
+  double g[2];
+  rsfd_coupling_eval(c, x, y, cos(shaft_angle), sin(shaft_angle), g);
+  /* phi = T / (Li (R + Li) sum KLi) overflows for tiny tooth stiffnesses */
+  if (!rsfd_all_finite(g, 2)) return RSFD_ENONFINITE;
+  f[0] = g[0];
+  f[1] = g[1];
   return RSFD_OK;
 }

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "kernels.h"
+#include "core/all_finite.h"
 #include "core/param_access.h"
 #include "core/param_table.h"
 #include "rotorsfd/status.h"
@@ -82,6 +83,11 @@ int rsfd_misalign2x_force(const rsfd_misalign2x *m, double shaft_angle, double o
                           double f[2]) {
   if (!m || !f) return RSFD_EINVAL;
   if (!isfinite(shaft_angle) || !isfinite(omega)) return RSFD_ENONFINITE;
-  rsfd_misalign2x_eval(m, cos(2.0 * shaft_angle), sin(2.0 * shaft_angle), omega, f);
+  double g[2];
+  rsfd_misalign2x_eval(m, cos(2.0 * shaft_angle), sin(2.0 * shaft_angle), omega, g);
+  /* m dE omega^2 overflows for large enough omega or parameters */
+  if (!rsfd_all_finite(g, 2)) return RSFD_ENONFINITE;
+  f[0] = g[0];
+  f[1] = g[1];
   return RSFD_OK;
 }

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 
 #include "kernels.h"
+#include "core/all_finite.h"
 #include "core/param_access.h"
 #include "core/param_table.h"
 #include "rotorsfd/status.h"
@@ -78,6 +79,11 @@ void rsfd_rub_eval(const rsfd_rub *r, double x, double y, double f[2]) {
 int rsfd_rub_force(const rsfd_rub *r, double x, double y, double f[2]) {
   if (!r || !f) return RSFD_EINVAL;
   if (!isfinite(x) || !isfinite(y)) return RSFD_ENONFINITE;
-  rsfd_rub_eval(r, x, y, f);
+  double g[2];
+  rsfd_rub_eval(r, x, y, g);
+  /* ks (e - delta) overflows for large enough ks or displacements */
+  if (!rsfd_all_finite(g, 2)) return RSFD_ENONFINITE;
+  f[0] = g[0];
+  f[1] = g[1];
   return RSFD_OK;
 }

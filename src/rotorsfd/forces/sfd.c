@@ -9,6 +9,7 @@
 #include <stdlib.h>
 
 #include "kernels.h"
+#include "core/all_finite.h"
 #include "core/mathconst.h"
 #include "core/param_access.h"
 #include "core/param_table.h"
@@ -64,7 +65,8 @@ static int set_order(rsfd_sfd *s, int n) {
   double *x, *w;
   int rc = tabulate_rule(n, &x, &w);
   if (rc != RSFD_OK) {
-    rsfd_errmsg_set(s->msg, "rsfd_sfd_set: out of memory tabulating a %d-point rule", n);
+    rsfd_errmsg_set(s->msg, "rsfd_sfd_set: out of memory tabulating a %d-point rule (2 x %zu bytes "
+                    "and GSL's table)", n, (size_t)n * sizeof(double));
     return rc;
   }
   free(s->gl_x);
@@ -201,8 +203,15 @@ int rsfd_sfd_integrals(const rsfd_sfd *s, double eps, double theta1, double I[3]
   if (!s || !I) return RSFD_EINVAL;
   if (!isfinite(eps) || !isfinite(theta1)) return RSFD_ENONFINITE;
   int rc = eps_status(eps);
-  if (rc == RSFD_OK) integrals(s, eps, cos(theta1), sin(theta1), I);
-  return rc;
+  if (rc != RSFD_OK) return rc;
+  double J[3];
+  integrals(s, eps, cos(theta1), sin(theta1), J);
+  /* eps just below 1 can overflow (1 + eps cos)^-3 */
+  if (!rsfd_all_finite(J, 3)) return RSFD_ENONFINITE;
+  I[0] = J[0];
+  I[1] = J[1];
+  I[2] = J[2];
+  return RSFD_OK;
 }
 
 int rsfd_sfd_eval(const rsfd_sfd *s, double x, double y, double vx, double vy, double f[2]) {
@@ -229,7 +238,14 @@ int rsfd_sfd_force(const rsfd_sfd *s, double x, double y, double vx, double vy,
                    double f[2]) {
   if (!s || !f) return RSFD_EINVAL;
   if (!isfinite(x) || !isfinite(y) || !isfinite(vx) || !isfinite(vy)) return RSFD_ENONFINITE;
-  return rsfd_sfd_eval(s, x, y, vx, vy, f);
+  double g[2];
+  int rc = rsfd_sfd_eval(s, x, y, vx, vy, g);
+  if (rc != RSFD_OK) return rc;
+  /* K = mu Rs L^3 / c^2 and the velocities are only bounded by DBL_MAX */
+  if (!rsfd_all_finite(g, 2)) return RSFD_ENONFINITE;
+  f[0] = g[0];
+  f[1] = g[1];
+  return RSFD_OK;
 }
 
 int rsfd_sfd_linear_coefficients(const rsfd_sfd *s, double eps, double whirl,
@@ -243,7 +259,9 @@ int rsfd_sfd_linear_coefficients(const rsfd_sfd *s, double eps, double whirl,
    * Ft = -K eps whirl I3 */
   double I[3];
   integrals(s, eps, -1.0, 0.0, I);
-  if (stiffness) *stiffness = k * whirl * I[1] / c;
-  if (damping) *damping = k * I[2] / c;
+  const double kc[2] = {k * whirl * I[1] / c, k * I[2] / c};
+  if (!rsfd_all_finite(kc, 2)) return RSFD_ENONFINITE;
+  if (stiffness) *stiffness = kc[0];
+  if (damping) *damping = kc[1];
   return RSFD_OK;
 }
