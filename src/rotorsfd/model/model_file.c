@@ -807,7 +807,7 @@ static int parse_failed(const char *file, const json_error_t *e, char *msg) {
   const ctx c = {file, msg, NULL};
   /* jansson fails without a message when its lexer cannot allocate */
   if (json_error_code(e) == json_error_out_of_memory || e->text[0] == 0)
-    return fail(&c, RSFD_ENOMEM, "", "out of memory");
+    return fail(&c, RSFD_ENOMEM, "", "out of memory in the JSON parser (jansson does not say how much)");
   if (e->line > 0)
     return fail(&c, RSFD_EFILE, "", "line %d, column %d: %s", e->line, e->column, e->text);
   return fail(&c, RSFD_EFILE, "", "%s", e->text);
