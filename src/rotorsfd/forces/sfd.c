@@ -206,7 +206,8 @@ int rsfd_sfd_integrals(const rsfd_sfd *s, double eps, double theta1, double I[3]
   if (rc != RSFD_OK) return rc;
   double J[3];
   integrals(s, eps, cos(theta1), sin(theta1), J);
-  /* eps just below 1 can overflow (1 + eps cos)^-3 */
+  /* (1 + eps cos)^-3 stays below ~1e48 for eps < 1; checked as every
+   * public evaluation is (docs/model.md, "Finite results") */
   if (!rsfd_all_finite(J, 3)) return RSFD_ENONFINITE;
   I[0] = J[0];
   I[1] = J[1];
