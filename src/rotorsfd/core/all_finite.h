@@ -4,12 +4,13 @@
 #ifndef RSFD_ALL_FINITE_H
 #define RSFD_ALL_FINITE_H
 
-#include <math.h>
-
+/* v * 0 is +-0 for a finite v and NaN for an infinite or NaN one, so one
+ * comparison covers all n (fewer instructions than n isfinite tests, in
+ * calls as short as the rub's; exact without -ffast-math). */
 static inline int rsfd_all_finite(const double *v, int n) {
-  for (int i = 0; i < n; ++i)
-    if (!isfinite(v[i])) return 0;
-  return 1;
+  double z = 0.0;
+  for (int i = 0; i < n; ++i) z += v[i] * 0.0;
+  return z == 0.0;
 }
 
 #endif /* RSFD_ALL_FINITE_H */

@@ -22,7 +22,9 @@ const rsfd_param_spec *rsfd_param_find(const rsfd_param_spec *tab, size_t n, int
 int rsfd_param_bounds(const rsfd_param_spec *tab, size_t n, int id, double *lo, double *hi);
 
 /* Check value against spec; on failure write a message naming the parameter
- * to msg (prefixed by the calling function's name) and return RSFD_EINVAL.
+ * and its bounds, in words where a bound is the end of the double range
+ * (docs/api-conventions.md, "Parameters"), to msg (prefixed by the calling
+ * function's name) and return RSFD_EINVAL.
  * spec == NULL means the id was unknown. */
 int rsfd_param_check(const rsfd_param_spec *spec, int id, double value,
                      const char *func, char msg[RSFD_ERRMSG_LEN]);

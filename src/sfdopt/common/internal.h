@@ -30,8 +30,9 @@ const sfdopt_param_spec *sfdopt_param_find(const sfdopt_param_spec *tab, size_t 
 /* lo/hi of id (either may be NULL); SFDOPT_EINVAL for an unknown id. */
 int sfdopt_param_bounds(const sfdopt_param_spec *tab, size_t n, int id, double *lo, double *hi);
 /* Check value for id; on failure write "func: NAME (what) = v is outside
- * [lo, hi]" (or NaN / not an integer / unknown id) into msg, return
- * SFDOPT_EINVAL. */
+ * [lo, hi]" (", must be > 0" / ", must be finite" / ", must be >= lo" where
+ * a bound is the end of the double range; or NaN / not an integer / unknown
+ * id) into msg, return SFDOPT_EINVAL. */
 int sfdopt_param_check(const sfdopt_param_spec *tab, size_t n, int id, double value,
                        const char *func, char msg[SFDOPT_ERRMSG_LEN]);
 
