@@ -128,6 +128,15 @@ double sfdopt_rbf_ldlt_rcond(const double *F, size_t N, const double *dsub,
                              const lapack_int *ipiv, double anorm, double *work,
                              lapack_int *iwork);
 
+/* Systems of at most this many rows (n + q) give the same bits on any
+ * OpenBLAS thread count (docs/sfdopt-rbf.md, "Threads and reproducibility"):
+ * there dsytrf_rk's panel updates stay below the sizes at which OpenBLAS
+ * splits dgemv (m n >= 9,216) and dgemm (m n k > 262,144) between threads,
+ * and the LOO inverts L with the unblocked dtrti2, which it never splits.
+ * Larger systems use the blocked, threaded routines: faster, but their
+ * last bits may change with OPENBLAS_NUM_THREADS. */
+#define SFDOPT_RBF_UNTHREADED_N 128
+
 /* Fit the handle's options to the data into *out (allocated here; freed on
  * failure), building and factoring in w's buffers; on success out->factor
  * is w's matrix, which w gives up. Checks nothing of x/y (the callers do);

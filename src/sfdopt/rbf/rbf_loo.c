@@ -20,11 +20,31 @@
  * an O(n^2) sum once X is known. X is LAPACK dtrtri (n^3/3 flops, blocked
  * and threaded in OpenBLAS) on a copy of L. LAPACK's dsytri, used before,
  * takes as many flops but runs them as BLAS-2: the LOO errors took 6x as
- * long for n = 2,000 and 10x for 5,000 with it. */
+ * long for n = 2,000 and 10x for 5,000 with it.
+ *
+ * Up to SFDOPT_RBF_UNTHREADED_N rows X is dtrti2, the unblocked inversion:
+ * OpenBLAS's dtrtri on more than one thread takes another blocking (and so
+ * other roundings) from 64 rows on, whatever the size, while its dtrti2 runs
+ * on one thread and is what its one-thread dtrtri calls below its block size
+ * (GEMM_Q, 256 on the x86-64 kernels), so the bits are a one-thread run's. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "rbf_internal.h"
+
+/* LAPACK's dtrti2 (an auxiliary routine: lapack.h declares no prototype). */
+#define sfdopt_lapack_dtrti2_base LAPACK_GLOBAL(dtrti2, DTRTI2)
+void sfdopt_lapack_dtrti2_base(const char *uplo, const char *diag, const lapack_int *n,
+                               double *a, const lapack_int *lda, lapack_int *info
+#ifdef LAPACK_FORTRAN_STRLEN_END
+                               , size_t uplo_len, size_t diag_len
+#endif
+);
+#ifdef LAPACK_FORTRAN_STRLEN_END
+#define sfdopt_lapack_dtrti2(...) sfdopt_lapack_dtrti2_base(__VA_ARGS__, 1, 1)
+#else
+#define sfdopt_lapack_dtrti2(...) sfdopt_lapack_dtrti2_base(__VA_ARGS__)
+#endif
 
 /* The diagonal of M^-1 for the first n rows (the data points), into dinv. */
 static int inverse_diagonal(const rbf_model *mo, double *dinv) {
@@ -39,8 +59,13 @@ static int inverse_diagonal(const rbf_model *mo, double *dinv) {
   for (size_t j = 0; j < N; ++j)
     memcpy(X + j * N + j, mo->factor + j * N + j, (N - j) * sizeof(double));
   st = SFDOPT_ELINALG;
-  if (LAPACKE_dtrtri_work(LAPACK_COL_MAJOR, 'L', 'U', (lapack_int)N, X, (lapack_int)N) != 0)
-    goto done;
+  const lapack_int LN = (lapack_int)N;
+  lapack_int info;
+  if (N <= SFDOPT_RBF_UNTHREADED_N)
+    sfdopt_lapack_dtrti2("L", "U", &LN, X, &LN, &info);
+  else
+    info = LAPACKE_dtrtri_work(LAPACK_COL_MAJOR, 'L', 'U', LN, X, LN);
+  if (info != 0) goto done;
   double *g = gh, *h = gh + N;
   sfdopt_rbf_ldlt_dinv(mo->factor, N, mo->dsub, mo->ipiv, g, h);
   /* P^T applies the interchanges k <-> |ipiv_k| in order (as dsytrs_3): row
