@@ -63,6 +63,18 @@ run $SMALL --threads 3 --no-plots --quiet --out "$TMP/three"
 if [ $RC -eq 0 ] && [ ! -s "$TMP/out" ]; then pass; else fail "small study, 3 threads, --quiet: status $RC"; fi
 if cmp -s "$TMP/one/report.json" "$TMP/three/report.json"; then pass
 else fail "report.json differs between 1 and 3 threads"; fi
+
+# ---- OpenBLAS on 1 and on 4 threads: the same report.json, byte for byte.
+# 72 designs make the surrogates' systems 76 rows, past the 64 from which
+# OpenBLAS's threaded dtrtri blocks (and rounds) otherwise (docs/sfdopt-rbf.md).
+BLAS="--samples 72 --validation 2 --population 8 --generations 5 --transient-revs 10 --record-revs 10 --sensitivity-points 5 --seed 3 --no-plots --quiet"
+env OPENBLAS_NUM_THREADS=1 "$BIN" study $BLAS --out "$TMP/blas1" 2>"$TMP/err"
+RC1=$?
+env OPENBLAS_NUM_THREADS=4 "$BIN" study $BLAS --out "$TMP/blas4" 2>>"$TMP/err"
+RC=$?
+if [ $RC1 -eq 0 ] && [ $RC -eq 0 ] && cmp -s "$TMP/blas1/report.json" "$TMP/blas4/report.json"
+then pass; else fail "report.json differs between OpenBLAS on 1 and 4 threads (status $RC1, $RC): $(cat "$TMP/err")"; fi
+
 run $SMALL --seed 4 --threads 2 --no-plots --quiet --out "$TMP/seed4"
 if [ $RC -eq 0 ] && ! cmp -s "$TMP/one/report.json" "$TMP/seed4/report.json"; then pass
 else fail "another seed should give another report (status $RC)"; fi
