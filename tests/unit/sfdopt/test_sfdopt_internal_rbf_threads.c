@@ -1,0 +1,135 @@
+/* The RBF surrogate gives the same bits on any OpenBLAS thread count for the
+ * study's size (80 points in 3-D, a linear tail: 84 rows, below
+ * SFDOPT_RBF_UNTHREADED_N; docs/sfdopt-rbf.md, "Threads and
+ * reproducibility"). OpenBLAS reads OPENBLAS_NUM_THREADS when it is loaded,
+ * so the test runs itself twice, with 1 and with 4 threads, and compares the
+ * children's dumps of every kernel's epsilon, coefficients, leave-one-out
+ * errors, predictions and gradients, as hexadecimal bits. */
+#define _POSIX_C_SOURCE 200809L /* fork, pipe, execl, setenv, waitpid */
+#include <stdint.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "rbf/rbf_internal.h"
+#include "test_util.h"
+
+enum { N = 80, D = 3, M = 2, PROBES = 16 };
+
+static const char *self;
+
+static void bits(FILE *f, const double *v, size_t len) {
+  for (size_t i = 0; i < len; ++i) {
+    uint64_t b;
+    memcpy(&b, &v[i], sizeof b);
+    fprintf(f, "%016llx%c", (unsigned long long)b, i + 1 < len ? ' ' : '\n');
+  }
+}
+
+/* Weyl sequence points in the unit cube, a mode-like peak and a smooth phase. */
+static void point(int i, double *x) {
+  static const double alpha[D] = {0.7548776662466927, 0.5698402909980532, 0.4142135623730950};
+  for (int k = 0; k < D; ++k) x[k] = fmod(0.5 + (i + 1) * alpha[k], 1.0);
+}
+
+static void dump(FILE *f) {
+  static const double lo[D] = {0, 0, 0}, hi[D] = {1, 1, 1};
+  double x[N * D], y[N * M], e[N * M], p[D], v[M], g[M * D];
+  for (int i = 0; i < N; ++i) {
+    double *xi = x + i * D;
+    point(i, xi);
+    y[i * M] = log(1e-5 / (0.05 + (xi[0] - 0.4) * (xi[0] - 0.4)) + xi[1] * xi[2]);
+    y[i * M + 1] = atan2(xi[0] - 0.3, 0.1 + xi[1]) + 0.2 * xi[2];
+  }
+  for (int kernel = 1; kernel <= 6; ++kernel) {
+    sfdopt_rbf *h;
+    double eps = 0;
+    assert_int_equal(sfdopt_rbf_create(&h, D, M), SFDOPT_OK);
+    assert_int_equal(sfdopt_rbf_set(h, SFDOPT_RBF_KERNEL, kernel), SFDOPT_OK);
+    assert_int_equal(sfdopt_rbf_set(h, SFDOPT_RBF_DEGREE, 1), SFDOPT_OK);
+    assert_int_equal(sfdopt_rbf_set_bounds(h, lo, hi), SFDOPT_OK);
+    int st = sfdopt_rbf_select_epsilon(h, N, x, y, &eps, NULL);
+    fprintf(f, "kernel %d status %d\n", kernel, st);
+    if (st == SFDOPT_OK) {
+      assert_int_equal(h->model.n + h->model.q, N + 1 + D);
+      bits(f, &eps, 1);
+      bits(f, h->model.coef, (N + 1 + D) * M);
+      assert_int_equal(sfdopt_rbf_loo_errors(h, e), SFDOPT_OK);
+      bits(f, e, N * M);
+      for (int i = 0; i < PROBES; ++i) {
+        point(N + 7 * i, p);
+        assert_int_equal(sfdopt_rbf_predict(h, p, v), SFDOPT_OK);
+        assert_int_equal(sfdopt_rbf_gradient(h, p, g), SFDOPT_OK);
+        bits(f, v, M);
+        bits(f, g, M * D);
+      }
+    }
+    sfdopt_rbf_destroy(h);
+  }
+}
+
+/* Runs this program with --dump and OPENBLAS_NUM_THREADS=threads; its
+ * output, malloc'ed, into *out. */
+static void child(const char *threads, char **out) {
+  int fd[2];
+  assert_int_equal(pipe(fd), 0);
+  pid_t pid = fork();
+  assert_true(pid >= 0);
+  if (pid == 0) {
+    dup2(fd[1], STDOUT_FILENO);
+    close(fd[0]);
+    close(fd[1]);
+    setenv("OPENBLAS_NUM_THREADS", threads, 1);
+    execl(self, self, "--dump", (char *)NULL);
+    _exit(127);
+  }
+  close(fd[1]);
+  size_t len = 0, cap = 1 << 16;
+  char *buf = malloc(cap);
+  assert_non_null(buf);
+  for (ssize_t r; (r = read(fd[0], buf + len, cap - len - 1)) > 0;) {
+    len += (size_t)r;
+    if (cap - len < 4096) {
+      cap *= 2;
+      buf = realloc(buf, cap);
+      assert_non_null(buf);
+    }
+  }
+  close(fd[0]);
+  buf[len] = '\0';
+  int status;
+  assert_int_equal(waitpid(pid, &status, 0), pid);
+  assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  *out = buf;
+}
+
+static void same_bits_on_1_and_4_threads(void **state) {
+  (void)state;
+  char *one, *four;
+  child("1", &one);
+  child("4", &four);
+  /* every kernel fitted: the comparison covers all six */
+  for (int kernel = 1; kernel <= 6; ++kernel) {
+    char line[32];
+    snprintf(line, sizeof line, "kernel %d status 0\n", kernel);
+    assert_non_null(strstr(one, line));
+  }
+  if (strcmp(one, four) != 0) {
+    size_t i = 0;
+    while (one[i] == four[i]) ++i;
+    fail_msg("the dumps differ from byte %zu (1 thread: \"%.40s\", 4: \"%.40s\")", i, one + i,
+             four + i);
+  }
+  free(one);
+  free(four);
+}
+
+int main(int argc, char **argv) {
+  if (argc > 1 && strcmp(argv[1], "--dump") == 0) {
+    dump(stdout);
+    return fflush(stdout) == 0 ? 0 : 1;
+  }
+  self = argv[0];
+  const struct CMUnitTest tests[] = {cmocka_unit_test(same_bits_on_1_and_4_threads)};
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
