@@ -6,25 +6,12 @@
  * children's dumps of every kernel's epsilon, coefficients, leave-one-out
  * errors, predictions and gradients, as hexadecimal bits. */
 #define _POSIX_C_SOURCE 200809L /* fork, pipe, execl, setenv, waitpid */
-#include <stdint.h>
-#include <stdlib.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include "rbf/rbf_internal.h"
-#include "test_util.h"
+#include "test_rerun.h"
 
 enum { N = 80, D = 3, M = 2, PROBES = 16 };
 
 static const char *self;
-
-static void bits(FILE *f, const double *v, size_t len) {
-  for (size_t i = 0; i < len; ++i) {
-    uint64_t b;
-    memcpy(&b, &v[i], sizeof b);
-    fprintf(f, "%016llx%c", (unsigned long long)b, i + 1 < len ? ' ' : '\n');
-  }
-}
 
 /* Weyl sequence points in the unit cube, a mode-like peak and a smooth phase. */
 static void point(int i, double *x) {
@@ -52,74 +39,34 @@ static void dump(FILE *f) {
     fprintf(f, "kernel %d status %d\n", kernel, st);
     if (st == SFDOPT_OK) {
       assert_int_equal(h->model.n + h->model.q, N + 1 + D);
-      bits(f, &eps, 1);
-      bits(f, h->model.coef, (N + 1 + D) * M);
+      test_print_bits(f, &eps, 1);
+      test_print_bits(f, h->model.coef, (N + 1 + D) * M);
       assert_int_equal(sfdopt_rbf_loo_errors(h, e), SFDOPT_OK);
-      bits(f, e, N * M);
+      test_print_bits(f, e, N * M);
       for (int i = 0; i < PROBES; ++i) {
         point(N + 7 * i, p);
         assert_int_equal(sfdopt_rbf_predict(h, p, v), SFDOPT_OK);
         assert_int_equal(sfdopt_rbf_gradient(h, p, g), SFDOPT_OK);
-        bits(f, v, M);
-        bits(f, g, M * D);
+        test_print_bits(f, v, M);
+        test_print_bits(f, g, M * D);
       }
     }
     sfdopt_rbf_destroy(h);
   }
 }
 
-/* Runs this program with --dump and OPENBLAS_NUM_THREADS=threads; its
- * output, malloc'ed, into *out. */
-static void child(const char *threads, char **out) {
-  int fd[2];
-  assert_int_equal(pipe(fd), 0);
-  pid_t pid = fork();
-  assert_true(pid >= 0);
-  if (pid == 0) {
-    dup2(fd[1], STDOUT_FILENO);
-    close(fd[0]);
-    close(fd[1]);
-    setenv("OPENBLAS_NUM_THREADS", threads, 1);
-    execl(self, self, "--dump", (char *)NULL);
-    _exit(127);
-  }
-  close(fd[1]);
-  size_t len = 0, cap = 1 << 16;
-  char *buf = malloc(cap);
-  assert_non_null(buf);
-  for (ssize_t r; (r = read(fd[0], buf + len, cap - len - 1)) > 0;) {
-    len += (size_t)r;
-    if (cap - len < 4096) {
-      cap *= 2;
-      buf = realloc(buf, cap);
-      assert_non_null(buf);
-    }
-  }
-  close(fd[0]);
-  buf[len] = '\0';
-  int status;
-  assert_int_equal(waitpid(pid, &status, 0), pid);
-  assert_true(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-  *out = buf;
-}
-
 static void same_bits_on_1_and_4_threads(void **state) {
   (void)state;
   char *one, *four;
-  child("1", &one);
-  child("4", &four);
+  test_rerun(self, "OPENBLAS_NUM_THREADS", "1", &one);
+  test_rerun(self, "OPENBLAS_NUM_THREADS", "4", &four);
   /* every kernel fitted: the comparison covers all six */
   for (int kernel = 1; kernel <= 6; ++kernel) {
     char line[32];
     snprintf(line, sizeof line, "kernel %d status 0\n", kernel);
     assert_non_null(strstr(one, line));
   }
-  if (strcmp(one, four) != 0) {
-    size_t i = 0;
-    while (one[i] == four[i]) ++i;
-    fail_msg("the dumps differ from byte %zu (1 thread: \"%.40s\", 4: \"%.40s\")", i, one + i,
-             four + i);
-  }
+  test_rerun_same(one, four, "OpenBLAS on 1 and on 4 threads");
   free(one);
   free(four);
 }
