@@ -4,7 +4,7 @@
  * analytic (the Hertz contact has a kink at first contact, where differences
  * would straddle it), other static elements by central differences (the
  * coupling is linear; user elements are opaque). Linear solves by LAPACKE's
- * dgesv. A ball bearing with clearance leaves the shaft free until it
+ * dgetrf/dgetrs. A ball bearing with clearance leaves the shaft free until it
  * touches, so the first Jacobians are singular: they are regularised by a
  * small diagonal shift (which changes the path, not the solution), and a
  * backtracking line search keeps the residual decreasing. */
@@ -173,6 +173,17 @@ static int jacobian(rsfd_system *sys, workspace *w, int *dbuf) {
   return RSFD_OK;
 }
 
+/* x := A^-1 x for the nf x nf column-major A (overwritten by its LU factor);
+ * LAPACK's info. dgetrf then dgetrs rather than dgesv: OpenBLAS 0.3.21's
+ * dgesv takes its threaded path at any size (20 x 20 rounds otherwise on 4
+ * threads than on 1), while its dgetrf stays on one thread below m n =
+ * 10,000 and its dgetrs below 64 rows: for fewer than 64 free dofs the bits
+ * are a one-thread dgesv's on any OPENBLAS_NUM_THREADS. */
+static lapack_int lu_solve(int nf, double *A, lapack_int *ipiv, double *x) {
+  lapack_int info = LAPACKE_dgetrf(LAPACK_COL_MAJOR, nf, nf, A, nf, ipiv);
+  return info != 0 ? info : LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', nf, 1, A, nf, ipiv, x, nf);
+}
+
 /* Solve J_ff dx = -R_f, shifting the diagonal by -mu (J is negative
  * semi-definite for a stable structure) when J_ff is singular. *singular is
  * set when the shift was needed; *pivot is the 0-based free index of the first
@@ -194,8 +205,7 @@ static int newton_step(workspace *w, int *singular, int *pivot) {
       w->J[(size_t)a * nf + a] -= mu;
       w->dx[a] = -w->R[w->free[a]];
     }
-    lapack_int info =
-        LAPACKE_dgesv(LAPACK_COL_MAJOR, nf, 1, w->J, nf, w->ipiv, w->dx, nf);
+    lapack_int info = lu_solve(nf, w->J, w->ipiv, w->dx);
     if (info == 0) {
       int ok = 1;
       for (int a = 0; a < nf; ++a) ok &= isfinite(w->dx[a]);
@@ -234,7 +244,7 @@ static int lm_step(workspace *w, double lambda) {
   if (!(dmax > 0)) return RSFD_ESINGULAR;
   for (int a = 0; a < nf; ++a)
     N[(size_t)a * nf + a] += lambda * fmax(N[(size_t)a * nf + a], 1e-12 * dmax);
-  lapack_int info = LAPACKE_dgesv(LAPACK_COL_MAJOR, nf, 1, N, nf, w->ipiv, w->dx, nf);
+  lapack_int info = lu_solve(nf, N, w->ipiv, w->dx);
   if (info != 0) return RSFD_ESINGULAR;
   for (int a = 0; a < nf; ++a)
     if (!isfinite(w->dx[a])) return RSFD_ESINGULAR;
