@@ -22,8 +22,11 @@ set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${RSFD_BUILD_DIR:-$root/build}
 out=${RSFD_OUT_DIR:-$root/out}
-# The library's LAPACK solves are 20 x 20: OpenBLAS's worker threads only
-# compete with the simulation for the two cores.
+# One OpenBLAS thread unless the caller chose otherwise, for the benchmarks
+# of step 4, whose figures in docs/benchmarks.md were measured so (their
+# larger RBF fits use OpenBLAS's threads). Not for the results: they are the
+# same on any OPENBLAS_NUM_THREADS (docs/api-conventions.md, "Random numbers
+# and reproducibility").
 OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
 export OPENBLAS_NUM_THREADS
 sh "$root/cmake/install-deps.sh"
