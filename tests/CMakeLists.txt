@@ -121,3 +121,7 @@ endif()
 
 # ---- the rotorsfd command ---------------------------------------------------
 add_subdirectory(cli)
+
+# ---- fuzz targets; their committed corpora replayed in every build ---------
+add_subdirectory(fuzz)
+
