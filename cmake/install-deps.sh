@@ -6,9 +6,12 @@ set -eu
 # libgfortran-12-dev: `pkg-config --static` for OpenBLAS asks for -lgfortran (the
 # install test links a static consumer that way); abigail-tools: the ABI check;
 # libjansson-dev: model files; gnuplot-nox: `rotorsfd simulate --plot`;
-# python3: the command-line test reads the command's JSON and CSV output.
+# python3: the command-line test reads the command's JSON and CSV output;
+# clang, libclang-rt-14-dev: the libFuzzer target (CI's fuzz pass,
+# docs/fuzzing.md; clang 14 keeps libFuzzer's runtime in libclang-rt).
 pkgs="build-essential cmake pkgconf libgsl-dev liblapacke-dev libopenblas-dev libcmocka-dev
-      libgfortran-12-dev abigail-tools libjansson-dev gnuplot-nox python3"
+      libgfortran-12-dev abigail-tools libjansson-dev gnuplot-nox python3
+      clang libclang-rt-14-dev"
 if ! command -v dpkg-query >/dev/null 2>&1; then
   echo "install-deps: not a Debian system; make sure these are installed: $pkgs" >&2
   exit 0
