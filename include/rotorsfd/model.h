@@ -205,7 +205,8 @@ RSFD_API int rsfd_model_get_static(const rsfd_model *m, double *q, int n);
 /* The preload of a station (N; zero unless centred and solved). */
 RSFD_API int rsfd_model_get_preload(const rsfd_model *m, int station, double f[2]);
 /* The force of an element on its first body at the static solution (e.g. a
- * bearing's static load), in N, whether or not it took part in the solve. */
+ * bearing's static load), in N, whether or not it took part in the solve;
+ * RSFD_ENONFINITE (f untouched) if that force is not finite. */
 RSFD_API int rsfd_model_get_static_element_force(const rsfd_model *m, int index,
                                                  double f[2]);
 

@@ -595,8 +595,15 @@ int rsfd_model_get_static_element_force(const rsfd_model *m, int index, double f
   if (rc == RSFD_OK) rc = rsfd_system_element_force(&sys, 0, 0.0, m->qstatic, z, F);
   if (rc == RSFD_OK) {
     const int d0 = 2 * e.st[0];
-    f[0] = d0 >= 0 ? F[d0] : 0.0;
-    f[1] = d0 >= 0 ? F[d0 + 1] : 0.0;
+    const double fx = d0 >= 0 ? F[d0] : 0.0, fy = d0 >= 0 ? F[d0 + 1] : 0.0;
+    /* an element outside the static problem (e.g. a coupling at extreme
+     * parameters) can overflow here: say so rather than return it */
+    if (isfinite(fx) && isfinite(fy)) {
+      f[0] = fx;
+      f[1] = fy;
+    } else {
+      rc = RSFD_ENONFINITE;
+    }
   }
   free(F);
   free(z);
