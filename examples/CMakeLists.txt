@@ -16,8 +16,9 @@ add_executable(sfdopt_lhs_example tutorials/sfdopt_lhs_example.c)
 target_link_libraries(sfdopt_lhs_example PRIVATE sfdopt ${RSFD_LIBM})
 
 # ---- helpers shared by the study and the CLI (common/): output paths, what
-# they read off a model, gnuplot ------------------------------------------
-add_library(example_common STATIC common/path_util.c common/model_util.c common/gnuplot_util.c)
+# they read off a model, files written whole (atomic_file), gnuplot ---------
+add_library(example_common STATIC common/path_util.c common/atomic_file.c common/model_util.c
+  common/gnuplot_util.c)
 target_include_directories(example_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(example_common PUBLIC rotorsfd ${RSFD_LIBM})
 
@@ -31,7 +32,7 @@ target_link_libraries(study_pipeline PUBLIC example_common rotorsfd sfdopt Threa
   ${RSFD_LIBM})
 # its report directory (study/study_report.h): CSVs, JSON, figures, markdown
 add_library(study_report STATIC study/study_report_write.c study/study_report_csv.c
-  study/study_report_json.c study/study_report_md.c study/study_plot.c)
+  study/study_report_json.c study/study_report_md.c study/study_report_prune.c study/study_plot.c)
 target_link_libraries(study_report PUBLIC study_pipeline example_common PkgConfig::JANSSON)
 add_executable(study_example tutorials/study_example.c)
 target_link_libraries(study_example PRIVATE study_report)

@@ -20,6 +20,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "atomic_file.h"
 #include "gnuplot_util.h"
 #include "path_util.h"
 #include "study_plot.h"
@@ -94,7 +95,7 @@ static long scan_csv(const char *dir, const char *name, int nc, const char *cons
                      int col[], row_fn fn, void *ctx) {
   char path[PATH_LEN], line[LINE_LEN];
   double v[16];
-  if (nc > (int)(sizeof v / sizeof v[0]) || path_join(path, sizeof path, dir, name)) return -1;
+  if (nc > (int)(sizeof v / sizeof v[0]) || path_join(path, sizeof path, dir, name, ERR)) return -1;
   FILE *f = fopen(path, "r");
   if (!f) {
     fprintf(stderr, ERR "cannot read %s: %s\n", path, strerror(errno));
@@ -276,37 +277,29 @@ static void axis(FILE *f, const char *ax, const span *s, double scale, double pa
   }
 }
 
-/* Open DIR/name.gp and write its head: what it draws, the terminal, the
- * output and the CSV format. */
+/* Open DIR/name.gp (under a temporary name until close_out, atomic_file.h)
+ * and write its head: what it draws, the terminal, the output and the CSV
+ * format. */
 static FILE *script(const char *dir, const char *name, const char *about, int width, int height,
-                    char *path, size_t n) {
-  char file[64];
+                    atomic_file *a) {
+  char file[64], png[64];
   snprintf(file, sizeof file, "%s.gp", name);
-  if (path_join(path, n, dir, file)) return NULL;
-  FILE *f = fopen(path, "w");
-  if (!f) {
-    fprintf(stderr, ERR "cannot write %s: %s\n", path, strerror(errno));
-    return NULL;
-  }
+  snprintf(png, sizeof png, "%s.png", name);
+  if (atomic_file_open(a, dir, file, ERR)) return NULL;
+  FILE *f = a->f;
   fprintf(f, "# %s\n# Written by `rotorsfd study`; rerun in this directory: gnuplot %s\n", about,
           file);
   gnuplot_terminal(f, width, height);
-  fprintf(f,
-          "set output '%s.png'\n"
-          "# the CSVs: comma-separated, one header line (skip 1); an empty field\n"
-          "# (a failed design's amplitudes) is missing and its row not drawn\n"
-          "set datafile separator comma\n"
-          "set grid lc rgb \"#dddddd\"\n",
-          name);
+  gnuplot_output(f, png);
+  fputs("# the CSVs: comma-separated, one header line (skip 1); an empty field\n"
+        "# (a failed design's amplitudes) is missing and its row not drawn\n"
+        "set datafile separator comma\n"
+        "set grid lc rgb \"#dddddd\"\n",
+        f);
   return f;
 }
 
-static int close_out(FILE *f, const char *path) {
-  int bad = ferror(f);
-  if (fclose(f) != 0) bad = 1;
-  if (bad) fprintf(stderr, ERR "error writing %s\n", path);
-  return bad ? -1 : 0;
-}
+static int close_out(atomic_file *a) { return atomic_file_commit(a); }
 
 /* Colours: before/after and the three harmonics. */
 static const char *const BEFORE = "#c03020", *const AFTER = "#1f4e9c";
@@ -317,7 +310,7 @@ static const char *const HARM[3] = {"#1f4e9c", "#c03020", "#2a9d3a"};
 static int spectra(const study_plot_info *in) {
   static const char *const names[] = {"order", "amplitude_m"};
   int cb[2], ca[2];
-  char path[PATH_LEN];
+  atomic_file af;
   span s;
   span_init(&s);
   if (scan_csv(in->dir, "spectrum_before.csv", 2, names, cb, add_second, &s) < 0 ||
@@ -326,7 +319,7 @@ static int spectra(const study_plot_info *in) {
   FILE *f = script(in->dir, "spectra",
                    "Amplitude spectra of the response before and after the optimisation.\n"
                    "# Data: spectrum_before.csv, spectrum_after.csv (order, amplitude in m).",
-                   1200, 500, path, sizeof path);
+                   1200, 500, &af);
   if (!f) return -1;
   const double top = s.pos > 0 ? s.hi : 1e-6;
   char sub[64];
@@ -373,7 +366,7 @@ static int spectra(const study_plot_info *in) {
           "     'spectrum_after.csv' skip 1 using %d:(clip($%d)) with lines lw 1.5 lc rgb \"%s\" "
           "title \"after (optimum)\"\n",
           cb[0], cb[1], BEFORE, ca[0], ca[1], AFTER);
-  return close_out(f, path);
+  return close_out(&af);
 }
 
 static int phase(const study_plot_info *in) {
@@ -382,7 +375,7 @@ static int phase(const study_plot_info *in) {
   static const char *const when[2] = {"before (the state's start design)", "after (optimum)"};
   int col[2][4];
   long rows[2];
-  char path[PATH_LEN];
+  atomic_file af;
   if (in->steps_per_rev < 1) {
     fprintf(stderr, ERR "steps per revolution %ld: must be at least 1\n", in->steps_per_rev);
     return -1;
@@ -402,7 +395,7 @@ static int phase(const study_plot_info *in) {
                    "Orbits and phase portraits of the response station, before (top) and\n"
                    "# after (bottom). Data: timeseries_before.csv, timeseries_after.csv\n"
                    "# (t, x, y, vx, vy in s, m, m, m/s, m/s).",
-                   1000, 900, path, sizeof path);
+                   1000, 900, &af);
   if (!f) return -1;
   const char d = in->direction ? 'y' : 'x';
   fprintf(f,
@@ -445,7 +438,7 @@ static int phase(const study_plot_info *in) {
             file[i], dc, vc, AFTER, d, d, file[i], dc, vc, BEFORE);
   }
   fputs("unset multiplot\n", f);
-  return close_out(f, path);
+  return close_out(&af);
 }
 
 static int surrogate(const study_plot_info *in) {
@@ -455,7 +448,7 @@ static int surrogate(const study_plot_info *in) {
                                    "pred_2x_m", "pred_3x_m", "status"};
   int dc[7], vc[7];
   pair_scan pd, pv; /* the training and the validation designs */
-  char path[PATH_LEN];
+  atomic_file af;
   for (int h = 0; h < 3; ++h) {
     span_init(&pd.s[h]);
     span_init(&pv.s[h]);
@@ -469,7 +462,7 @@ static int surrogate(const study_plot_info *in) {
                    "# at their leave-one-out predictions (designs.csv, loo_*) and the validation\n"
                    "# designs (validation.csv, pred_*). Designs whose status is not \"ok\" are\n"
                    "# left out; so are values <= 0, which the log axes cannot show.",
-                   1200, 500, path, sizeof path);
+                   1200, 500, &af);
   if (!f) return -1;
   multiplot(f, 1, 3, in->title);
   fputs("set size square\n"
@@ -512,7 +505,7 @@ static int surrogate(const study_plot_info *in) {
     fputs("\nunset label 1\n", f);
   }
   fputs("unset multiplot\n", f);
-  return close_out(f, path);
+  return close_out(&af);
 }
 
 static int sensitivity(const study_plot_info *in) {
@@ -530,7 +523,7 @@ static int sensitivity(const study_plot_info *in) {
   int oc[3], sc[3][4];
   span s[3][2];
   first_row opt = {{0}, 0};
-  char path[PATH_LEN];
+  atomic_file af;
   if (scan_csv(in->dir, "optimum.csv", 3, on, oc, keep_first, &opt) < 0) return -1;
   for (int i = 0; i < 3; ++i) {
     if (!isfinite(opt.v[i])) {
@@ -547,7 +540,7 @@ static int sensitivity(const study_plot_info *in) {
                    "# the optimum (dashed line; optimum.csv). Data: sensitivity_cs.csv,\n"
                    "# sensitivity_ka.csv, sensitivity_mu.csv (value in m, N/m, Pa s;\n"
                    "# amplitudes in m).",
-                   1200, 500, path, sizeof path);
+                   1200, 500, &af);
   if (!f) return -1;
   multiplot(f, 1, 3, in->title);
   fputs("set ylabel \"predicted amplitude (µm)\"\n"
@@ -585,7 +578,7 @@ static int sensitivity(const study_plot_info *in) {
     fputs("\nunset arrow 1\nunset label 1\n", f);
   }
   fputs("unset multiplot\n", f);
-  return close_out(f, path);
+  return close_out(&af);
 }
 
 static int pareto(const study_plot_info *in) {
@@ -593,14 +586,14 @@ static int pareto(const study_plot_info *in) {
   static const int pair[3][2] = {{0, 1}, {0, 2}, {1, 2}};
   int pc[4];
   pareto_scan p;
-  char path[PATH_LEN];
+  atomic_file af;
   for (int h = 0; h < 3; ++h) span_init(&p.s[h]);
   p.chosen = 0;
   if (scan_csv(in->dir, "pareto.csv", 4, pn, pc, add_pareto, &p) < 0) return -1;
   FILE *f = script(in->dir, "pareto",
                    "The Pareto front of the predicted 1X, 2X, 3X, projected pairwise, with\n"
                    "# the chosen design (chosen = 1). Data: pareto.csv (amplitudes in m).",
-                   1200, 500, path, sizeof path);
+                   1200, 500, &af);
   if (!f) return -1;
   multiplot(f, 1, 3, in->title);
   fputs("set size square\nset key bmargin center horizontal samplen 1\n", f);
@@ -625,7 +618,7 @@ static int pareto(const study_plot_info *in) {
     fputc('\n', f);
   }
   fputs("unset multiplot\n", f);
-  return close_out(f, path);
+  return close_out(&af);
 }
 
 int study_plot_state(const study_plot_info *in) {
@@ -669,7 +662,9 @@ int study_plot_state(const study_plot_info *in) {
     char gp[64];
     snprintf(gp, sizeof gp, "%s.gp", fig[i].name);
     snprintf(png, sizeof png, "%s.png", fig[i].name);
-    if (fig[i].write(in) != 0 || gnuplot_run(in->dir, gp, png, ERR) != 0) rc = -1;
+    const int drawn = fig[i].write(in) != 0 ? -1 : gnuplot_run(in->dir, gp, png, ERR);
+    if (drawn == GNUPLOT_STOPPED) return STUDY_PLOT_STOPPED; /* the rest too */
+    if (drawn != 0) rc = -1;
   }
   return rc;
 }

@@ -13,7 +13,10 @@ typedef struct study_plot_info {
   int direction;        /* response direction: 0 x, 1 y */
   long steps_per_rev;   /* samples per revolution in the time series (once-per-rev points) */
 } study_plot_info;
-/* Draw the state's figures into info->dir (see below); 0, or -1 with a message on stderr. */
+/* study_plot_state's status when a signal stopped gnuplot (gnuplot_util.h). */
+enum { STUDY_PLOT_STOPPED = -2 };
+/* Draw the state's figures into info->dir (see below); 0, -1 with a message
+ * on stderr, or STUDY_PLOT_STOPPED (the figures after it not drawn). */
 int study_plot_state(const study_plot_info *info);
 /* Whether `gnuplot` can be run. */
 int study_plot_have_gnuplot(void);

@@ -5,9 +5,12 @@
  *   timings.json   wall times of the parts, the machine, the thread count;
  *   <state>/       designs.csv, validation.csv, pareto.csv, sensitivity_*.csv,
  *                  optimum.csv, spectrum_{before,after}.csv,
- *                  timeseries_{before,after}.csv and the figures. */
+ *                  timeseries_{before,after}.csv and the figures.
+ * report.json and report.md say whether the study finished ("complete"). */
 #ifndef ROTORSFD_STUDY_REPORT_H
 #define ROTORSFD_STUDY_REPORT_H
+
+#include <stddef.h>
 
 #include "study.h"
 
@@ -15,13 +18,32 @@ typedef struct study_report_info {
   const char *command; /* the command line that made it */
   int plots;           /* draw the figures (gnuplot) */
   double wall_seconds; /* of the whole command */
+  const char *stopped_by; /* the signal that stopped the study ("SIGTERM"), or NULL */
+  int figures_stopped; /* set by study_report_write: a signal stopped the figures */
 } study_report_info;
 
 /* The whole report directory dir (created): the CSVs, report.json,
  * timings.json, the figures of every verified state (info->plots, by
  * gnuplot) and report.md, in that order (the figures are drawn from the
- * CSVs). 0, or -1 with a message on stderr. */
+ * CSVs); then the files of an earlier run this one did not write are
+ * removed (study_report_prune). Every file goes to a temporary name first
+ * (atomic_file.h). A signal while the figures are drawn stops them, and
+ * report.md says so. 0, -1 with a message on stderr, or
+ * STUDY_REPORT_STOPPED (all written but the figures). */
+enum { STUDY_REPORT_STOPPED = -2 };
 int study_report_write(const char *dir, const study_result *r, const study_report_info *info);
+
+/* Whether the study finished: not stopped, no error, every state complete.
+ * If not, why (a sentence) into buf of n bytes. */
+int study_report_complete(const study_result *r, const study_report_info *info, char *buf,
+                          size_t n);
+/* Remove what an earlier run left in dir that this one did not write: in
+ * the folder of each state of r, the study's files (by name) this run did
+ * not write (figures_drawn[i]: state i's figures were drawn); the folders
+ * of the other states, emptied of the study's files and removed (a folder
+ * holding other files is kept, with a warning). Nothing but the study's
+ * own file names is ever removed. 0 or -1 (a message on stderr). */
+int study_report_prune(const char *dir, const study_result *r, const int *figures_drawn);
 
 /* Each writes into dir (which exists); 0, or -1 with a message on stderr. */
 int study_report_csv(const char *dir, const study_result *r);

@@ -7,25 +7,22 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "atomic_file.h"
 #include "path_util.h"
 #include "study_report.h"
 #include "study_vars.h"
 
-static FILE *open_csv(const char *dir, const char *name, const char *header, char *path,
-                      size_t n) {
-  if (path_join(path, n, dir, name)) return NULL;
-  FILE *f = fopen(path, "w");
-  if (!f) fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));
-  else fprintf(f, "%s\n", header);
-  return f;
+#define ERR "rotorsfd study: "
+
+/* DIR/name with its header line, under a temporary name until close_csv
+ * (atomic_file.h). */
+static FILE *open_csv(const char *dir, const char *name, const char *header, atomic_file *a) {
+  if (atomic_file_open(a, dir, name, ERR)) return NULL;
+  fprintf(a->f, "%s\n", header);
+  return a->f;
 }
 
-static int close_csv(FILE *f, const char *path) {
-  int bad = ferror(f);
-  if (fclose(f) != 0) bad = 1;
-  if (bad) fprintf(stderr, "rotorsfd study: error writing %s\n", path);
-  return bad ? -1 : 0;
-}
+static int close_csv(atomic_file *a) { return atomic_file_commit(a); }
 
 void study_report_var_columns(char *buf, size_t n) {
   snprintf(buf, n, "%s,%s,%s", study_vars[0].key, study_vars[1].key, study_vars[2].key);
@@ -47,12 +44,13 @@ static void num(FILE *f, double v) {
 
 static int designs_csv(const char *dir, const char *name, const char *pred, size_t n,
                        const study_design *d) {
-  char path[4300], header[256], vars[128];
+  atomic_file af;
+  char header[256], vars[128];
   study_report_var_columns(vars, sizeof vars);
   snprintf(header, sizeof header,
            "index,%s,status,sim_1x_m,sim_2x_m,sim_3x_m,%s_1x_m,%s_2x_m,%s_3x_m", vars, pred,
            pred, pred);
-  FILE *f = open_csv(dir, name, header, path, sizeof path);
+  FILE *f = open_csv(dir, name, header, &af);
   if (!f) return -1;
   for (size_t i = 0; i < n; ++i) {
     fprintf(f, "%zu,%.10g,%.10g,%.10g,%s", i, d[i].x[0], d[i].x[1], d[i].x[2],
@@ -61,7 +59,7 @@ static int designs_csv(const char *dir, const char *name, const char *pred, size
     for (int k = 0; k < STUDY_NH; ++k) num(f, d[i].status == RSFD_OK ? d[i].pred[k] : NAN);
     fputc('\n', f);
   }
-  return close_csv(f, path);
+  return close_csv(&af);
 }
 
 int study_report_spectrum(const study_record *rec, int direction, double max_order, double **out,
@@ -89,29 +87,30 @@ int study_report_spectrum(const study_record *rec, int direction, double max_ord
 }
 
 static int record_csvs(const char *dir, const char *which, const study_record *rec) {
-  char path[4300], name[64];
+  atomic_file af;
+  char name[64];
   double *sp;
   size_t ns;
   snprintf(name, sizeof name, "spectrum_%s.csv", which);
   if (study_report_spectrum(rec, rec->direction, 6.25, &sp, &ns)) {
-    fprintf(stderr, "rotorsfd study: the %s spectrum could not be computed\n", which);
+    fprintf(stderr, ERR "the %s spectrum could not be computed\n", which);
     return -1;
   }
-  FILE *f = open_csv(dir, name, "order,amplitude_m", path, sizeof path);
+  FILE *f = open_csv(dir, name, "order,amplitude_m", &af);
   for (size_t i = 0; f && i < ns; ++i) fprintf(f, "%.10g,%.10g\n", sp[2 * i], sp[2 * i + 1]);
   free(sp);
-  if (!f || close_csv(f, path)) return -1;
+  if (!f || close_csv(&af)) return -1;
   snprintf(name, sizeof name, "timeseries_%s.csv", which);
-  if (!(f = open_csv(dir, name, "t_s,x_m,y_m,vx_m_per_s,vy_m_per_s", path, sizeof path)))
+  if (!(f = open_csv(dir, name, "t_s,x_m,y_m,vx_m_per_s,vy_m_per_s", &af)))
     return -1;
   for (size_t i = 0; i < rec->n; ++i)
     fprintf(f, "%.12g,%.10g,%.10g,%.10g,%.10g\n", rec->t0 + (double)i * rec->dt, rec->ch[0][i],
             rec->ch[1][i], rec->ch[2][i], rec->ch[3][i]);
-  return close_csv(f, path);
+  return close_csv(&af);
 }
 
 static int state_csvs(const char *dir, const study_state_result *R) {
-  char path[4300];
+  atomic_file af;
   if (designs_csv(dir, "designs.csv", "loo", R->n_designs, R->designs) ||
       designs_csv(dir, "validation.csv", "pred", R->n_validation, R->validation))
     return -1;
@@ -120,7 +119,7 @@ static int state_csvs(const char *dir, const study_state_result *R) {
   study_report_var_columns(vars, sizeof vars);
   for (int j = 0; j < STUDY_NV; ++j) {
     study_report_sensitivity_file(j, name, sizeof name);
-    FILE *f = open_csv(dir, name, "value,pred_1x_m,pred_2x_m,pred_3x_m", path, sizeof path);
+    FILE *f = open_csv(dir, name, "value,pred_1x_m,pred_2x_m,pred_3x_m", &af);
     if (!f) return -1;
     for (size_t i = 0; i < R->n_sens; ++i) {
       const double *row = &R->sens[j][4 * i];
@@ -128,27 +127,27 @@ static int state_csvs(const char *dir, const study_state_result *R) {
       for (int k = 0; k < STUDY_NH; ++k) num(f, row[1 + k]);
       fputc('\n', f);
     }
-    if (close_csv(f, path)) return -1;
+    if (close_csv(&af)) return -1;
   }
   snprintf(header, sizeof header, "%s,pred_1x_m,pred_2x_m,pred_3x_m,sim_1x_m,sim_2x_m,sim_3x_m",
            vars);
-  FILE *f = open_csv(dir, "optimum.csv", header, path, sizeof path);
+  FILE *f = open_csv(dir, "optimum.csv", header, &af);
   if (!f) return -1;
   fprintf(f, "%.10g,%.10g,%.10g", R->optimum[0], R->optimum[1], R->optimum[2]);
   for (int k = 0; k < STUDY_NH; ++k) num(f, R->optimum_pred[k]);
   for (int k = 0; k < STUDY_NH; ++k) num(f, R->after.status == RSFD_OK ? R->after.amp[k] : NAN);
   fputc('\n', f);
-  if (close_csv(f, path)) return -1;
+  if (close_csv(&af)) return -1;
   if (R->n_front) {
     snprintf(header, sizeof header, "%s,pred_1x_m,pred_2x_m,pred_3x_m,chosen", vars);
-    if (!(f = open_csv(dir, "pareto.csv", header, path, sizeof path)))
+    if (!(f = open_csv(dir, "pareto.csv", header, &af)))
       return -1;
     for (size_t i = 0; i < R->n_front; ++i) {
       const double *x = &R->front_x[STUDY_NV * i], *p = &R->front_pred[STUDY_NH * i];
       fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d\n", x[0], x[1], x[2], p[0], p[1], p[2],
               i == R->chosen);
     }
-    if (close_csv(f, path)) return -1;
+    if (close_csv(&af)) return -1;
   }
   if (R->before.status == RSFD_OK && record_csvs(dir, "before", &R->before_rec)) return -1;
   if (R->after.status == RSFD_OK && record_csvs(dir, "after", &R->after_rec)) return -1;
@@ -159,8 +158,8 @@ int study_report_csv(const char *dir, const study_result *r) {
   for (size_t i = 0; i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
     char sub[4200];
-    if (path_join(sub, sizeof sub, dir, rsfd_reference_state_name(R->state)) ||
-        path_make_dir(sub, "the report directory") || state_csvs(sub, R))
+    if (path_join(sub, sizeof sub, dir, rsfd_reference_state_name(R->state), ERR) ||
+        path_make_dir(sub, "the report directory", ERR) || state_csvs(sub, R))
       return -1;
   }
   return 0;

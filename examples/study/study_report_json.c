@@ -11,6 +11,7 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include "atomic_file.h"
 #include "model_util.h"
 #include "path_util.h"
 #include "study_findings.h"
@@ -206,16 +207,23 @@ static json_t *settings_obj(const study_settings *s) {
 }
 
 static int dump(json_t *root, const char *dir, const char *name) {
-  char path[4300];
+  atomic_file af;
   if (!root) {
     fprintf(stderr, "rotorsfd study: could not build %s (out of memory?)\n", name);
     return -1;
   }
-  if (path_join(path, sizeof path, dir, name)) return -1;
-  const int rc = json_dump_file(root, path, JSON_INDENT(1) | JSON_REAL_PRECISION(12) | JSON_PRESERVE_ORDER);
+  if (atomic_file_open(&af, dir, name, "rotorsfd study: ")) {
+    json_decref(root);
+    return -1;
+  }
+  const int rc = json_dumpf(root, af.f, JSON_INDENT(1) | JSON_REAL_PRECISION(12) | JSON_PRESERVE_ORDER);
   json_decref(root);
-  if (rc != 0) fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));
-  return rc ? -1 : 0;
+  if (rc != 0 && !ferror(af.f)) { /* not a write error, which the commit reports */
+    fprintf(stderr, "rotorsfd study: could not write %s (out of memory?)\n", af.path);
+    atomic_file_abort(&af);
+    return -1;
+  }
+  return atomic_file_commit(&af);
 }
 
 /* The paper's findings with our numbers and the verdicts (study_findings.h). */
@@ -241,13 +249,16 @@ static json_t *findings(const study_result *r) {
 }
 
 int study_report_json(const char *dir, const study_result *r, const study_report_info *info) {
-  (void)info;
+  char why[1024];
+  const int complete = study_report_complete(r, info, why, sizeof why);
   json_t *states = json_array();
   for (size_t i = 0; i < r->n_states; ++i)
     json_array_append_new(states, state_obj(&r->settings, &r->st[i]));
-  json_t *root = json_pack("{s:s, s:s, s:s, s:o, s:b, s:o, s:o, s:o}", "report", "rotorsfd study",
-                           "rotorsfd_version", rsfd_version_string(), "sfdopt_version",
-                           sfdopt_version_string(), "settings", settings_obj(&r->settings),
+  json_t *root = json_pack("{s:s, s:s, s:s, s:b, s:o, s:o, s:b, s:o, s:o, s:o}", "report",
+                           "rotorsfd study", "rotorsfd_version", rsfd_version_string(),
+                           "sfdopt_version", sfdopt_version_string(), "complete", complete,
+                           "incomplete_reason", complete ? json_null() : json_string(why),
+                           "settings", settings_obj(&r->settings),
                            "stopped", r->stopped, "error",
                            r->msg[0] ? json_string(r->msg) : json_null(), "states", states,
                            "findings", findings(r));

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "path_util.h"
+#include "atomic_file.h"
 #include "study_findings.h"
 #include "study_paper.h"
 #include "study_report.h"
@@ -436,17 +436,16 @@ static void findings_md(FILE *f, const study_result *r) {
 }
 
 int study_report_markdown(const char *dir, const study_result *r, const study_report_info *info) {
-  char path[4300];
-  if (path_join(path, sizeof path, dir, "report.md")) return -1;
-  FILE *f = fopen(path, "w");
-  if (!f) {
-    fprintf(stderr, "rotorsfd study: cannot write %s: %s\n", path, strerror(errno));
-    return -1;
-  }
+  atomic_file af;
+  if (atomic_file_open(&af, dir, "report.md", "rotorsfd study: ")) return -1;
+  FILE *f = af.f;
   fprintf(f, "# The paper's optimisation study, reproduced by rotorsfd %s\n\n",
           rsfd_version_string());
+  char why[1024];
+  if (!study_report_complete(r, info, why, sizeof why))
+    fprintf(f, "**This report is incomplete:** %s; it keeps what was done "
+               "(report.json: `\"complete\": false`).\n\n", why);
   method_md(f, r);
-  if (r->msg[0]) fprintf(f, "**The study ended with an error:** %s\n\n", r->msg);
   settings_md(f, r, info);
   summary_md(f, r);
   fprintf(f, "### Why the numbers differ from the paper's\n\n"
@@ -472,8 +471,5 @@ int study_report_markdown(const char *dir, const study_result *r, const study_re
              "settings, on any number of threads); `timings.json` the wall times and the machine; "
              "each state's directory the designs, validation, front, sensitivity curves, "
              "spectra and time series as CSV, and the figures with their gnuplot scripts.\n");
-  int bad = ferror(f);
-  if (fclose(f) != 0) bad = 1;
-  if (bad) fprintf(stderr, "rotorsfd study: error writing %s\n", path);
-  return bad ? -1 : 0;
+  return atomic_file_commit(&af);
 }

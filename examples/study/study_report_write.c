@@ -1,25 +1,64 @@
 /* study_report_write: the study's report directory (study_report.h), every
- * part in order. */
+ * part in order, and whether the study finished. */
 #include <stdio.h>
+#include <string.h>
 
 #include "path_util.h"
 #include "study_plot.h"
 #include "study_report.h"
 
+#define ERR "rotorsfd study: "
+
+int study_report_complete(const study_result *r, const study_report_info *info, char *buf,
+                          size_t n) {
+  if (r->msg[0]) {
+    snprintf(buf, n, "the study ended with an error: %s", r->msg);
+    return 0;
+  }
+  if (r->stopped || r->n_states < r->settings.n_states) {
+    snprintf(buf, n, "the study was stopped%s%s before it finished",
+             info && info->stopped_by ? " by " : "", info && info->stopped_by ? info->stopped_by : "");
+    return 0;
+  }
+  for (size_t i = 0; i < r->n_states; ++i)
+    if (!r->st[i].complete) {
+      snprintf(buf, n, "the state %s did not finish", rsfd_reference_state_name(r->st[i].state));
+      return 0;
+    }
+  if (info && info->figures_stopped) {
+    snprintf(buf, n, "the figures were stopped%s%s before all were drawn",
+             info->stopped_by ? " by " : "", info->stopped_by ? info->stopped_by : "");
+    return 0;
+  }
+  if (n) buf[0] = '\0';
+  return 1;
+}
+
 int study_report_write(const char *dir, const study_result *r, const study_report_info *info) {
-  if (path_make_dir(dir, "the report directory") || study_report_csv(dir, r) || study_report_json(dir, r, info) ||
-      study_report_timings(dir, r, info))
+  int drawn[STUDY_MAX_STATES] = {0};
+  study_report_info in = *info;
+  in.figures_stopped = 0;
+  if (path_make_dir(dir, "the report directory", ERR) || study_report_csv(dir, r) ||
+      study_report_json(dir, r, &in) || study_report_timings(dir, r, &in))
     return -1;
-  for (size_t i = 0; info->plots && i < r->n_states; ++i) {
+  int rc = 0;
+  for (size_t i = 0; in.plots && !in.figures_stopped && i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
     if (!R->complete || R->before.status != RSFD_OK || R->after.status != RSFD_OK) continue;
     char sub[4200], title[256];
-    if (path_join(sub, sizeof sub, dir, rsfd_reference_state_name(R->state))) return -1;
+    if (path_join(sub, sizeof sub, dir, rsfd_reference_state_name(R->state), ERR)) return -1;
     snprintf(title, sizeof title, "%s, %s", rsfd_reference_state_name(R->state),
              r->settings.model_label);
     const study_plot_info pi = {sub, title, R->n_front > 0, R->after_rec.vc_order,
                                 R->after_rec.direction, R->after_rec.steps_per_rev};
-    if (study_plot_state(&pi)) return -1;
+    const int pr = study_plot_state(&pi);
+    if (pr == STUDY_PLOT_STOPPED) {
+      in.figures_stopped = 1;
+      continue;
+    }
+    drawn[i] = 1; /* a failed figure removed its PNG; the others stand */
+    if (pr != 0) rc = -1; /* report.md is still written */
   }
-  return study_report_markdown(dir, r, info);
+  if (study_report_markdown(dir, r, &in) || study_report_prune(dir, r, drawn)) return -1;
+  return rc ? rc : in.figures_stopped ? STUDY_REPORT_STOPPED : 0;
 }

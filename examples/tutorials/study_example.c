@@ -73,7 +73,7 @@ int main(int argc, char **argv) {
   const int rc = study_run(&s, &r);
   for (size_t i = 0; i < r.n_states; ++i) print_state(&r.st[i]);
   if (rc != 0) fprintf(stderr, "study_example: %s\n", r.msg);
-  const study_report_info info = {"study_example", 0, r.t_total};
+  const study_report_info info = {"study_example", 0, r.t_total, NULL, 0};
   const int wrc = argc > 5 ? study_report_write(argv[5], &r, &info) : 0;
   study_result_free(&r);
   return rc != 0 || wrc != 0;

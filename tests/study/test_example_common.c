@@ -1,5 +1,5 @@
-/* The helpers the CLI and the study share (examples/common/): output paths
- * and what they read off a model. */
+/* The helpers the CLI and the study share (examples/common/): output paths,
+ * files written whole (atomic_file) and what they read off a model. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <setjmp.h>
@@ -8,26 +8,30 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <dirent.h>
+#include <signal.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmocka.h>
 
+#include "atomic_file.h"
 #include "model_util.h"
 #include "path_util.h"
 
 static void paths(void **state) {
   (void)state;
   char buf[16], dir[64], deep[128], file[160];
-  assert_int_equal(path_join(buf, sizeof buf, "out", "a.csv"), 0);
+  assert_int_equal(path_join(buf, sizeof buf, "out", "a.csv", "test: "), 0);
   assert_string_equal(buf, "out/a.csv");
-  assert_int_equal(path_join(buf, 9, "out", "a.csv"), -1); /* 9 bytes: one short */
+  assert_int_equal(path_join(buf, 9, "out", "a.csv", "test: "), -1); /* 9 bytes: one short */
   /* mkdir -p, twice (an existing directory is fine), then a file in the way */
   snprintf(dir, sizeof dir, "/tmp/rsfd-common-%ld", (long)getpid());
   snprintf(deep, sizeof deep, "%s/a/b/c", dir);
-  assert_int_equal(path_make_dir(deep, "--out"), 0);
-  assert_int_equal(path_make_dir(deep, "--out"), 0);
+  assert_int_equal(path_make_dir(deep, "--out", "test: "), 0);
+  assert_int_equal(path_make_dir(deep, "--out", "test: "), 0);
   struct stat st;
   assert_int_equal(stat(deep, &st), 0);
   assert_true(S_ISDIR(st.st_mode));
@@ -35,10 +39,10 @@ static void paths(void **state) {
   FILE *f = fopen(file, "w");
   assert_non_null(f);
   fclose(f);
-  assert_int_equal(path_make_dir(file, "--out"), -1);
+  assert_int_equal(path_make_dir(file, "--out", "test: "), -1);
   snprintf(deep, sizeof deep, "%s/f/x", dir);
-  assert_int_equal(path_make_dir(deep, "--out"), -1);
-  assert_int_equal(path_make_dir("", "--out"), -1);
+  assert_int_equal(path_make_dir(deep, "--out", "test: "), -1);
+  assert_int_equal(path_make_dir("", "--out", "test: "), -1);
   char cmd[128];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
   assert_int_equal(system(cmd), 0);
@@ -84,9 +88,78 @@ static void model_queries(void **state) {
   rsfd_model_destroy(m);
 }
 
+/* The whole content of path into buf (n bytes, NUL-terminated); its length or -1. */
+static long slurp(const char *path, char *buf, size_t n) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return -1;
+  const size_t got = fread(buf, 1, n - 1, f);
+  fclose(f);
+  buf[got] = '\0';
+  return (long)got;
+}
+
+/* The entries of dir other than . and .. */
+static int entries(const char *dir) {
+  DIR *d = opendir(dir);
+  int n = 0;
+  for (struct dirent *e; d && (e = readdir(d));)
+    if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) ++n;
+  if (d) closedir(d);
+  return n;
+}
+
+/* A committed file replaces the old one whole; an aborted one and one whose
+ * writes failed (a file-size limit standing in for a full disk) leave the
+ * old file as it was and no temporary file. */
+static void atomic_files(void **state) {
+  (void)state;
+  char dir[64], path[128], buf[1 << 16];
+  snprintf(dir, sizeof dir, "/tmp/rsfd-atomic-%ld", (long)getpid());
+  snprintf(path, sizeof path, "%s/report.json", dir);
+  assert_int_equal(mkdir(dir, 0777), 0);
+  atomic_file a;
+  assert_int_equal(atomic_file_open(&a, dir, "report.json", "test: "), 0);
+  fputs("old, complete\n", a.f);
+  assert_int_equal(entries(dir), 1); /* only the temporary name so far */
+  assert_int_equal(atomic_file_commit(&a), 0);
+  assert_int_equal(slurp(path, buf, sizeof buf), 14);
+  assert_string_equal(buf, "old, complete\n");
+
+  assert_int_equal(atomic_file_open(&a, dir, "report.json", "test: "), 0);
+  fputs("half", a.f);
+  atomic_file_abort(&a);
+  assert_string_equal((slurp(path, buf, sizeof buf), buf), "old, complete\n");
+  assert_int_equal(entries(dir), 1);
+
+  /* writes past 4096 bytes fail (EFBIG, SIGXFSZ ignored) as on a full disk */
+  struct rlimit old, lim;
+  assert_int_equal(getrlimit(RLIMIT_FSIZE, &old), 0);
+  lim = old; /* the soft limit only: a non-root process could not raise the hard one back */
+  lim.rlim_cur = old.rlim_max != RLIM_INFINITY && old.rlim_max < 4096 ? old.rlim_max : 4096;
+  void (*prev)(int) = signal(SIGXFSZ, SIG_IGN);
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &lim), 0);
+  assert_int_equal(atomic_file_open(&a, dir, "report.json", "test: "), 0);
+  for (int i = 0; i < 2000; ++i) fputs("0123456789", a.f);
+  const int rc = atomic_file_commit(&a);
+  setrlimit(RLIMIT_FSIZE, &old);
+  signal(SIGXFSZ, prev);
+  assert_int_equal(rc, -1);
+  assert_string_equal((slurp(path, buf, sizeof buf), buf), "old, complete\n");
+  assert_int_equal(entries(dir), 1);
+
+  /* a new file: nothing under the final name after a failure */
+  assert_int_equal(atomic_file_open(&a, dir, "new.csv", "test: "), 0);
+  atomic_file_abort(&a);
+  atomic_file_abort(&a); /* twice: harmless */
+  assert_int_equal(entries(dir), 1);
+  assert_int_equal(remove(path), 0);
+  assert_int_equal(rmdir(dir), 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(paths),
+      cmocka_unit_test(atomic_files),
       cmocka_unit_test(model_queries),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
