@@ -14,7 +14,7 @@
 #include "rotorsfd_cli.h"
 
 int cli_vusage_error(const char *cmd, const char *fmt, va_list ap) {
-  fputs("rotorsfd: ", stderr);
+  fprintf(stderr, "rotorsfd %s: ", cmd);
   vfprintf(stderr, fmt, ap);
   fprintf(stderr, " (see 'rotorsfd %s --help')\n", cmd);
   return CLI_EXIT_USAGE;
@@ -31,12 +31,12 @@ int cli_usage_error(const char *cmd, const char *fmt, ...) {
 int cli_next_option(const char *cmd, const cli_option *table, int n, int argc, char **argv,
                     int *i, const char **name, const char **val) {
   const char *arg = argv[*i];
-  if (arg[0] != '-') return cli_usage_error(cmd, "%s: unexpected argument '%s'", cmd, arg), -1;
+  if (arg[0] != '-') return cli_usage_error(cmd, "unexpected argument '%s'", arg), -1;
   const char *eq = strncmp(arg, "--", 2) == 0 ? strchr(arg, '=') : NULL;
   const size_t len = eq ? (size_t)(eq - arg) : strlen(arg);
   int k = 0;
   while (k < n && !(strlen(table[k].name) == len && strncmp(table[k].name, arg, len) == 0)) ++k;
-  if (k == n) return cli_usage_error(cmd, "%s: unknown option '%.*s'", cmd, (int)len, arg), -1;
+  if (k == n) return cli_usage_error(cmd, "unknown option '%.*s'", (int)len, arg), -1;
   *name = table[k].name;
   *val = NULL;
   if (table[k].has_value) {
@@ -53,12 +53,28 @@ int cli_next_option(const char *cmd, const cli_option *table, int n, int argc, c
   return table[k].id;
 }
 
+/* Whether s is a decimal number as written by hand: [+-] digits [. digits]
+ * [(e|E) [+-] digits], with a digit before or after the point. */
+static int is_decimal(const char *s) {
+  size_t i = 0, mant = 0;
+  if (s[i] == '+' || s[i] == '-') ++i;
+  while (isdigit((unsigned char)s[i])) ++i, ++mant;
+  if (s[i] == '.')
+    for (++i; isdigit((unsigned char)s[i]); ++i) ++mant;
+  if (mant == 0) return 0;
+  if (s[i] == 'e' || s[i] == 'E') {
+    ++i;
+    if (s[i] == '+' || s[i] == '-') ++i;
+    if (!isdigit((unsigned char)s[i])) return 0;
+    while (isdigit((unsigned char)s[i])) ++i;
+  }
+  return s[i] == '\0';
+}
+
 int cli_parse_double(const char *cmd, const char *opt, const char *s, double *out) {
-  char *end;
+  if (!is_decimal(s)) return cli_usage_error(cmd, "%s: '%s' is not a number", opt, s);
   errno = 0;
-  const double v = strtod(s, &end);
-  if (!s[0] || isspace((unsigned char)s[0]) || end == s || *end)
-    return cli_usage_error(cmd, "%s: '%s' is not a number", opt, s);
+  const double v = strtod(s, NULL);
   if (!isfinite(v) || errno == ERANGE)
     return cli_usage_error(cmd, "%s: %s is not a finite number", opt, s);
   *out = v;
@@ -66,11 +82,18 @@ int cli_parse_double(const char *cmd, const char *opt, const char *s, double *ou
 }
 
 int cli_parse_long(const char *cmd, const char *opt, const char *s, long lo, long hi, long *out) {
+  if (!is_decimal(s)) return cli_usage_error(cmd, "%s: '%s' is not an integer", opt, s);
   char *end;
   errno = 0;
-  const long v = strtol(s, &end, 10);
-  if (!s[0] || isspace((unsigned char)s[0]) || end == s || *end)
-    return cli_usage_error(cmd, "%s: '%s' is not an integer", opt, s);
+  long v = strtol(s, &end, 10);
+  if (*end) { /* "1e3", "2.0e2": integral in scientific notation, or "1.5": not */
+    const double d = strtod(s, NULL);
+    if (!(d == floor(d))) return cli_usage_error(cmd, "%s: '%s' is not an integer", opt, s);
+    if (!(d >= (double)lo && d <= (double)hi))
+      return cli_usage_error(cmd, "%s: %s is out of range (%ld..%ld)", opt, s, lo, hi);
+    v = (long)d;
+    errno = 0;
+  }
   if (errno == ERANGE || v < lo || v > hi)
     return cli_usage_error(cmd, "%s: %s is out of range (%ld..%ld)", opt, s, lo, hi);
   *out = v;

@@ -89,14 +89,14 @@ int cli_parse_coupling(const char *cmd, const char *opt, const char *s, int *out
 
 /* ---- models (rotorsfd_model.c) */
 /* Give every coupling of m the kinematics; 0, or CLI_EXIT_USAGE (message
- * naming opt on stderr) when m has no coupling. */
-int cli_set_coupling(rsfd_model *m, const char *opt, int kinematics);
+ * naming command cmd and option opt on stderr) when m has no coupling. */
+int cli_set_coupling(rsfd_model *m, const char *cmd, const char *opt, int kinematics);
 /* The name of element i, or "element<i>" when it has none (buf: CLI_NAME_LEN). */
 const char *cli_element_label(const rsfd_model *m, int i, char *buf);
 
-/* ---- command-line parsing (rotorsfd_args.c); cmd names the command for the
- * "see 'rotorsfd CMD --help'" hint. Errors go to stderr as one line and
- * return CLI_EXIT_USAGE. */
+/* ---- command-line parsing (rotorsfd_args.c); cmd names the command, for
+ * the messages' prefix "rotorsfd CMD: " and the "see 'rotorsfd CMD --help'"
+ * hint. Errors go to stderr as one line and return CLI_EXIT_USAGE. */
 typedef struct cli_option {
   const char *name;
   int id, has_value;
@@ -107,7 +107,11 @@ int cli_vusage_error(const char *cmd, const char *fmt, va_list ap);
  * its id, or -1 after printing the error. */
 int cli_next_option(const char *cmd, const cli_option *table, int n, int argc, char **argv,
                     int *i, const char **name, const char **val);
+/* A finite decimal number, plain or scientific ("2e-4", "-.5"): not hex,
+ * "inf" or "nan", which strtod would also take. */
 int cli_parse_double(const char *cmd, const char *opt, const char *s, double *out);
+/* An integer in [lo, hi], decimal or in scientific notation when integral
+ * ("1e3"; not "1.5"). */
 int cli_parse_long(const char *cmd, const char *opt, const char *s, long lo, long hi, long *out);
 int cli_parse_choice(const char *cmd, const char *opt, const char *s, const char *const *names,
                      int n, int *out);

@@ -4,19 +4,19 @@
 
 #include "rotorsfd_cli.h"
 
-int cli_set_coupling(rsfd_model *m, const char *opt, int kinematics) {
+int cli_set_coupling(rsfd_model *m, const char *cmd, const char *opt, int kinematics) {
   int n = 0;
   for (int i = 0; i < rsfd_model_element_count(m); ++i) {
     rsfd_coupling *c = rsfd_model_coupling(m, i);
     if (!c) continue;
     if (rsfd_coupling_set(c, RSFD_COUPLING_KINEMATICS, kinematics) != RSFD_OK) {
-      fprintf(stderr, "rotorsfd: %s: %s\n", opt, rsfd_coupling_errmsg(c));
+      fprintf(stderr, "rotorsfd %s: %s: %s\n", cmd, opt, rsfd_coupling_errmsg(c));
       return CLI_EXIT_USAGE;
     }
     ++n;
   }
   if (n == 0) {
-    fprintf(stderr, "rotorsfd: %s: the model has no coupling element\n", opt);
+    fprintf(stderr, "rotorsfd %s: %s: the model has no coupling element\n", cmd, opt);
     return CLI_EXIT_USAGE;
   }
   return 0;

@@ -10,6 +10,7 @@
 
 #include <jansson.h>
 
+#include "atomic_file.h"
 #include "model_util.h"
 #include "path_util.h"
 #include "rotorsfd_cli.h"
@@ -119,29 +120,22 @@ int cli_write_json(const cli_report *r) {
   if (!text) goto oom;
   int rc = puts(text) < 0 ? -1 : 0;
   free(text);
-  if (rc) fprintf(stderr, "rotorsfd: cannot write to stdout\n");
+  if (rc) fprintf(stderr, "rotorsfd simulate: cannot write to stdout\n");
   return rc;
 oom:
   json_decref(root);
-  fprintf(stderr, "rotorsfd: cannot build the JSON output (out of memory)\n");
+  fprintf(stderr, "rotorsfd simulate: cannot build the JSON output (out of memory)\n");
   return -1;
 }
 
 /* ---- CSV --------------------------------------------------------------------- */
 
-static FILE *open_out(const char *dir, const char *name, char *path, size_t n) {
-  if (path_join(path, n, dir, name)) return NULL;
-  FILE *f = fopen(path, "w");
-  if (!f) fprintf(stderr, "rotorsfd: cannot write %s: %s\n", path, strerror(errno));
-  return f;
+/* DIR/name under a temporary name until close_out (atomic_file.h). */
+static FILE *open_out(const char *dir, const char *name, atomic_file *a) {
+  return atomic_file_open(a, dir, name, "rotorsfd simulate: --csv: ") ? NULL : a->f;
 }
 
-static int close_out(FILE *f, const char *path) {
-  int bad = ferror(f);
-  if (fclose(f) != 0) bad = 1;
-  if (bad) fprintf(stderr, "rotorsfd: error writing %s\n", path);
-  return bad ? -1 : 0;
-}
+static int close_out(atomic_file *a) { return atomic_file_commit(a); }
 
 int cli_write_csv(const cli_report *r, const char *dir) {
   const double *ch[4];
@@ -149,38 +143,38 @@ int cli_write_csv(const cli_report *r, const char *dir) {
   double t0 = 0, dt = 0;
   for (int c = 0; c < 4; ++c)
     if (rsfd_sim_record_data(r->sim, 0, (rsfd_channel)c, &ch[c], &n) != RSFD_OK || !ch[c]) {
-      fprintf(stderr, "rotorsfd: --csv: the run recorded nothing\n");
+      fprintf(stderr, "rotorsfd simulate: --csv: the run recorded nothing\n");
       return -1;
     }
   rsfd_sim_record_timing(r->sim, 0, &t0, &dt);
-  char path[4200];
+  atomic_file af;
   FILE *f;
 
-  if (!(f = open_out(dir, "timeseries.csv", path, sizeof path))) return -1;
+  if (!(f = open_out(dir, "timeseries.csv", &af))) return -1;
   fputs("t,x,y,vx,vy\n", f);
   for (size_t i = 0; i < n; ++i)
     fprintf(f, "%.12g,%.12g,%.12g,%.12g,%.12g\n", t0 + (double)i * dt, ch[0][i], ch[1][i],
             ch[2][i], ch[3][i]);
-  if (close_out(f, path)) return -1;
+  if (close_out(&af)) return -1;
 
-  if (!(f = open_out(dir, "orbit.csv", path, sizeof path))) return -1;
+  if (!(f = open_out(dir, "orbit.csv", &af))) return -1;
   fputs("x,y\n", f);
   for (size_t i = 0; i < n; ++i) fprintf(f, "%.12g,%.12g\n", ch[0][i], ch[1][i]);
-  if (close_out(f, path)) return -1;
+  if (close_out(&af)) return -1;
 
   const size_t nb = n / 2 + 1;
   double *amp = malloc(nb * sizeof *amp);
   if (!amp) {
-    fprintf(stderr, "rotorsfd: --csv: out of memory\n");
+    fprintf(stderr, "rotorsfd simulate: --csv: out of memory\n");
     return -1;
   }
   int rc = rsfd_spectrum_amplitudes(ch[r->direction], n, (rsfd_window)r->opt->window, amp);
   if (rc != RSFD_OK) {
-    fprintf(stderr, "rotorsfd: --csv: the spectrum: %s\n", rsfd_strerror(rc));
+    fprintf(stderr, "rotorsfd simulate: --csv: the spectrum: %s\n", rsfd_strerror(rc));
     free(amp);
     return -1;
   }
-  if (!(f = open_out(dir, "spectrum.csv", path, sizeof path))) {
+  if (!(f = open_out(dir, "spectrum.csv", &af))) {
     free(amp);
     return -1;
   }
@@ -190,5 +184,5 @@ int cli_write_csv(const cli_report *r, const char *dir) {
     fprintf(f, "%.12g,%.12g,%.12g\n", w / r->speed, w, amp[k]);
   }
   free(amp);
-  return close_out(f, path);
+  return close_out(&af);
 }

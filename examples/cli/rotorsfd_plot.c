@@ -15,6 +15,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "atomic_file.h"
 #include "gnuplot_util.h"
 #include "path_util.h"
 #include "rotorsfd_cli.h"
@@ -45,37 +46,32 @@ static void title(FILE *f, const cli_report *r, const char *what) {
   fputs(" noenhanced\n", f);
 }
 
-static FILE *open_out(const char *dir, const char *name, char *path, size_t n) {
-  if (path_join(path, n, dir, name)) return NULL;
-  FILE *f = fopen(path, "w");
-  if (!f) fprintf(stderr, "rotorsfd: --plot: cannot write %s: %s\n", path, strerror(errno));
-  return f;
+#define PREFIX "rotorsfd simulate: --plot: "
+
+/* DIR/name under a temporary name until close_out (atomic_file.h). */
+static FILE *open_out(const char *dir, const char *name, atomic_file *a) {
+  return atomic_file_open(a, dir, name, PREFIX) ? NULL : a->f;
 }
 
-static int close_out(FILE *f, const char *path) {
-  int bad = ferror(f);
-  if (fclose(f) != 0) bad = 1;
-  if (bad) fprintf(stderr, "rotorsfd: --plot: error writing %s\n", path);
-  return bad ? -1 : 0;
-}
+static int close_out(atomic_file *a) { return atomic_file_commit(a); }
 
 /* spectrum.dat and spectrum.gp */
 static int spectrum_files(const cli_report *r, const char *dir, const double *y, size_t n,
                           double dt) {
-  char path[4200];
+  atomic_file af;
   const size_t nb = n / 2 + 1;
   double *amp = malloc(nb * sizeof *amp);
   if (!amp) {
-    fprintf(stderr, "rotorsfd: --plot: out of memory\n");
+    fprintf(stderr, PREFIX "out of memory\n");
     return -1;
   }
   int rc = rsfd_spectrum_amplitudes(y, n, (rsfd_window)r->opt->window, amp);
   if (rc != RSFD_OK) {
-    fprintf(stderr, "rotorsfd: --plot: the spectrum: %s\n", rsfd_strerror(rc));
+    fprintf(stderr, PREFIX "the spectrum: %s\n", rsfd_strerror(rc));
     free(amp);
     return -1;
   }
-  FILE *f = open_out(dir, "spectrum.dat", path, sizeof path);
+  FILE *f = open_out(dir, "spectrum.dat", &af);
   if (!f) {
     free(amp);
     return -1;
@@ -90,15 +86,15 @@ static int spectrum_files(const cli_report *r, const char *dir, const double *y,
     if (amp[k] > top) top = amp[k];
   }
   free(amp);
-  if (close_out(f, path)) return -1;
+  if (close_out(&af)) return -1;
   if (!(top > 0)) top = 1e-6;
 
-  if (!(f = open_out(dir, "spectrum.gp", path, sizeof path))) return -1;
+  if (!(f = open_out(dir, "spectrum.gp", &af))) return -1;
   fputs("# Amplitude spectrum of the response, written by `rotorsfd simulate --plot`.\n"
         "# Data: spectrum.dat (order, amplitude in m). Rerun: gnuplot spectrum.gp\n",
         f);
   gnuplot_terminal(f, 1000, 600);
-  fputs("set output 'spectrum.png'\n", f);
+  gnuplot_output(f, "spectrum.png");
   title(f, r, "Amplitude spectrum");
   fprintf(f,
           "set xlabel \"frequency / shaft frequency (order)\"\n"
@@ -138,30 +134,30 @@ static int spectrum_files(const cli_report *r, const char *dir, const double *y,
           "     $vc using 1:2:3 with labels right offset -1,0.8 notitle",
           f);
   fputc('\n', f);
-  return close_out(f, path);
+  return close_out(&af);
 }
 
 /* phase.dat and phase.gp */
 static int phase_files(const cli_report *r, const char *dir, const double *const ch[4], size_t n,
                        double t0, double dt) {
-  char path[4200];
-  FILE *f = open_out(dir, "phase.dat", path, sizeof path);
+  atomic_file af;
+  FILE *f = open_out(dir, "phase.dat", &af);
   if (!f) return -1;
   fputs("# t (s), x (m), y (m), vx (m/s), vy (m/s) of the response station\n", f);
   for (size_t i = 0; i < n; ++i)
     fprintf(f, "%.12g %.10g %.10g %.10g %.10g\n", t0 + (double)i * dt, ch[0][i], ch[1][i],
             ch[2][i], ch[3][i]);
-  if (close_out(f, path)) return -1;
+  if (close_out(&af)) return -1;
 
   const char d = r->direction ? 'y' : 'x';
   const int col = r->direction ? 3 : 2, vcol = r->direction ? 5 : 4;
-  if (!(f = open_out(dir, "phase.gp", path, sizeof path))) return -1;
+  if (!(f = open_out(dir, "phase.gp", &af))) return -1;
   fputs("# Orbit and phase portrait of the response station, written by\n"
         "# `rotorsfd simulate --plot`. Data: phase.dat (t, x, y, vx, vy in s, m, m/s).\n"
         "# Rerun: gnuplot phase.gp\n",
         f);
   gnuplot_terminal(f, 1200, 600);
-  fputs("set output 'phase.png'\n", f);
+  gnuplot_output(f, "phase.png");
   fprintf(f, "# points once per revolution (a Poincare section): every %ld samples\n"
              "rev = %ld\n",
           r->steps_per_rev, r->steps_per_rev);
@@ -186,7 +182,7 @@ static int phase_files(const cli_report *r, const char *dir, const double *const
           "title \"once per revolution\"\n"
           "unset multiplot\n",
           d, d, col, vcol, d, d, col, vcol);
-  return close_out(f, path);
+  return close_out(&af);
 }
 
 int cli_write_plots(const cli_report *r, const char *dir) {
@@ -196,14 +192,14 @@ int cli_write_plots(const cli_report *r, const char *dir) {
   for (int c = 0; c < 4; ++c)
     if (rsfd_sim_record_data(r->sim, 0, (rsfd_channel)c, &ch[c], &n) != RSFD_OK || !ch[c] ||
         n < 2) {
-      fprintf(stderr, "rotorsfd: --plot: the run recorded nothing\n");
+      fprintf(stderr, PREFIX "the run recorded nothing\n");
       return -1;
     }
   rsfd_sim_record_timing(r->sim, 0, &t0, &dt);
   if (spectrum_files(r, dir, ch[r->direction], n, dt) || phase_files(r, dir, ch, n, t0, dt))
     return -1;
-  if (gnuplot_run(dir, "spectrum.gp", "spectrum.png", "rotorsfd: --plot: ") ||
-      gnuplot_run(dir, "phase.gp", "phase.png", "rotorsfd: --plot: "))
+  if (gnuplot_run(dir, "spectrum.gp", "spectrum.png", PREFIX) ||
+      gnuplot_run(dir, "phase.gp", "phase.png", PREFIX))
     return -1;
   return 0;
 }

@@ -86,7 +86,7 @@ static int usage_error(const char *fmt, ...) {
  * values); returns CLI_EXIT_USAGE. */
 static int input_error(const char *fmt, ...) {
   va_list ap;
-  fputs("rotorsfd: ", stderr);
+  fputs("rotorsfd simulate: ", stderr);
   va_start(ap, fmt);
   vfprintf(stderr, fmt, ap);
   va_end(ap);
@@ -266,9 +266,9 @@ static int build_model(const cli_options *o, rsfd_model **out) {
     rc = rsfd_model_load_json(&m, o->model_path, msg);
     if (rc != RSFD_OK) {
       if (msg[0])
-        fprintf(stderr, "rotorsfd: --model: %s\n", msg);
+        fprintf(stderr, "rotorsfd simulate: --model: %s\n", msg);
       else
-        fprintf(stderr, "rotorsfd: --model %s: %s\n", o->model_path, rsfd_strerror(rc));
+        fprintf(stderr, "rotorsfd simulate: --model %s: %s\n", o->model_path, rsfd_strerror(rc));
       return rc == RSFD_ENOMEM ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
     }
     if (o->state_set && rsfd_reference_set_state(m, (rsfd_reference_state)o->state) != RSFD_OK) {
@@ -279,7 +279,7 @@ static int build_model(const cli_options *o, rsfd_model **out) {
   } else {
     rc = rsfd_reference_create(&m, (rsfd_reference_state)o->state, NULL);
     if (rc != RSFD_OK) {
-      fprintf(stderr, "rotorsfd: cannot build the reference model: %s\n", rsfd_strerror(rc));
+      fprintf(stderr, "rotorsfd simulate: cannot build the reference model: %s\n", rsfd_strerror(rc));
       return CLI_EXIT_FAILURE;
     }
   }
@@ -296,7 +296,7 @@ static int build_model(const cli_options *o, rsfd_model **out) {
       return CLI_EXIT_USAGE;
     }
   }
-  if (o->coupling_set && cli_set_coupling(m, "--coupling", o->coupling) != 0) {
+  if (o->coupling_set && cli_set_coupling(m, "simulate", "--coupling", o->coupling) != 0) {
     rsfd_model_destroy(m);
     return CLI_EXIT_USAGE;
   }
@@ -361,7 +361,7 @@ static int collect(cli_report *r) {
   for (int k = 0; k < 3; ++k) {
     int rc = rsfd_sim_harmonic(r->sim, k + 1.0, (rsfd_window)o->window, &r->harmonic[k]);
     if (rc != RSFD_OK) {
-      fprintf(stderr, "rotorsfd: the %dX amplitude: %s\n", k + 1, rsfd_strerror(rc));
+      fprintf(stderr, "rotorsfd simulate: the %dX amplitude: %s\n", k + 1, rsfd_strerror(rc));
       return -1;
     }
   }
@@ -374,7 +374,7 @@ static int collect(cli_report *r) {
     r->vc_frequency = rsfd_bearing_vc_frequency(b, r->speed);
     int rc = rsfd_sim_harmonic(r->sim, r->vc_order, (rsfd_window)o->window, &r->vc_amplitude);
     if (rc != RSFD_OK) {
-      fprintf(stderr, "rotorsfd: the VC amplitude: %s\n", rsfd_strerror(rc));
+      fprintf(stderr, "rotorsfd simulate: the VC amplitude: %s\n", rsfd_strerror(rc));
       return -1;
     }
   }
@@ -437,7 +437,7 @@ int cli_simulate(int argc, char **argv) {
   if (rc >= 0) return rc;
 
   if (o.plot_dir && !cli_have_gnuplot()) {
-    fprintf(stderr, "rotorsfd: --plot needs gnuplot (Debian package gnuplot-nox)\n");
+    fprintf(stderr, "rotorsfd simulate: --plot needs gnuplot (Debian package gnuplot-nox)\n");
     return CLI_EXIT_FAILURE;
   }
   rsfd_model *m;
@@ -447,7 +447,7 @@ int cli_simulate(int argc, char **argv) {
   rc = rsfd_sim_create(&sim, m);
   rsfd_model_destroy(m);
   if (rc != RSFD_OK) {
-    fprintf(stderr, "rotorsfd: cannot create the simulation: %s\n", rsfd_strerror(rc));
+    fprintf(stderr, "rotorsfd simulate: cannot create the simulation: %s\n", rsfd_strerror(rc));
     return CLI_EXIT_FAILURE;
   }
   if ((o.integrator_set && set_param(sim, RSFD_SIM_INTEGRATOR, o.integrator, "--integrator")) ||
@@ -463,8 +463,8 @@ int cli_simulate(int argc, char **argv) {
     return CLI_EXIT_USAGE;
   }
   /* output directories first: a run is not wasted on an unwritable one */
-  if ((o.csv_dir && path_make_dir(o.csv_dir, "--csv")) ||
-      (o.plot_dir && path_make_dir(o.plot_dir, "--plot"))) {
+  if ((o.csv_dir && path_make_dir(o.csv_dir, "--csv", "rotorsfd simulate: ")) ||
+      (o.plot_dir && path_make_dir(o.plot_dir, "--plot", "rotorsfd simulate: "))) {
     rsfd_sim_destroy(sim);
     return CLI_EXIT_FAILURE;
   }
@@ -527,16 +527,16 @@ int cli_simulate(int argc, char **argv) {
     const char *coarse = strstr(msg, "; the step is too coarse");
     if (r.suggested_steps_per_rev > 0)
       fprintf(stderr,
-              "rotorsfd: the simulation failed: %.*s; the step is too coarse for this model (try "
+              "rotorsfd simulate: the simulation failed: %.*s; the step is too coarse for this model (try "
               "--steps-per-rev %ld or an adaptive integrator)\n",
               (int)(coarse ? (size_t)(coarse - msg) : strlen(msg)), msg,
               r.suggested_steps_per_rev);
     else if (!msg[0])
-      fprintf(stderr, "rotorsfd: the simulation failed: %s\n", what);
+      fprintf(stderr, "rotorsfd simulate: the simulation failed: %s\n", what);
     else if (strstr(msg, what))
-      fprintf(stderr, "rotorsfd: the simulation failed: %s\n", msg);
+      fprintf(stderr, "rotorsfd simulate: the simulation failed: %s\n", msg);
     else
-      fprintf(stderr, "rotorsfd: the simulation failed: %s (%s)\n", msg, what);
+      fprintf(stderr, "rotorsfd simulate: the simulation failed: %s (%s)\n", msg, what);
     exit_status = CLI_EXIT_FAILURE;
   } else if (collect(&r) != 0) {
     r.status = RSFD_EINVAL;
@@ -560,7 +560,7 @@ int cli_simulate(int argc, char **argv) {
       printf("  wrote      %s/{spectrum,phase}.png\n", o.plot_dir);
   }
   if (fflush(stdout) != 0 && exit_status == CLI_EXIT_OK) {
-    fprintf(stderr, "rotorsfd: cannot write to stdout\n");
+    fprintf(stderr, "rotorsfd simulate: cannot write to stdout\n");
     exit_status = CLI_EXIT_FAILURE;
   }
   rsfd_sim_destroy(sim);

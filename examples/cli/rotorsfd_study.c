@@ -87,7 +87,8 @@ static void usage(FILE *f) {
         "  --quiet                no progress line and no summary\n"
         "  -h, --help             show this help and exit\n"
         "\n"
-        "Ctrl-C stops the study cleanly: the report keeps what was done (exit 130).\n",
+        "Ctrl-C, SIGTERM and SIGHUP stop the study cleanly: the report keeps what was\n"
+        "done and says it is incomplete (exit 128 + the signal: 130, 143, 129).\n",
         f);
 }
 
@@ -285,17 +286,24 @@ static int parse(int argc, char **argv, study_cli *c) {
   return -1;
 }
 
-/* ---- progress and Ctrl-C ---------------------------------------------------- */
+/* ---- progress and the stop signals -------------------------------------------- */
 
-static volatile sig_atomic_t g_stop; /* the one flag a signal handler may set */
+/* What a signal handler may set: the study's stop flag and which signal. */
+static volatile sig_atomic_t g_stop, g_signal;
+static const int STOP_SIGNALS[] = {SIGINT, SIGTERM, SIGHUP};
+#define N_STOP_SIGNALS ((int)(sizeof STOP_SIGNALS / sizeof STOP_SIGNALS[0]))
 
-static void on_sigint(int sig) {
-  (void)sig;
+static void on_stop_signal(int sig) {
+  g_signal = sig;
 #if defined(__GNUC__) || defined(__clang__)
   __atomic_store_n(&g_stop, 1, __ATOMIC_RELAXED); /* read by the worker threads */
 #else
   g_stop = 1;
 #endif
+}
+
+static const char *signal_name(int sig) {
+  return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : NULL;
 }
 
 typedef struct progress {
@@ -380,7 +388,7 @@ int cli_study(int argc, char **argv) {
   if (study_settings_check(s, msg, sizeof msg))
     return cli_usage_error(CMD, "%s", msg);
   if (c.plots && !study_plot_have_gnuplot()) {
-    fprintf(stderr, "rotorsfd: study: the figures need gnuplot (Debian package gnuplot-nox); "
+    fprintf(stderr, "rotorsfd study: the figures need gnuplot (Debian package gnuplot-nox); "
                     "--no-plots writes the report without them\n");
     return CLI_EXIT_FAILURE;
   }
@@ -389,13 +397,13 @@ int cli_study(int argc, char **argv) {
     char line[512] = "";
     rc = rsfd_model_load_json(&m, c.model_path, line);
     if (rc != RSFD_OK) {
-      fprintf(stderr, "rotorsfd: --model %s: %s\n", c.model_path, line[0] ? line : rsfd_strerror(rc));
+      fprintf(stderr, "rotorsfd study: --model %s: %s\n", c.model_path, line[0] ? line : rsfd_strerror(rc));
       return CLI_EXIT_USAGE;
     }
     /* the study changes these: a model without them cannot be studied */
     const rsfd_reference_design d = study_sfd_design(s->start);
     if (rsfd_reference_set_design(m, &d) != RSFD_OK || rsfd_reference_set_state(m, s->states[0]) != RSFD_OK) {
-      fprintf(stderr, "rotorsfd: --model %s: %s\n", c.model_path, rsfd_model_errmsg(m));
+      fprintf(stderr, "rotorsfd study: --model %s: %s\n", c.model_path, rsfd_model_errmsg(m));
       rsfd_model_destroy(m);
       return CLI_EXIT_USAGE;
     }
@@ -405,16 +413,16 @@ int cli_study(int argc, char **argv) {
   if (c.coupling >= 0) {
     /* the reference model, or the file's, with the coupling's kinematics changed */
     if (!m && rsfd_reference_create(&m, (rsfd_reference_state)s->states[0], NULL) != RSFD_OK) {
-      fprintf(stderr, "rotorsfd: study: cannot build the reference model\n");
+      fprintf(stderr, "rotorsfd study: cannot build the reference model\n");
       return CLI_EXIT_FAILURE;
     }
-    if (cli_set_coupling(m, "--coupling", c.coupling) != 0) {
+    if (cli_set_coupling(m, CMD, "--coupling", c.coupling) != 0) {
       rsfd_model_destroy(m);
       return CLI_EXIT_USAGE;
     }
     s->model = m;
   }
-  if (path_make_dir(c.out, "--out")) {
+  if (path_make_dir(c.out, "--out", "rotorsfd study: ")) {
     rsfd_model_destroy(m);
     return CLI_EXIT_FAILURE;
   }
@@ -422,32 +430,41 @@ int cli_study(int argc, char **argv) {
   s->progress = on_progress;
   s->progress_data = &p;
   g_stop = 0;
+  g_signal = 0;
   s->stop = &g_stop;
-  struct sigaction sa, old;
+  /* SIGINT, SIGTERM and SIGHUP stop the study; they stay handled while the
+   * report is written (a signal then stops only the figures) */
+  struct sigaction sa, old[N_STOP_SIGNALS];
   memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_sigint;
+  sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, &old);
+  for (int k = 0; k < N_STOP_SIGNALS; ++k) sigaction(STOP_SIGNALS[k], &sa, &old[k]);
 
   study_result r;
   rc = study_run(s, &r);
-  sigaction(SIGINT, &old, NULL);
   if (p.tty) fputs("\r\033[K", stderr);
   int status = CLI_EXIT_OK;
   if (rc != 0) {
-    fprintf(stderr, "rotorsfd: study: %s\n", r.msg);
+    fprintf(stderr, "rotorsfd study: %s\n", r.msg);
     status = CLI_EXIT_FAILURE;
   }
-  if (r.stopped) fprintf(stderr, "rotorsfd: study: stopped; the report keeps what was done\n");
+  if (r.stopped)
+    fprintf(stderr, "rotorsfd study: stopped by %s; the report keeps what was done and says "
+                    "it is incomplete\n", signal_name(g_signal) ? signal_name(g_signal) : "a signal");
   char cmdline[2048];
   command_line(argc, argv, cmdline, sizeof cmdline);
-  const study_report_info info = {cmdline, c.plots, study_now() - t_start};
+  const study_report_info info = {cmdline, c.plots, study_now() - t_start,
+                                  r.stopped ? signal_name(g_signal) : NULL, 0};
   if (!c.quiet) print_summary(&r);
-  if (study_report_write(c.out, &r, &info)) status = CLI_EXIT_FAILURE;
+  const int wrc = study_report_write(c.out, &r, &info);
+  for (int k = 0; k < N_STOP_SIGNALS; ++k) sigaction(STOP_SIGNALS[k], &old[k], NULL);
+  if (wrc == -1) status = CLI_EXIT_FAILURE;
   else if (!c.quiet) printf("report: %s/report.md\n", c.out);
   if (fflush(stdout) != 0 && status == CLI_EXIT_OK) status = CLI_EXIT_FAILURE;
   study_result_free(&r);
   rsfd_model_destroy(m);
-  if (r.stopped && status == CLI_EXIT_OK) status = 130; /* as a shell reports SIGINT */
+  /* as a shell reports a process the signal ended: 128 + its number */
+  if ((r.stopped || wrc == STUDY_REPORT_STOPPED) && status == CLI_EXIT_OK)
+    status = 128 + (g_signal ? (int)g_signal : SIGINT);
   return status;
 }

@@ -7,3 +7,8 @@ endif()
 if(TARGET rotorsfd_cli)
   add_test(NAME cli_study COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/study.sh $<TARGET_FILE:rotorsfd_cli> ${PROJECT_SOURCE_DIR})
 endif()
+# `simulate --plot` stopped by SIGTERM, SIGINT, SIGHUP while gnuplot draws:
+# gnuplot ended with it, no empty PNG left (skipped without gnuplot)
+if(TARGET rotorsfd_cli)
+  add_test(NAME cli_plot_signals COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/plot_signals.sh $<TARGET_FILE:rotorsfd_cli>)
+endif()

@@ -17,6 +17,16 @@ run() {
   "$BIN" study "$@" >"$TMP/out" 2>"$TMP/err"
   RC=$?
 }
+# limited BYTES ARGS...: run with writes past BYTES bytes of a file failing
+# (RLIMIT_FSIZE, SIGXFSZ ignored), as on a full disk, root or not
+limited() {
+  n=$1; shift
+  "$PY" -c 'import os, resource, signal, sys
+signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+resource.setrlimit(resource.RLIMIT_FSIZE, (int(sys.argv[1]), resource.getrlimit(resource.RLIMIT_FSIZE)[1]))
+os.execv(sys.argv[2], sys.argv[2:])' "$n" "$BIN" study "$@" >"$TMP/out" 2>"$TMP/err"
+  RC=$?
+}
 # 8 designs, 2 validation designs, a short NSGA-II and short simulations
 SMALL="--samples 8 --validation 2 --population 8 --generations 5 --transient-revs 20 --record-revs 20 --sensitivity-points 5 --seed 3"
 
@@ -76,6 +86,7 @@ t = json.load(open(os.path.join(d, "timings.json")))
 assert t["threads"] == 1 and t["study_s"] > 0 and "threads" not in r["settings"]
 assert [s["state"] for s in r["states"]] == ["normal", "misalignment", "misalignment-rubbing"]
 assert r["stopped"] is False and r["error"] is None
+assert r["complete"] is True and r["incomplete_reason"] is None
 prev = r["settings"]["start"]
 for s in r["states"]:
     assert s["complete"], s["state"]
@@ -235,6 +246,53 @@ assert all("touches its housing" in d["reason"] for d in failed)
 EOF
 then pass; else fail "a study with touching dampers: status $RC: $(cat "$TMP/err")"; fi
 
+# ---- a full disk: status 1 and a message; the older report stays whole, no
+# file is cut short under its name, no temporary file is left -----------------
+cp -r "$TMP/three" "$TMP/full"
+cp "$TMP/full/report.json" "$TMP/full.json"
+cp "$TMP/full/report.md" "$TMP/full.md"
+limited 4096 $SMALL --seed 5 --threads 2 --no-plots --quiet --out "$TMP/full"
+cut=$(find "$TMP/full" -type f -size 4096c | head -n 1)
+left=$(find "$TMP/full" -name '.*tmp-*' | head -n 1)
+if [ $RC -eq 1 ] && grep -q "^rotorsfd study: error writing" "$TMP/err" && [ -z "$cut" ] &&
+   [ -z "$left" ] && cmp -s "$TMP/full.json" "$TMP/full/report.json" &&
+   cmp -s "$TMP/full.md" "$TMP/full/report.md"; then pass
+else fail "full disk: status $RC, cut '$cut', left '$left', stderr: $(cat "$TMP/err")"; fi
+
+# ---- a rerun with fewer states removes the others' folders (the study's own
+# files only: a folder with a file of the user's is kept, with a warning) ----
+cp -r "$TMP/three" "$TMP/fewer"
+echo "mine" >"$TMP/fewer/misalignment/notes.txt"
+run $SMALL --states normal --threads 2 --no-plots --quiet --out "$TMP/fewer"
+if [ $RC -eq 0 ] && [ -f "$TMP/fewer/normal/designs.csv" ] &&
+   [ ! -e "$TMP/fewer/misalignment-rubbing" ] &&
+   [ "$(ls -A "$TMP/fewer/misalignment")" = "notes.txt" ] && grep -q "warning: kept" "$TMP/err"
+then pass; else fail "fewer states: status $RC, left $(ls -R "$TMP/fewer" | tr '\n' ' '), stderr: $(cat "$TMP/err")"; fi
+
+# ---- SIGTERM and SIGHUP stop it as Ctrl-C does (status 128 + the signal), and
+# the older complete report in --out is replaced by one marked incomplete -----
+for sig in TERM HUP; do
+  cp -r "$TMP/three" "$TMP/$sig"
+  "$BIN" study --samples 400 --threads 1 --no-plots --quiet --out "$TMP/$sig" >"$TMP/out" 2>"$TMP/err" &
+  pid=$!
+  sleep 2
+  kill -$sig $pid
+  wait $pid
+  RC=$?
+  case $sig in TERM) want=143 ;; *) want=129 ;; esac
+  if [ $RC -eq $want ] && grep -q "stopped by SIG$sig" "$TMP/err" &&
+     sed -n 3p "$TMP/$sig/report.md" | grep -q '^\*\*This report is incomplete:\*\* the study was stopped by SIG'"$sig" &&
+     [ ! -e "$TMP/$sig/misalignment" ] && [ ! -e "$TMP/$sig/normal/optimum.csv" ] &&
+     "$PY" - "$TMP/$sig/report.json" "SIG$sig" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["complete"] is False and r["stopped"] is True
+assert sys.argv[2] in r["incomplete_reason"], r["incomplete_reason"]
+assert [s["state"] for s in r["states"]] == ["normal"] and not r["states"][0]["complete"]
+EOF
+  then pass; else fail "SIG$sig: status $RC (want $want), stderr: $(cat "$TMP/err")"; fi
+done
+
 # ---- Ctrl-C: a clean stop, the report keeps what was done, status 130 --------
 "$BIN" study --samples 400 --threads 1 --no-plots --quiet --out "$TMP/stop" >"$TMP/out" 2>"$TMP/err" &
 pid=$!
@@ -246,7 +304,7 @@ if [ $RC -eq 130 ] && grep -q stopped "$TMP/err" && "$PY" - "$TMP/stop/report.js
 import json, sys
 r = json.load(open(sys.argv[1]))
 s = r["states"][0]
-assert r["stopped"] is True and not s["complete"]
+assert r["stopped"] is True and not s["complete"] and r["complete"] is False
 ok = [d for d in s["designs"]["list"] if d["status"] == "ok"]
 assert s["designs"]["not_run"] > 0 and s["designs"]["not_run"] + len(ok) + s["designs"]["failed"] == 400
 EOF

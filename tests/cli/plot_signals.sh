@@ -1,0 +1,71 @@
+#!/bin/sh
+# `rotorsfd simulate --plot` stopped by a signal while gnuplot draws: no
+# gnuplot left running, no empty or half-written PNG, no temporary file;
+# the program ends by the signal (docs/cli.md, "Signals").
+#   sh tests/cli/plot_signals.sh BUILD/examples/rotorsfd
+set -u
+BIN=${1:?usage: plot_signals.sh PATH_TO_rotorsfd}
+if [ -x /usr/bin/python3 ]; then PY=/usr/bin/python3; else PY=python3; fi
+if ! command -v gnuplot >/dev/null 2>&1; then
+  echo "SKIP: gnuplot is not installed"
+  exit 0
+fi
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/rotorsfd-plotsig.XXXXXX") || exit 1
+trap 'rm -rf "$TMP"' EXIT HUP INT TERM
+FAILS=0
+PASSES=0
+pass() { PASSES=$((PASSES + 1)); }
+fail() { echo "FAIL: $*" >&2; FAILS=$((FAILS + 1)); }
+
+# the pids of pid $1's children named gnuplot
+gnuplot_children() {
+  for s in /proc/[0-9]*/stat; do
+    { read -r line <"$s"; } 2>/dev/null || continue
+    # pid (comm) state ppid ...
+    case $line in *"(gnuplot)"*) ;; *) continue ;; esac
+    set -- "$1" $line
+    [ "$5" = "$1" ] && echo "$2"
+    set -- "$1"
+  done
+}
+
+# stop SIGNAL: start a long --plot, send SIGNAL once gnuplot runs, check
+for sig in TERM INT HUP; do
+  out="$TMP/$sig"
+  # a background job of a shell without job control ignores SIGINT: give
+  # the program the default disposition, as a terminal's Ctrl-C finds it
+  "$PY" -c 'import os, signal, sys
+signal.signal(signal.SIGINT, signal.SIG_DFL)
+os.execv(sys.argv[1], sys.argv[1:])' "$BIN" simulate --plot "$out" --transient-revs 2 \
+    --record-revs 2000 --steps-per-rev 64 --quiet >"$TMP/out" 2>"$TMP/err" &
+  pid=$!
+  gp=
+  i=0
+  while [ $i -lt 600 ] && [ -z "$gp" ] && kill -0 $pid 2>/dev/null; do
+    gp=$(gnuplot_children $pid | head -n 1)
+    [ -n "$gp" ] || sleep 0.1
+    i=$((i + 1))
+  done
+  if [ -z "$gp" ]; then
+    wait $pid
+    fail "SIG$sig: gnuplot never seen running (status $?): $(cat "$TMP/err")"
+    continue
+  fi
+  sleep 0.3
+  kill -$sig $pid
+  wait $pid
+  RC=$?
+  case $sig in TERM) want=143 ;; INT) want=130 ;; *) want=129 ;; esac
+  sleep 0.2
+  if kill -0 "$gp" 2>/dev/null; then
+    fail "SIG$sig: gnuplot (pid $gp) still runs after its parent ended"
+    kill -9 "$gp" 2>/dev/null
+  else pass; fi
+  [ $RC -eq $want ] && pass || fail "SIG$sig: status $RC, want $want"
+  bad=$(find "$out" \( -name '*.png' -size 0 \) -o -name '.*tmp-*' | head -n 3)
+  [ -z "$bad" ] && pass || fail "SIG$sig: left $bad"
+  grep -q "stopped by" "$TMP/err" && pass || fail "SIG$sig: no message: $(cat "$TMP/err")"
+done
+
+echo "plot signals: $PASSES passed, $FAILS failed"
+[ "$FAILS" -eq 0 ]
