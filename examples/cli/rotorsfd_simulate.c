@@ -7,6 +7,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -96,32 +97,22 @@ static int input_error(const char *fmt, ...) {
 
 /* ---- values ---------------------------------------------------------------- */
 
-/* A finite number > 0. */
+/* A finite number > 0 (decimal or scientific: cli_parse_double). */
 static int parse_positive(const char *opt, const char *s, const char *unit, double *out) {
-  char *end;
-  errno = 0;
-  double v = strtod(s, &end);
-  if (!s[0] || isspace((unsigned char)s[0]) || end == s || *end)
-    return usage_error("%s: '%s' is not a number", opt, s);
-  if (!isfinite(v) || !(v > 0) || errno == ERANGE)
-    return usage_error("%s: %s must be a finite number > 0 (%s)", opt, s, unit);
+  double v;
+  if (cli_parse_double("simulate", opt, s, &v)) return CLI_EXIT_USAGE;
+  if (!(v > 0)) return usage_error("%s: %s must be a finite number > 0 (%s)", opt, s, unit);
   *out = v;
   return 0;
 }
 
-/* A decimal integer within the bounds of a simulation parameter. */
+/* An integer within the bounds of a simulation parameter ("1e3" too:
+ * cli_parse_long). */
 static int parse_count(const char *opt, const char *s, rsfd_sim_param p, long *out) {
   double lo = 0, hi = 0;
   rsfd_sim_param_bounds(p, &lo, &hi);
-  char *end;
-  errno = 0;
-  long v = strtol(s, &end, 10);
-  if (!s[0] || isspace((unsigned char)s[0]) || end == s || *end)
-    return usage_error("%s: '%s' is not an integer", opt, s);
-  if (errno == ERANGE || (double)v < lo || (double)v > hi)
-    return usage_error("%s: %s is out of range (%.0f..%.0f)", opt, s, lo, hi);
-  *out = v;
-  return 0;
+  return cli_parse_long("simulate", opt, s, lo > (double)LONG_MIN ? (long)lo : LONG_MIN,
+                        hi < (double)LONG_MAX ? (long)hi : LONG_MAX, out);
 }
 
 /* A tolerance within the bounds of RSFD_SIM_RTOL / RSFD_SIM_ATOL. */

@@ -163,6 +163,9 @@ bad() {
   if [ $RC -ne "$want" ]; then fail "rotorsfd $*: status $RC, want $want"; return; fi
   if ! grep -q -F -- "$word" "$TMP/err"; then fail "rotorsfd $*: message does not name '$word': $(cat "$TMP/err")"; return; fi
   if [ "$(wc -l <"$TMP/err")" -ne 1 ]; then fail "rotorsfd $*: message is not one line"; return; fi
+  # one prefix per command: "rotorsfd simulate: ", or "rotorsfd: " for the program's own
+  case $1 in simulate) prefix="rotorsfd simulate: " ;; *) prefix="rotorsfd: " ;; esac
+  case $(cat "$TMP/err") in "$prefix"*) ;; *) fail "rotorsfd $*: message does not start '$prefix': $(cat "$TMP/err")"; return ;; esac
   if [ -s "$TMP/out" ]; then fail "rotorsfd $*: wrote to stdout"; return; fi
   pass
 }
@@ -174,6 +177,14 @@ bad 2 --cs simulate --cs abc
 bad 2 --cs simulate --cs -1
 bad 2 --cs simulate --cs 0
 bad 2 --cs simulate --cs nan
+bad 2 --cs simulate --cs inf
+bad 2 --cs simulate --cs 0x10
+bad 2 --cs simulate --cs 0x
+bad 2 --cs simulate --cs 1e
+bad 2 --cs simulate --cs " 1e-4"
+bad 2 --record-revs simulate --record-revs 1.5
+bad 2 --record-revs simulate --record-revs 0x10
+bad 2 --record-revs simulate --record-revs 1e30
 bad 2 --cs simulate --cs
 bad 2 --ka simulate --ka 1e6x
 bad 2 --mu simulate --mu=-0.1
@@ -205,6 +216,16 @@ bad 2 --coupling simulate --model "$TMP/tiny.json" --coupling sleeve
 bad 2 --coupling simulate --coupling oldham
 # a run that fails (the damper touches its housing): status 1, the element named
 bad 1 sfd1 simulate --cs 4e-6 --transient-revs 1 --record-revs 1
+
+# numbers as written by hand: decimal or scientific, integers in scientific
+# notation when integral
+run simulate --json --cs .8e-4 --record-revs 2e1 --transient-revs 2E1
+if [ $RC -eq 0 ] && "$PY" - "$TMP/out" <<'EOF'
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["record_revs"] == 20 and d["transient_revs"] == 20 and d["design"]["cs"] == 8e-5, d
+EOF
+then pass; else fail "simulate --record-revs 2e1: status $RC: $(cat "$TMP/err")"; fi
 
 # ---- a step too coarse for the model ------------------------------------------------
 # 16 steps per revolution: a damper touches in the first revolution; the message keeps
@@ -259,6 +280,21 @@ assert abs(t[0] - 2 * 64 * dt) < 1e-12 and abs(t[1] - t[0] - dt) < 1e-12
 EOF
   then pass; else fail "--csv: spectrum.csv or timeseries.csv disagrees with the run"; fi
 fi
+
+# a full disk (writes past 4096 bytes of a file fail: RLIMIT_FSIZE, SIGXFSZ
+# ignored): status 1 and a message; the older CSVs stay whole, none is cut
+# short under its name and no temporary file is left
+cp -r "$TMP/csv/sub" "$TMP/csv-old"
+"$PY" -c 'import os, resource, signal, sys
+signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+resource.setrlimit(resource.RLIMIT_FSIZE, (4096, resource.getrlimit(resource.RLIMIT_FSIZE)[1]))
+os.execv(sys.argv[1], sys.argv[1:])' "$BIN" simulate --csv "$TMP/csv/sub" --transient-revs 2 \
+  --record-revs 5 --steps-per-rev 64 --quiet >"$TMP/out" 2>"$TMP/err"
+RC=$?
+left=$(find "$TMP/csv/sub" -name '.*tmp-*' -o -type f -size 4096c | head -n 1)
+if [ $RC -eq 1 ] && grep -q '^rotorsfd simulate: --csv: error writing' "$TMP/err" && [ -z "$left" ] &&
+   diff -r "$TMP/csv-old" "$TMP/csv/sub" >/dev/null; then pass
+else fail "--csv on a full disk: status $RC, left '$left', stderr: $(cat "$TMP/err")"; fi
 
 # ---- --plot ---------------------------------------------------------------------
 if command -v gnuplot >/dev/null 2>&1; then

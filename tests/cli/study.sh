@@ -38,7 +38,8 @@ then pass; else fail "study --help (status $RC)"; fi
 bad() { # bad WORD ARGS...: status 2 and WORD in the message
   word=$1; shift
   run "$@" --out "$TMP/never"
-  if [ $RC -eq 2 ] && grep -q -- "$word" "$TMP/err" && [ ! -e "$TMP/never" ]; then pass
+  if [ $RC -eq 2 ] && grep -q -- "$word" "$TMP/err" && grep -q '^rotorsfd study: ' "$TMP/err" &&
+     [ ! -e "$TMP/never" ]; then pass
   else fail "study $* gave status $RC, stderr: $(cat "$TMP/err")"; fi
 }
 bad --samples --samples 3
