@@ -144,6 +144,10 @@ target_include_directories(sfdopt_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/sfdo
 # ---- install: headers, libraries, pkg-config, CMake package -------------
 install(DIRECTORY include/rotorsfd DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES examples/models/reference.json DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsfd/models)
+# the documentation beside them (share/doc/rotorsfd): the pages of docs/, not
+# the study's committed report (docs/study/), and the README
+file(GLOB RSFD_DOC_PAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+install(FILES ${RSFD_DOC_PAGES} README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(TARGETS rotorsfd rotorsfd_static sfdopt sfdopt_static
   EXPORT rotorsfdTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

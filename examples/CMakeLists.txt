@@ -40,14 +40,19 @@ target_link_libraries(study_example PRIVATE study_report)
 # ---- the command-line program, installed as `rotorsfd` (docs/cli.md) -------
 add_executable(rotorsfd_cli cli/rotorsfd.c cli/rotorsfd_args.c cli/rotorsfd_names.c
   cli/rotorsfd_model.c cli/rotorsfd_simulate.c cli/rotorsfd_output.c cli/rotorsfd_plot.c
-  cli/rotorsfd_study.c)
+  cli/rotorsfd_study.c cli/rotorsfd_docs.c)
 target_include_directories(rotorsfd_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+# --help names the installed documentation (rotorsfd_docs.c)
+target_compile_definitions(rotorsfd_cli PRIVATE RSFD_DOCDIR_REL="${CMAKE_INSTALL_DOCDIR}"
+  RSFD_DOCDIR_FULL="${CMAKE_INSTALL_FULL_DOCDIR}")
 # installed next to its library under any prefix: find it relative to bin/
 set_target_properties(rotorsfd_cli PROPERTIES OUTPUT_NAME rotorsfd
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(rotorsfd_cli PRIVATE study_report study_pipeline example_common rotorsfd
   PkgConfig::JANSSON ${RSFD_LIBM})
 install(TARGETS rotorsfd_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# its man page, written by hand (docs/rotorsfd.1)
+install(FILES ${PROJECT_SOURCE_DIR}/docs/rotorsfd.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 
 # ---- benchmarks (bench/, docs/benchmarks.md): each prints JSON -------------
 foreach(ex bench_forces bench_simulate)

@@ -33,8 +33,10 @@ static void usage_main(FILE *f) {
         "  --version      print the library version and exit\n"
         "\n"
         "Exit status: 0 success, 1 the run (or writing its output) failed,\n"
-        "2 bad command line or bad model file. Documentation: docs/cli.md.\n",
+        "2 bad command line or bad model file; 128 + the signal when SIGINT, SIGTERM\n"
+        "or SIGHUP stopped it.\n",
         f);
+  cli_print_docs(f, "cli.md");
 }
 
 /* ---- main ------------------------------------------------------------------ */

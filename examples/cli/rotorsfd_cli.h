@@ -6,12 +6,14 @@
  * rotorsfd_plot.c (the figures, by gnuplot) write; rotorsfd_study.c is
  * `rotorsfd study`, on the study library (examples/study/). Options are
  * parsed by rotorsfd_args.c, enum values named by rotorsfd_names.c, models
- * changed by rotorsfd_model.c. Documented in docs/cli.md. */
+ * changed by rotorsfd_model.c; rotorsfd_docs.c says where the installed
+ * documentation is. Documented in docs/cli.md and the man page rotorsfd(1). */
 #ifndef ROTORSFD_CLI_H
 #define ROTORSFD_CLI_H
 
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include <rotorsfd/rotorsfd.h>
 
@@ -117,6 +119,10 @@ int cli_parse_choice(const char *cmd, const char *opt, const char *s, const char
                      int n, int *out);
 /* n comma-separated numbers. */
 int cli_parse_list(const char *cmd, const char *opt, const char *s, size_t n, double *out);
+
+/* ---- documentation (rotorsfd_docs.c): one line naming the man page and
+ * the installed Markdown page (e.g. "cli.md"), for a --help text. */
+void cli_print_docs(FILE *f, const char *page);
 
 /* ---- the commands: `rotorsfd simulate` (rotorsfd_simulate.c), `rotorsfd
  * study` (rotorsfd_study.c); each returns the exit status. */

@@ -70,6 +70,7 @@ static void usage_simulate(FILE *f) {
         "  --quiet                print no summary\n"
         "  -h, --help             show this help and exit\n",
         f);
+  cli_print_docs(f, "cli.md");
 }
 
 /* ---- messages -------------------------------------------------------------- */

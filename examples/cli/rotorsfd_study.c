@@ -90,6 +90,7 @@ static void usage(FILE *f) {
         "Ctrl-C, SIGTERM and SIGHUP stop the study cleanly: the report keeps what was\n"
         "done and says it is incomplete (exit 128 + the signal: 130, 143, 129).\n",
         f);
+  cli_print_docs(f, "study.md");
 }
 
 enum {

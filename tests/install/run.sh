@@ -16,6 +16,21 @@ test -f "$prefix/include/rotorsfd/rotorsfd.h" && test -f "$prefix/include/rotors
 test -f "$libdir/librotorsfd.so.0" && test -f "$libdir/libsfdopt.so.0"
 test -f "$libdir/librotorsfd.a" && test -f "$libdir/libsfdopt.a"
 test -f "$prefix/share/rotorsfd/models/reference.json"
+# the documentation: the man page (which man renders), the pages of docs/
+# but not the study's report, and --help naming where they are
+test -f "$prefix/share/man/man1/rotorsfd.1"
+if command -v man >/dev/null 2>&1; then
+  man -l "$prefix/share/man/man1/rotorsfd.1" 2>/dev/null | grep -q 'rotorsfd study'
+fi
+for page in README.md cli.md study.md model-file.md api-conventions.md; do
+  test -f "$prefix/share/doc/rotorsfd/$page"
+done
+test ! -e "$prefix/share/doc/rotorsfd/study"
+docdir=$(cd "$prefix/share/doc/rotorsfd" && pwd -P)
+"$prefix/bin/rotorsfd" --help | grep -q -F "$docdir/cli.md" ||
+  { echo "FAIL: rotorsfd --help does not name $docdir/cli.md"; exit 1; }
+"$prefix/bin/rotorsfd" study --help | grep -q -F "$docdir/study.md" ||
+  { echo "FAIL: rotorsfd study --help does not name $docdir/study.md"; exit 1; }
 # the installed command finds its library without LD_LIBRARY_PATH, and the
 # installed reference model file loads
 "$prefix/bin/rotorsfd" --version
@@ -41,6 +56,12 @@ echo "pkg-config: $(pkg-config --modversion rotorsfd sfdopt | tr '\n' ' ')"
 # shellcheck disable=SC2046
 "$cc" -std=c99 -o "$tmp/pc_shared" "$src/consumer.c" $(pkg-config --cflags --libs rotorsfd sfdopt)
 LD_LIBRARY_PATH="$libdir" "$tmp/pc_shared"
+# the README's link line, as written: its rpath finds the library in a
+# non-system prefix without LD_LIBRARY_PATH
+# shellcheck disable=SC2046
+"$cc" -std=c99 -o "$tmp/pc_rpath" "$src/consumer.c" $(pkg-config --cflags --libs rotorsfd sfdopt) \
+  -Wl,-rpath,"$(pkg-config --variable=libdir rotorsfd)"
+env -u LD_LIBRARY_PATH "$tmp/pc_rpath"
 # static: our archives, and every library `pkg-config --static` names for them
 deps=$(pkg-config --static --libs rotorsfd sfdopt | tr ' ' '\n' |
        grep -v -e '^-lrotorsfd$' -e '^-lsfdopt$' | tr '\n' ' ')
