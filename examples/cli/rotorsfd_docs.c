@@ -40,5 +40,5 @@ static void doc_dir(char *buf, size_t n) {
 void cli_print_docs(FILE *f, const char *page) {
   char dir[4096];
   doc_dir(dir, sizeof dir);
-  fprintf(f, "Documentation: 'man rotorsfd', and %s/%s (all pages: %s).\n", dir, page, dir);
+  fprintf(f, "Documentation: 'man rotorsfd' and %s/%s.\n", dir, page);
 }
