@@ -454,8 +454,7 @@ int cli_study(int argc, char **argv) {
                     "it is incomplete\n", signal_name(g_signal) ? signal_name(g_signal) : "a signal");
   char cmdline[2048];
   command_line(argc, argv, cmdline, sizeof cmdline);
-  const study_report_info info = {cmdline, c.plots, study_now() - t_start,
-                                  r.stopped ? signal_name(g_signal) : NULL, 0};
+  const study_report_info info = {cmdline, c.plots, study_now() - t_start, &g_signal, 0};
   if (!c.quiet) print_summary(&r);
   const int wrc = study_report_write(c.out, &r, &info);
   for (int k = 0; k < N_STOP_SIGNALS; ++k) sigaction(STOP_SIGNALS[k], &old[k], NULL);

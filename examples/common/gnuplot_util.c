@@ -32,7 +32,8 @@ void gnuplot_output(FILE *f, const char *png) {
   fprintf(f,
           "# rotorsfd draws into a temporary file (rsfd_png) and renames it when done\n"
           "if (!exists(\"rsfd_png\")) rsfd_png = '%s'\n"
-          "set output rsfd_png\n",
+          "set output rsfd_png\n"
+          "undefine rsfd_png\n", /* a next script in the same session names its own */
           png);
 }
 
@@ -161,8 +162,9 @@ int gnuplot_run(const char *dir, const char *script, const char *png, const char
   if (rc != 0) {
     atomic_file_abort(&out);
     if (rc == GNUPLOT_STOPPED) {
-      fprintf(stderr, "%sstopped by %s while drawing %s\n", prefix, strsignal(g_signal),
-              out.path);
+      const int sig = g_signal;
+      fprintf(stderr, "%sstopped by %s while drawing %s\n", prefix,
+              sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP", out.path);
       raise(g_signal); /* to the handler or default action that was in place */
     }
     return rc;

@@ -653,6 +653,7 @@ int study_plot_state(const study_plot_info *in) {
   for (size_t i = 0; i < sizeof fig / sizeof fig[0]; ++i) {
     char png[PATH_LEN];
     if (fig[i].write == pareto && !in->has_pareto) continue;
+    if (in->stop && *in->stop) return STUDY_PLOT_STOPPED; /* between two gnuplot runs */
     if (snprintf(png, sizeof png, "%s/%s.png", in->dir, fig[i].name) >= (int)sizeof png) {
       fprintf(stderr, ERR "path too long: %s/%s.png\n", in->dir, fig[i].name);
       rc = -1;

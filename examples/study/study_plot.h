@@ -5,6 +5,8 @@
 #ifndef ROTORSFD_STUDY_PLOT_H
 #define ROTORSFD_STUDY_PLOT_H
 
+#include <signal.h>
+
 typedef struct study_plot_info {
   const char *dir;      /* a state's report directory, holding the CSVs below */
   const char *title;    /* e.g. "misalignment, reference model" (plain text, may contain quotes) */
@@ -12,6 +14,9 @@ typedef struct study_plot_info {
   double vc_order;      /* order of the VC line to mark on the spectra; <= 0: none */
   int direction;        /* response direction: 0 x, 1 y */
   long steps_per_rev;   /* samples per revolution in the time series (once-per-rev points) */
+  /* a stop signal's number as a handler records it: set (non-zero) before a
+   * figure, the figures stop there (STUDY_PLOT_STOPPED); NULL: never */
+  const volatile sig_atomic_t *stop;
 } study_plot_info;
 /* study_plot_state's status when a signal stopped gnuplot (gnuplot_util.h). */
 enum { STUDY_PLOT_STOPPED = -2 };

@@ -10,6 +10,7 @@
 #ifndef ROTORSFD_STUDY_REPORT_H
 #define ROTORSFD_STUDY_REPORT_H
 
+#include <signal.h>
 #include <stddef.h>
 
 #include "study.h"
@@ -18,14 +19,16 @@ typedef struct study_report_info {
   const char *command; /* the command line that made it */
   int plots;           /* draw the figures (gnuplot) */
   double wall_seconds; /* of the whole command */
-  const char *stopped_by; /* the signal that stopped the study ("SIGTERM"), or NULL */
+  /* the number of the signal that stopped the study or its figures, as the
+   * command's handler records it (0: none yet), or NULL */
+  const volatile sig_atomic_t *signal;
   int figures_stopped; /* set by study_report_write: a signal stopped the figures */
 } study_report_info;
 
-/* The whole report directory dir (created): the CSVs, report.json,
- * timings.json, the figures of every verified state (info->plots, by
- * gnuplot) and report.md, in that order (the figures are drawn from the
- * CSVs); then the files of an earlier run this one did not write are
+/* The whole report directory dir (created): the CSVs, the figures of every
+ * verified state (info->plots, by gnuplot, from the CSVs), report.json,
+ * timings.json and report.md, in that order (report.json says whether the
+ * figures were all drawn); then the files of an earlier run this one did not write are
  * removed (study_report_prune). Every file goes to a temporary name first
  * (atomic_file.h). A signal while the figures are drawn stops them, and
  * report.md says so. 0, -1 with a message on stderr, or

@@ -1,5 +1,6 @@
 /* study_report_write: the study's report directory (study_report.h), every
  * part in order, and whether the study finished. */
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -9,6 +10,12 @@
 
 #define ERR "rotorsfd study: "
 
+/* " by SIGTERM", or "" when the signal is not known */
+static const char *by_signal(const study_report_info *info) {
+  const int sig = info && info->signal ? (int)*info->signal : 0;
+  return sig == SIGINT ? " by SIGINT" : sig == SIGTERM ? " by SIGTERM" : sig == SIGHUP ? " by SIGHUP" : "";
+}
+
 int study_report_complete(const study_result *r, const study_report_info *info, char *buf,
                           size_t n) {
   if (r->msg[0]) {
@@ -16,8 +23,7 @@ int study_report_complete(const study_result *r, const study_report_info *info, 
     return 0;
   }
   if (r->stopped || r->n_states < r->settings.n_states) {
-    snprintf(buf, n, "the study was stopped%s%s before it finished",
-             info && info->stopped_by ? " by " : "", info && info->stopped_by ? info->stopped_by : "");
+    snprintf(buf, n, "the study was stopped%s before it finished", by_signal(info));
     return 0;
   }
   for (size_t i = 0; i < r->n_states; ++i)
@@ -26,8 +32,7 @@ int study_report_complete(const study_result *r, const study_report_info *info, 
       return 0;
     }
   if (info && info->figures_stopped) {
-    snprintf(buf, n, "the figures were stopped%s%s before all were drawn",
-             info->stopped_by ? " by " : "", info->stopped_by ? info->stopped_by : "");
+    snprintf(buf, n, "the figures were stopped%s before all were drawn", by_signal(info));
     return 0;
   }
   if (n) buf[0] = '\0';
@@ -38,9 +43,7 @@ int study_report_write(const char *dir, const study_result *r, const study_repor
   int drawn[STUDY_MAX_STATES] = {0};
   study_report_info in = *info;
   in.figures_stopped = 0;
-  if (path_make_dir(dir, "the report directory", ERR) || study_report_csv(dir, r) ||
-      study_report_json(dir, r, &in) || study_report_timings(dir, r, &in))
-    return -1;
+  if (path_make_dir(dir, "the report directory", ERR) || study_report_csv(dir, r)) return -1;
   int rc = 0;
   for (size_t i = 0; in.plots && !in.figures_stopped && i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
@@ -50,7 +53,7 @@ int study_report_write(const char *dir, const study_result *r, const study_repor
     snprintf(title, sizeof title, "%s, %s", rsfd_reference_state_name(R->state),
              r->settings.model_label);
     const study_plot_info pi = {sub, title, R->n_front > 0, R->after_rec.vc_order,
-                                R->after_rec.direction, R->after_rec.steps_per_rev};
+                                R->after_rec.direction, R->after_rec.steps_per_rev, in.signal};
     const int pr = study_plot_state(&pi);
     if (pr == STUDY_PLOT_STOPPED) {
       in.figures_stopped = 1;
@@ -59,6 +62,9 @@ int study_report_write(const char *dir, const study_result *r, const study_repor
     drawn[i] = 1; /* a failed figure removed its PNG; the others stand */
     if (pr != 0) rc = -1; /* report.md is still written */
   }
-  if (study_report_markdown(dir, r, &in) || study_report_prune(dir, r, drawn)) return -1;
+  /* after the figures: whether they were all drawn belongs to "complete" */
+  if (study_report_json(dir, r, &in) || study_report_timings(dir, r, &in) ||
+      study_report_markdown(dir, r, &in) || study_report_prune(dir, r, drawn))
+    return -1;
   return rc ? rc : in.figures_stopped ? STUDY_REPORT_STOPPED : 0;
 }

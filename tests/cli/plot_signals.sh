@@ -17,17 +17,8 @@ PASSES=0
 pass() { PASSES=$((PASSES + 1)); }
 fail() { echo "FAIL: $*" >&2; FAILS=$((FAILS + 1)); }
 
-# the pids of pid $1's children named gnuplot
-gnuplot_children() {
-  for s in /proc/[0-9]*/stat; do
-    { read -r line <"$s"; } 2>/dev/null || continue
-    # pid (comm) state ppid ...
-    case $line in *"(gnuplot)"*) ;; *) continue ;; esac
-    set -- "$1" $line
-    [ "$5" = "$1" ] && echo "$2"
-    set -- "$1"
-  done
-}
+# shellcheck source=tests/cli/common.sh
+. "$(dirname "$0")/common.sh"
 
 # stop SIGNAL: start a long --plot, send SIGNAL once gnuplot runs, check
 for sig in TERM INT HUP; do
@@ -39,13 +30,7 @@ signal.signal(signal.SIGINT, signal.SIG_DFL)
 os.execv(sys.argv[1], sys.argv[1:])' "$BIN" simulate --plot "$out" --transient-revs 2 \
     --record-revs 2000 --steps-per-rev 64 --quiet >"$TMP/out" 2>"$TMP/err" &
   pid=$!
-  gp=
-  i=0
-  while [ $i -lt 600 ] && [ -z "$gp" ] && kill -0 $pid 2>/dev/null; do
-    gp=$(gnuplot_children $pid | head -n 1)
-    [ -n "$gp" ] || sleep 0.1
-    i=$((i + 1))
-  done
+  gp=$(first_gnuplot $pid)
   if [ -z "$gp" ]; then
     wait $pid
     fail "SIG$sig: gnuplot never seen running (status $?): $(cat "$TMP/err")"

@@ -13,6 +13,8 @@ if [ -x /usr/bin/python3 ]; then PY=/usr/bin/python3; else PY=python3; fi
 
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/rotorsfd-cli.XXXXXX") || exit 1
 trap 'rm -rf "$TMP"' EXIT HUP INT TERM
+# shellcheck source=tests/cli/common.sh
+. "$(dirname "$0")/common.sh"
 
 FAILS=0
 PASSES=0
@@ -285,11 +287,8 @@ fi
 # ignored): status 1 and a message; the older CSVs stay whole, none is cut
 # short under its name and no temporary file is left
 cp -r "$TMP/csv/sub" "$TMP/csv-old"
-"$PY" -c 'import os, resource, signal, sys
-signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
-resource.setrlimit(resource.RLIMIT_FSIZE, (4096, resource.getrlimit(resource.RLIMIT_FSIZE)[1]))
-os.execv(sys.argv[1], sys.argv[1:])' "$BIN" simulate --csv "$TMP/csv/sub" --transient-revs 2 \
-  --record-revs 5 --steps-per-rev 64 --quiet >"$TMP/out" 2>"$TMP/err"
+limited 4096 "$BIN" simulate --csv "$TMP/csv/sub" --transient-revs 2 --record-revs 5 \
+  --steps-per-rev 64 --quiet >"$TMP/out" 2>"$TMP/err"
 RC=$?
 left=$(find "$TMP/csv/sub" -name '.*tmp-*' -o -type f -size 4096c | head -n 1)
 if [ $RC -eq 1 ] && grep -q '^rotorsfd simulate: --csv: error writing' "$TMP/err" && [ -z "$left" ] &&

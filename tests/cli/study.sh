@@ -17,16 +17,8 @@ run() {
   "$BIN" study "$@" >"$TMP/out" 2>"$TMP/err"
   RC=$?
 }
-# limited BYTES ARGS...: run with writes past BYTES bytes of a file failing
-# (RLIMIT_FSIZE, SIGXFSZ ignored), as on a full disk, root or not
-limited() {
-  n=$1; shift
-  "$PY" -c 'import os, resource, signal, sys
-signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
-resource.setrlimit(resource.RLIMIT_FSIZE, (int(sys.argv[1]), resource.getrlimit(resource.RLIMIT_FSIZE)[1]))
-os.execv(sys.argv[2], sys.argv[2:])' "$n" "$BIN" study "$@" >"$TMP/out" 2>"$TMP/err"
-  RC=$?
-}
+# shellcheck source=tests/cli/common.sh
+. "$(dirname "$0")/common.sh"
 # 8 designs, 2 validation designs, a short NSGA-II and short simulations
 SMALL="--samples 8 --validation 2 --population 8 --generations 5 --transient-revs 20 --record-revs 20 --sensitivity-points 5 --seed 3"
 
@@ -252,7 +244,9 @@ then pass; else fail "a study with touching dampers: status $RC: $(cat "$TMP/err
 cp -r "$TMP/three" "$TMP/full"
 cp "$TMP/full/report.json" "$TMP/full.json"
 cp "$TMP/full/report.md" "$TMP/full.md"
-limited 4096 $SMALL --seed 5 --threads 2 --no-plots --quiet --out "$TMP/full"
+limited 4096 "$BIN" study $SMALL --seed 5 --threads 2 --no-plots --quiet --out "$TMP/full" \
+  >"$TMP/out" 2>"$TMP/err"
+RC=$?
 cut=$(find "$TMP/full" -type f -size 4096c | head -n 1)
 left=$(find "$TMP/full" -name '.*tmp-*' | head -n 1)
 if [ $RC -eq 1 ] && grep -q "^rotorsfd study: error writing" "$TMP/err" && [ -z "$cut" ] &&
@@ -293,6 +287,33 @@ assert [s["state"] for s in r["states"]] == ["normal"] and not r["states"][0]["c
 EOF
   then pass; else fail "SIG$sig: status $RC (want $want), stderr: $(cat "$TMP/err")"; fi
 done
+
+# ---- SIGTERM while gnuplot draws: gnuplot ended with the study, the figures
+# stop, the report is written and marked incomplete, status 143 ------------
+if command -v gnuplot >/dev/null 2>&1; then
+  "$BIN" study $SMALL --states normal --threads 2 --quiet --out "$TMP/figstop" >"$TMP/out" 2>"$TMP/err" &
+  pid=$!
+  gp=$(first_gnuplot $pid)
+  if [ -z "$gp" ]; then
+    wait $pid
+    echo "SKIP: the study's gnuplot ran too briefly to be caught (status $?)"
+  else
+    kill -TERM $pid
+    wait $pid
+    RC=$?
+    sleep 0.2
+    if [ $RC -eq 143 ] && ! kill -0 "$gp" 2>/dev/null &&
+       [ -z "$(find "$TMP/figstop" -name '*.png' -size 0 -o -name '.*tmp-*')" ] &&
+       sed -n 3p "$TMP/figstop/report.md" | grep -q 'the figures were stopped by SIGTERM' &&
+       "$PY" - "$TMP/figstop/report.json" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["complete"] is False and "figures" in r["incomplete_reason"], r["incomplete_reason"]
+assert r["states"][0]["complete"]
+EOF
+    then pass; else fail "SIGTERM during the figures: status $RC, stderr: $(cat "$TMP/err")"; kill -9 "$gp" 2>/dev/null; fi
+  fi
+fi
 
 # ---- Ctrl-C: a clean stop, the report keeps what was done, status 130 --------
 "$BIN" study --samples 400 --threads 1 --no-plots --quiet --out "$TMP/stop" >"$TMP/out" 2>"$TMP/err" &
