@@ -89,7 +89,8 @@ int cli_parse_long(const char *cmd, const char *opt, const char *s, long lo, lon
   if (*end) { /* "1e3", "2.0e2": integral in scientific notation, or "1.5": not */
     const double d = strtod(s, NULL);
     if (!(d == floor(d))) return cli_usage_error(cmd, "%s: '%s' is not an integer", opt, s);
-    if (!(d >= (double)lo && d <= (double)hi))
+    /* (double)LONG_MAX rounds up to 2^63: compare below it, or (long)d overflows */
+    if (!(d >= (double)lo && d <= (double)hi && fabs(d) < 9.2e18))
       return cli_usage_error(cmd, "%s: %s is out of range (%ld..%ld)", opt, s, lo, hi);
     v = (long)d;
     errno = 0;

@@ -166,7 +166,7 @@ bad() {
   if ! grep -q -F -- "$word" "$TMP/err"; then fail "rotorsfd $*: message does not name '$word': $(cat "$TMP/err")"; return; fi
   if [ "$(wc -l <"$TMP/err")" -ne 1 ]; then fail "rotorsfd $*: message is not one line"; return; fi
   # one prefix per command: "rotorsfd simulate: ", or "rotorsfd: " for the program's own
-  case $1 in simulate) prefix="rotorsfd simulate: " ;; *) prefix="rotorsfd: " ;; esac
+  case $1 in simulate | study) prefix="rotorsfd $1: " ;; *) prefix="rotorsfd: " ;; esac
   case $(cat "$TMP/err") in "$prefix"*) ;; *) fail "rotorsfd $*: message does not start '$prefix': $(cat "$TMP/err")"; return ;; esac
   if [ -s "$TMP/out" ]; then fail "rotorsfd $*: wrote to stdout"; return; fi
   pass
@@ -187,6 +187,7 @@ bad 2 --cs simulate --cs " 1e-4"
 bad 2 --record-revs simulate --record-revs 1.5
 bad 2 --record-revs simulate --record-revs 0x10
 bad 2 --record-revs simulate --record-revs 1e30
+bad 2 --seed study --seed 9.3e18
 bad 2 --cs simulate --cs
 bad 2 --ka simulate --ka 1e6x
 bad 2 --mu simulate --mu=-0.1
