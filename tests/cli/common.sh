@@ -11,27 +11,42 @@ resource.setrlimit(resource.RLIMIT_FSIZE, (int(sys.argv[1]), resource.getrlimit(
 os.execv(sys.argv[2], sys.argv[2:])' "$@"
 }
 
-# gnuplot_children PID: the pids of PID's children named gnuplot (/proc)
+# gnuplot_children PID: the pids of PID's descendants named gnuplot (/proc;
+# a popen'ed gnuplot is a grandchild, under sh)
 gnuplot_children() {
-  for stat in /proc/[0-9]*/stat; do
-    { read -r line <"$stat"; } 2>/dev/null || continue
-    case $line in *"(gnuplot)"*) ;; *) continue ;; esac
-    # pid (comm) state ppid ...
-    # shellcheck disable=SC2086
-    set -- "$1" $line
-    [ "$5" = "$1" ] && echo "$2"
-    set -- "$1"
-  done
+  "$PY" - "$1" <<'EOF'
+import os, sys
+parent, comm = {}, {}
+for d in os.listdir("/proc"):
+    if not d.isdigit():
+        continue
+    try:
+        s = open("/proc/%s/stat" % d).read()
+    except OSError:
+        continue
+    # pid (comm) state ppid ...: comm may hold spaces, so split after the last ')'
+    comm[int(d)] = s[s.index("(") + 1:s.rindex(")")]
+    parent[int(d)] = int(s[s.rindex(")") + 2:].split()[1])
+top = int(sys.argv[1])
+for p in comm:
+    if comm[p] != "gnuplot":
+        continue
+    q = parent.get(p)
+    while q and q != top:
+        q = parent.get(q)
+    if q == top:
+        print(p)
+EOF
 }
 
-# first_gnuplot PID: wait (up to 60 s) until PID runs gnuplot and print its
-# pid; nothing if PID ended first
+# first_gnuplot PID [SKIP]: wait (up to 60 s) until PID runs a gnuplot other
+# than pid SKIP and print its pid; nothing if PID ended first
 first_gnuplot() {
   i=0
-  while [ $i -lt 1200 ] && kill -0 "$1" 2>/dev/null; do
-    gp=$(gnuplot_children "$1" | head -n 1)
+  while [ $i -lt 3000 ] && kill -0 "$1" 2>/dev/null; do
+    gp=$(gnuplot_children "$1" | grep -v -x -e "${2:-none}" | head -n 1)
     if [ -n "$gp" ]; then echo "$gp"; return; fi
-    sleep 0.05
+    sleep 0.02
     i=$((i + 1))
   done
 }
