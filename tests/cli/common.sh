@@ -11,42 +11,44 @@ resource.setrlimit(resource.RLIMIT_FSIZE, (int(sys.argv[1]), resource.getrlimit(
 os.execv(sys.argv[2], sys.argv[2:])' "$@"
 }
 
-# gnuplot_children PID: the pids of PID's descendants named gnuplot (/proc;
-# a popen'ed gnuplot is a grandchild, under sh)
-gnuplot_children() {
+# long_gnuplot PID: wait (up to 120 s) until a gnuplot under PID (a child, or
+# a grandchild under popen's sh) has been running for 0.4 s — a figure that
+# takes long, not one about to end by itself — and print its pid; nothing
+# if PID ends (or is a zombie) first. One python polls /proc every 10 ms.
+long_gnuplot() {
   "$PY" - "$1" <<'EOF'
-import os, sys
-parent, comm = {}, {}
-for d in os.listdir("/proc"):
-    if not d.isdigit():
-        continue
-    try:
-        s = open("/proc/%s/stat" % d).read()
-    except OSError:
-        continue
-    # pid (comm) state ppid ...: comm may hold spaces, so split after the last ')'
-    comm[int(d)] = s[s.index("(") + 1:s.rindex(")")]
-    parent[int(d)] = int(s[s.rindex(")") + 2:].split()[1])
-top = int(sys.argv[1])
-for p in comm:
-    if comm[p] != "gnuplot":
-        continue
-    q = parent.get(p)
-    while q and q != top:
-        q = parent.get(q)
-    if q == top:
-        print(p)
-EOF
-}
+import os, sys, time
 
-# first_gnuplot PID [SKIP]: wait (up to 60 s) until PID runs a gnuplot other
-# than pid SKIP and print its pid; nothing if PID ended first
-first_gnuplot() {
-  i=0
-  while [ $i -lt 3000 ] && kill -0 "$1" 2>/dev/null; do
-    gp=$(gnuplot_children "$1" | grep -v -x -e "${2:-none}" | head -n 1)
-    if [ -n "$gp" ]; then echo "$gp"; return; fi
-    sleep 0.02
-    i=$((i + 1))
-  done
+def procs():
+    info = {}
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                s = open("/proc/%s/stat" % d).read()
+            except OSError:
+                continue
+            # pid (comm) state ppid ...: comm may hold spaces, split after the last ')'
+            rest = s[s.rindex(")") + 2:].split()
+            info[int(d)] = (s[s.index("(") + 1:s.rindex(")")], rest[0], int(rest[1]))
+    return info
+
+top, seen, end = int(sys.argv[1]), {}, time.time() + 120
+while time.time() < end:
+    info = procs()
+    if top not in info or info[top][1] == "Z":
+        break
+    now = time.time()
+    for p, (comm, state, ppid) in info.items():
+        if comm != "gnuplot":
+            continue
+        q = ppid
+        while q and q != top and q in info:
+            q = info[q][2]
+        if q == top:
+            seen.setdefault(p, now)
+            if now - seen[p] >= 0.4:
+                print(p)
+                sys.exit(0)
+    time.sleep(0.01)
+EOF
 }

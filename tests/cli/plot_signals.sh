@@ -30,16 +30,14 @@ signal.signal(signal.SIGINT, signal.SIG_DFL)
 os.execv(sys.argv[1], sys.argv[1:])' "$BIN" simulate --plot "$out" --transient-revs 2 \
     --record-revs 2000 --steps-per-rev 64 --quiet >"$TMP/out" 2>"$TMP/err" &
   pid=$!
-  # the second gnuplot: phase.png, which takes seconds on this record (the
-  # first, spectrum.png, would end by itself before the check)
-  gp=$(first_gnuplot $pid)
-  [ -z "$gp" ] || gp=$(first_gnuplot $pid "$gp")
+  # phase.png's gnuplot, which takes seconds on this record (spectrum.png's
+  # would end by itself before the check)
+  gp=$(long_gnuplot $pid)
   if [ -z "$gp" ]; then
     wait $pid
     fail "SIG$sig: gnuplot never seen running (status $?): $(cat "$TMP/err")"
     continue
   fi
-  sleep 0.5
   kill -$sig $pid
   wait $pid
   RC=$?

@@ -291,9 +291,12 @@ done
 # ---- SIGTERM while gnuplot draws: gnuplot ended with the study, the figures
 # stop, the report is written and marked incomplete, status 143 ------------
 if command -v gnuplot >/dev/null 2>&1; then
-  "$BIN" study $SMALL --states normal --threads 2 --quiet --out "$TMP/figstop" >"$TMP/out" 2>"$TMP/err" &
+  # 400 recorded revolutions: the phase figure takes a second, and its
+  # gnuplot is the one signalled
+  "$BIN" study $SMALL --record-revs 400 --states normal --threads 2 --quiet --out "$TMP/figstop" \
+    >"$TMP/out" 2>"$TMP/err" &
   pid=$!
-  gp=$(first_gnuplot $pid)
+  gp=$(long_gnuplot $pid)
   if [ -z "$gp" ]; then
     wait $pid
     echo "SKIP: the study's gnuplot ran too briefly to be caught (status $?)"
