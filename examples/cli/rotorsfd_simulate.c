@@ -7,6 +7,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -73,6 +74,7 @@ static void usage_simulate(FILE *f) {
         "  --quiet                print no summary\n"
         "  -h, --help             show this help and exit\n",
         f);
+  cli_print_docs(f, "cli.md");
 }
 
 /* ---- messages -------------------------------------------------------------- */
@@ -90,7 +92,7 @@ static int usage_error(const char *fmt, ...) {
  * values); returns CLI_EXIT_USAGE. */
 static int input_error(const char *fmt, ...) {
   va_list ap;
-  fputs("rotorsfd: ", stderr);
+  fputs("rotorsfd simulate: ", stderr);
   va_start(ap, fmt);
   vfprintf(stderr, fmt, ap);
   va_end(ap);
@@ -100,44 +102,31 @@ static int input_error(const char *fmt, ...) {
 
 /* ---- values ---------------------------------------------------------------- */
 
-/* A finite number > 0. */
+/* A finite number > 0 (decimal or scientific: cli_parse_double). */
 static int parse_positive(const char *opt, const char *s, const char *unit, double *out) {
-  char *end;
-  errno = 0;
-  double v = strtod(s, &end);
-  if (!s[0] || isspace((unsigned char)s[0]) || end == s || *end)
-    return usage_error("%s: '%s' is not a number", opt, s);
-  if (!isfinite(v) || !(v > 0) || errno == ERANGE)
-    return usage_error("%s: %s must be a finite number > 0 (%s)", opt, s, unit);
+  double v;
+  if (cli_parse_double("simulate", opt, s, &v)) return CLI_EXIT_USAGE;
+  if (!(v > 0)) return usage_error("%s: %s must be a finite number > 0 (%s)", opt, s, unit);
   *out = v;
   return 0;
 }
 
-/* A decimal integer within the bounds of a simulation parameter. */
+/* An integer within the bounds of a simulation parameter ("1e3" too:
+ * cli_parse_long). */
 static int parse_count(const char *opt, const char *s, rsfd_sim_param p, long *out) {
   double lo = 0, hi = 0;
   rsfd_sim_param_bounds(p, &lo, &hi);
-  char *end;
-  errno = 0;
-  long v = strtol(s, &end, 10);
-  if (!s[0] || isspace((unsigned char)s[0]) || end == s || *end)
-    return usage_error("%s: '%s' is not an integer", opt, s);
-  if (errno == ERANGE || (double)v < lo || (double)v > hi)
-    return usage_error("%s: %s is out of range (%.0f..%.0f)", opt, s, lo, hi);
-  *out = v;
-  return 0;
+  return cli_parse_long("simulate", opt, s, lo > (double)LONG_MIN ? (long)lo : LONG_MIN,
+                        hi < (double)LONG_MAX ? (long)hi : LONG_MAX, out);
 }
 
-/* A number of seconds >= 0 within the bounds of RSFD_SIM_TIME_LIMIT. */
+/* A number of seconds >= 0 within the bounds of RSFD_SIM_TIME_LIMIT
+ * (decimal or scientific: cli_parse_double). */
 static int parse_seconds(const char *opt, const char *s, double *out) {
-  double lo = 0, hi = 0;
+  double lo = 0, hi = 0, v;
   rsfd_sim_param_bounds(RSFD_SIM_TIME_LIMIT, &lo, &hi);
-  char *end;
-  errno = 0;
-  const double v = strtod(s, &end);
-  if (!s[0] || isspace((unsigned char)s[0]) || end == s || *end)
-    return usage_error("%s: '%s' is not a number", opt, s);
-  if (!(v >= lo && v <= hi) || errno == ERANGE)
+  if (cli_parse_double("simulate", opt, s, &v)) return CLI_EXIT_USAGE;
+  if (!(v >= lo && v <= hi))
     return usage_error("%s: %s is out of range (%g..%g s)", opt, s, lo, hi);
   *out = v;
   return 0;
@@ -294,9 +283,9 @@ static int build_model(const cli_options *o, rsfd_model **out) {
     rc = rsfd_model_load_json(&m, o->model_path, msg);
     if (rc != RSFD_OK) {
       if (msg[0])
-        fprintf(stderr, "rotorsfd: --model: %s\n", msg);
+        fprintf(stderr, "rotorsfd simulate: --model: %s\n", msg);
       else
-        fprintf(stderr, "rotorsfd: --model %s: %s\n", o->model_path, rsfd_strerror(rc));
+        fprintf(stderr, "rotorsfd simulate: --model %s: %s\n", o->model_path, rsfd_strerror(rc));
       return rc == RSFD_ENOMEM ? CLI_EXIT_FAILURE : CLI_EXIT_USAGE;
     }
     if (o->state_set && rsfd_reference_set_state(m, (rsfd_reference_state)o->state) != RSFD_OK) {
@@ -307,7 +296,7 @@ static int build_model(const cli_options *o, rsfd_model **out) {
   } else {
     rc = rsfd_reference_create(&m, (rsfd_reference_state)o->state, NULL);
     if (rc != RSFD_OK) {
-      fprintf(stderr, "rotorsfd: cannot build the reference model: %s\n", rsfd_strerror(rc));
+      fprintf(stderr, "rotorsfd simulate: cannot build the reference model: %s\n", rsfd_strerror(rc));
       return CLI_EXIT_FAILURE;
     }
   }
@@ -324,7 +313,7 @@ static int build_model(const cli_options *o, rsfd_model **out) {
       return CLI_EXIT_USAGE;
     }
   }
-  if (o->coupling_set && cli_set_coupling(m, "--coupling", o->coupling) != 0) {
+  if (o->coupling_set && cli_set_coupling(m, "simulate", "--coupling", o->coupling) != 0) {
     rsfd_model_destroy(m);
     return CLI_EXIT_USAGE;
   }
@@ -403,7 +392,7 @@ static int collect(cli_report *r) {
   for (int k = 0; k < 3; ++k) {
     int rc = rsfd_sim_harmonic(r->sim, k + 1.0, (rsfd_window)o->window, &r->harmonic[k]);
     if (rc != RSFD_OK) {
-      fprintf(stderr, "rotorsfd: the %dX amplitude: %s\n", k + 1, rsfd_strerror(rc));
+      fprintf(stderr, "rotorsfd simulate: the %dX amplitude: %s\n", k + 1, rsfd_strerror(rc));
       return -1;
     }
   }
@@ -416,7 +405,7 @@ static int collect(cli_report *r) {
     r->vc_frequency = rsfd_bearing_vc_frequency(b, r->speed);
     int rc = rsfd_sim_harmonic(r->sim, r->vc_order, (rsfd_window)o->window, &r->vc_amplitude);
     if (rc != RSFD_OK) {
-      fprintf(stderr, "rotorsfd: the VC amplitude: %s\n", rsfd_strerror(rc));
+      fprintf(stderr, "rotorsfd simulate: the VC amplitude: %s\n", rsfd_strerror(rc));
       return -1;
     }
   }
@@ -479,7 +468,7 @@ int cli_simulate(int argc, char **argv) {
   if (rc >= 0) return rc;
 
   if (o.plot_dir && !cli_have_gnuplot()) {
-    fprintf(stderr, "rotorsfd: --plot needs gnuplot (Debian package gnuplot-nox)\n");
+    fprintf(stderr, "rotorsfd simulate: --plot needs gnuplot (Debian package gnuplot-nox)\n");
     return CLI_EXIT_FAILURE;
   }
   rsfd_model *m;
@@ -489,7 +478,7 @@ int cli_simulate(int argc, char **argv) {
   rc = rsfd_sim_create(&sim, m);
   rsfd_model_destroy(m);
   if (rc != RSFD_OK) {
-    fprintf(stderr, "rotorsfd: cannot create the simulation: %s\n", rsfd_strerror(rc));
+    fprintf(stderr, "rotorsfd simulate: cannot create the simulation: %s\n", rsfd_strerror(rc));
     return CLI_EXIT_FAILURE;
   }
   if ((o.integrator_set && set_param(sim, RSFD_SIM_INTEGRATOR, o.integrator, "--integrator")) ||
@@ -508,8 +497,8 @@ int cli_simulate(int argc, char **argv) {
     return CLI_EXIT_USAGE;
   }
   /* output directories first: a run is not wasted on an unwritable one */
-  if ((o.csv_dir && path_make_dir(o.csv_dir, "--csv")) ||
-      (o.plot_dir && path_make_dir(o.plot_dir, "--plot"))) {
+  if ((o.csv_dir && path_make_dir(o.csv_dir, "--csv", "rotorsfd simulate: ")) ||
+      (o.plot_dir && path_make_dir(o.plot_dir, "--plot", "rotorsfd simulate: "))) {
     rsfd_sim_destroy(sim);
     return CLI_EXIT_FAILURE;
   }
@@ -572,21 +561,22 @@ int cli_simulate(int argc, char **argv) {
     const char *coarse = strstr(msg, "; the step is too coarse");
     if (r.status == RSFD_ELIMIT)
       fprintf(stderr,
-              "rotorsfd: the simulation was stopped: %s (--max-steps and --time-limit set the "
+              "rotorsfd simulate: the simulation was stopped: %s (--max-steps and --time-limit set the "
               "budget)\n",
               msg[0] ? msg : what);
     else if (r.suggested_steps_per_rev > 0)
       fprintf(stderr,
-              "rotorsfd: the simulation failed: %.*s; the step is too coarse for this model (try "
+              "rotorsfd simulate: the simulation failed: %.*s; the step is too coarse for this model (try "
               "--steps-per-rev %ld or an adaptive integrator)\n",
               (int)(coarse ? (size_t)(coarse - msg) : strlen(msg)), msg,
               r.suggested_steps_per_rev);
     else if (!msg[0])
-      fprintf(stderr, "rotorsfd: the simulation failed: %s\n", what);
+      fprintf(stderr, "rotorsfd simulate: the simulation failed: %s\n", what);
     else if (strstr(msg, what))
-      fprintf(stderr, "rotorsfd: the simulation failed: %s\n", msg);
+      fprintf(stderr, "rotorsfd simulate: the simulation failed: %s\n", msg);
     else
-      fprintf(stderr, "rotorsfd: the simulation failed: %s (%s)\n", msg, what);
+      fprintf(stderr, "rotorsfd simulate: the simulation failed: %s (%s)
+", msg, what);
     exit_status = r.status == RSFD_ELIMIT ? CLI_EXIT_LIMIT : CLI_EXIT_FAILURE;
   } else if (collect(&r) != 0) {
     r.status = RSFD_EINVAL;
@@ -610,7 +600,7 @@ int cli_simulate(int argc, char **argv) {
       printf("  wrote      %s/{spectrum,phase}.png\n", o.plot_dir);
   }
   if (fflush(stdout) != 0 && exit_status == CLI_EXIT_OK) {
-    fprintf(stderr, "rotorsfd: cannot write to stdout\n");
+    fprintf(stderr, "rotorsfd simulate: cannot write to stdout\n");
     exit_status = CLI_EXIT_FAILURE;
   }
   rsfd_sim_destroy(sim);

@@ -17,6 +17,8 @@ run() {
   "$BIN" study "$@" >"$TMP/out" 2>"$TMP/err"
   RC=$?
 }
+# shellcheck source=tests/cli/common.sh
+. "$(dirname "$0")/common.sh"
 # 8 designs, 2 validation designs, a short NSGA-II and short simulations
 SMALL="--samples 8 --validation 2 --population 8 --generations 5 --transient-revs 20 --record-revs 20 --sensitivity-points 5 --seed 3"
 
@@ -28,7 +30,8 @@ then pass; else fail "study --help (status $RC)"; fi
 bad() { # bad WORD ARGS...: status 2 and WORD in the message
   word=$1; shift
   run "$@" --out "$TMP/never"
-  if [ $RC -eq 2 ] && grep -q -- "$word" "$TMP/err" && [ ! -e "$TMP/never" ]; then pass
+  if [ $RC -eq 2 ] && grep -q -- "$word" "$TMP/err" && grep -q '^rotorsfd study: ' "$TMP/err" &&
+     [ ! -e "$TMP/never" ]; then pass
   else fail "study $* gave status $RC, stderr: $(cat "$TMP/err")"; fi
 }
 bad --samples --samples 3
@@ -88,6 +91,7 @@ t = json.load(open(os.path.join(d, "timings.json")))
 assert t["threads"] == 1 and t["study_s"] > 0 and "threads" not in r["settings"]
 assert [s["state"] for s in r["states"]] == ["normal", "misalignment", "misalignment-rubbing"]
 assert r["stopped"] is False and r["error"] is None
+assert r["complete"] is True and r["incomplete_reason"] is None
 prev = r["settings"]["start"]
 for s in r["states"]:
     assert s["complete"], s["state"]
@@ -247,6 +251,85 @@ assert all("touches its housing" in d["reason"] for d in failed)
 EOF
 then pass; else fail "a study with touching dampers: status $RC: $(cat "$TMP/err")"; fi
 
+# ---- a full disk: status 1 and a message; the older report stays whole, no
+# file is cut short under its name, no temporary file is left -----------------
+cp -r "$TMP/three" "$TMP/full"
+cp "$TMP/full/report.json" "$TMP/full.json"
+cp "$TMP/full/report.md" "$TMP/full.md"
+limited 4096 "$BIN" study $SMALL --seed 5 --threads 2 --no-plots --quiet --out "$TMP/full" \
+  >"$TMP/out" 2>"$TMP/err"
+RC=$?
+cut=$(find "$TMP/full" -type f -size 4096c | head -n 1)
+left=$(find "$TMP/full" -name '.*tmp-*' | head -n 1)
+if [ $RC -eq 1 ] && grep -q "^rotorsfd study: error writing" "$TMP/err" && [ -z "$cut" ] &&
+   [ -z "$left" ] && cmp -s "$TMP/full.json" "$TMP/full/report.json" &&
+   cmp -s "$TMP/full.md" "$TMP/full/report.md"; then pass
+else fail "full disk: status $RC, cut '$cut', left '$left', stderr: $(cat "$TMP/err")"; fi
+
+# ---- a rerun with fewer states removes the others' folders (the study's own
+# files only: a folder with a file of the user's is kept, with a warning) ----
+cp -r "$TMP/three" "$TMP/fewer"
+echo "mine" >"$TMP/fewer/misalignment/notes.txt"
+run $SMALL --states normal --threads 2 --no-plots --quiet --out "$TMP/fewer"
+if [ $RC -eq 0 ] && [ -f "$TMP/fewer/normal/designs.csv" ] &&
+   [ ! -e "$TMP/fewer/misalignment-rubbing" ] &&
+   [ "$(ls -A "$TMP/fewer/misalignment")" = "notes.txt" ] && grep -q "warning: kept" "$TMP/err"
+then pass; else fail "fewer states: status $RC, left $(ls -R "$TMP/fewer" | tr '\n' ' '), stderr: $(cat "$TMP/err")"; fi
+
+# ---- SIGTERM and SIGHUP stop it as Ctrl-C does (status 128 + the signal), and
+# the older complete report in --out is replaced by one marked incomplete -----
+for sig in TERM HUP; do
+  cp -r "$TMP/three" "$TMP/$sig"
+  "$BIN" study --samples 400 --threads 1 --no-plots --quiet --out "$TMP/$sig" >"$TMP/out" 2>"$TMP/err" &
+  pid=$!
+  sleep 2
+  kill -$sig $pid
+  wait $pid
+  RC=$?
+  case $sig in TERM) want=143 ;; *) want=129 ;; esac
+  if [ $RC -eq $want ] && grep -q "stopped by SIG$sig" "$TMP/err" &&
+     sed -n 3p "$TMP/$sig/report.md" | grep -q '^\*\*This report is incomplete:\*\* the study was stopped by SIG'"$sig" &&
+     [ ! -e "$TMP/$sig/misalignment" ] && [ ! -e "$TMP/$sig/normal/optimum.csv" ] &&
+     "$PY" - "$TMP/$sig/report.json" "SIG$sig" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["complete"] is False and r["stopped"] is True
+assert sys.argv[2] in r["incomplete_reason"], r["incomplete_reason"]
+assert [s["state"] for s in r["states"]] == ["normal"] and not r["states"][0]["complete"]
+EOF
+  then pass; else fail "SIG$sig: status $RC (want $want), stderr: $(cat "$TMP/err")"; fi
+done
+
+# ---- SIGTERM while gnuplot draws: gnuplot ended with the study, the figures
+# stop, the report is written and marked incomplete, status 143 ------------
+if command -v gnuplot >/dev/null 2>&1; then
+  # 400 recorded revolutions: the phase figure takes a second, and its
+  # gnuplot is the one signalled
+  "$BIN" study $SMALL --record-revs 400 --states normal --threads 2 --quiet --out "$TMP/figstop" \
+    >"$TMP/out" 2>"$TMP/err" &
+  pid=$!
+  gp=$(long_gnuplot $pid)
+  if [ -z "$gp" ]; then
+    wait $pid
+    echo "SKIP: the study's gnuplot ran too briefly to be caught (status $?)"
+  else
+    kill -TERM $pid
+    wait $pid
+    RC=$?
+    sleep 0.2
+    if [ $RC -eq 143 ] && ! kill -0 "$gp" 2>/dev/null &&
+       [ -z "$(find "$TMP/figstop" -name '*.png' -size 0 -o -name '.*tmp-*')" ] &&
+       sed -n 3p "$TMP/figstop/report.md" | grep -q 'the figures were stopped by SIGTERM' &&
+       "$PY" - "$TMP/figstop/report.json" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["complete"] is False and "figures" in r["incomplete_reason"], r["incomplete_reason"]
+assert r["states"][0]["complete"]
+EOF
+    then pass; else fail "SIGTERM during the figures: status $RC, stderr: $(cat "$TMP/err")"; kill -9 "$gp" 2>/dev/null; fi
+  fi
+fi
+
 # ---- Ctrl-C: a clean stop, the report keeps what was done, status 130 --------
 "$BIN" study --samples 400 --threads 1 --no-plots --quiet --out "$TMP/stop" >"$TMP/out" 2>"$TMP/err" &
 pid=$!
@@ -258,7 +341,7 @@ if [ $RC -eq 130 ] && grep -q stopped "$TMP/err" && "$PY" - "$TMP/stop/report.js
 import json, sys
 r = json.load(open(sys.argv[1]))
 s = r["states"][0]
-assert r["stopped"] is True and not s["complete"]
+assert r["stopped"] is True and not s["complete"] and r["complete"] is False
 ok = [d for d in s["designs"]["list"] if d["status"] == "ok"]
 assert s["designs"]["not_run"] > 0 and s["designs"]["not_run"] + len(ok) + s["designs"]["failed"] == 400
 EOF
