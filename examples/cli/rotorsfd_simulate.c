@@ -575,8 +575,7 @@ int cli_simulate(int argc, char **argv) {
     else if (strstr(msg, what))
       fprintf(stderr, "rotorsfd simulate: the simulation failed: %s\n", msg);
     else
-      fprintf(stderr, "rotorsfd simulate: the simulation failed: %s (%s)
-", msg, what);
+      fprintf(stderr, "rotorsfd simulate: the simulation failed: %s (%s)\n", msg, what);
     exit_status = r.status == RSFD_ELIMIT ? CLI_EXIT_LIMIT : CLI_EXIT_FAILURE;
   } else if (collect(&r) != 0) {
     r.status = RSFD_EINVAL;
