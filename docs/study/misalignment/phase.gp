@@ -8,7 +8,10 @@ if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) {
 } else {
   set terminal png enhanced size 1000,900
 }
-set output 'phase.png'
+# rotorsfd draws into a temporary file (rsfd_png) and renames it when done
+if (!exists("rsfd_png")) rsfd_png = 'phase.png'
+set output rsfd_png
+undefine rsfd_png
 # the CSVs: comma-separated, one header line (skip 1); an empty field
 # (a failed design's amplitudes) is missing and its row not drawn
 set datafile separator comma
