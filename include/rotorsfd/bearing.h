@@ -70,10 +70,18 @@ RSFD_API int rsfd_bearing_force_jacobian(const rsfd_bearing *b, double x, double
                                          double shaft_angle, double f[2],
                                          double jac[4]);
 
-/* omega_cage / omega = Ri / (Ri + Ro); NaN for a NULL bearing (as below). */
-RSFD_API double rsfd_bearing_cage_ratio(const rsfd_bearing *b);
-/* Varying-compliance frequency n * omega * Ri / (Ri + Ro), in the unit of omega. */
-RSFD_API double rsfd_bearing_vc_frequency(const rsfd_bearing *b, double omega);
+/* omega_cage / omega = Ri / (Ri + Ro). RSFD_EINVAL for a NULL argument,
+ * RSFD_ENONFINITE (ratio untouched) if it is not finite. */
+RSFD_API int rsfd_bearing_get_cage_ratio(const rsfd_bearing *b, double *ratio);
+/* Varying-compliance frequency n * omega * Ri / (Ri + Ro), in the unit of
+ * omega. RSFD_EINVAL for a NULL argument, RSFD_ENONFINITE (freq untouched)
+ * for a non-finite omega or result. */
+RSFD_API int rsfd_bearing_get_vc_frequency(const rsfd_bearing *b, double omega, double *freq);
+/* The same as bare doubles, NaN for a NULL bearing. */
+RSFD_API double rsfd_bearing_cage_ratio(const rsfd_bearing *b)
+    RSFD_DEPRECATED("use rsfd_bearing_get_cage_ratio");
+RSFD_API double rsfd_bearing_vc_frequency(const rsfd_bearing *b, double omega)
+    RSFD_DEPRECATED("use rsfd_bearing_get_vc_frequency");
 
 RSFD_EXTERN_C_END
 

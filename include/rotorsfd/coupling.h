@@ -76,8 +76,12 @@ RSFD_API const char *rsfd_coupling_errmsg(const rsfd_coupling *c);
 RSFD_API int rsfd_coupling_set_tooth_stiffness(rsfd_coupling *c, int tooth, double k);
 RSFD_API int rsfd_coupling_get_tooth_stiffness(const rsfd_coupling *c, int tooth, double *k);
 
-/* Torsional deflection angle phi of eq. 6, rad (NaN for NULL). */
-RSFD_API double rsfd_coupling_deflection_angle(const rsfd_coupling *c);
+/* Torsional deflection angle phi of eq. 6, rad. RSFD_EINVAL for a NULL
+ * argument, RSFD_ENONFINITE (phi untouched) if it is not finite. */
+RSFD_API int rsfd_coupling_get_deflection_angle(const rsfd_coupling *c, double *phi);
+/* The same as a bare double, NaN for NULL. */
+RSFD_API double rsfd_coupling_deflection_angle(const rsfd_coupling *c)
+    RSFD_DEPRECATED("use rsfd_coupling_get_deflection_angle");
 
 /* Force on hub A (N) for the hubs' relative displacement (x, y) = (xA - xB,
  * yA - yB) in m (e0 is added inside) and the shaft angle in rad.

@@ -40,8 +40,12 @@ RSFD_API int rsfd_misalign2x_get(const rsfd_misalign2x *m, rsfd_misalign2x_param
 RSFD_API int rsfd_misalign2x_param_bounds(rsfd_misalign2x_param p, double *lo, double *hi);
 RSFD_API const char *rsfd_misalign2x_errmsg(const rsfd_misalign2x *m);
 
-/* The radius dE (m) from the current parameters (NaN for NULL). */
-RSFD_API double rsfd_misalign2x_radius(const rsfd_misalign2x *m);
+/* The radius dE (m) from the current parameters. RSFD_EINVAL for a NULL
+ * argument, RSFD_ENONFINITE (radius untouched) if it is not finite. */
+RSFD_API int rsfd_misalign2x_get_radius(const rsfd_misalign2x *m, double *radius);
+/* The same as a bare double, NaN for NULL. */
+RSFD_API double rsfd_misalign2x_radius(const rsfd_misalign2x *m)
+    RSFD_DEPRECATED("use rsfd_misalign2x_get_radius");
 
 /* Force on the hub (N) at the shaft angle (rad) and shaft speed omega (rad/s).
  * RSFD_ENONFINITE for non-finite inputs or a force that overflows, f untouched. */

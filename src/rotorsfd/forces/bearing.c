@@ -92,15 +92,36 @@ int rsfd_bearing_param_bounds(rsfd_bearing_param p, double *lo, double *hi) {
 
 const char *rsfd_bearing_errmsg(const rsfd_bearing *b) { return b ? b->msg : ""; }
 
-double rsfd_bearing_cage_ratio(const rsfd_bearing *b) {
-  if (!b) return NAN;
+double rsfd_bearing_cage(const rsfd_bearing *b) {
   double ri = b->v[RSFD_BEARING_R_INNER], ro = b->v[RSFD_BEARING_R_OUTER];
   return ri / (ri + ro);
 }
 
+static double vc_frequency(const rsfd_bearing *b, double omega) {
+  return b->v[RSFD_BEARING_BALLS] * omega * rsfd_bearing_cage(b);
+}
+
+int rsfd_bearing_get_cage_ratio(const rsfd_bearing *b, double *ratio) {
+  if (!b || !ratio) return RSFD_EINVAL;
+  const double r = rsfd_bearing_cage(b);
+  if (!isfinite(r)) return RSFD_ENONFINITE;
+  *ratio = r;
+  return RSFD_OK;
+}
+
+int rsfd_bearing_get_vc_frequency(const rsfd_bearing *b, double omega, double *freq) {
+  if (!b || !freq) return RSFD_EINVAL;
+  if (!isfinite(omega)) return RSFD_ENONFINITE;
+  const double f = vc_frequency(b, omega);
+  if (!isfinite(f)) return RSFD_ENONFINITE;
+  *freq = f;
+  return RSFD_OK;
+}
+
+double rsfd_bearing_cage_ratio(const rsfd_bearing *b) { return b ? rsfd_bearing_cage(b) : NAN; }
+
 double rsfd_bearing_vc_frequency(const rsfd_bearing *b, double omega) {
-  if (!b) return NAN;
-  return b->v[RSFD_BEARING_BALLS] * omega * rsfd_bearing_cage_ratio(b);
+  return b ? vc_frequency(b, omega) : NAN;
 }
 
 void rsfd_bearing_eval(const rsfd_bearing *b, double x, double y, double cc, double sc,
@@ -132,7 +153,7 @@ static int bearing_eval(const rsfd_bearing *b, double x, double y, double shaft_
                         double f[2], double jac[4]) {
   if (!b || !f) return RSFD_EINVAL;
   if (!isfinite(x) || !isfinite(y) || !isfinite(shaft_angle)) return RSFD_ENONFINITE;
-  const double cage = shaft_angle * rsfd_bearing_cage_ratio(b), cc = cos(cage), sc = sin(cage);
+  const double cage = shaft_angle * rsfd_bearing_cage(b), cc = cos(cage), sc = sin(cage);
   double out[6]; /* the force, then the Jacobian */
   rsfd_bearing_eval(b, x, y, cc, sc, out);
   if (jac)

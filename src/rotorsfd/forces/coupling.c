@@ -57,11 +57,17 @@ static double sleeve_phase(const rsfd_coupling *c) {
              : c->v[RSFD_COUPLING_SLEEVE_PHASE];
 }
 
+/* eq. 6 with equal arms Li */
+static double deflection_angle(const rsfd_coupling *c) {
+  const double li = c->v[RSFD_COUPLING_ARM], r = c->v[RSFD_COUPLING_ROOT_RADIUS];
+  return c->v[RSFD_COUPLING_TORQUE] / (li * (r + li) * c->sum_kl);
+}
+
 /* The kernel's copy of the parameters and of what derives from them (the
  * moments S are re-summed by update_moments only when the teeth change). */
 static void update_kernel(rsfd_coupling *c) {
   rsfd_coupling_kernel *k = &c->k;
-  const double torque_defl = rsfd_coupling_deflection_angle(c) * c->v[RSFD_COUPLING_ARM];
+  const double torque_defl = deflection_angle(c) * c->v[RSFD_COUPLING_ARM];
   const double beta0 = sleeve_phase(c);
   k->e0x = c->v[RSFD_COUPLING_OFFSET_X];
   k->e0y = c->v[RSFD_COUPLING_OFFSET_Y];
@@ -247,11 +253,16 @@ int rsfd_coupling_get_tooth_stiffness(const rsfd_coupling *c, int tooth, double 
   return RSFD_OK;
 }
 
+int rsfd_coupling_get_deflection_angle(const rsfd_coupling *c, double *phi) {
+  if (!c || !phi) return RSFD_EINVAL;
+  const double a = deflection_angle(c);
+  if (!isfinite(a)) return RSFD_ENONFINITE;
+  *phi = a;
+  return RSFD_OK;
+}
+
 double rsfd_coupling_deflection_angle(const rsfd_coupling *c) {
-  if (!c) return NAN;
-  /* eq. 6 with equal arms Li */
-  const double li = c->v[RSFD_COUPLING_ARM], r = c->v[RSFD_COUPLING_ROOT_RADIUS];
-  return c->v[RSFD_COUPLING_TORQUE] / (li * (r + li) * c->sum_kl);
+  return c ? deflection_angle(c) : NAN;
 }
 
 const rsfd_coupling_kernel *rsfd_coupling_kernel_of(const rsfd_coupling *c) { return &c->k; }

@@ -23,6 +23,8 @@
 /* cc, sc: cosine and sine of the cage angle (shaft angle * cage ratio). */
 void rsfd_bearing_eval(const rsfd_bearing *b, double x, double y, double cc, double sc,
                        double f[2]);
+/* The cage ratio Ri / (Ri + Ro), unchecked (rsfd_bearing_get_cage_ratio). */
+double rsfd_bearing_cage(const rsfd_bearing *b);
 /* The ball count; two bearings of one count and one cage ratio can be
  * evaluated as a pair. */
 int rsfd_bearing_balls(const rsfd_bearing *b);

@@ -66,15 +66,24 @@ int rsfd_misalign2x_param_bounds(rsfd_misalign2x_param p, double *lo, double *hi
 
 const char *rsfd_misalign2x_errmsg(const rsfd_misalign2x *m) { return m ? m->msg : ""; }
 
-double rsfd_misalign2x_radius(const rsfd_misalign2x *m) {
-  if (!m) return NAN;
+static double radius(const rsfd_misalign2x *m) {
   return 0.5 * m->v[RSFD_MISALIGN2X_PARALLEL] +
          0.5 * m->v[RSFD_MISALIGN2X_LENGTH] * tan(0.5 * m->v[RSFD_MISALIGN2X_ANGULAR]);
 }
 
+int rsfd_misalign2x_get_radius(const rsfd_misalign2x *m, double *out) {
+  if (!m || !out) return RSFD_EINVAL;
+  const double r = radius(m);
+  if (!isfinite(r)) return RSFD_ENONFINITE;
+  *out = r;
+  return RSFD_OK;
+}
+
+double rsfd_misalign2x_radius(const rsfd_misalign2x *m) { return m ? radius(m) : NAN; }
+
 void rsfd_misalign2x_eval(const rsfd_misalign2x *m, double c2, double s2, double omega,
                           double f[2]) {
-  const double a = -2.0 * m->v[RSFD_MISALIGN2X_MASS] * rsfd_misalign2x_radius(m) * omega * omega;
+  const double a = -2.0 * m->v[RSFD_MISALIGN2X_MASS] * radius(m) * omega * omega;
   f[0] = a * s2;
   f[1] = a * c2;
 }

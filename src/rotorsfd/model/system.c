@@ -324,7 +324,7 @@ static int add_elements(rsfd_system *sys, const rsfd_model *m, int mode) {
       se->centre[1] = m->qstatic[2 * e->st[0] + 1];
     }
     if (e->kind == RSFD_ELEMENT_SFD) rsfd_sfd_get(e->h, RSFD_SFD_CLEARANCE, &se->clearance);
-    if (e->kind == RSFD_ELEMENT_BEARING) se->slot = angle_slot(sys, rsfd_bearing_cage_ratio(e->h));
+    if (e->kind == RSFD_ELEMENT_BEARING) se->slot = angle_slot(sys, rsfd_bearing_cage(e->h));
     se->partner = -1;
     se->ust = e->ust;
     se->un = e->un;
@@ -591,7 +591,7 @@ static RSFD_ALWAYS_INLINE int element_force(rsfd_system *sys, int i, double t, c
       if (e->slot >= 0) {
         rsfd_bearing_eval(e->h, r[0], r[1], sc[e->slot], ss[e->slot], f);
       } else {
-        const double cage = sys->omega * t * rsfd_bearing_cage_ratio(e->h);
+        const double cage = sys->omega * t * rsfd_bearing_cage(e->h);
         rsfd_bearing_eval(e->h, r[0], r[1], cos(cage), sin(cage), f);
       }
       break;
