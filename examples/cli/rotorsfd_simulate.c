@@ -402,7 +402,7 @@ static int collect(cli_report *r) {
     const rsfd_bearing *b = rsfd_model_bearing(m, r->bearing);
     rsfd_bearing_get(b, RSFD_BEARING_CLEARANCE, &r->clearance);
     r->vc_order = vc_order;
-    r->vc_frequency = rsfd_bearing_vc_frequency(b, r->speed);
+    rsfd_bearing_get_vc_frequency(b, r->speed, &r->vc_frequency); /* NaN if it cannot */
     int rc = rsfd_sim_harmonic(r->sim, r->vc_order, (rsfd_window)o->window, &r->vc_amplitude);
     if (rc != RSFD_OK) {
       fprintf(stderr, "rotorsfd simulate: the VC amplitude: %s\n", rsfd_strerror(rc));

@@ -30,10 +30,11 @@ double model_vc_order(const rsfd_model *m, int *bearing) {
   for (int i = 0; i < nel; ++i)
     if (model_element_is(m, i, RSFD_ELEMENT_BEARING)) {
       const rsfd_bearing *b = rsfd_model_bearing((rsfd_model *)m, i);
-      double balls = NAN;
+      double balls = NAN, ratio = NAN;
       rsfd_bearing_get(b, RSFD_BEARING_BALLS, &balls);
+      rsfd_bearing_get_cage_ratio(b, &ratio);
       if (bearing) *bearing = i;
-      return balls * rsfd_bearing_cage_ratio(b);
+      return balls * ratio;
     }
   if (bearing) *bearing = -1;
   return -1;

@@ -25,8 +25,10 @@ int main(void) {
   rsfd_bearing *b;
   CHECK(rsfd_bearing_create(&b));
   CHECK(rsfd_bearing_force(b, 1.2e-5, -0.4e-5, phi, f));
+  double vc;
+  CHECK(rsfd_bearing_get_vc_frequency(b, omega, &vc));
   printf("ball bearing (eq. 15)     x=1.2e-5 y=-4e-6 m          -> F on inner ring = (%.6g, %.6g) N, "
-         "VC frequency %.6g rad/s\n", f[0], f[1], rsfd_bearing_vc_frequency(b, omega));
+         "VC frequency %.6g rad/s\n", f[0], f[1], vc);
   rsfd_bearing_destroy(b);
 
   rsfd_sfd *s;
@@ -48,8 +50,10 @@ int main(void) {
   rsfd_misalign2x *m;
   CHECK(rsfd_misalign2x_create(&m));
   CHECK(rsfd_misalign2x_force(m, phi, omega, f));
+  double de;
+  CHECK(rsfd_misalign2x_get_radius(m, &de));
   printf("kinematic 2X misalignment  dE=%.3g m                  -> F on hub = (%.6g, %.6g) N\n",
-         rsfd_misalign2x_radius(m), f[0], f[1]);
+         de, f[0], f[1]);
   rsfd_misalign2x_destroy(m);
 
   rsfd_rub *r;

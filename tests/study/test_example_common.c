@@ -57,9 +57,10 @@ static void model_queries(void **state) {
   const double vc = model_vc_order(m, &b);
   assert_true(b >= 0);
   assert_true(model_element_is(m, b, RSFD_ELEMENT_BEARING));
-  double balls = 0;
+  double balls = 0, ratio = 0;
   rsfd_bearing_get(rsfd_model_bearing(m, b), RSFD_BEARING_BALLS, &balls);
-  assert_true(vc == balls * rsfd_bearing_cage_ratio(rsfd_model_bearing(m, b)));
+  assert_int_equal(rsfd_bearing_get_cage_ratio(rsfd_model_bearing(m, b), &ratio), RSFD_OK);
+  assert_true(vc == balls * ratio);
   for (int i = 0; i < b; ++i) assert_false(model_element_is(m, i, RSFD_ELEMENT_BEARING));
   assert_false(model_element_is(m, -1, RSFD_ELEMENT_BEARING));
   assert_true(model_vc_order(m, NULL) == vc);

@@ -50,10 +50,12 @@ static void destroy_null_is_noop(void **state) {
   assert_int_equal(rsfd_rub_force(NULL, 0, 0, f), RSFD_EINVAL);
   assert_int_equal(rsfd_rub_set(NULL, RSFD_RUB_GAP, 1), RSFD_EINVAL);
   assert_string_equal(rsfd_rub_errmsg(NULL), "");
-  assert_true(isnan(rsfd_bearing_cage_ratio(NULL)));
-  assert_true(isnan(rsfd_bearing_vc_frequency(NULL, 1.0)));
-  assert_true(isnan(rsfd_coupling_deflection_angle(NULL)));
-  assert_true(isnan(rsfd_misalign2x_radius(NULL)));
+  double v = 0;
+  assert_int_equal(rsfd_bearing_get_cage_ratio(NULL, &v), RSFD_EINVAL);
+  assert_int_equal(rsfd_bearing_get_vc_frequency(NULL, 1.0, &v), RSFD_EINVAL);
+  assert_int_equal(rsfd_coupling_get_deflection_angle(NULL, &v), RSFD_EINVAL);
+  assert_int_equal(rsfd_misalign2x_get_radius(NULL, &v), RSFD_EINVAL);
+  assert_true(v == 0);
 }
 
 /* A clone is independent of its original, and a fresh handle has no message. */

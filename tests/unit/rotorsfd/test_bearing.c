@@ -31,7 +31,8 @@ static void single_ball_hertz(void **state) {
     assert_true(f[1] == 0);
   }
   /* the ball turns with the cage: at cage angle pi/2 it presses along +y */
-  double ratio = rsfd_bearing_cage_ratio(b), f[2];
+  double ratio = 0, f[2];
+  assert_int_equal(rsfd_bearing_get_cage_ratio(b, &ratio), RSFD_OK);
   assert_int_equal(rsfd_bearing_force(b, 0, gamma + 1e-6, (TEST_PI / 2) / ratio, f), RSFD_OK);
   assert_close(f[1], -cb * pow(1e-6, 1.5), 1e-12, 0);
   assert_true(fabs(f[0]) < 1e-12 * fabs(f[1]));
@@ -68,8 +69,10 @@ static void clearance_and_four_balls(void **state) {
 static void periodic_at_vc_frequency(void **state) {
   rsfd_bearing *b = *state;
   const double omega = 1000.0;
-  assert_close(rsfd_bearing_vc_frequency(b, omega), 2.8 * omega, 1e-15, 0);
-  const double tvc = 2 * TEST_PI / rsfd_bearing_vc_frequency(b, omega);
+  double fvc = 0;
+  assert_int_equal(rsfd_bearing_get_vc_frequency(b, omega, &fvc), RSFD_OK);
+  assert_close(fvc, 2.8 * omega, 1e-15, 0);
+  const double tvc = 2 * TEST_PI / fvc;
   const double x = 8e-6, y = -5e-6;
   double dmax = 0, fscale = 0;
   for (double t = 0; t < 3 * tvc; t += tvc / 17) {

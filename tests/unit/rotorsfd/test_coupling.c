@@ -180,7 +180,9 @@ static void per_tooth_stiffness(void **state) {
    * K_i = 1e5 + 2e5 [i == 3] and phi = T / (L (R + L) sum K_i) */
   const double L = 3.07e-3, R = 6.95e-2, T = 1000, mx = x, my = y + 3e-4;
   const double sumk = 13 * 1e5 + 3e5, phi = T / (L * (R + L) * sumk);
-  assert_close(rsfd_coupling_deflection_angle(c), phi, 1e-14, 0);
+  double got = 0;
+  assert_int_equal(rsfd_coupling_get_deflection_angle(c, &got), RSFD_OK);
+  assert_close(got, phi, 1e-14, 0);
   double ex = 0, ey = 0;
   for (int i = 0; i < 14; ++i) {
     double th = 2 * TEST_PI * i / 14 + ang, k = i == 3 ? 3e5 : 1e5;
@@ -237,7 +239,9 @@ static void torque_cancels_for_uniform_teeth(void **state) {
   rsfd_coupling *c = *state;
   assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_OFFSET_Y, 0), RSFD_OK);
   double f[2];
-  const double scale = rsfd_coupling_deflection_angle(c) * 3.07e-3 * 1e5;
+  double phi = 0;
+  assert_int_equal(rsfd_coupling_get_deflection_angle(c, &phi), RSFD_OK);
+  const double scale = phi * 3.07e-3 * 1e5;
   for (int kin = 0; kin < 2; ++kin) {
     assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_KINEMATICS, kin), RSFD_OK);
     for (double ang = 0; ang < 7; ang += 0.5) {

@@ -1,6 +1,11 @@
 /* The names deprecated in 0.2.0 (docs/api-conventions.md, "Deprecated
  * names") still compile, link and agree with the names that replace them.
  * Built with -Wno-deprecated-declarations: using them is the point. */
+#include <float.h>
+
+#include "rotorsfd/bearing.h"
+#include "rotorsfd/coupling.h"
+#include "rotorsfd/misalign2x.h"
 #include "rotorsfd/model.h"
 #include "rotorsfd/reference.h"
 #include "rotorsfd/status.h"
@@ -56,11 +61,46 @@ static void element_kind(void **state) {
   rsfd_model_destroy(m);
 }
 
+/* The bare-double getters give bit for bit what the status-returning ones
+ * do where those succeed, and NaN for NULL. */
+static void bare_double_getters(void **state) {
+  (void)state;
+  double v = 0;
+  rsfd_bearing *b;
+  assert_int_equal(rsfd_bearing_create(&b), RSFD_OK);
+  assert_int_equal(rsfd_bearing_set(b, RSFD_BEARING_R_INNER, 0.021), RSFD_OK);
+  assert_int_equal(rsfd_bearing_get_cage_ratio(b, &v), RSFD_OK);
+  assert_true(v == rsfd_bearing_cage_ratio(b));
+  assert_int_equal(rsfd_bearing_get_vc_frequency(b, 1234.5, &v), RSFD_OK);
+  assert_true(v == rsfd_bearing_vc_frequency(b, 1234.5));
+  assert_true(isnan(rsfd_bearing_cage_ratio(NULL)) && isnan(rsfd_bearing_vc_frequency(NULL, 1)));
+  rsfd_bearing_destroy(b);
+
+  rsfd_coupling *c;
+  assert_int_equal(rsfd_coupling_create(&c), RSFD_OK);
+  assert_int_equal(rsfd_coupling_set_tooth_stiffness(c, 3, 3e5), RSFD_OK);
+  assert_int_equal(rsfd_coupling_get_deflection_angle(c, &v), RSFD_OK);
+  assert_true(v == rsfd_coupling_deflection_angle(c));
+  assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_TOOTH_STIFFNESS, DBL_MIN), RSFD_OK);
+  assert_true(isinf(rsfd_coupling_deflection_angle(c))); /* the old call, unchanged */
+  assert_true(isnan(rsfd_coupling_deflection_angle(NULL)));
+  rsfd_coupling_destroy(c);
+
+  rsfd_misalign2x *m;
+  assert_int_equal(rsfd_misalign2x_create(&m), RSFD_OK);
+  assert_int_equal(rsfd_misalign2x_set(m, RSFD_MISALIGN2X_ANGULAR, 0.01), RSFD_OK);
+  assert_int_equal(rsfd_misalign2x_get_radius(m, &v), RSFD_OK);
+  assert_true(v == rsfd_misalign2x_radius(m));
+  assert_true(isnan(rsfd_misalign2x_radius(NULL)));
+  rsfd_misalign2x_destroy(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(fault_state_name),
       cmocka_unit_test(old_type_names),
       cmocka_unit_test(element_kind),
+      cmocka_unit_test(bare_double_getters),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -93,6 +93,16 @@ static void probe_bearing(const void *h, int id, double value) {
           check(rsfd_bearing_force_jacobian(h, in[0], in[1], in[2], out, out + 2), out, 6,
                 "rsfd_bearing_force_jacobian", id, value, in, 3);
         }
+  reset(out, 1);
+  check(rsfd_bearing_get_cage_ratio(h, out), out, 1, "rsfd_bearing_get_cage_ratio", id, value,
+        in, 0);
+  for (size_t a = 0; a < NIN; ++a)
+    for (int sign = -1; sign <= 1; sign += 2) {
+      in[0] = sign * INPUTS[a];
+      reset(out, 1);
+      check(rsfd_bearing_get_vc_frequency(h, in[0], out), out, 1,
+            "rsfd_bearing_get_vc_frequency", id, value, in, 1);
+    }
 }
 
 static void probe_coupling(const void *h, int id, double value) {
@@ -106,6 +116,9 @@ static void probe_coupling(const void *h, int id, double value) {
           check(rsfd_coupling_force(h, in[0], in[1], in[2], f), f, 2, "rsfd_coupling_force",
                 id, value, in, 3);
         }
+  reset(f, 1);
+  check(rsfd_coupling_get_deflection_angle(h, f), f, 1, "rsfd_coupling_get_deflection_angle", id,
+        value, in, 0);
 }
 
 static void probe_rub(const void *h, int id, double value) {
@@ -129,6 +142,8 @@ static void probe_misalign2x(const void *h, int id, double value) {
         check(rsfd_misalign2x_force(h, in[0], in[1], f), f, 2, "rsfd_misalign2x_force", id,
               value, in, 2);
       }
+  reset(f, 1);
+  check(rsfd_misalign2x_get_radius(h, f), f, 1, "rsfd_misalign2x_get_radius", id, value, in, 0);
 }
 
 #define KIND(x, type)                                                                         \
@@ -181,12 +196,28 @@ static void audit_cases(void **state) {
   assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_TOOTH_STIFFNESS, DBL_MIN), RSFD_OK);
   assert_int_equal(rsfd_coupling_force(c, 0, 0, 0, f), RSFD_ENONFINITE);
   assert_true(f[0] == SENTINEL && f[1] == SENTINEL);
+  /* the deflection angle of eq. 6 is T / (L (R + L) DBL_MIN) = inf there */
+  assert_int_equal(rsfd_coupling_get_deflection_angle(c, f), RSFD_ENONFINITE);
+  assert_true(f[0] == SENTINEL);
+  assert_int_equal(rsfd_coupling_get_deflection_angle(c, NULL), RSFD_EINVAL);
+  assert_int_equal(rsfd_coupling_get_deflection_angle(NULL, f), RSFD_EINVAL);
+  assert_true(f[0] == SENTINEL);
+  /* at the defaults, the value the bare-double call gave: T / (L (R + L) z K) */
+  assert_int_equal(rsfd_coupling_set(c, RSFD_COUPLING_TOOTH_STIFFNESS, 1e5), RSFD_OK);
+  double phi = SENTINEL;
+  assert_int_equal(rsfd_coupling_get_deflection_angle(c, &phi), RSFD_OK);
+  assert_true(phi == 1000 / (3.07e-3 * (6.95e-2 + 3.07e-3) * (14 * 1e5)));
   rsfd_coupling_destroy(c);
 
   rsfd_bearing *b;
   assert_int_equal(rsfd_bearing_create(&b), RSFD_OK);
   assert_int_equal(rsfd_bearing_force(b, 1e300, 0, 0, f), RSFD_ENONFINITE);
   assert_true(f[0] == SENTINEL && f[1] == SENTINEL);
+  /* a non-finite speed, and a finite one whose VC frequency overflows */
+  assert_int_equal(rsfd_bearing_get_vc_frequency(b, INFINITY, f), RSFD_ENONFINITE);
+  assert_int_equal(rsfd_bearing_get_vc_frequency(b, NAN, f), RSFD_ENONFINITE);
+  assert_int_equal(rsfd_bearing_get_vc_frequency(b, DBL_MAX, f), RSFD_ENONFINITE);
+  assert_true(f[0] == SENTINEL);
   rsfd_bearing_destroy(b);
 
   rsfd_sfd *s;

@@ -204,7 +204,8 @@ static void element_parameters(void **state) {
     rsfd_bearing_get(b, RSFD_BEARING_R_OUTER, &v);
     assert_true(v == 0.03);
     /* docs/model.md, bearing: omega_cage = 0.4 omega, VC frequency 2.8 omega */
-    assert_close(rsfd_bearing_cage_ratio(b), 0.4, 1e-15, 0);
+    assert_int_equal(rsfd_bearing_get_cage_ratio(b, &v), RSFD_OK);
+    assert_close(v, 0.4, 1e-15, 0);
     const rsfd_sfd *s = rsfd_model_sfd(m, elem(m, sfds[i]));
     assert_non_null(s);
     rsfd_sfd_get(s, RSFD_SFD_RADIUS, &v);

@@ -57,7 +57,8 @@ static void vc_line_in_normal_state(void **state) {
   (void)state;
   rsfd_sim *s = reference_run(RSFD_STATE_NORMAL, RSFD_INTEGRATOR_RK4);
   rsfd_model *m = rsfd_sim_model(s);
-  const double order = rsfd_bearing_vc_frequency(rsfd_model_bearing(m, 0), 1.0);
+  double order = 0;
+  assert_int_equal(rsfd_bearing_get_vc_frequency(rsfd_model_bearing(m, 0), 1.0, &order), RSFD_OK);
   assert_close(order, 2.8, 1e-15, 0);
   double vc, floor = 0;
   assert_int_equal(rsfd_sim_harmonic(s, order, RSFD_WINDOW_HANN, &vc), RSFD_OK);
