@@ -213,7 +213,8 @@ int sfdopt_rbf_set_bounds(sfdopt_rbf *h, const double *lo, const double *hi) {
   if (!nlo || !nhi) {
     free(nlo);
     free(nhi);
-    sfdopt_errmsg_set(h->errmsg, "sfdopt_rbf_set_bounds: out of memory");
+    sfdopt_errmsg_set(h->errmsg, "sfdopt_rbf_set_bounds: out of memory (2 x %zu bytes)",
+                      h->d * sizeof(double));
     return SFDOPT_ENOMEM;
   }
   free(h->lo);

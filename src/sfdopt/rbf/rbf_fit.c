@@ -192,7 +192,7 @@ static int factor_and_solve(rbf_model *mo, size_t m, const double *y, double *M,
   double rcond = 0.0;
   lapack_int *iwork = malloc(N * sizeof(lapack_int));
   if (!iwork) {
-    sfdopt_errmsg_set(msg, "%s: out of memory", func);
+    sfdopt_errmsg_set(msg, "%s: out of memory (%zu bytes of pivots)", func, N * sizeof(lapack_int));
     return SFDOPT_ENOMEM;
   }
   int st = SFDOPT_ELINALG;

@@ -132,7 +132,9 @@ int sfdopt_rbf_select_epsilon(sfdopt_rbf *h, size_t n, const double *x, const do
       st = brent(&s, a, b, s.best_t, s.best_f, h->eps_tol);
     }
     if (st != SFDOPT_OK) {
-      if (st == SFDOPT_ENOMEM) sfdopt_errmsg_set(h->errmsg, "%s: out of memory", func);
+      if (st == SFDOPT_ENOMEM)
+        sfdopt_errmsg_set(h->errmsg, "%s: out of memory (fits of %zu points in %zu dimensions)",
+                          func, n, h->d);
       sfdopt_rbf_model_free(&s.best);
       return st;
     }
