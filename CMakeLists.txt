@@ -140,18 +140,21 @@ endfunction()
 
 # Each library's sources are every C file under its folder of src/; the
 # folders name the parts (docs/architecture.md). Internal headers are
-# included by their path from that folder, e.g. "forces/kernels.h".
+# included by their path from that folder, e.g. "forces/kernels.h"; the few
+# header-only helpers both libraries compile in are src/shared/ ("shared/...").
 file(GLOB_RECURSE ROTORSFD_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/rotorsfd/*.c)
 rsfd_add_library(rotorsfd DEFINE RSFD_BUILDING MAP ${PROJECT_SOURCE_DIR}/src/rotorsfd/rotorsfd.map
   VERSION ${PROJECT_VERSION} DEPS rsfd_deps STATIC_LIBS gsl lapacke openblas jansson m
   SOURCES ${ROTORSFD_SOURCES})
-target_include_directories(rotorsfd_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/rotorsfd)
+target_include_directories(rotorsfd_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/rotorsfd
+  ${PROJECT_SOURCE_DIR}/src)
 
 file(GLOB_RECURSE SFDOPT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sfdopt/*.c)
 rsfd_add_library(sfdopt DEFINE SFDOPT_BUILDING MAP ${PROJECT_SOURCE_DIR}/src/sfdopt/sfdopt.map
   VERSION ${SFDOPT_VERSION} DEPS sfdopt_deps STATIC_LIBS lapacke openblas m
   SOURCES ${SFDOPT_SOURCES})
-target_include_directories(sfdopt_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/sfdopt)
+target_include_directories(sfdopt_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/sfdopt
+  ${PROJECT_SOURCE_DIR}/src)
 
 # ---- install: headers, libraries, pkg-config, CMake package -------------
 install(DIRECTORY include/rotorsfd DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

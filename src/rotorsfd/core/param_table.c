@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "rotorsfd/status.h"
+#include "shared/bounds_phrase.h"
 
 const rsfd_param_spec *rsfd_param_find(const rsfd_param_spec *tab, size_t n, int id) {
   for (size_t i = 0; i < n; ++i)
@@ -30,24 +31,6 @@ void rsfd_errmsg_set(char msg[RSFD_ERRMSG_LEN], const char *fmt, ...) {
   va_end(ap);
 }
 
-/* Why value falls outside [lo, hi], in words where a bound is the end of
- * the double range (docs/api-conventions.md, "Parameters"): DBL_MIN is
- * "> 0", +-DBL_MAX "finite". */
-static void rsfd_bounds_phrase(char *buf, size_t len, double value, double lo, double hi) {
-  if ((value > hi && hi == DBL_MAX) || (value < lo && lo == -DBL_MAX))
-    snprintf(buf, len, ", must be finite");
-  else if (hi == DBL_MAX && lo == DBL_MIN)
-    snprintf(buf, len, ", must be > 0");
-  else if (hi == DBL_MAX)
-    snprintf(buf, len, ", must be >= %g", lo);
-  else if (lo == -DBL_MAX)
-    snprintf(buf, len, ", must be <= %g", hi);
-  else if (lo == DBL_MIN)
-    snprintf(buf, len, " is outside (0, %g]", hi);
-  else
-    snprintf(buf, len, " is outside [%g, %g]", lo, hi);
-}
-
 int rsfd_param_check(const rsfd_param_spec *spec, int id, double value,
                      const char *func, char msg[RSFD_ERRMSG_LEN]) {
   if (!spec) {
@@ -60,7 +43,7 @@ int rsfd_param_check(const rsfd_param_spec *spec, int id, double value,
   }
   if (!(value >= spec->lo && value <= spec->hi)) {
     char why[64];
-    rsfd_bounds_phrase(why, sizeof why, value, spec->lo, spec->hi);
+    shared_bounds_phrase(why, sizeof why, value, spec->lo, spec->hi);
     rsfd_errmsg_set(msg, "%s: %s (%s) = %g%s", func, spec->name, spec->what, value, why);
     return RSFD_EINVAL;
   }

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "rotorsfd/sfdopt/status.h"
+#include "shared/bounds_phrase.h"
 
 void sfdopt_errmsg_set(char msg[SFDOPT_ERRMSG_LEN], const char *fmt, ...) {
   va_list ap;
@@ -30,24 +31,6 @@ int sfdopt_param_bounds(const sfdopt_param_spec *tab, size_t n, int id, double *
   return SFDOPT_OK;
 }
 
-/* Why value falls outside [lo, hi], in words where a bound is the end of
- * the double range (docs/api-conventions.md, "Parameters"): DBL_MIN is
- * "> 0", +-DBL_MAX "finite". */
-static void sfdopt_bounds_phrase(char *buf, size_t len, double value, double lo, double hi) {
-  if ((value > hi && hi == DBL_MAX) || (value < lo && lo == -DBL_MAX))
-    snprintf(buf, len, ", must be finite");
-  else if (hi == DBL_MAX && lo == DBL_MIN)
-    snprintf(buf, len, ", must be > 0");
-  else if (hi == DBL_MAX)
-    snprintf(buf, len, ", must be >= %g", lo);
-  else if (lo == -DBL_MAX)
-    snprintf(buf, len, ", must be <= %g", hi);
-  else if (lo == DBL_MIN)
-    snprintf(buf, len, " is outside (0, %g]", hi);
-  else
-    snprintf(buf, len, " is outside [%g, %g]", lo, hi);
-}
-
 int sfdopt_param_check(const sfdopt_param_spec *tab, size_t n, int id, double value,
                        const char *func, char msg[SFDOPT_ERRMSG_LEN]) {
   const sfdopt_param_spec *s = sfdopt_param_find(tab, n, id);
@@ -61,7 +44,7 @@ int sfdopt_param_check(const sfdopt_param_spec *tab, size_t n, int id, double va
   }
   if (!(value >= s->lo && value <= s->hi)) {
     char why[64];
-    sfdopt_bounds_phrase(why, sizeof why, value, s->lo, s->hi);
+    shared_bounds_phrase(why, sizeof why, value, s->lo, s->hi);
     sfdopt_errmsg_set(msg, "%s: %s (%s) = %g%s", func, s->name, s->what, value, why);
     return SFDOPT_EINVAL;
   }
