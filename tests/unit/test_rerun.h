@@ -47,6 +47,16 @@ static inline void test_rerun(const char *path, const char *name, const char *va
   *out = buf;
 }
 
+/* For main: with "--dump" as the argument, print what the test compares
+ * through dump and return the exit status; otherwise -1 (run the tests). */
+static inline int test_rerun_dump_mode(int argc, char **argv, void (*dump)(FILE *)) {
+  if (argc > 1 && strcmp(argv[1], "--dump") == 0) {
+    dump(stdout);
+    return fflush(stdout) == 0 ? 0 : 1;
+  }
+  return -1;
+}
+
 /* Fails the test where two runs' outputs differ, naming the first byte. */
 static inline void test_rerun_same(const char *a, const char *b, const char *what) {
   if (strcmp(a, b) != 0) {

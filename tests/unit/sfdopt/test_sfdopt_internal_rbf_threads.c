@@ -72,10 +72,8 @@ static void same_bits_on_1_and_4_threads(void **state) {
 }
 
 int main(int argc, char **argv) {
-  if (argc > 1 && strcmp(argv[1], "--dump") == 0) {
-    dump(stdout);
-    return fflush(stdout) == 0 ? 0 : 1;
-  }
+  const int dumped = test_rerun_dump_mode(argc, argv, dump);
+  if (dumped >= 0) return dumped;
   self = argv[0];
   const struct CMUnitTest tests[] = {cmocka_unit_test(same_bits_on_1_and_4_threads)};
   return cmocka_run_group_tests(tests, NULL, NULL);
