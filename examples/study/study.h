@@ -28,22 +28,32 @@
 
 #include <rotorsfd/rotorsfd.h>
 #include <rotorsfd/sfdopt/sfdopt.h>
+#include <rotorsfd/sfdopt/study.h>
 
-enum { STUDY_NV = 3, STUDY_NH = 3, STUDY_MAX_STATES = 3, STUDY_WHY = 256 };
+enum {
+  STUDY_MAX_VARS = 16,     /* design variables */
+  STUDY_MAX_OUTPUTS = 16,  /* objectives, constraints and monitored outputs */
+  STUDY_MAX_STATES = 16,
+  STUDY_MAX_TARGETS = 32,  /* model parameters one variable sets, elements one output reads */
+  STUDY_WHY = 256,
+  STUDY_NAME = 64
+};
 
-/* How the design is picked from an NSGA-II front; the objectives are the
- * predicted amplitudes, scaled to [0, 1] over the front. */
+/* How the design is picked from an NSGA-II front (sfdopt_study_choice), with
+ * STUDY_CHOICE_MIN's objective in study_settings.choice_objective. */
 typedef enum study_choice {
-  STUDY_CHOICE_IDEAL = 0, /* nearest the ideal point (weighted Euclidean distance) */
-  STUDY_CHOICE_MIN_1X = 1, /* least predicted 1X (then 2X, 3X) */
-  STUDY_CHOICE_MIN_2X = 2,
-  STUDY_CHOICE_MIN_3X = 3,
-  STUDY_CHOICE_IMPROVE = 4 /* as IDEAL among the designs predicted no worse than the
-                              start design in every harmonic (all, if there are none) */
+  STUDY_CHOICE_IDEAL = SFDOPT_STUDY_CHOICE_IDEAL,
+  STUDY_CHOICE_IMPROVE = SFDOPT_STUDY_CHOICE_IMPROVE,
+  STUDY_CHOICE_MIN = SFDOPT_STUDY_CHOICE_MIN
 } study_choice;
 
-/* Surrogate settings: STUDY_AUTO lets leave-one-out choose. */
-enum { STUDY_AUTO = -1, STUDY_LINEAR = 0, STUDY_LOG = 1, STUDY_PHASOR = 2 };
+/* Surrogate settings: STUDY_AUTO lets leave-one-out choose (sfdopt_study's values). */
+enum {
+  STUDY_AUTO = SFDOPT_STUDY_AUTO,
+  STUDY_LINEAR = SFDOPT_STUDY_FIT_LINEAR,
+  STUDY_LOG = SFDOPT_STUDY_FIT_LOG,
+  STUDY_PHASOR = SFDOPT_STUDY_FIT_NORM /* a harmonic's phasor (Re, Im), value |phasor| */
+};
 
 /* Called as designs finish (from worker threads, one at a time, under a
  * lock): the state's name, the phase ("designs", "validation",
@@ -51,26 +61,90 @@ enum { STUDY_AUTO = -1, STUDY_LINEAR = 0, STUDY_LOG = 1, STUDY_PHASOR = 2 };
 typedef void (*study_progress_fn)(void *userdata, const char *state, const char *phase,
                                   size_t done, size_t total);
 
+/* One model parameter a design variable sets: rsfd_model_set_param_by_name's
+ * item, index and parameter name. */
+typedef struct study_target {
+  int item;                 /* rsfd_item */
+  int index;
+  char param[STUDY_NAME];   /* "clearance", "stiffness", ... */
+} study_target;
+
+/* A design variable: one value set on every model parameter its path matches
+ * ("sfd*.clearance" ties sfd1.clearance and sfd2.clearance). */
+typedef struct study_var_def {
+  char name[STUDY_NAME];      /* files and options: "cs", or from the path: "sfd_clearance" */
+  char path[128];             /* as given: "sfd*.clearance" */
+  char symbol[STUDY_NAME];    /* plain text: "CS", or the path */
+  char symbol_md[STUDY_NAME]; /* report.md: "CS", "μs" */
+  char unit[16], unit_md[16]; /* "m", "Pa s" / "Pa·s"; "" if unknown */
+  char key[STUDY_NAME + 16];  /* JSON key and CSV column, the unit in it: "cs_m" */
+  char what[96];              /* "oil film gap", or the path */
+  char plot_what[96];         /* a figure's title: "clearance C_S" */
+  char plot_label[96];        /* a figure's axis, scaled: "C_S (µm)" */
+  double plot_scale;          /* the axis's unit per SI unit: 1e6 for µm */
+  double lo, hi;              /* range, SI */
+  int log;                    /* 1: laid out logarithmically */
+  size_t n_targets;
+  study_target target[STUDY_MAX_TARGETS];
+} study_var_def;
+
+/* What an output measures on a simulation's record window. */
+typedef enum study_quantity {
+  STUDY_Q_HARMONIC = 0,     /* single-sided amplitude at order * w of a station's x or y (m) */
+  STUDY_Q_ORBIT = 1,        /* the major semi-axis of the ellipse at order * w of a station (m) */
+  STUDY_Q_ECCENTRICITY = 2, /* the largest eccentricity ratio of the dampers (-) */
+  STUDY_Q_FORCE = 3,        /* the peak force magnitude of the elements (N) */
+  STUDY_Q_GROUND = 4        /* the peak force transmitted to ground (N) */
+} study_quantity;
+
+/* One output of every simulation: an objective, a constraint or a monitor
+ * (sfdopt_study_role), the role per state in study_state_def. */
+typedef struct study_output_def {
+  char name[STUDY_NAME];    /* as given, the report's key: "1X", "2X@disk1.y", "eps@sfd*" */
+  char label[96];           /* plain text: "1X amplitude, disk2 y" */
+  char unit[16];            /* "m", "N", "" */
+  int quantity;             /* study_quantity */
+  double order;             /* HARMONIC, ORBIT: 1 for 1X; the VC line's order for "VC" */
+  int vc;                   /* 1: order is the bearing's VC order, found per design */
+  int station;              /* HARMONIC, ORBIT: -1 the model's response station */
+  int direction;            /* HARMONIC: 0 x, 1 y, -1 the model's response direction */
+  size_t n_elements;        /* ECCENTRICITY, FORCE: the elements matched */
+  int element[STUDY_MAX_TARGETS];
+  int role;                 /* sfdopt_study_role: the default for every state */
+  double limit;             /* constraints */
+  double weight;            /* objectives: of the ideal-point distance */
+} study_output_def;
+
+/* A fault state: the model's own state (rsfd_model_apply_state), or as built. */
+typedef struct study_state_def {
+  char name[STUDY_NAME];    /* "normal", "as-built" */
+  int model_state;          /* index in the model's states, -1: the model as built */
+  int role[STUDY_MAX_OUTPUTS]; /* each output's sfdopt_study_role in this state */
+} study_state_def;
+
 typedef struct study_settings {
-  const rsfd_model *model; /* NULL: the reference model; else a model with its names
-                              (sfd1, sfd2, cage1, cage2, coupling, rub) */
-  const char *model_label; /* how the report names the model */
-  int states[STUDY_MAX_STATES]; /* rsfd_reference_state values, run in this order */
-  size_t n_states;
-  int chain;               /* 1: each state starts from the previous optimum */
+  const rsfd_model *model;  /* NULL: the reference model */
+  const char *model_label;  /* how the report names the model */
+  int reference;            /* 1: the paper's reference model, variables, outputs and states:
+                               the report sets the paper's columns beside ours */
+  size_t nv;
+  study_var_def var[STUDY_MAX_VARS];
+  size_t nout;
+  study_output_def out[STUDY_MAX_OUTPUTS];
+  size_t n_states;          /* run in this order */
+  study_state_def state[STUDY_MAX_STATES];
+  int chain;                /* 1: each state starts from the previous optimum */
   size_t samples, validation;
   uint64_t seed;
-  int threads;             /* simulations in parallel; >= 1 */
-  double lo[STUDY_NV], hi[STUDY_NV]; /* ranges of CS (m), Ka (N/m), mu_s (Pa s) */
-  double start[STUDY_NV];  /* the design the first state starts from */
-  int lhs_log[STUDY_NV];   /* 1: the designs are laid out logarithmically */
-  int kernel;              /* a sfdopt_rbf_kernel or STUDY_AUTO */
-  int output_transform;    /* STUDY_LOG, STUDY_LINEAR, STUDY_PHASOR or STUDY_AUTO */
-  int input_map;           /* STUDY_LOG, STUDY_LINEAR or STUDY_AUTO */
+  int threads;              /* simulations in parallel; >= 1 */
+  double start[STUDY_MAX_VARS]; /* the design the first state starts from */
+  int kernel;               /* a sfdopt_rbf_kernel or STUDY_AUTO */
+  int output_transform;     /* STUDY_LOG, STUDY_LINEAR, STUDY_PHASOR or STUDY_AUTO */
+  int input_map;            /* STUDY_LOG, STUDY_LINEAR or STUDY_AUTO */
   size_t population, generations;
   double crossover_prob, eta_c, eta_m;
   study_choice choice;
-  double weights[STUDY_NH]; /* of the ideal-point distance */
+  size_t choice_objective;  /* STUDY_CHOICE_MIN: which objective (rank among the objectives) */
   size_t sensitivity_points;
   long steps_per_rev, transient_revs, record_revs; /* -1: the simulation's defaults */
   study_progress_fn progress;
@@ -78,40 +152,41 @@ typedef struct study_settings {
   volatile sig_atomic_t *stop; /* non-NULL and set: stop soon, keep what was done */
 } study_settings;
 
-/* The paper's settings (docs/study.md, "What it does") on the reference model, 2 threads. */
+/* The paper's settings (docs/study.md, "What it does") on the reference model:
+ * its three variables, 1X, 2X, 3X, its three states, 2 threads. */
 void study_settings_default(study_settings *s);
 /* 0, or -1 with a message naming the bad setting in msg[0 .. n). */
 int study_settings_check(const study_settings *s, char *msg, size_t n);
 
 typedef struct study_design {
-  double x[STUDY_NV];   /* CS (m), Ka (N/m), mu_s (Pa s) */
-  int status;           /* RSFD_OK, or why it failed (RSFD_ECANCELLED: not run) */
-  char why[STUDY_WHY];  /* the failure's message */
-  double amp[STUDY_NH]; /* simulated 1X, 2X, 3X (m); NaN if failed */
-  double phasor[STUDY_NH][2]; /* their phasors (m): amp = |phasor|, phase from the
-                                 record's start (a whole number of revolutions) */
-  double pred[STUDY_NH]; /* surrogate: LOO prediction (training) or prediction */
+  double x[STUDY_MAX_VARS];    /* physical values of the variables */
+  int status;                  /* RSFD_OK, or why it failed (RSFD_ECANCELLED: not run) */
+  char why[STUDY_WHY];         /* the failure's message */
+  double y[STUDY_MAX_OUTPUTS]; /* simulated outputs; NaN if failed */
+  double phasor[STUDY_MAX_OUTPUTS][2]; /* HARMONIC outputs: the phasor (m), y = |phasor|,
+                                          phase from the record's start; else NaN */
+  double pred[STUDY_MAX_OUTPUTS]; /* surrogate: LOO prediction (training) or prediction */
+  int met;                     /* every constraint met by y: 1, 0, or -1 if failed */
 } study_design;
 
-/* A surrogate of one output, as chosen. */
+/* A surrogate of one output, as chosen (sfdopt_study_surrogate_get). */
 typedef struct study_surrogate {
   int kernel;           /* sfdopt_rbf_kernel */
-  int output;           /* what is fitted: STUDY_LINEAR A, STUDY_LOG ln A, or
-                           STUDY_PHASOR the phasor's (Re, Im), A = |phasor| */
+  int output;           /* STUDY_LINEAR, STUDY_LOG or STUDY_PHASOR */
   int input_log;        /* inputs ln x rather than x */
   double epsilon;       /* shape (1 for shape-free kernels) */
-  double loo_mean, loo_max; /* relative LOO errors of the amplitude */
+  double loo_mean, loo_max; /* relative LOO errors */
   size_t candidates;    /* fits compared */
-  sfdopt_rbf *rbf;      /* owned */
 } study_surrogate;
 
-/* What another rule would have taken from the front, simulated. */
+/* What a rule picks from the front, simulated. */
 typedef struct study_alternative {
   study_choice choice;
+  size_t objective;      /* STUDY_CHOICE_MIN: the objective's output index */
   size_t index;          /* in the front */
-  study_design d;        /* its design, simulated and predicted amplitudes */
+  study_design d;        /* its design, simulated and predicted outputs */
 } study_alternative;
-enum { STUDY_N_CHOICES = 5 };
+enum { STUDY_MAX_RULES = 2 + STUDY_MAX_OUTPUTS };
 
 /* A steady-state record of the response station. */
 typedef struct study_record {
@@ -122,37 +197,40 @@ typedef struct study_record {
   long steps_per_rev, transient_revs, record_revs; /* as run */
   double *ch[4];        /* x, y, vx, vy (m, m/s); owned */
   double vc_order;      /* the bearing's VC line, <= 0 if none */
-  double max_eps[2];    /* of sfd1, sfd2 */
+  size_t n_dampers;
+  double max_eps[STUDY_MAX_TARGETS]; /* of the model's dampers, in element order */
+  char damper[STUDY_MAX_TARGETS][RSFD_NAME_MAX + 16];
 } study_record;
 
 typedef struct study_state_result {
-  int state;            /* rsfd_reference_state */
-  int complete;         /* all six steps done */
+  size_t state;         /* index in settings.state */
+  int complete;         /* all steps done */
   size_t n_designs, n_failed, n_cancelled;
   double lhs_min_distance, validation_min_distance; /* maximin criterion, unit cube */
   study_design *designs;
   size_t n_validation, n_validation_failed;
   study_design *validation;
-  double val_mean[STUDY_NH], val_max[STUDY_NH]; /* relative errors */
-  double val_worst[STUDY_NH]; /* the simulated amplitude where the error is largest (m) */
-  study_surrogate sur[STUDY_NH];
+  double val_mean[STUDY_MAX_OUTPUTS], val_max[STUDY_MAX_OUTPUTS]; /* relative errors */
+  double val_worst[STUDY_MAX_OUTPUTS]; /* the simulated value where the error is largest */
+  study_surrogate sur[STUDY_MAX_OUTPUTS];
   /* optimisation */
   char optimiser[64];   /* "SQP" or "NSGA-II" */
   char termination[160];
   size_t iterations, evaluations;
   size_t n_front;
-  double *front_x, *front_pred; /* n_front x 3 each, physical and amplitudes; owned */
+  double *front_x, *front_pred; /* n_front x nv and n_front x nout; owned */
   size_t chosen;        /* index in the front, or 0 for SQP */
   size_t n_alt;         /* NSGA-II: every rule's choice (the settings' first) */
-  study_alternative alt[STUDY_N_CHOICES];
-  double start[STUDY_NV], optimum[STUDY_NV];
-  double optimum_pred[STUDY_NH];
+  study_alternative alt[STUDY_MAX_RULES];
+  double start[STUDY_MAX_VARS], optimum[STUDY_MAX_VARS];
+  double optimum_pred[STUDY_MAX_OUTPUTS];
   /* verification */
   study_design before, after;
   study_record before_rec, after_rec;
-  /* sensitivity: points x (value, 1X, 2X, 3X) per variable; owned */
+  /* sensitivity: points x (value, outputs ...) per variable; owned */
   size_t n_sens;
-  double *sens[STUDY_NV];
+  double *sens[STUDY_MAX_VARS];
+  sfdopt_study *engine; /* the state's study, for predictions; owned */
   /* wall seconds of the parts (not in report.json: see timings.json) */
   double t_design, t_simulation, t_surrogate, t_optimisation;
 } study_state_result;
