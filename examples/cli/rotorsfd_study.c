@@ -4,10 +4,12 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <errno.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -17,6 +19,7 @@
 #include "study_findings.h"
 #include "study_plot.h"
 #include "study_report.h"
+#include "study_spec.h"
 #include "study_vars.h"
 
 static const char CMD[] = "study";
@@ -24,22 +27,45 @@ static const char CMD[] = "study";
 static void usage(FILE *f) {
   fputs("Usage: rotorsfd study [OPTIONS]\n"
         "\n"
-        "The paper's optimisation study of the damper design (CS, Ka, mu_s), for each\n"
+        "A surrogate-based design study of a rotor's dampers (docs/study.md), for each\n"
         "fault state in turn: an optimal Latin hypercube of designs, one simulation\n"
-        "each, RBF surrogates of 1X, 2X and 3X, validation on more designs, SQP on 1X\n"
-        "(normal state) or NSGA-II on (1X, 2X, 3X) (faulted states), and the chosen\n"
-        "design verified by simulation. Writes a report directory (docs/study.md).\n"
-        "Options take their value as the next argument or after '=' (--seed=3).\n"
+        "each, RBF surrogates of every output, validation on more designs, SQP (one\n"
+        "objective) or NSGA-II (several) on the surrogates with the constraints, one\n"
+        "design chosen from the front, and verified by simulation. Without options: the\n"
+        "paper's study of its reference model (CS, Ka, mu_s; 1X, 2X, 3X; three states).\n"
+        "Writes a report directory. Options take their value as the next argument or\n"
+        "after '=' (--seed=3); --var, --objective, --constraint, --monitor and\n"
+        "--state-objectives may be repeated.\n"
         "\n"
-        "Model and states:\n"
-        "  --model FILE           a JSON model file with the reference model's names\n"
-        "                         sfd1, sfd2, cage1, cage2, coupling, rub (docs/model-file.md);\n"
-        "                         default: the paper's reference model\n"
-        "  --states LIST          comma-separated states, in the order run (default\n"
-        "                         normal,misalignment,misalignment-rubbing)\n"
+        "Model, variables, outputs and states:\n"
+        "  --model FILE           a JSON model file (docs/model-file.md); its \"study\"\n"
+        "                         section gives the defaults of the options below\n"
+        "                         (default: the paper's reference model)\n"
+        "  --var PATH=LO:HI[:log] a design variable: every model parameter PATH matches,\n"
+        "                         PATH = NAMEGLOB.parameter over the elements', springs'\n"
+        "                         and stations' names, e.g. 'sfd*.clearance=4e-5:2e-4',\n"
+        "                         'cage*.stiffness=6e5:1e7:log' (the first --var replaces\n"
+        "                         the default variables)\n"
+        "  --objective OUT        an output to minimise: 1X, 2X, 3X, VC, 0.5X ... at the\n"
+        "                         response station, or 2X@STATION[.x|.y], orbit1X@STATION\n"
+        "                         (the 1X orbit's major semi-axis), eps[@GLOB] (largest\n"
+        "                         damper eccentricity ratio), force@GLOB (peak element\n"
+        "                         force), ground (peak force to ground)\n"
+        "  --constraint OUT<=L    a constraint, OUT <= L or OUT >= L (e.g. 'eps<=0.4')\n"
+        "  --monitor OUT          an output modelled and reported only\n"
+        "                         (the first of these three replaces the default outputs:\n"
+        "                         1X, 2X and 3X at the response station)\n"
+        "  --states LIST          comma-separated states of the model, in the order run\n"
+        "                         (default: all the model's states; a model without\n"
+        "                         states has one, as-built)\n"
+        "  --state-objectives S=O1,O2  in state S only these objectives are optimised,\n"
+        "                         the others are monitored (the reference model's\n"
+        "                         default: normal=1X)\n"
         "  --no-chain             start every state from --start (default: each state\n"
         "                         starts from the previous state's optimum, as the paper)\n"
-        "  --start CS,KA,MU       the first state's start design (default 8e-5,3e6,0.02)\n"
+        "  --start X1,X2,...      the first state's start design, one value per variable\n"
+        "                         (default 8e-5,3e6,0.02 for the paper's variables, else\n"
+        "                         the model's own values)\n"
         "  --coupling KIND        sleeve | projection: the gear coupling's kinematics\n"
         "                         (default: the model's; sleeve for the reference model,\n"
         "                         docs/model.md)\n"
@@ -47,12 +73,12 @@ static void usage(FILE *f) {
         "Design of experiments:\n"
         "  --samples N            training designs per state (default 80)\n"
         "  --validation N         validation designs per state (default 10)\n"
-        "  --cs-range LO,HI       oil film gap CS, m (default 4e-5,2e-4)\n"
-        "  --ka-range LO,HI       squirrel cage stiffness Ka, N/m (default 6e5,1e7)\n"
-        "  --mu-range LO,HI       oil viscosity mu_s, Pa s (default 0.005,0.05)\n"
+        "  --cs-range LO,HI       the paper's variables' ranges: oil film gap CS, m\n"
+        "  --ka-range LO,HI       (default 4e-5,2e-4), squirrel cage stiffness Ka, N/m\n"
+        "  --mu-range LO,HI       (default 6e5,1e7), oil viscosity mu_s, Pa s (0.005,0.05)\n"
         "  --log VARS             lay these variables out logarithmically: a comma list\n"
-        "                         of cs, ka, mu, or all, or none (default none: linear,\n"
-        "                         as the paper's Table 2)\n"
+        "                         of variable names (cs, ka, mu for the paper's), or all,\n"
+        "                         or none (default none, as the paper's Table 2)\n"
         "  --seed N               seed of the hypercubes (validation: N + 1000) and of\n"
         "                         NSGA-II (default 1)\n"
         "\n"
@@ -72,9 +98,10 @@ static void usage(FILE *f) {
         "  --choice RULE          design taken from the front: ideal (nearest the ideal\n"
         "                         point, objectives scaled to [0, 1] over the front) |\n"
         "                         improve (the same among the designs predicted no\n"
-        "                         worse than the start in 1X, 2X and 3X) |\n"
-        "                         min-1x | min-2x | min-3x (default ideal)\n"
-        "  --weights W1,W2,W3     weights of 1X, 2X, 3X in the ideal distance (default 1,1,1)\n"
+        "                         worse than the start in every objective) |\n"
+        "                         min-OUT (least OUT, e.g. min-1x) (default ideal)\n"
+        "  --weights W1,W2,...    weights of the outputs in the ideal distance, one per\n"
+        "                         output (default 1 each)\n"
         "  --sensitivity-points N points of the one-parameter curves (default 41)\n"
         "\n"
         "Simulation (default: the simulation's, 256 steps/rev, 200 + 200 revolutions):\n"
@@ -97,7 +124,8 @@ enum {
   S_HELP, S_MODEL, S_STATES, S_NO_CHAIN, S_START, S_SAMPLES, S_VALIDATION, S_CS_RANGE,
   S_KA_RANGE, S_MU_RANGE, S_LOG, S_SEED, S_KERNEL, S_OUTPUT, S_INPUT, S_POPULATION,
   S_GENERATIONS, S_PC, S_ETA_C, S_ETA_M, S_CHOICE, S_WEIGHTS, S_SENS, S_STEPS, S_TRANSIENT,
-  S_RECORD, S_THREADS, S_OUT, S_NO_PLOTS, S_QUIET, S_COUPLING
+  S_RECORD, S_THREADS, S_OUT, S_NO_PLOTS, S_QUIET, S_COUPLING, S_VAR, S_OBJECTIVE,
+  S_CONSTRAINT, S_MONITOR, S_STATE_OBJECTIVES
 };
 
 static const cli_option OPTIONS[] = {
@@ -117,67 +145,30 @@ static const cli_option OPTIONS[] = {
     {"--record-revs", S_RECORD, 1}, {"--threads", S_THREADS, 1},
     {"--out", S_OUT, 1},            {"--no-plots", S_NO_PLOTS, 0},
     {"--quiet", S_QUIET, 0},        {"--coupling", S_COUPLING, 1},
+    {"--var", S_VAR, 1},            {"--objective", S_OBJECTIVE, 1},
+    {"--constraint", S_CONSTRAINT, 1}, {"--monitor", S_MONITOR, 1},
+    {"--state-objectives", S_STATE_OBJECTIVES, 1},
 };
 #define NOPTIONS ((int)(sizeof OPTIONS / sizeof OPTIONS[0]))
 
+enum { MAX_ARGS = 64 };
+
+/* The options that need the model: kept as given, applied once it is loaded. */
 typedef struct study_cli {
   study_settings s;
   const char *model_path, *out;
   int plots, quiet;
   int coupling; /* --coupling, an rsfd_coupling_kinematics; -1: the model's */
+  const char *vars[MAX_ARGS];
+  size_t n_vars;
+  const char *outs[MAX_ARGS];
+  int out_role[MAX_ARGS];
+  size_t n_outs;
+  const char *states, *start, *log, *choice, *weights;
+  const char *range[3]; /* --cs-range, --ka-range, --mu-range */
+  const char *state_obj[MAX_ARGS];
+  size_t n_state_obj;
 } study_cli;
-
-static int parse_states(const char *opt, const char *val, study_settings *s) {
-  char buf[128];
-  if (strlen(val) >= sizeof buf) return cli_usage_error(CMD, "%s: value too long", opt);
-  strcpy(buf, val);
-  s->n_states = 0;
-  for (char *p = buf;;) {
-    char *sep = strchr(p, ',');
-    if (sep) *sep = '\0';
-    int st;
-    if (cli_parse_state(CMD, opt, p, &st)) return CLI_EXIT_USAGE;
-    for (size_t j = 0; j < s->n_states; ++j)
-      if (s->states[j] == st) return cli_usage_error(CMD, "%s: '%s' is given twice", opt, p);
-    s->states[s->n_states++] = st;
-    if (!sep) break;
-    p = sep + 1;
-  }
-  return 0;
-}
-
-/* --log: a comma list of the variables' names (study_vars.h), all or none. */
-static int parse_log(const char *opt, const char *val, study_settings *s) {
-  const char *vars[STUDY_NV + 2];
-  for (int j = 0; j < STUDY_NV; ++j) vars[j] = study_vars[j].name;
-  vars[STUDY_NV] = "all";
-  vars[STUDY_NV + 1] = "none";
-  char buf[64];
-  if (strlen(val) >= sizeof buf) return cli_usage_error(CMD, "%s: value too long", opt);
-  strcpy(buf, val);
-  for (int j = 0; j < STUDY_NV; ++j) s->lhs_log[j] = 0;
-  for (char *p = buf;;) {
-    char *sep = strchr(p, ',');
-    if (sep) *sep = '\0';
-    int v;
-    if (cli_parse_choice(CMD, opt, p, vars, STUDY_NV + 2, &v)) return CLI_EXIT_USAGE;
-    for (int j = 0; j < STUDY_NV; ++j)
-      if (v == j || v == STUDY_NV) s->lhs_log[j] = 1;
-    if (!sep) break;
-    p = sep + 1;
-  }
-  return 0;
-}
-
-static int parse_range(const char *opt, const char *val, study_settings *s, int j) {
-  double r[2];
-  if (cli_parse_list(CMD, opt, val, 2, r)) return CLI_EXIT_USAGE;
-  if (!(r[0] > 0 && r[0] < r[1]))
-    return cli_usage_error(CMD, "%s: %s needs 0 < LO < HI", opt, val);
-  s->lo[j] = r[0];
-  s->hi[j] = r[1];
-  return 0;
-}
 
 static int parse_size(const char *opt, const char *val, long lo, long hi, size_t *out) {
   long v;
@@ -195,9 +186,9 @@ static int parse_map(const char *opt, const char *val, int phasor, int *out) {
   return 0;
 }
 
-/* -1 to go on, else the exit status. */
+/* -1 to go on, else the exit status. Options that depend on the model are
+ * only kept here (study_cli); apply() applies them. */
 static int parse(int argc, char **argv, study_cli *c) {
-  static const char *const CHOICES[] = {"ideal", "min-1x", "min-2x", "min-3x", "improve"};
   static const char *const KERNELS[] = {"auto", "thin-plate", "cubic", "linear", "multiquadric",
                                         "inverse-multiquadric", "gaussian"};
   study_settings *s = &c->s;
@@ -217,19 +208,15 @@ static int parse(int argc, char **argv, study_cli *c) {
       case -1: return CLI_EXIT_USAGE;
       case S_HELP: usage(stdout); return CLI_EXIT_OK;
       case S_MODEL: c->model_path = val; break;
-      case S_STATES: rc = parse_states(opt, val, s); break;
+      case S_STATES: c->states = val; break;
       case S_NO_CHAIN: s->chain = 0; break;
-      case S_START:
-        rc = cli_parse_list(CMD, opt, val, 3, s->start);
-        for (int j = 0; rc == 0 && j < STUDY_NV; ++j)
-          if (!(s->start[j] > 0)) rc = cli_usage_error(CMD, "%s: values must be > 0", opt);
-        break;
+      case S_START: c->start = val; break;
       case S_SAMPLES: rc = parse_size(opt, val, 8, 100000, &s->samples); break;
       case S_VALIDATION: rc = parse_size(opt, val, 2, 100000, &s->validation); break;
-      case S_CS_RANGE: /* in the order of study_vars */
+      case S_CS_RANGE:
       case S_KA_RANGE:
-      case S_MU_RANGE: rc = parse_range(opt, val, s, id - S_CS_RANGE); break;
-      case S_LOG: rc = parse_log(opt, val, s); break;
+      case S_MU_RANGE: c->range[id - S_CS_RANGE] = val; break;
+      case S_LOG: c->log = val; break;
       case S_SEED:
         rc = cli_parse_long(CMD, opt, val, 0, 2147483647L, &l);
         s->seed = (uint64_t)l;
@@ -258,16 +245,8 @@ static int parse(int argc, char **argv, study_cli *c) {
           rc = cli_usage_error(CMD, "%s: %s is not in [0, 1000]", opt, val);
         break;
       }
-      case S_CHOICE:
-        rc = cli_parse_choice(CMD, opt, val, CHOICES, 5, &v);
-        s->choice = (study_choice)v;
-        break;
-      case S_WEIGHTS:
-        rc = cli_parse_list(CMD, opt, val, 3, s->weights);
-        if (rc == 0 && !(s->weights[0] >= 0 && s->weights[1] >= 0 && s->weights[2] >= 0 &&
-                         s->weights[0] + s->weights[1] + s->weights[2] > 0))
-          rc = cli_usage_error(CMD, "%s: weights must be >= 0, not all 0", opt);
-        break;
+      case S_CHOICE: c->choice = val; break;
+      case S_WEIGHTS: c->weights = val; break;
       case S_SENS: rc = parse_size(opt, val, 2, 10000, &s->sensitivity_points); break;
       case S_STEPS: rc = cli_parse_long(CMD, opt, val, 4, 65536, &s->steps_per_rev); break;
       case S_TRANSIENT: rc = cli_parse_long(CMD, opt, val, 0, 1000000, &s->transient_revs); break;
@@ -280,11 +259,266 @@ static int parse(int argc, char **argv, study_cli *c) {
       case S_NO_PLOTS: c->plots = 0; break;
       case S_QUIET: c->quiet = 1; break;
       case S_COUPLING: rc = cli_parse_coupling(CMD, opt, val, &c->coupling); break;
+      case S_VAR:
+        if (c->n_vars == MAX_ARGS) return cli_usage_error(CMD, "%s: at most %d", opt, MAX_ARGS);
+        c->vars[c->n_vars++] = val;
+        break;
+      case S_OBJECTIVE:
+      case S_CONSTRAINT:
+      case S_MONITOR:
+        if (c->n_outs == MAX_ARGS) return cli_usage_error(CMD, "%s: at most %d", opt, MAX_ARGS);
+        c->out_role[c->n_outs] = id == S_OBJECTIVE   ? SFDOPT_STUDY_OBJECTIVE
+                                 : id == S_MONITOR ? SFDOPT_STUDY_MONITOR
+                                                   : SFDOPT_STUDY_UPPER;
+        c->outs[c->n_outs++] = val;
+        break;
+      case S_STATE_OBJECTIVES:
+        if (c->n_state_obj == MAX_ARGS)
+          return cli_usage_error(CMD, "%s: at most %d", opt, MAX_ARGS);
+        c->state_obj[c->n_state_obj++] = val;
+        break;
       default: break;
     }
     if (rc) return rc;
   }
   return -1;
+}
+
+/* The comma-separated items of val into buf (n bytes), their starts in
+ * item[0 .. *count). 0 or a usage error. */
+static int split_list(const char *opt, const char *val, char *buf, size_t n, const char **item,
+                      size_t max, size_t *count) {
+  if (strlen(val) >= n) return cli_usage_error(CMD, "%s: value too long", opt);
+  strcpy(buf, val);
+  *count = 0;
+  for (char *p = buf;;) {
+    char *sep = strchr(p, ',');
+    if (sep) *sep = '\0';
+    if (*count == max) return cli_usage_error(CMD, "%s: more than %zu items", opt, max);
+    item[(*count)++] = p;
+    if (!sep) break;
+    p = sep + 1;
+  }
+  return 0;
+}
+
+/* --state-objectives S=O1,O2: in state S only these objectives are optimised. */
+static int apply_state_objectives(const char *val, study_settings *s) {
+  static const char OPT[] = "--state-objectives";
+  const char *eq = strchr(val, '=');
+  char name[STUDY_NAME];
+  if (!eq || eq == val || (size_t)(eq - val) >= sizeof name)
+    return cli_usage_error(CMD, "%s: '%s' is not STATE=OBJECTIVE,...", OPT, val);
+  memcpy(name, val, (size_t)(eq - val));
+  name[eq - val] = '\0';
+  size_t st = 0;
+  while (st < s->n_states && strcmp(s->state[st].name, name) != 0) ++st;
+  if (st == s->n_states) return cli_usage_error(CMD, "%s: the study has no state '%s'", OPT, name);
+  char buf[512];
+  const char *item[STUDY_MAX_OUTPUTS];
+  size_t n;
+  if (split_list(OPT, eq + 1, buf, sizeof buf, item, STUDY_MAX_OUTPUTS, &n)) return CLI_EXIT_USAGE;
+  int keep[STUDY_MAX_OUTPUTS] = {0};
+  for (size_t i = 0; i < n; ++i) {
+    size_t k = 0;
+    while (k < s->nout && strcmp(s->out[k].name, item[i]) != 0) ++k;
+    if (k == s->nout || s->out[k].role != SFDOPT_STUDY_OBJECTIVE)
+      return cli_usage_error(CMD, "%s: '%s' is not one of the study's objectives", OPT, item[i]);
+    keep[k] = 1;
+  }
+  for (size_t k = 0; k < s->nout; ++k)
+    if (s->out[k].role == SFDOPT_STUDY_OBJECTIVE)
+      s->state[st].role[k] = keep[k] ? SFDOPT_STUDY_OBJECTIVE : SFDOPT_STUDY_MONITOR;
+  return 0;
+}
+
+/* The index of the variable named name, or -1. */
+static int find_var(const study_settings *s, const char *name) {
+  for (size_t j = 0; j < s->nv; ++j)
+    if (strcmp(s->var[j].name, name) == 0) return (int)j;
+  return -1;
+}
+
+/* --cs-range, --ka-range, --mu-range: the paper's variables' ranges. */
+static int apply_range(const char *opt, const char *val, const char *name, study_settings *s) {
+  const int j = find_var(s, name);
+  if (j < 0) return cli_usage_error(CMD, "%s: the study has no variable '%s'", opt, name);
+  double r[2];
+  if (cli_parse_list(CMD, opt, val, 2, r)) return CLI_EXIT_USAGE;
+  if (!(r[0] > 0 && r[0] < r[1])) return cli_usage_error(CMD, "%s: %s needs 0 < LO < HI", opt, val);
+  s->var[j].lo = r[0];
+  s->var[j].hi = r[1];
+  return 0;
+}
+
+/* --log: a comma list of the variables' names, all or none. */
+static int apply_log(const char *val, study_settings *s) {
+  char buf[512];
+  const char *item[STUDY_MAX_VARS + 2];
+  size_t n;
+  if (split_list("--log", val, buf, sizeof buf, item, STUDY_MAX_VARS + 2, &n)) return CLI_EXIT_USAGE;
+  for (size_t j = 0; j < s->nv; ++j) s->var[j].log = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const int all = strcmp(item[i], "all") == 0, none = strcmp(item[i], "none") == 0;
+    const int j = all || none ? -1 : find_var(s, item[i]);
+    if (!all && !none && j < 0)
+      return cli_usage_error(CMD, "--log: the study has no variable '%s'", item[i]);
+    for (size_t k = 0; k < s->nv; ++k)
+      if (all || (int)k == j) s->var[k].log = 1;
+  }
+  return 0;
+}
+
+/* --choice ideal | improve | min-OUT (OUT an objective's name, any case). */
+static int apply_choice(const char *val, study_settings *s) {
+  if (strcmp(val, "ideal") == 0 || strcmp(val, "improve") == 0) {
+    s->choice = val[1] == 'd' ? STUDY_CHOICE_IDEAL : STUDY_CHOICE_IMPROVE;
+    return 0;
+  }
+  if (strncmp(val, "min-", 4) == 0)
+    for (size_t k = 0, rank = 0; k < s->nout; ++k) {
+      if (s->out[k].role != SFDOPT_STUDY_OBJECTIVE) continue;
+      if (strcasecmp(s->out[k].name, val + 4) == 0) {
+        s->choice = STUDY_CHOICE_MIN;
+        s->choice_objective = rank;
+        return 0;
+      }
+      ++rank;
+    }
+  return cli_usage_error(CMD, "--choice: '%s' is not ideal, improve or min-OBJECTIVE (an "
+                              "objective's name)", val);
+}
+
+/* The model and everything that depends on it into c->s; 0 or the exit status. */
+static int apply(study_cli *c, rsfd_model **mp) {
+  study_settings *s = &c->s;
+  char msg[512];
+  rsfd_model *m = NULL;
+  if (c->model_path) {
+    char line[RSFD_MODEL_FILE_MSG_MAX] = "";
+    const int rc = rsfd_model_load_json(&m, c->model_path, line);
+    if (rc != RSFD_OK)
+      return cli_usage_error(CMD, "--model %s: %s", c->model_path, line[0] ? line : rsfd_strerror(rc));
+    /* a user's model: no paper variables, 1X, 2X, 3X at its response station,
+     * its own states; then its file's study section */
+    s->model = m;
+    s->model_label = c->model_path;
+    s->reference = 0;
+    s->nv = 0;
+    s->nout = 0;
+    static const char *const H[3] = {"1X", "2X", "3X"};
+    for (int k = 0; k < 3; ++k)
+      if (study_spec_output(m, H[k], SFDOPT_STUDY_OBJECTIVE, &s->out[s->nout++], msg, sizeof msg))
+        goto bad;
+    if (study_spec_states(m, NULL, 0, s, msg, sizeof msg) ||
+        study_spec_from_file(c->model_path, m, s, msg, sizeof msg))
+      goto bad;
+  }
+  *mp = m;
+  if (c->coupling >= 0) {
+    /* the reference model, or the file's, with the coupling's kinematics changed */
+    if (!m && rsfd_reference_create(&m, RSFD_STATE_NORMAL, NULL) != RSFD_OK) {
+      fprintf(stderr, "rotorsfd study: cannot build the reference model\n");
+      return CLI_EXIT_FAILURE;
+    }
+    *mp = m;
+    if (cli_set_coupling(m, CMD, "--coupling", c->coupling) != 0) return CLI_EXIT_USAGE;
+    s->model = m;
+  }
+  const rsfd_model *mm = s->model;
+  rsfd_model *ref = NULL;
+  if (!mm && (c->n_vars || c->n_outs || c->states)) {
+    if (rsfd_reference_create(&ref, RSFD_STATE_NORMAL, NULL) != RSFD_OK) {
+      fprintf(stderr, "rotorsfd study: cannot build the reference model\n");
+      return CLI_EXIT_FAILURE;
+    }
+    mm = ref;
+  }
+  int rc = 0;
+  if (c->n_vars) {
+    s->reference = 0;
+    s->nv = 0;
+    for (size_t i = 0; i < c->n_vars && rc == 0; ++i) {
+      if (s->nv == STUDY_MAX_VARS) rc = cli_usage_error(CMD, "--var: at most %d", STUDY_MAX_VARS);
+      else if (study_spec_variable(mm, c->vars[i], &s->var[s->nv], msg, sizeof msg))
+        rc = cli_usage_error(CMD, "--var %s", msg);
+      else
+        s->start[s->nv++] = NAN; /* the model's own value, below */
+    }
+  }
+  if (rc == 0 && c->n_outs) {
+    s->reference = 0;
+    s->nout = 0;
+    for (size_t i = 0; i < c->n_outs && rc == 0; ++i) {
+      if (s->nout == STUDY_MAX_OUTPUTS)
+        rc = cli_usage_error(CMD, "--objective, --constraint, --monitor: at most %d outputs",
+                             STUDY_MAX_OUTPUTS);
+      else if (study_spec_output(mm, c->outs[i], c->out_role[i], &s->out[s->nout], msg, sizeof msg))
+        rc = cli_usage_error(CMD, "%s %s",
+                             c->out_role[i] == SFDOPT_STUDY_OBJECTIVE ? "--objective"
+                             : c->out_role[i] == SFDOPT_STUDY_MONITOR ? "--monitor"
+                                                                       : "--constraint",
+                             msg);
+      else
+        ++s->nout;
+    }
+    for (size_t k = 0; rc == 0 && k < s->nout; ++k)
+      if (c->out_role[k] == SFDOPT_STUDY_UPPER && s->out[k].role != SFDOPT_STUDY_UPPER &&
+          s->out[k].role != SFDOPT_STUDY_LOWER)
+        rc = cli_usage_error(CMD, "--constraint %s: needs a limit, e.g. 'eps<=0.4'", c->outs[k]);
+  }
+  if (rc == 0 && (c->states || c->n_outs)) {
+    /* the states again, with every output's default role */
+    const char *item[STUDY_MAX_STATES];
+    char buf[512];
+    size_t n = 0;
+    if (c->states && split_list("--states", c->states, buf, sizeof buf, item, STUDY_MAX_STATES, &n))
+      rc = CLI_EXIT_USAGE;
+    else if (study_spec_states(mm, c->states ? item : NULL, n, s, msg, sizeof msg))
+      rc = cli_usage_error(CMD, "--states %s", msg);
+    if (rc == 0 && !c->model_path && !c->n_outs && !c->n_vars) {
+      /* the paper's states keep the paper's roles: only 1X in the normal state */
+      for (size_t i = 0; i < s->n_states; ++i)
+        if (strcmp(s->state[i].name, "normal") == 0)
+          for (size_t k = 1; k < s->nout; ++k) s->state[i].role[k] = SFDOPT_STUDY_MONITOR;
+    }
+  }
+  for (size_t i = 0; rc == 0 && i < c->n_state_obj; ++i) rc = apply_state_objectives(c->state_obj[i], s);
+  static const char *const RANGE_OPT[3] = {"--cs-range", "--ka-range", "--mu-range"};
+  static const char *const RANGE_VAR[3] = {"cs", "ka", "mu"};
+  for (int j = 0; rc == 0 && j < 3; ++j)
+    if (c->range[j]) rc = apply_range(RANGE_OPT[j], c->range[j], RANGE_VAR[j], s);
+  if (rc == 0 && c->log) rc = apply_log(c->log, s);
+  if (rc == 0 && c->start) {
+    if (cli_parse_list(CMD, "--start", c->start, s->nv, s->start)) rc = CLI_EXIT_USAGE;
+  } else if (rc == 0) {
+    /* variables without a start: the model's value, clamped into the range */
+    for (size_t j = 0; j < s->nv; ++j) {
+      if (!isnan(s->start[j])) continue;
+      const study_target *t = &s->var[j].target[0];
+      double v = s->var[j].lo;
+      rsfd_model_get_param_by_name(mm ? mm : s->model, (rsfd_item)t->item, t->index, t->param, &v);
+      s->start[j] = v < s->var[j].lo ? s->var[j].lo : v > s->var[j].hi ? s->var[j].hi : v;
+    }
+  }
+  if (rc == 0 && c->choice) rc = apply_choice(c->choice, s);
+  if (rc == 0 && c->weights) {
+    double w[STUDY_MAX_OUTPUTS];
+    if (cli_parse_list(CMD, "--weights", c->weights, s->nout, w)) rc = CLI_EXIT_USAGE;
+    double sum = 0;
+    for (size_t k = 0; rc == 0 && k < s->nout; ++k) {
+      if (!(w[k] >= 0)) rc = cli_usage_error(CMD, "--weights: weights must be >= 0");
+      s->out[k].weight = w[k];
+      sum += w[k];
+    }
+    if (rc == 0 && !(sum > 0)) rc = cli_usage_error(CMD, "--weights: not all may be 0");
+  }
+  rsfd_model_destroy(ref);
+  return rc;
+bad:
+  rsfd_model_destroy(m);
+  *mp = NULL;
+  return cli_usage_error(CMD, "--model %s: %s", c->model_path, msg);
 }
 
 /* ---- progress and the stop signals -------------------------------------------- */
@@ -329,34 +563,42 @@ static void on_progress(void *ud, const char *state, const char *phase, size_t d
 }
 
 static void print_summary(const study_result *r) {
-  static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
+  const study_settings *s = &r->settings;
   for (size_t i = 0; i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
-    printf("%s: %zu designs, %zu failed", rsfd_reference_state_name((rsfd_reference_state)R->state),
-           R->n_designs, R->n_failed);
+    const study_state_def *sd = &s->state[R->state];
+    printf("%s: %zu designs, %zu failed", sd->name, R->n_designs, R->n_failed);
     if (!R->complete) {
       printf(" (not finished)\n");
       continue;
     }
     printf("; optimum");
-    for (int j = 0; j < STUDY_NV; ++j)
-      printf("%s %s %.3g %s", j ? "," : "", study_vars[j].symbol, R->optimum[j],
-             study_vars[j].unit);
+    for (size_t j = 0; j < s->nv; ++j)
+      printf("%s %s %.3g%s%s", j ? "," : "", s->var[j].symbol, R->optimum[j],
+             s->var[j].unit[0] ? " " : "", s->var[j].unit);
     printf("\n");
     if (R->before.status != RSFD_OK || R->after.status != RSFD_OK) {
       printf("  verification failed: %s\n",
              R->before.status != RSFD_OK ? R->before.why : R->after.why);
       continue;
     }
-    for (int k = 0; k < STUDY_NH; ++k)
-      printf("  %s %.4g m -> %.4g m (%+.1f%%), surrogate error mean %.2f%% max %.2f%%%s\n", H[k],
-             R->before.amp[k], R->after.amp[k],
-             100 * (R->after.amp[k] - R->before.amp[k]) / R->before.amp[k], 100 * R->val_mean[k],
+    for (size_t k = 0; k < s->nout; ++k) {
+      const study_output_def *o = &s->out[k];
+      const char *u = o->unit[0] ? " " : "";
+      printf("  %s %.4g%s%s -> %.4g%s%s (%+.1f%%), surrogate error mean %.2f%% max %.2f%%%s", o->name,
+             R->before.y[k], u, o->unit, R->after.y[k], u, o->unit,
+             100 * (R->after.y[k] - R->before.y[k]) / R->before.y[k], 100 * R->val_mean[k],
              100 * R->val_max[k],
              study_error_above_bound(R->val_mean[k], R->val_max[k]) == 1 ? " (above the paper's 10%)"
                                                                          : "");
+      const int role = sd->role[k];
+      if (role == SFDOPT_STUDY_UPPER || role == SFDOPT_STUDY_LOWER)
+        printf("; constraint %s %g %s", role == SFDOPT_STUDY_UPPER ? "<=" : ">=", o->limit,
+               R->after.met == 1 ? "met" : "NOT met");
+      printf("\n");
+    }
     char w[1024];
-    if (study_worse_warning(R, w, sizeof w)) printf("  warning: %s\n", w);
+    if (study_worse_warning(s, R, w, sizeof w)) printf("  warning: %s\n", w);
   }
 }
 
@@ -381,47 +623,25 @@ static void command_line(int argc, char **argv, char *buf, size_t n) {
 
 int cli_study(int argc, char **argv) {
   const double t_start = study_now();
-  study_cli c;
+  static study_cli c; /* large: the settings hold every variable's and output's definition */
   int rc = parse(argc, argv, &c);
   if (rc >= 0) return rc;
   study_settings *s = &c.s;
+  rsfd_model *m = NULL;
+  if ((rc = apply(&c, &m)) != 0) {
+    rsfd_model_destroy(m);
+    return rc;
+  }
   char msg[512];
-  if (study_settings_check(s, msg, sizeof msg))
+  if (study_settings_check(s, msg, sizeof msg)) {
+    rsfd_model_destroy(m);
     return cli_usage_error(CMD, "%s", msg);
+  }
   if (c.plots && !study_plot_have_gnuplot()) {
     fprintf(stderr, "rotorsfd study: the figures need gnuplot (Debian package gnuplot-nox); "
                     "--no-plots writes the report without them\n");
+    rsfd_model_destroy(m);
     return CLI_EXIT_FAILURE;
-  }
-  rsfd_model *m = NULL;
-  if (c.model_path) {
-    char line[512] = "";
-    rc = rsfd_model_load_json(&m, c.model_path, line);
-    if (rc != RSFD_OK) {
-      fprintf(stderr, "rotorsfd study: --model %s: %s\n", c.model_path, line[0] ? line : rsfd_strerror(rc));
-      return CLI_EXIT_USAGE;
-    }
-    /* the study changes these: a model without them cannot be studied */
-    const rsfd_reference_design d = study_sfd_design(s->start);
-    if (rsfd_reference_set_design(m, &d) != RSFD_OK || rsfd_reference_set_state(m, s->states[0]) != RSFD_OK) {
-      fprintf(stderr, "rotorsfd study: --model %s: %s\n", c.model_path, rsfd_model_errmsg(m));
-      rsfd_model_destroy(m);
-      return CLI_EXIT_USAGE;
-    }
-    s->model = m;
-    s->model_label = c.model_path;
-  }
-  if (c.coupling >= 0) {
-    /* the reference model, or the file's, with the coupling's kinematics changed */
-    if (!m && rsfd_reference_create(&m, (rsfd_reference_state)s->states[0], NULL) != RSFD_OK) {
-      fprintf(stderr, "rotorsfd study: cannot build the reference model\n");
-      return CLI_EXIT_FAILURE;
-    }
-    if (cli_set_coupling(m, CMD, "--coupling", c.coupling) != 0) {
-      rsfd_model_destroy(m);
-      return CLI_EXIT_USAGE;
-    }
-    s->model = m;
   }
   if (path_make_dir(c.out, "--out", "rotorsfd study: ")) {
     rsfd_model_destroy(m);
@@ -441,7 +661,7 @@ int cli_study(int argc, char **argv) {
   sigemptyset(&sa.sa_mask);
   for (int k = 0; k < N_STOP_SIGNALS; ++k) sigaction(STOP_SIGNALS[k], &sa, &old[k]);
 
-  study_result r;
+  static study_result r;
   rc = study_run(s, &r);
   if (p.tty) fputs("\r\033[K", stderr);
   int status = CLI_EXIT_OK;

@@ -1,505 +1,279 @@
-/* The study pipeline (study.h): the six steps for each fault state, chained. */
+/* The study pipeline (study.h): each fault state is one run of libsfdopt's
+ * study engine (rotorsfd/sfdopt/study.h) with the rotor simulator as its
+ * evaluator (study_evaluate); this file sets the engine up from the settings,
+ * chains the states and copies each run's results into study_result for the
+ * report. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "study_internal.h"
 
 #define FAIL(...) (snprintf(msg, msgn, __VA_ARGS__), -1)
 
-static int stopped(const study_settings *s) { return study_stop_requested(s); }
-
-/* Step 1: n designs of an optimal (maximin) Latin hypercube over the ranges. */
-static int latin_hypercube(const study_settings *s, size_t n, uint64_t seed, study_design *d,
-                           double *dmin, char *msg, size_t msgn) {
-  sfdopt_lhs *l;
-  double *u = malloc(sizeof(double) * STUDY_NV * n);
-  int rc = u ? sfdopt_lhs_create(&l, n, STUDY_NV) : SFDOPT_ENOMEM;
-  if (rc != SFDOPT_OK) {
-    free(u);
-    return FAIL("LHS: %s", sfdopt_strerror(rc));
-  }
-  rc = sfdopt_lhs_set_seed(l, seed);
-  for (int j = 0; rc == SFDOPT_OK && j < STUDY_NV; ++j)
-    rc = sfdopt_lhs_set_bounds(l, (size_t)j, s->lo[j], s->hi[j], s->lhs_log[j]);
-  if (rc == SFDOPT_OK) rc = sfdopt_lhs_generate(l, u);
-  if (rc == SFDOPT_OK) rc = sfdopt_lhs_result(l, SFDOPT_LHS_RESULT_MIN_DISTANCE, dmin);
-  if (rc == SFDOPT_OK) rc = sfdopt_lhs_scale(l, n, u, u);
-  if (rc != SFDOPT_OK) snprintf(msg, msgn, "LHS: %s", sfdopt_lhs_errmsg(l));
-  for (size_t i = 0; rc == SFDOPT_OK && i < n; ++i) {
-    memset(&d[i], 0, sizeof d[i]);
-    d[i].status = RSFD_ECANCELLED; /* until it is simulated */
-    snprintf(d[i].why, sizeof d[i].why, "not run");
-    for (int j = 0; j < STUDY_NV; ++j) d[i].x[j] = u[STUDY_NV * i + j];
-    for (int k = 0; k < STUDY_NH; ++k) d[i].amp[k] = d[i].pred[k] = NAN;
-  }
-  sfdopt_lhs_destroy(l);
-  free(u);
-  return rc == SFDOPT_OK ? 0 : -1;
-}
-
-/* Step 2 (and 4's simulations): the designs simulated in place; counts the
- * failures and the designs not run. */
-static int simulate(const study_settings *s, int st, const char *phase, size_t n,
-                    study_design *d, size_t *failed, size_t *cancelled, char *msg, size_t msgn) {
-  const study_sim_ctx c = {s, st, phase, NULL, NAN};
-  int rc = study_simulate_designs(&c, n, d);
-  if (rc == SFDOPT_ECALLBACK && stopped(s)) rc = SFDOPT_OK; /* a stop: the caller sees it */
-  *failed = *cancelled = 0;
-  for (size_t i = 0; rc == SFDOPT_OK && i < n; ++i) {
-    if (d[i].status == RSFD_ECANCELLED) ++*cancelled;
-    else if (d[i].status != RSFD_OK) ++*failed;
-  }
-  return rc == SFDOPT_OK ? 0 : FAIL("the simulations: %s", sfdopt_strerror(rc));
-}
-
-/* Step 3: the surrogates of 1X, 2X, 3X on the designs that succeeded, and
- * their LOO predictions of those designs. */
-static int surrogates(const study_settings *s, study_state_result *R, char *msg, size_t msgn) {
-  const size_t n = R->n_designs;
-  double *x = malloc(sizeof(double) * STUDY_NV * n), *a = malloc(sizeof(double) * STUDY_NH * n);
-  double *ph = malloc(sizeof(double) * 2 * STUDY_NH * n), *pred = malloc(sizeof(double) * n);
-  size_t m = 0;
-  int rc = (x && a && ph && pred) ? 0 : FAIL("out of memory for the surrogates");
-  for (size_t i = 0; rc == 0 && i < n; ++i)
-    if (R->designs[i].status == RSFD_OK) {
-      memcpy(&x[STUDY_NV * m], R->designs[i].x, sizeof R->designs[i].x);
-      memcpy(&a[STUDY_NH * m], R->designs[i].amp, sizeof R->designs[i].amp);
-      memcpy(&ph[2 * STUDY_NH * m], R->designs[i].phasor, sizeof R->designs[i].phasor);
-      ++m;
-    }
-  if (rc == 0 && m < 2 * (STUDY_NV + 1)) {
-    size_t i = 0;
-    while (i < n && R->designs[i].status == RSFD_OK) ++i;
-    rc = FAIL("only %zu of %zu designs could be simulated: too few for a surrogate (design %zu: "
-              "%s)", m, n, i, i < n ? R->designs[i].why : "?");
-  }
-  for (int k = 0; rc == 0 && k < STUDY_NH; ++k) {
-    if (study_surrogate_fit(s, m, x, a, ph, k, &R->sur[k], msg, msgn) != SFDOPT_OK ||
-        study_surrogate_loo(&R->sur[k], m, a, ph, k, pred) != SFDOPT_OK) {
-      rc = -1;
-      break;
-    }
-    for (size_t i = 0, j = 0; i < n; ++i)
-      if (R->designs[i].status == RSFD_OK) R->designs[i].pred[k] = pred[j++];
-  }
-  free(x);
-  free(a);
-  free(ph);
-  free(pred);
-  return rc;
-}
-
-static int predict_all(const study_settings *s, const study_state_result *R,
-                       const double x[STUDY_NV], double amp[STUDY_NH]) {
-  for (int k = 0; k < STUDY_NH; ++k) {
-    int rc = study_surrogate_predict(s, &R->sur[k], x, &amp[k], NULL);
-    if (rc != SFDOPT_OK) return rc;
-  }
-  return SFDOPT_OK;
-}
-
-/* Step 4: surrogate against simulation on the validation designs. */
-static int validate(const study_settings *s, study_state_result *R, char *msg, size_t msgn) {
-  size_t cancelled;
-  if (simulate(s, R->state, "validation", R->n_validation, R->validation,
-               &R->n_validation_failed, &cancelled, msg, msgn))
-    return -1;
-  if (cancelled) return 0; /* the statistics stay NaN: not validated */
-  size_t m = 0;
-  for (int k = 0; k < STUDY_NH; ++k) R->val_mean[k] = R->val_max[k] = 0, R->val_worst[k] = NAN;
-  for (size_t i = 0; i < R->n_validation; ++i) {
-    study_design *d = &R->validation[i];
-    if (d->status != RSFD_OK) continue;
-    if (predict_all(s, R, d->x, d->pred) != SFDOPT_OK)
-      return FAIL("the surrogate cannot be evaluated at validation design %zu", i);
-    for (int k = 0; k < STUDY_NH; ++k) {
-      const double e = fabs(d->pred[k] - d->amp[k]) / d->amp[k];
-      R->val_mean[k] += e;
-      if (e >= R->val_max[k]) {
-        R->val_max[k] = e;
-        R->val_worst[k] = d->amp[k];
-      }
-    }
-    ++m;
-  }
-  for (int k = 0; k < STUDY_NH; ++k) {
-    R->val_mean[k] = m ? R->val_mean[k] / (double)m : NAN;
-    if (!m) R->val_max[k] = NAN;
-  }
-  return 0;
-}
-
-/* Surrogate objectives on the unit cube. */
-typedef struct objective {
+/* The engine's progress: the wall time of the parts, and the stop flag. */
+typedef struct run_clock {
   const study_settings *s;
-  const study_state_result *R;
-  double a0; /* |predicted 1X| at the start (SQP on a linear output) */
-} objective;
+  study_state_result *R;
+  double t0;
+} run_clock;
 
-/* SQP: ln 1X when the surrogate fits ln 1X, else 1X over its value at the
- * start: either way scale-free, so that SQP's tolerances mean the same
- * whatever the amplitude's unit. */
-static int sqp_objective(void *ud, const double *u, double *f, double *grad) {
-  const objective *o = ud;
-  double x[STUDY_NV], a;
-  study_to_physical(o->s, NULL, u, x);
-  int rc = study_surrogate_predict(o->s, &o->R->sur[0], x, &a, grad);
-  if (rc != SFDOPT_OK) return rc;
-  const int ln = o->R->sur[0].output == STUDY_LOG;
-  const double scale = ln ? a : o->a0;
-  *f = ln ? log(a) : a / o->a0;
-  if (grad)
-    for (int j = 0; j < STUDY_NV; ++j) grad[j] /= scale;
-  return 0;
-}
-
-static int nsga2_objectives(void *ud, size_t n, const double *U, double *F, double *G) {
-  (void)G;
-  const objective *o = ud;
-  for (size_t i = 0; i < n; ++i) {
-    double x[STUDY_NV];
-    study_to_physical(o->s, NULL, &U[STUDY_NV * i], x);
-    int rc = predict_all(o->s, o->R, x, &F[STUDY_NH * i]);
-    if (rc != SFDOPT_OK) return rc;
-  }
-  return 0;
-}
-
-static void clamp_unit(double u[STUDY_NV]) {
-  for (int j = 0; j < STUDY_NV; ++j) u[j] = u[j] < 0 ? 0 : u[j] > 1 ? 1 : u[j];
-}
-
-/* One SQP run from u (in/out) on the unit cube; f receives the objective. */
-static int sqp_from(objective *o, study_state_result *R, const char *label, double u[STUDY_NV],
-                    double *f, char *msg, size_t msgn) {
-  const double lo[STUDY_NV] = {0, 0, 0}, hi[STUDY_NV] = {1, 1, 1};
-  sfdopt_sqp *q;
-  int rc = sfdopt_sqp_create(&q, STUDY_NV, 0, 0);
-  if (rc != SFDOPT_OK) return FAIL("SQP: %s", sfdopt_strerror(rc));
-  rc = sfdopt_sqp_set_bounds(q, lo, hi);
-  if (rc == SFDOPT_OK) rc = sfdopt_sqp_set_objective(q, sqp_objective, 1, o);
-  if (rc == SFDOPT_OK) rc = sfdopt_sqp_run(q, u, f);
-  R->iterations += sfdopt_sqp_iteration_count(q);
-  R->evaluations += sfdopt_sqp_evaluation_count(q);
-  /* no convergence within the limits still leaves the best point found */
-  if (rc != SFDOPT_OK && rc != SFDOPT_ENOCONVERGE) {
-    snprintf(msg, msgn, "SQP: %s", sfdopt_sqp_errmsg(q));
-    sfdopt_sqp_destroy(q);
-    return -1;
-  }
-  const size_t len = strlen(R->termination);
-  snprintf(R->termination + len, sizeof R->termination - len, "%s%s: %s", len ? "; " : "", label,
-           sfdopt_sqp_reason_to_string(sfdopt_sqp_termination(q)));
-  sfdopt_sqp_destroy(q);
-  return 0;
-}
-
-/* Step 5, normal state: min 1X by SQP, a local method (the paper's NLPQL is
- * one too), from two starts: the state's start design and the training
- * design of least simulated 1X; the better end point is kept. */
-static int optimise_sqp(const study_settings *s, study_state_result *R, char *msg, size_t msgn) {
-  objective o = {s, R, 1};
-  double u[2][STUDY_NV], f[2], x0[STUDY_NV];
-  study_to_unit(s, NULL, R->start, u[0]);
-  clamp_unit(u[0]);
-  study_to_physical(s, NULL, u[0], x0);
-  if (study_surrogate_predict(s, &R->sur[0], x0, &o.a0, NULL) != SFDOPT_OK || !(o.a0 != 0))
-    return FAIL("SQP: the 1X surrogate is zero or cannot be evaluated at the start design");
-  o.a0 = fabs(o.a0);
-  size_t best = 0;
-  for (size_t i = 1; i < R->n_designs; ++i)
-    if (R->designs[i].status == RSFD_OK &&
-        (R->designs[best].status != RSFD_OK || R->designs[i].amp[0] < R->designs[best].amp[0]))
-      best = i;
-  study_to_unit(s, NULL, R->designs[best].x, u[1]);
-  snprintf(R->optimiser, sizeof R->optimiser, "SQP");
-  static const char *const FROM[2] = {"from the start design", "from the best training design"};
-  for (int i = 0; i < 2; ++i)
-    if (sqp_from(&o, R, FROM[i], u[i], &f[i], msg, msgn)) return -1;
-  study_to_physical(s, NULL, u[f[1] < f[0]], R->optimum);
-  return 0;
-}
-
-/* The front's design chosen by the settings' rule; objectives scaled to
- * [0, 1] over the front. start: the predicted amplitudes of the start design
- * (STUDY_CHOICE_IMPROVE keeps to the designs no worse in any of them, when
- * there are such designs). */
-static size_t choose(const study_settings *s, size_t n, const double *F,
-                     const double start[STUDY_NH]) {
-  int any_better = 0;
-  for (size_t i = 0; i < n && s->choice == STUDY_CHOICE_IMPROVE; ++i)
-    any_better |= F[STUDY_NH * i] <= start[0] && F[STUDY_NH * i + 1] <= start[1] &&
-                  F[STUDY_NH * i + 2] <= start[2];
-  double lo[STUDY_NH], span[STUDY_NH];
-  for (int k = 0; k < STUDY_NH; ++k) {
-    double a = INFINITY, b = -INFINITY;
-    for (size_t i = 0; i < n; ++i) {
-      a = fmin(a, F[STUDY_NH * i + k]);
-      b = fmax(b, F[STUDY_NH * i + k]);
-    }
-    lo[k] = a;
-    span[k] = b > a ? b - a : 1;
-  }
-  size_t best = 0;
-  double bestv[STUDY_NH] = {INFINITY, INFINITY, INFINITY};
-  for (size_t i = 0; i < n; ++i) {
-    double z[STUDY_NH], v[STUDY_NH];
-    for (int k = 0; k < STUDY_NH; ++k) z[k] = (F[STUDY_NH * i + k] - lo[k]) / span[k];
-    if (any_better && !(F[STUDY_NH * i] <= start[0] && F[STUDY_NH * i + 1] <= start[1] &&
-                        F[STUDY_NH * i + 2] <= start[2]))
-      continue;
-    if (s->choice == STUDY_CHOICE_IDEAL || s->choice == STUDY_CHOICE_IMPROVE) {
-      v[0] = 0;
-      for (int k = 0; k < STUDY_NH; ++k) v[0] += s->weights[k] * z[k] * z[k];
-      v[1] = v[2] = 0;
-    } else { /* lexicographic: the chosen harmonic, then the others in order */
-      const int first = (int)s->choice - 1;
-      v[0] = z[first];
-      for (int k = 0, m = 1; k < STUDY_NH; ++k)
-        if (k != first) v[m++] = z[k];
-    }
-    int better = 0;
-    for (int k = 0; k < STUDY_NH; ++k)
-      if (v[k] != bestv[k]) {
-        better = v[k] < bestv[k];
-        break;
-      }
-    if (better) {
-      best = i;
-      memcpy(bestv, v, sizeof v);
+static int on_step(void *ud, int step, int done) {
+  run_clock *c = ud;
+  const double now = study_now();
+  if (!done) {
+    c->t0 = now;
+  } else {
+    const double dt = now - c->t0;
+    switch (step) {
+      case SFDOPT_STUDY_STEP_LHS: c->R->t_design += dt; break;
+      case SFDOPT_STUDY_STEP_EVALUATION:
+      case SFDOPT_STUDY_STEP_VALIDATION:
+      case SFDOPT_STUDY_STEP_VERIFICATION: c->R->t_simulation += dt; break;
+      case SFDOPT_STUDY_STEP_SURROGATES: c->R->t_surrogate += dt; break;
+      default: c->R->t_optimisation += dt; break;
     }
   }
-  return best;
+  return study_stop_requested(c->s) ? 1 : 0;
 }
 
-/* Step 5, faulted states: NSGA-II on the predicted (1X, 2X, 3X). */
-static int optimise_nsga2(const study_settings *s, study_state_result *R, char *msg,
-                          size_t msgn) {
-  const double lo[STUDY_NV] = {0, 0, 0}, hi[STUDY_NV] = {1, 1, 1};
-  objective o = {s, R, 1};
-  sfdopt_nsga2 *g;
-  int rc = sfdopt_nsga2_create(&g, STUDY_NV, STUDY_NH, 0);
-  if (rc != SFDOPT_OK) return FAIL("NSGA-II: %s", sfdopt_strerror(rc));
+/* The engine of state st, set up from the settings, starting from start. */
+static int configure(const study_settings *s, size_t st, const double *start, sfdopt_study *h,
+                     study_eval_ctx *ctx, run_clock *clk, char *msg, size_t msgn) {
+  const study_state_def *sd = &s->state[st];
+  int rc = SFDOPT_OK;
+  for (size_t j = 0; rc == SFDOPT_OK && j < s->nv; ++j) {
+    const study_var_def *v = &s->var[j];
+    rc = sfdopt_study_set_variable(h, j, v->name, v->lo, v->hi,
+                                   v->log ? SFDOPT_STUDY_LOG : SFDOPT_STUDY_LINEAR);
+  }
+  for (size_t k = 0; rc == SFDOPT_OK && k < s->nout; ++k) {
+    const study_output_def *o = &s->out[k];
+    const int role = sd->role[k];
+    const int is_con = role == SFDOPT_STUDY_UPPER || role == SFDOPT_STUDY_LOWER;
+    rc = sfdopt_study_set_output(h, k, o->name, (sfdopt_study_role)role, is_con ? o->limit : 0,
+                                 role == SFDOPT_STUDY_OBJECTIVE ? o->weight : 1,
+                                 (size_t)study_outputs_components(s, k));
+  }
   const struct {
-    sfdopt_nsga2_param p;
+    sfdopt_study_param p;
     double v;
-  } opt[] = {{SFDOPT_NSGA2_POPULATION, (double)s->population},
-             {SFDOPT_NSGA2_GENERATIONS, (double)s->generations},
-             {SFDOPT_NSGA2_CROSSOVER_PROB, s->crossover_prob},
-             {SFDOPT_NSGA2_ETA_C, s->eta_c},
-             {SFDOPT_NSGA2_ETA_M, s->eta_m}};
+  } opt[] = {{SFDOPT_STUDY_SAMPLES, (double)s->samples},
+             {SFDOPT_STUDY_VALIDATION, (double)s->validation},
+             {SFDOPT_STUDY_POPULATION, (double)s->population},
+             {SFDOPT_STUDY_GENERATIONS, (double)s->generations},
+             {SFDOPT_STUDY_CROSSOVER_PROB, s->crossover_prob},
+             {SFDOPT_STUDY_ETA_C, s->eta_c},
+             {SFDOPT_STUDY_ETA_M, s->eta_m},
+             {SFDOPT_STUDY_CHOICE, (double)s->choice},
+             {SFDOPT_STUDY_CHOICE_OBJECTIVE, (double)s->choice_objective},
+             {SFDOPT_STUDY_KERNEL, (double)s->kernel},
+             {SFDOPT_STUDY_OUTPUT_TRANSFORM, (double)s->output_transform},
+             {SFDOPT_STUDY_INPUT_MAP, (double)s->input_map},
+             {SFDOPT_STUDY_SENSITIVITY_POINTS, (double)s->sensitivity_points}};
   for (size_t i = 0; rc == SFDOPT_OK && i < sizeof opt / sizeof opt[0]; ++i)
-    rc = sfdopt_nsga2_set(g, opt[i].p, opt[i].v);
-  if (rc == SFDOPT_OK) rc = sfdopt_nsga2_set_bounds(g, lo, hi);
-  if (rc == SFDOPT_OK) rc = sfdopt_nsga2_set_seed(g, s->seed);
-  if (rc == SFDOPT_OK) rc = sfdopt_nsga2_set_batch_objective(g, nsga2_objectives, &o);
-  if (rc == SFDOPT_OK) rc = sfdopt_nsga2_run(g);
-  snprintf(R->optimiser, sizeof R->optimiser, "NSGA-II");
-  if (rc != SFDOPT_OK) {
-    snprintf(msg, msgn, "NSGA-II: %s", sfdopt_nsga2_errmsg(g));
-    sfdopt_nsga2_destroy(g);
-    return -1;
-  }
-  const size_t nf = sfdopt_nsga2_front_count(g), *front = sfdopt_nsga2_front(g);
-  const double *X = sfdopt_nsga2_population_x(g), *F = sfdopt_nsga2_population_f(g);
-  R->front_x = malloc(sizeof(double) * STUDY_NV * (nf ? nf : 1));
-  R->front_pred = malloc(sizeof(double) * STUDY_NH * (nf ? nf : 1));
-  if (!R->front_x || !R->front_pred || nf == 0) {
-    sfdopt_nsga2_destroy(g);
-    return FAIL(nf ? "NSGA-II: out of memory for the front" : "NSGA-II: an empty front");
-  }
-  R->n_front = nf;
-  for (size_t i = 0; i < nf; ++i) {
-    study_to_physical(s, NULL, &X[STUDY_NV * front[i]], &R->front_x[STUDY_NV * i]);
-    memcpy(&R->front_pred[STUDY_NH * i], &F[STUDY_NH * front[i]], sizeof(double) * STUDY_NH);
-  }
-  double start[STUDY_NH];
-  if (predict_all(s, R, R->start, start) != SFDOPT_OK) {
-    sfdopt_nsga2_destroy(g);
-    return FAIL("the surrogate cannot be evaluated at the start design");
-  }
-  R->chosen = choose(s, nf, R->front_pred, start);
-  /* every rule's pick, the settings' own first, to be simulated beside it */
-  R->n_alt = 0;
-  for (int c = -1; c < STUDY_N_CHOICES; ++c) {
-    if (c == (int)s->choice) continue;
-    study_settings t = *s;
-    t.choice = c < 0 ? s->choice : (study_choice)c;
-    study_alternative *a = &R->alt[R->n_alt++];
-    memset(a, 0, sizeof *a);
-    a->choice = t.choice;
-    a->index = c < 0 ? R->chosen : choose(&t, nf, R->front_pred, start);
-    memcpy(a->d.x, &R->front_x[STUDY_NV * a->index], sizeof a->d.x);
-    memcpy(a->d.pred, &R->front_pred[STUDY_NH * a->index], sizeof a->d.pred);
-    a->d.status = RSFD_ECANCELLED;
-  }
-  memcpy(R->optimum, &R->front_x[STUDY_NV * R->chosen], sizeof R->optimum);
-  snprintf(R->termination, sizeof R->termination, "%zu generations", s->generations);
-  R->iterations = s->generations;
-  R->evaluations = (size_t)sfdopt_nsga2_evaluation_count(g);
-  sfdopt_nsga2_destroy(g);
-  return 0;
+    rc = sfdopt_study_set(h, opt[i].p, opt[i].v);
+  if (rc == SFDOPT_OK) rc = sfdopt_study_set_start(h, start);
+  if (rc == SFDOPT_OK) rc = sfdopt_study_set_seed(h, s->seed);
+  if (rc == SFDOPT_OK) rc = sfdopt_study_set_evaluator(h, study_evaluate, ctx);
+  if (rc == SFDOPT_OK) rc = sfdopt_study_set_progress_callback(h, on_step, clk);
+  return rc == SFDOPT_OK ? 0 : FAIL("state %s: %s", sd->name, sfdopt_study_errmsg(h));
 }
 
-/* One-parameter sensitivity of the surrogates through the optimum. */
-static int sensitivity(const study_settings *s, study_state_result *R, char *msg, size_t msgn) {
-  const size_t np = s->sensitivity_points;
-  R->n_sens = np;
-  for (int j = 0; j < STUDY_NV; ++j) {
-    if (!(R->sens[j] = malloc(sizeof(double) * 4 * np))) return FAIL("out of memory");
-    for (size_t i = 0; i < np; ++i) {
-      const double t = (double)i / (double)(np - 1);
-      /* along variable j, laid out as its designs are; the others at the optimum */
-      const double u[STUDY_NV] = {t, t, t};
-      double x[STUDY_NV], xt[STUDY_NV];
-      study_to_physical(s, s->lhs_log, u, xt);
-      memcpy(x, R->optimum, sizeof x);
-      x[j] = xt[j];
-      double *row = &R->sens[j][4 * i];
-      row[0] = x[j];
-      if (predict_all(s, R, x, row + 1) != SFDOPT_OK)
-        for (int k = 0; k < STUDY_NH; ++k) row[1 + k] = NAN;
+/* Design i of a phase as the report keeps it: outputs, phasors (the
+ * components of the harmonic outputs, in output order), prediction,
+ * constraints met, and the simulator's message. */
+static void copy_design(const study_settings *s, const sfdopt_study *h, sfdopt_study_phase ph,
+                        size_t i, study_design *d) {
+  double c[2 * STUDY_MAX_OUTPUTS];
+  memset(d, 0, sizeof *d);
+  sfdopt_study_design(h, ph, i, d->x, d->y, d->pred, &d->status);
+  const int has_c = sfdopt_study_design_components(h, ph, i, c) == SFDOPT_OK;
+  for (size_t k = 0, off = 0; k < s->nout; ++k) {
+    d->phasor[k][0] = d->phasor[k][1] = NAN;
+    if (study_outputs_components(s, k) != 2) continue;
+    if (has_c && d->status == RSFD_OK) {
+      d->phasor[k][0] = c[off];
+      d->phasor[k][1] = c[off + 1];
     }
+    off += 2;
+  }
+  const char *why = sfdopt_study_design_message(h, ph, i);
+  snprintf(d->why, sizeof d->why, "%s", why ? why : "");
+  if (sfdopt_study_design_feasible(h, ph, i, &d->met) != SFDOPT_OK) d->met = -1;
+}
+
+static int copy_phase(const study_settings *s, const sfdopt_study *h, sfdopt_study_phase ph,
+                      study_design **out, size_t *n, size_t *failed, size_t *cancelled) {
+  *n = sfdopt_study_design_count(h, ph);
+  *failed = 0;
+  if (cancelled) *cancelled = 0;
+  free(*out);
+  *out = *n ? calloc(*n, sizeof **out) : NULL;
+  if (*n && !*out) return -1;
+  for (size_t i = 0; i < *n; ++i) {
+    copy_design(s, h, ph, i, &(*out)[i]);
+    const int st = (*out)[i].status;
+    if (st == RSFD_ECANCELLED && cancelled) ++*cancelled;
+    else if (st != RSFD_OK) ++*failed;
   }
   return 0;
 }
 
-/* Step 6: the start design and the optimum simulated again, side by side
- * on two threads when there are two. */
-typedef struct verify_job {
-  const study_settings *s;
-  int st;
-  study_design *d;
-  study_record *rec;
-} verify_job;
-
-static void *verify_worker(void *arg) {
-  verify_job *j = arg;
-  study_simulate_record(j->s, j->st, j->d, j->rec);
-  return NULL;
+static double result_of(const sfdopt_study *h, sfdopt_study_result_id id) {
+  double v = NAN;
+  sfdopt_study_result(h, id, &v);
+  return v;
 }
 
-static void verify(const study_settings *s, study_state_result *R) {
-  memset(&R->before, 0, sizeof R->before);
-  memset(&R->after, 0, sizeof R->after);
-  memcpy(R->before.x, R->start, sizeof R->start);
-  memcpy(R->after.x, R->optimum, sizeof R->optimum);
-  verify_job a = {s, R->state, &R->before, &R->before_rec};
-  verify_job b = {s, R->state, &R->after, &R->after_rec};
-  pthread_t t;
-  const int two = s->threads > 1 && pthread_create(&t, NULL, verify_worker, &a) == 0;
-  if (!two) verify_worker(&a);
-  verify_worker(&b);
-  if (two) pthread_join(t, NULL);
-  predict_all(s, R, R->before.x, R->before.pred);
-  predict_all(s, R, R->after.x, R->after.pred);
-  for (size_t i = 1; s->progress && i <= 2; ++i)
-    s->progress(s->progress_data, rsfd_reference_state_name(R->state), "verification", i, 2);
+/* The rules as the report lists them: the settings' own first, then ideal,
+ * min of each objective in output order, improve. */
+static void copy_rules(const study_settings *s, const sfdopt_study *h, study_state_result *R) {
+  size_t obj[STUDY_MAX_OUTPUTS], nobj = 0;
+  for (size_t k = 0; k < s->nout; ++k)
+    if (s->state[R->state].role[k] == SFDOPT_STUDY_OBJECTIVE) obj[nobj++] = k;
+  size_t order[STUDY_MAX_RULES], n = 0; /* engine rule numbers */
+  order[n++] = 0;
+  for (size_t k = 0; k < nobj; ++k) order[n++] = 2 + k;
+  order[n++] = 1;
+  const size_t own = s->choice == STUDY_CHOICE_MIN ? 2 + s->choice_objective : (size_t)s->choice;
+  R->n_alt = 0;
+  for (int pass = 0; pass < 2; ++pass)
+    for (size_t r = 0; r < n; ++r) {
+      if ((pass == 0) != (order[r] == own)) continue;
+      size_t fi, row;
+      if (sfdopt_study_rule_pick(h, order[r], &fi, &row) != SFDOPT_OK) continue;
+      study_alternative *a = &R->alt[R->n_alt++];
+      memset(a, 0, sizeof *a);
+      a->choice = order[r] == 0 ? STUDY_CHOICE_IDEAL
+                  : order[r] == 1 ? STUDY_CHOICE_IMPROVE
+                                  : STUDY_CHOICE_MIN;
+      a->objective = order[r] >= 2 ? obj[order[r] - 2] : 0;
+      a->index = fi;
+      copy_design(s, h, SFDOPT_STUDY_PHASE_VERIFICATION, row, &a->d);
+      sfdopt_study_front(h, fi, a->d.x, a->d.pred);
+    }
 }
 
-/* The other rules' picks from the front, simulated in one batch; a design
- * picked twice is simulated once, the settings' own pick is the verified one. */
-static int alternatives(const study_settings *s, study_state_result *R, char *msg, size_t msgn) {
-  study_design d[STUDY_N_CHOICES];
-  size_t first[STUDY_N_CHOICES], n = 0, failed, cancelled;
-  for (size_t i = 1; i < R->n_alt; ++i) { /* first[i]: i's row in d, or n_alt if the chosen */
-    first[i] = R->alt[i].index == R->alt[0].index ? R->n_alt : n;
-    for (size_t j = 1; j < i && first[i] == n; ++j)
-      if (R->alt[j].index == R->alt[i].index) first[i] = first[j];
-    if (first[i] == n) d[n++] = R->alt[i].d;
+/* Everything the report needs from the engine's run, up to the step it reached. */
+static int copy_results(const study_settings *s, const sfdopt_study *h, study_state_result *R,
+                        char *msg, size_t msgn) {
+  const double step = result_of(h, SFDOPT_STUDY_RESULT_STEP);
+  size_t dummy;
+  if (copy_phase(s, h, SFDOPT_STUDY_PHASE_DESIGNS, &R->designs, &R->n_designs, &R->n_failed,
+                 &R->n_cancelled) ||
+      copy_phase(s, h, SFDOPT_STUDY_PHASE_VALIDATION, &R->validation, &R->n_validation,
+                 &R->n_validation_failed, &dummy))
+    return FAIL("out of memory for the designs");
+  R->n_validation_failed += dummy;
+  R->lhs_min_distance = result_of(h, SFDOPT_STUDY_RESULT_LHS_MIN_DISTANCE);
+  R->validation_min_distance = result_of(h, SFDOPT_STUDY_RESULT_VALIDATION_MIN_DISTANCE);
+  for (size_t k = 0; k < s->nout; ++k) {
+    study_surrogate *u = &R->sur[k];
+    double v[10];
+    for (int f = 0; f < 10; ++f) {
+      v[f] = NAN;
+      sfdopt_study_surrogate_get(h, k, (sfdopt_study_surrogate_field)(f + 1), &v[f]);
+    }
+    u->kernel = isnan(v[0]) ? 0 : (int)v[0];
+    u->output = isnan(v[1]) ? 0 : (int)v[1];
+    u->input_log = v[2] == SFDOPT_STUDY_FIT_LOG;
+    u->epsilon = v[3];
+    u->candidates = isnan(v[4]) ? 0 : (size_t)v[4];
+    u->loo_mean = v[5];
+    u->loo_max = v[6];
+    R->val_mean[k] = v[7];
+    R->val_max[k] = v[8];
+    R->val_worst[k] = v[9];
   }
-  if (n && simulate(s, R->state, "alternatives", n, d, &failed, &cancelled, msg, msgn)) return -1;
-  /* the picks not simulated again count as done for the progress line */
-  for (size_t i = n + 1; s->progress && i < R->n_alt; ++i)
-    s->progress(s->progress_data, rsfd_reference_state_name(R->state), "alternatives", n, n);
-  if (R->n_alt) {
-    memcpy(R->alt[0].d.amp, R->after.amp, sizeof R->after.amp);
-    R->alt[0].d.status = R->after.status;
-    memcpy(R->alt[0].d.why, R->after.why, sizeof R->after.why);
+  if (step < SFDOPT_STUDY_STEP_OPTIMISATION) return 0;
+  const int opt = (int)result_of(h, SFDOPT_STUDY_RESULT_OPTIMISER);
+  snprintf(R->optimiser, sizeof R->optimiser, "%s", sfdopt_study_optimiser_name(opt));
+  snprintf(R->termination, sizeof R->termination, "%s", sfdopt_study_termination(h));
+  R->iterations = (size_t)result_of(h, SFDOPT_STUDY_RESULT_ITERATIONS);
+  R->evaluations = (size_t)result_of(h, SFDOPT_STUDY_RESULT_SURROGATE_EVALUATIONS);
+  if (sfdopt_study_optimum(h, R->optimum, R->optimum_pred) != SFDOPT_OK) return 0;
+  if (opt == SFDOPT_STUDY_OPTIMISER_NSGA2) {
+    const size_t nf = sfdopt_study_front_count(h);
+    R->front_x = malloc(sizeof(double) * s->nv * (nf ? nf : 1));
+    R->front_pred = malloc(sizeof(double) * s->nout * (nf ? nf : 1));
+    if (!R->front_x || !R->front_pred) return FAIL("out of memory for the front");
+    R->n_front = nf;
+    for (size_t i = 0; i < nf; ++i)
+      sfdopt_study_front(h, i, &R->front_x[s->nv * i], &R->front_pred[s->nout * i]);
+    size_t row;
+    const size_t own = s->choice == STUDY_CHOICE_MIN ? 2 + s->choice_objective : (size_t)s->choice;
+    if (sfdopt_study_rule_pick(h, own, &R->chosen, &row) != SFDOPT_OK) R->chosen = 0;
   }
-  for (size_t i = 1; i < R->n_alt; ++i) {
-    const study_design *src = first[i] == R->n_alt ? &R->alt[0].d : &d[first[i]];
-    memcpy(R->alt[i].d.amp, src->amp, sizeof src->amp);
-    R->alt[i].d.status = src->status;
-    memcpy(R->alt[i].d.why, src->why, sizeof src->why);
+  if (step < SFDOPT_STUDY_STEP_VERIFICATION) return 0;
+  copy_design(s, h, SFDOPT_STUDY_PHASE_VERIFICATION, 0, &R->before);
+  copy_design(s, h, SFDOPT_STUDY_PHASE_VERIFICATION, 1, &R->after);
+  if (opt == SFDOPT_STUDY_OPTIMISER_NSGA2) copy_rules(s, h, R);
+  if (step < SFDOPT_STUDY_STEP_SENSITIVITY) return 0;
+  for (size_t j = 0; j < s->nv; ++j) {
+    size_t np;
+    const double *data;
+    if (sfdopt_study_sensitivity(h, j, &np, &data) != SFDOPT_OK) continue;
+    const size_t w = 1 + s->nout;
+    if (!(R->sens[j] = malloc(sizeof(double) * w * (np ? np : 1))))
+      return FAIL("out of memory for the sensitivity");
+    memcpy(R->sens[j], data, sizeof(double) * w * np);
+    R->n_sens = np;
   }
+  return 0;
+}
+
+/* One state: the engine run, its results copied. */
+static int run_state(const study_settings *s, study_state_result *R, const double *start,
+                     char *msg, size_t msgn) {
+  memcpy(R->start, start, sizeof(double) * s->nv);
+  for (size_t k = 0; k < STUDY_MAX_OUTPUTS; ++k) /* not validated yet */
+    R->val_mean[k] = R->val_max[k] = R->val_worst[k] = NAN;
+  sfdopt_study *h;
+  if (sfdopt_study_create(&h, s->nv, s->nout) != SFDOPT_OK)
+    return FAIL("state %s: cannot create the study engine", s->state[R->state].name);
+  R->engine = h;
+  study_eval_ctx ctx = {s, R->state, {&R->before_rec, &R->after_rec}};
+  run_clock clk = {s, R, 0};
+  if (configure(s, R->state, start, h, &ctx, &clk, msg, msgn)) return -1;
+  const int rc = sfdopt_study_run(h);
+  if (copy_results(s, h, R, msg, msgn)) return -1;
+  if (rc == SFDOPT_ECANCELLED && study_stop_requested(s)) return 0;
+  if (rc != SFDOPT_OK)
+    return FAIL("state %s: %s", s->state[R->state].name, sfdopt_study_errmsg(h));
+  R->complete = !study_stop_requested(s);
   return 0;
 }
 
 size_t study_simulation_count(const study_settings *s) {
   size_t n = 0;
-  for (size_t i = 0; i < s->n_states; ++i)
-    n += s->samples + s->validation + 2 + (s->states[i] != RSFD_STATE_NORMAL ? STUDY_N_CHOICES - 1 : 0);
+  for (size_t i = 0; i < s->n_states; ++i) {
+    size_t nobj = 0;
+    for (size_t k = 0; k < s->nout; ++k) nobj += s->state[i].role[k] == SFDOPT_STUDY_OBJECTIVE;
+    /* start and optimum, and with NSGA-II every other rule's pick at most */
+    n += s->samples + s->validation + 2 + (nobj > 1 ? nobj + 1 : 0);
+  }
   return n;
 }
 
-static int run_state(const study_settings *s, study_state_result *R, char *msg, size_t msgn) {
-  double t0;
-  const size_t n = s->samples, nv = s->validation;
-  R->n_designs = n;
-  R->n_validation = nv;
-  for (int k = 0; k < STUDY_NH; ++k) /* no validation yet */
-    R->val_mean[k] = R->val_max[k] = R->val_worst[k] = NAN;
-  R->designs = calloc(n, sizeof *R->designs);
-  R->validation = calloc(nv, sizeof *R->validation);
-  if (!R->designs || !R->validation) return FAIL("out of memory for %zu designs", n + nv);
-  t0 = study_now();
-  /* the validation designs come from an independent hypercube (seed + 1000) */
-  if (latin_hypercube(s, n, s->seed, R->designs, &R->lhs_min_distance, msg, msgn) ||
-      latin_hypercube(s, nv, s->seed + 1000, R->validation, &R->validation_min_distance, msg,
-                      msgn))
-    return -1;
-  R->t_design = study_now() - t0;
-  t0 = study_now();
-  if (simulate(s, R->state, "designs", n, R->designs, &R->n_failed, &R->n_cancelled, msg, msgn))
-    return -1;
-  R->t_simulation = study_now() - t0;
-  if (stopped(s)) return 0;
-  t0 = study_now();
-  if (surrogates(s, R, msg, msgn)) return -1;
-  R->t_surrogate = study_now() - t0;
-  t0 = study_now();
-  if (validate(s, R, msg, msgn)) return -1;
-  R->t_simulation += study_now() - t0;
-  if (stopped(s)) return 0;
-  t0 = study_now();
-  if ((R->state == RSFD_STATE_NORMAL ? optimise_sqp : optimise_nsga2)(s, R, msg, msgn))
-    return -1;
-  if (predict_all(s, R, R->optimum, R->optimum_pred) != SFDOPT_OK)
-    return FAIL("the surrogate cannot be evaluated at the optimum");
-  if (sensitivity(s, R, msg, msgn)) return -1;
-  R->t_optimisation = study_now() - t0;
-  t0 = study_now();
-  verify(s, R);
-  if (alternatives(s, R, msg, msgn)) return -1;
-  R->t_simulation += study_now() - t0;
-  R->complete = !stopped(s);
-  return 0;
-}
-
 int study_run(const study_settings *s, study_result *r) {
-  double t0;
-  t0 = study_now();
+  const double t0 = study_now();
   memset(r, 0, sizeof *r);
   r->settings = *s;
   if (study_settings_check(s, r->msg, sizeof r->msg)) return -1;
-  double start[STUDY_NV];
+  double start[STUDY_MAX_VARS];
   memcpy(start, s->start, sizeof start);
   int rc = 0;
-  for (size_t i = 0; i < s->n_states && rc == 0 && !stopped(s); ++i) {
+  for (size_t i = 0; i < s->n_states && rc == 0 && !study_stop_requested(s); ++i) {
     study_state_result *R = &r->st[i];
-    R->state = s->states[i];
-    memcpy(R->start, s->chain ? start : s->start, sizeof start);
+    R->state = i;
     ++r->n_states;
-    rc = run_state(s, R, r->msg, sizeof r->msg);
+    rc = run_state(s, R, s->chain ? start : s->start, r->msg, sizeof r->msg);
     if (rc == 0 && R->complete) memcpy(start, R->optimum, sizeof start);
   }
-  r->stopped = stopped(s) != 0;
+  r->stopped = study_stop_requested(s) != 0;
   r->t_total = study_now() - t0;
   return rc;
 }
@@ -511,10 +285,10 @@ void study_result_free(study_result *r) {
     free(R->validation);
     free(R->front_x);
     free(R->front_pred);
-    for (int k = 0; k < STUDY_NH; ++k) study_surrogate_free(&R->sur[k]);
-    for (int j = 0; j < STUDY_NV; ++j) free(R->sens[j]);
+    for (size_t j = 0; j < STUDY_MAX_VARS; ++j) free(R->sens[j]);
     study_record_free(&R->before_rec);
     study_record_free(&R->after_rec);
+    sfdopt_study_destroy(R->engine);
   }
   memset(r->st, 0, sizeof r->st);
   r->n_states = 0;

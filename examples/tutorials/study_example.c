@@ -12,50 +12,49 @@
 
 #include "study.h"
 #include "study_report.h"
-#include "study_vars.h"
 
-static void print_design(const char *what, const double x[STUDY_NV]) {
+static void print_design(const study_settings *s, const char *what, const double *x) {
   printf("  %s", what);
-  for (int j = 0; j < STUDY_NV; ++j)
-    printf("%s %s %.3g %s", j ? "," : "", study_vars[j].symbol, x[j], study_vars[j].unit);
+  for (size_t j = 0; j < s->nv; ++j)
+    printf("%s %s %.3g %s", j ? "," : "", s->var[j].symbol, x[j], s->var[j].unit);
   printf("\n");
 }
 
-static void print_state(const study_state_result *R) {
-  static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
-  printf("%s\n", rsfd_reference_state_name((rsfd_reference_state)R->state));
+static void print_state(const study_settings *s, const study_state_result *R) {
+  printf("%s\n", s->state[R->state].name);
   printf("  %zu of %zu designs simulated (%zu failed)\n", R->n_designs - R->n_failed - R->n_cancelled,
          R->n_designs, R->n_failed);
   if (!R->complete) {
     printf("  not finished\n");
     return;
   }
-  for (int k = 0; k < STUDY_NH; ++k) {
+  for (size_t k = 0; k < s->nout; ++k) {
     const study_surrogate *u = &R->sur[k];
     printf("  surrogate %s: %s kernel, %s output, %s inputs (best of %zu by LOO error %.2f%%); "
            "validation mean %.2f%%, max %.2f%%\n",
-           H[k], study_kernel_name(u->kernel), study_output_name(u->output),
+           s->out[k].name, study_kernel_name(u->kernel), study_output_name(u->output),
            u->input_log ? "log" : "linear", u->candidates, 100 * u->loo_mean, 100 * R->val_mean[k],
            100 * R->val_max[k]);
   }
   printf("  %s: %s, %zu surrogate evaluations", R->optimiser, R->termination, R->evaluations);
   if (R->n_front) printf(", %zu designs on the front", R->n_front);
   printf("\n");
-  print_design("before:", R->start);
-  print_design("after: ", R->optimum);
+  print_design(s, "before:", R->start);
+  print_design(s, "after: ", R->optimum);
   if (R->before.status != RSFD_OK || R->after.status != RSFD_OK) {
     printf("  verification failed: %s\n",
            R->before.status != RSFD_OK ? R->before.why : R->after.why);
     return;
   }
-  for (int k = 0; k < STUDY_NH; ++k)
-    printf("  %s: %.4g m -> %.4g m (%+.1f%%; surrogate %.4g m)\n", H[k], R->before.amp[k],
-           R->after.amp[k], 100 * (R->after.amp[k] - R->before.amp[k]) / R->before.amp[k],
-           R->after.pred[k]);
+  for (size_t k = 0; k < s->nout; ++k)
+    printf("  %s: %.4g %s -> %.4g %s (%+.1f%%; surrogate %.4g %s)\n", s->out[k].name,
+           R->before.y[k], s->out[k].unit, R->after.y[k], s->out[k].unit,
+           100 * (R->after.y[k] - R->before.y[k]) / R->before.y[k], R->after.pred[k],
+           s->out[k].unit);
 }
 
 int main(int argc, char **argv) {
-  study_settings s;
+  static study_settings s;
   study_settings_default(&s);
   const long cores = sysconf(_SC_NPROCESSORS_ONLN);
   s.threads = cores > 0 ? (int)cores : 1;
@@ -69,9 +68,9 @@ int main(int argc, char **argv) {
     fprintf(stderr, "usage: study_example [DESIGNS [VALIDATION [SEED [THREADS [REPORT_DIR]]]]]\n");
     return 2;
   }
-  study_result r;
+  static study_result r;
   const int rc = study_run(&s, &r);
-  for (size_t i = 0; i < r.n_states; ++i) print_state(&r.st[i]);
+  for (size_t i = 0; i < r.n_states; ++i) print_state(&s, &r.st[i]);
   if (rc != 0) fprintf(stderr, "study_example: %s\n", r.msg);
   const study_report_info info = {"study_example", 0, r.t_total, NULL, 0};
   const int wrc = argc > 5 ? study_report_write(argv[5], &r, &info) : 0;
