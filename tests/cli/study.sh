@@ -49,14 +49,20 @@ bad --model --model "$TMP/no-such-model.json"
 printf '{"stations": [' > "$TMP/broken.json"
 bad broken.json --model "$TMP/broken.json"
 
-# a model file without the names the study changes: refused, the name given
-"$PY" - "$SRC/examples/models/reference.json" "$TMP/norub.json" <<'EOF'
-import json, sys
-d = json.load(open(sys.argv[1]))
-d["elements"] = [e for e in d["elements"] if e.get("name") != "rub"]
-json.dump(d, open(sys.argv[2], "w"))
-EOF
-bad '"rub"' --model "$TMP/norub.json"
+# variables, outputs and states that the model does not have, or bad ranges:
+# refused with the text at fault named, nothing written
+bad 'nosuch' --var 'nosuch*.clearance=4e-5:2e-4'
+bad 'clearence' --var 'sfd*.clearence=4e-5:2e-4'
+bad '2e-4:4e-5' --var 'sfd*.clearance=2e-4:4e-5'
+bad 'log' --var 'sfd*.clearance=0:2e-4:log'
+bad 'sfd1.clearance' --var 'sfd1.clearance'
+bad '7Y' --objective 7Y
+bad 'disk9' --objective '1X@disk9'
+bad 'eps' --constraint eps
+bad 'bent' --state-objectives 'bent=1X'
+bad '4X' --state-objectives 'normal=4X'
+bad 'mu' --var 'sfd*.clearance=4e-5:2e-4' --mu-range 0.005,0.05
+bad --start --var 'sfd*.clearance=4e-5:2e-4' --start 1e-4,2e-4
 
 # ---- a small study on 1 and on 3 threads: the same report.json, byte for byte
 run $SMALL --threads 1 --out "$TMP/one"
