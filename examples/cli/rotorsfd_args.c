@@ -3,7 +3,6 @@
  * that name the option. */
 #define _POSIX_C_SOURCE 200809L
 
-#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -11,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "number_util.h"
 #include "rotorsfd_cli.h"
 
 int cli_vusage_error(const char *cmd, const char *fmt, va_list ap) {
@@ -53,26 +53,8 @@ int cli_next_option(const char *cmd, const cli_option *table, int n, int argc, c
   return table[k].id;
 }
 
-/* Whether s is a decimal number as written by hand: [+-] digits [. digits]
- * [(e|E) [+-] digits], with a digit before or after the point. */
-static int is_decimal(const char *s) {
-  size_t i = 0, mant = 0;
-  if (s[i] == '+' || s[i] == '-') ++i;
-  while (isdigit((unsigned char)s[i])) ++i, ++mant;
-  if (s[i] == '.')
-    for (++i; isdigit((unsigned char)s[i]); ++i) ++mant;
-  if (mant == 0) return 0;
-  if (s[i] == 'e' || s[i] == 'E') {
-    ++i;
-    if (s[i] == '+' || s[i] == '-') ++i;
-    if (!isdigit((unsigned char)s[i])) return 0;
-    while (isdigit((unsigned char)s[i])) ++i;
-  }
-  return s[i] == '\0';
-}
-
 int cli_parse_double(const char *cmd, const char *opt, const char *s, double *out) {
-  if (!is_decimal(s)) return cli_usage_error(cmd, "%s: '%s' is not a number", opt, s);
+  if (!number_is_decimal(s)) return cli_usage_error(cmd, "%s: '%s' is not a number", opt, s);
   errno = 0;
   const double v = strtod(s, NULL);
   if (!isfinite(v) || errno == ERANGE)
@@ -82,7 +64,7 @@ int cli_parse_double(const char *cmd, const char *opt, const char *s, double *ou
 }
 
 int cli_parse_long(const char *cmd, const char *opt, const char *s, long lo, long hi, long *out) {
-  if (!is_decimal(s)) return cli_usage_error(cmd, "%s: '%s' is not an integer", opt, s);
+  if (!number_is_decimal(s)) return cli_usage_error(cmd, "%s: '%s' is not an integer", opt, s);
   char *end;
   errno = 0;
   long v = strtol(s, &end, 10);
