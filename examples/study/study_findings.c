@@ -51,14 +51,6 @@ double study_offline_share(const double *x, size_t n, size_t revs, size_t q, siz
   return total > 0 ? off / total : NAN;
 }
 
-double study_ellipse_axis_ratio(const double X[2], const double Y[2], double *major) {
-  /* X + iY and X - iY, with X = X0 + i X1 and Y = Y0 + i Y1 */
-  const double af = hypot(X[0] - Y[1], X[1] + Y[0]) / 2, ab = hypot(X[0] + Y[1], X[1] - Y[0]) / 2;
-  const double a = af + ab, b = fabs(af - ab);
-  if (major) *major = isfinite(a) ? a : NAN;
-  return a > 0 && isfinite(a) ? b / a : NAN;
-}
-
 double study_poincare_spread(const double *x, const double *y, size_t n, size_t per_rev) {
   if (!x || !y || per_rev == 0 || n <= per_rev) return NAN;
   double cx = 0, cy = 0, far = 0;

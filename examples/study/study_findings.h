@@ -13,6 +13,7 @@
 #include <stddef.h>
 
 #include "study.h"
+#include "study_ellipse.h"
 
 /* ---- measures ---------------------------------------------------------------- */
 
@@ -35,14 +36,6 @@ size_t study_line_denominator(double order, size_t max_q);
  * Nyquist bin amp^2). NaN if q is 0 or does not divide revs, if x has no
  * AC power or a sample that is not finite. */
 double study_offline_share(const double *x, size_t n, size_t revs, size_t q, size_t halfwidth);
-
-/* The ellipse (x, y) = (Re X e^(i th), Re Y e^(i th)) of the phasors X, Y
- * (c[0] + i c[1], as rsfd_spectrum_phasor_at gives them): its semi-axes are
- * a_f + a_b and |a_f - a_b|, a_f = |X + iY| / 2 and a_b = |X - iY| / 2 being
- * its forward and backward circular parts. Returns minor / major (1 a
- * circle, 0 a line), the semi-major axis in *major (may be NULL); NaN for
- * a point. */
-double study_ellipse_axis_ratio(const double X[2], const double Y[2], double *major);
 
 /* The once-per-revolution points (x_j, y_j), j = 0, per_rev, 2 per_rev, ...
  * (a Poincare section, the record starting at a whole revolution): the
