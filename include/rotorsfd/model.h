@@ -187,6 +187,31 @@ RSFD_API const char *rsfd_model_get_name(const rsfd_model *m, rsfd_item item, in
 /* The index of the named item, or -1 if there is none. */
 RSFD_API int rsfd_model_find(const rsfd_model *m, rsfd_item item, const char *name);
 
+/* ---- named fault states ------------------------------------------------
+ * A state is a name and the elements it switches on and off; applying it
+ * sets those elements' enabled flags and leaves every other element as it
+ * is. A model has no states until they are added (the reference model has
+ * the paper's three, named as rsfd_reference_state_name gives them; a model
+ * file lists its own, docs/model-file.md). States are indexed from 0 in the
+ * order added; names follow the item names' rules (above), unique among the
+ * states. Clones copy them. */
+/* Add a state that lists no element yet; index (may be NULL) receives it. */
+RSFD_API int rsfd_model_add_state(rsfd_model *m, const char *name, int *index);
+RSFD_API int rsfd_model_state_count(const rsfd_model *m);
+/* The state's name, NULL if there is no such state. */
+RSFD_API const char *rsfd_model_get_state_name(const rsfd_model *m, int state);
+/* The index of the named state, or -1 if there is none. */
+RSFD_API int rsfd_model_find_state(const rsfd_model *m, const char *name);
+/* What state `state` does to element `element`: enabled 1 switches it on,
+ * 0 off, -1 removes it from the state's list (applying the state then
+ * leaves it as it is). */
+RSFD_API int rsfd_model_set_state_element(rsfd_model *m, int state, int element, int enabled);
+/* *enabled = 1 (on), 0 (off) or -1 (not listed). */
+RSFD_API int rsfd_model_get_state_element(const rsfd_model *m, int state, int element,
+                                          int *enabled);
+/* Set the enabled flag of every element the state lists. */
+RSFD_API int rsfd_model_apply_state(rsfd_model *m, int state);
+
 /* ---- static equilibrium -------------------------------------------------
  * Solve K q + (element forces at t = 0, zero velocity) + G + P = 0 for q by
  * Newton's method (LAPACK LU solves, backtracking line search), with the

@@ -7,7 +7,9 @@
  *   stations  Ms1 Md1 Ms2 Ms3 Ms4 Ms5 Md2 Ms6 Mo1 Mo2 (indices 0..9)
  *   springs   k01 k12 k23 k34 k45 k56 k67 (shaft), cage1 cage2 (Ka)
  *   elements  bearing1 bearing2 sfd1 sfd2 coupling rub
- * The fault state switches the coupling and the rub on or off. */
+ * The fault state switches the coupling and the rub on or off; the model
+ * also carries the three as named states (model.h, rsfd_model_apply_state),
+ * named as rsfd_reference_state_name gives them. */
 #ifndef ROTORSFD_REFERENCE_H
 #define ROTORSFD_REFERENCE_H
 

@@ -1,6 +1,6 @@
 /* The rotor model builder: stations, springs, unbalances, constant forces,
  * force elements, names. The static solve is static_solve.c, the force
- * evaluation model_forces.c. */
+ * evaluation system.c, the named fault states states.c. */
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -46,6 +46,7 @@ void rsfd_model_destroy(rsfd_model *m) {
   free(m->sp);
   free(m->ub);
   free(m->qstatic);
+  rsfd_model_states_free(m);
   free(m);
 }
 
@@ -99,6 +100,7 @@ int rsfd_model_clone(const rsfd_model *m, rsfd_model **out) {
       if (ok) c->nel = i + 1;
     }
   }
+  if (ok) ok = rsfd_model_states_copy(m, c) == RSFD_OK;
   if (!ok) {
     rsfd_model_destroy(c);
     return RSFD_ENOMEM;
@@ -149,8 +151,7 @@ static int check_finite(rsfd_model *m, const char *func, const char *what, doubl
   return isfinite(x) ? RSFD_OK : bad(m, func, what, x, "must be finite");
 }
 
-/* Make room for one more item in an array of capacity *cap. */
-static int grow(void **arr, int *cap, int n, size_t size) {
+int rsfd_model_grow(void **arr, int *cap, int n, size_t size) {
   if (n < *cap) return RSFD_OK;
   int nc = *cap ? 2 * *cap : 8;
   void *p = realloc(*arr, (size_t)nc * size);
@@ -170,7 +171,7 @@ int rsfd_model_add_station(rsfd_model *m, double mass, double damping, int *inde
   if (check_nonneg(m, F, "damping", damping)) return RSFD_EINVAL;
   if (m->nst >= m->capst) {
     int cap = m->capst;
-    if (grow((void **)&m->st, &cap, m->nst, sizeof *m->st)) return RSFD_ENOMEM;
+    if (rsfd_model_grow((void **)&m->st, &cap, m->nst, sizeof *m->st)) return RSFD_ENOMEM;
     double *q = realloc(m->qstatic, (size_t)cap * 2 * sizeof *q);
     if (!q) return RSFD_ENOMEM; /* m->st grew, harmlessly; capst unchanged */
     memset(q + 2 * m->capst, 0, (size_t)(cap - m->capst) * 2 * sizeof *q);
@@ -238,7 +239,7 @@ int rsfd_model_add_spring(rsfd_model *m, int a, int b, double stiffness, double 
     return RSFD_EINVAL;
   }
   if (check_spring(m, F, stiffness, damping)) return RSFD_EINVAL;
-  if (grow((void **)&m->sp, &m->capsp, m->nsp, sizeof *m->sp)) return RSFD_ENOMEM;
+  if (rsfd_model_grow((void **)&m->sp, &m->capsp, m->nsp, sizeof *m->sp)) return RSFD_ENOMEM;
   rsfd_spring *s = &m->sp[m->nsp];
   memset(s, 0, sizeof *s);
   s->a = a;
@@ -290,7 +291,7 @@ int rsfd_model_add_unbalance(rsfd_model *m, int station, double mass, double ecc
   if (!m) return RSFD_EINVAL;
   if (check_station(m, F, "station", station, 0)) return RSFD_EINVAL;
   if (check_unbalance(m, F, mass, eccentricity, phase)) return RSFD_EINVAL;
-  if (grow((void **)&m->ub, &m->capub, m->nub, sizeof *m->ub)) return RSFD_ENOMEM;
+  if (rsfd_model_grow((void **)&m->ub, &m->capub, m->nub, sizeof *m->ub)) return RSFD_ENOMEM;
   rsfd_unbalance *u = &m->ub[m->nub];
   u->station = station;
   u->mass = mass;
@@ -352,7 +353,7 @@ int rsfd_model_get_force(const rsfd_model *m, int station, double f[2]) {
 /* Append an element owning handle h (already a copy). On failure h is freed
  * by the caller. */
 static int add_element(rsfd_model *m, int kind, void *h, int s0, int s1, int *index) {
-  if (grow((void **)&m->el, &m->capel, m->nel, sizeof *m->el)) return RSFD_ENOMEM;
+  if (rsfd_model_grow((void **)&m->el, &m->capel, m->nel, sizeof *m->el)) return RSFD_ENOMEM;
   rsfd_element *e = &m->el[m->nel];
   memset(e, 0, sizeof *e);
   e->kind = kind;
@@ -543,6 +544,17 @@ rsfd_misalign2x *rsfd_model_misalign2x(rsfd_model *m, int index) {
 
 /* ---- names ------------------------------------------------------------------ */
 
+int rsfd_model_name_ok(const char *name) {
+  const size_t len = strlen(name);
+  int ok = len >= 1 && len < RSFD_NAME_MAX && strcmp(name, "ground") != 0;
+  for (size_t i = 0; ok && i < len; ++i) {
+    const char ch = name[i];
+    ok = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
+         ch == '_' || ch == '-';
+  }
+  return ok;
+}
+
 /* The name slot of an item, or NULL. */
 static char *name_slot(const rsfd_model *m, rsfd_item item, int index) {
   if (!m || index < 0) return NULL;
@@ -584,14 +596,7 @@ int rsfd_model_set_name(rsfd_model *m, rsfd_item item, int index, const char *na
     rsfd_errmsg_set(m->msg, "%s: name is NULL", F);
     return RSFD_EINVAL;
   }
-  size_t len = strlen(name);
-  int ok = len >= 1 && len < RSFD_NAME_MAX && strcmp(name, "ground") != 0;
-  for (size_t i = 0; ok && i < len; ++i) {
-    char ch = name[i];
-    ok = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
-         ch == '_' || ch == '-';
-  }
-  if (!ok) {
+  if (!rsfd_model_name_ok(name)) {
     rsfd_errmsg_set(m->msg,
                     "%s: name \"%.40s\" must be 1..%d characters of [A-Za-z0-9_-], not \"ground\"",
                     F, name, RSFD_NAME_MAX - 1);
@@ -602,7 +607,7 @@ int rsfd_model_set_name(rsfd_model *m, rsfd_item item, int index, const char *na
     rsfd_errmsg_set(m->msg, "%s: name \"%s\" is already %s %d", F, name, item_word(item), other);
     return RSFD_EINVAL;
   }
-  memcpy(slot, name, len + 1);
+  memcpy(slot, name, strlen(name) + 1);
   return RSFD_OK;
 }
 

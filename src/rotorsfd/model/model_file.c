@@ -749,10 +749,99 @@ static int load_response(const ctx *c, json_t *root) {
   return rc;
 }
 
+/* ---- named fault states ---------------------------------------------------- */
+
+/* An element reference in a state's list: a name or an index. */
+static int element_ref(const ctx *c, json_t *j, const char *path, int *el) {
+  const int n = rsfd_model_element_count(c->m);
+  if (json_is_string(j)) {
+    const char *s = json_string_value(j);
+    const int i = rsfd_model_find(c->m, RSFD_ITEM_ELEMENT, s);
+    if (i < 0) return fail(c, RSFD_EFILE, path, "unknown element \"%s\"", s);
+    *el = i;
+    return RSFD_OK;
+  }
+  if (json_is_number(j)) {
+    const double v = json_number_value(j);
+    if (v != floor(v))
+      return fail(c, RSFD_EFILE, path, "element index %.17g is not an integer", v);
+    if (!(v >= 0 && v < n)) {
+      if (n == 0) return fail(c, RSFD_EFILE, path, "element index %.17g: no elements", v);
+      return fail(c, RSFD_EFILE, path, "element index %.17g is outside 0..%d", v, n - 1);
+    }
+    *el = (int)v;
+    return RSFD_OK;
+  }
+  return fail(c, RSFD_EFILE, path, "expected an element name or index, got %s", type_name(j));
+}
+
+/* The elements of a state's "on" (enabled 1) or "off" (0) list. */
+static int load_state_list(const ctx *c, json_t *obj, const char *path, int state, int enabled) {
+  const char *key = enabled ? "on" : "off";
+  json_t *arr;
+  int rc = opt_array(c, obj, path, key, &arr);
+  if (rc != RSFD_OK || !arr) return rc;
+  char ap[PATH_LEN];
+  path_key(ap, path, key);
+  size_t i;
+  json_t *j;
+  json_array_foreach(arr, i, j) {
+    char p[PATH_LEN];
+    path_index(p, ap, i);
+    int el = -1, cur = -1;
+    rc = element_ref(c, j, p, &el);
+    if (rc != RSFD_OK) return rc;
+    rsfd_model_get_state_element(c->m, state, el, &cur);
+    if (cur >= 0) {
+      const char *nm = rsfd_model_get_name(c->m, RSFD_ITEM_ELEMENT, el);
+      char label[RSFD_NAME_MAX + 16];
+      if (nm && *nm)
+        snprintf(label, sizeof label, "\"%s\"", nm);
+      else
+        snprintf(label, sizeof label, "%d", el);
+      return fail(c, RSFD_EFILE, p, "element %s is %s", label,
+                  cur == enabled ? "listed twice" : "both on and off");
+    }
+    rc = rsfd_model_set_state_element(c->m, state, el, enabled);
+    if (rc != RSFD_OK) return fail_call(c, rc, p, rsfd_model_errmsg(c->m));
+  }
+  return RSFD_OK;
+}
+
+/* "states": an object whose keys are the state names, in file order (jansson
+ * keeps an object's keys in the order it read them), each {"on": [...],
+ * "off": [...]}. */
+static int load_states(const ctx *c, json_t *root) {
+  static const char *const KEYS[] = {"on", "off", NULL};
+  json_t *states = json_object_get(root, "states");
+  if (!states) return RSFD_OK;
+  if (!json_is_object(states))
+    return fail(c, RSFD_EFILE, "states", "expected an object (state names as keys), got %s",
+                type_name(states));
+  const char *name;
+  json_t *v;
+  json_object_foreach(states, name, v) {
+    if (name[0] == '_') continue;
+    char p[PATH_LEN];
+    path_key(p, "states", name);
+    int idx = -1;
+    int rc = expect_object(c, v, p);
+    if (rc == RSFD_OK) rc = check_keys(c, v, p, KEYS, NULL);
+    if (rc != RSFD_OK) return rc;
+    rc = rsfd_model_add_state(c->m, name, &idx);
+    if (rc != RSFD_OK) return fail_call(c, rc, p, rsfd_model_errmsg(c->m));
+    if ((rc = load_state_list(c, v, p, idx, 1)) != RSFD_OK ||
+        (rc = load_state_list(c, v, p, idx, 0)) != RSFD_OK)
+      return rc;
+  }
+  return RSFD_OK;
+}
+
 static int load_root(const ctx *c, json_t *root) {
-  static const char *const KEYS[] = {"format",  "version", "speed",      "gravity",
-                                     "response", "stations", "springs",  "unbalances",
-                                     "forces",   "elements", NULL};
+  static const char *const KEYS[] = {"format",   "version",  "speed",      "gravity",
+                                     "response", "stations", "springs",    "unbalances",
+                                     "forces",   "elements", "states",     "study",
+                                     NULL};
   if (!json_is_object(root))
     return fail(c, RSFD_EFILE, "", "expected an object at the top level, got %s",
                 type_name(root));
@@ -777,6 +866,10 @@ static int load_root(const ctx *c, json_t *root) {
   if (rc == RSFD_OK) rc = each_item(c, root, "unbalances", load_unbalance);
   if (rc == RSFD_OK) rc = each_item(c, root, "forces", load_force);
   if (rc == RSFD_OK) rc = each_item(c, root, "elements", load_element);
+  if (rc == RSFD_OK) rc = load_states(c, root);
+  /* the rotorsfd command's study section: read there, only checked here */
+  json_t *study = json_object_get(root, "study");
+  if (rc == RSFD_OK && study) rc = expect_object(c, study, "study");
   double v = 0;
   int present = 0;
   if (rc == RSFD_OK) rc = get_number(c, root, "", "speed", &v, &present);
@@ -1063,6 +1156,35 @@ static json_t *build_elements(builder *b) {
   return arr;
 }
 
+/* Element i as a state's list names it: its name, or its index. */
+static json_t *element_json(const rsfd_model *m, int i) {
+  const char *name = rsfd_model_get_name(m, RSFD_ITEM_ELEMENT, i);
+  if (name && *name) return json_string(name);
+  return json_integer(i);
+}
+
+static json_t *build_states(builder *b) {
+  json_t *obj = json_object();
+  const int n = rsfd_model_state_count(b->m), nel = rsfd_model_element_count(b->m);
+  for (int s = 0; obj && s < n; ++s) {
+    json_t *o = json_object();
+    for (int on = 1; o && on >= 0; --on) {
+      json_t *arr = json_array();
+      for (int e = 0; arr && e < nel; ++e) {
+        int en = -1;
+        if (rsfd_model_get_state_element(b->m, s, e, &en) != RSFD_OK) b->bad = 1;
+        if (en == on) append(b, arr, element_json(b->m, e));
+      }
+      if (arr && json_array_size(arr) == 0)
+        json_decref(arr);
+      else
+        put(b, o, on ? "on" : "off", arr);
+    }
+    put(b, obj, rsfd_model_get_state_name(b->m, s), o);
+  }
+  return obj;
+}
+
 static json_t *build_model(builder *b) {
   const rsfd_model *m = b->m;
   json_t *root = json_object();
@@ -1089,6 +1211,7 @@ static json_t *build_model(builder *b) {
   put(b, root, "unbalances", build_unbalances(b));
   put(b, root, "forces", build_forces(b));
   put(b, root, "elements", build_elements(b));
+  if (rsfd_model_state_count(m) > 0) put(b, root, "states", build_states(b));
   return root;
 }
 

@@ -39,6 +39,17 @@ typedef struct rsfd_element {
   char name[RSFD_NAME_MAX];
 } rsfd_element;
 
+/* A named fault state (states.c): the elements it switches on or off. */
+typedef struct rsfd_state_entry {
+  int element, enabled; /* enabled 0 or 1 */
+} rsfd_state_entry;
+
+typedef struct rsfd_state {
+  char name[RSFD_NAME_MAX];
+  rsfd_state_entry *ent; /* in the order they were listed */
+  int nent, capent;
+} rsfd_state;
+
 struct rsfd_model {
   double v[RSFD_MODEL_NPARAM + 1];
   rsfd_station *st;
@@ -49,9 +60,21 @@ struct rsfd_model {
   int nub, capub;
   rsfd_element *el;
   int nel, capel;
+  rsfd_state *fs; /* the named fault states */
+  int nfs, capfs;
   double *qstatic; /* 2 * nst, the last static solution (capst * 2 allocated) */
   char msg[RSFD_ERRMSG_LEN];
 };
+
+/* Whether name is a valid item or state name: 1..RSFD_NAME_MAX-1 characters
+ * of [A-Za-z0-9_-], not "ground" (model.c). */
+int rsfd_model_name_ok(const char *name);
+/* Make room for one more item in an array of capacity *cap (zeroed). */
+int rsfd_model_grow(void **arr, int *cap, int n, size_t size);
+/* The states' storage: a deep copy into c (RSFD_ENOMEM leaves c's states
+ * empty), and freeing it (states.c). */
+int rsfd_model_states_copy(const rsfd_model *m, rsfd_model *c);
+void rsfd_model_states_free(rsfd_model *m);
 
 /* Displacement of station i (RSFD_GROUND: 0) in q. */
 static inline double rsfd_dof(const double *q, int station, int dir) {

@@ -39,6 +39,22 @@ const char *rsfd_fault_state_name(rsfd_reference_state state) {
 }
 
 /* Build into m; any failure is returned (m is then destroyed by the caller). */
+/* The paper's three fault states as named states (docs/model.md): the
+ * coupling and the rub switched as rsfd_reference_set_state switches them. */
+static int add_states(rsfd_model *m) {
+  const int cp = rsfd_model_find(m, RSFD_ITEM_ELEMENT, "coupling");
+  const int rb = rsfd_model_find(m, RSFD_ITEM_ELEMENT, "rub");
+  int rc = RSFD_OK;
+  for (int st = RSFD_STATE_NORMAL; rc == RSFD_OK && st <= RSFD_STATE_MISALIGNMENT_RUBBING; ++st) {
+    int idx = -1;
+    rc = rsfd_model_add_state(m, rsfd_reference_state_name((rsfd_reference_state)st), &idx);
+    if (rc == RSFD_OK) rc = rsfd_model_set_state_element(m, idx, cp, st != RSFD_STATE_NORMAL);
+    if (rc == RSFD_OK)
+      rc = rsfd_model_set_state_element(m, idx, rb, st == RSFD_STATE_MISALIGNMENT_RUBBING);
+  }
+  return rc;
+}
+
 static int build(rsfd_model *m) {
   int rc = RSFD_OK, idx;
 #define TRY(call)                  \
@@ -102,6 +118,7 @@ static int build(rsfd_model *m) {
   rsfd_sfd_destroy(s);
   rsfd_coupling_destroy(c);
   rsfd_rub_destroy(r);
+  if (rc == RSFD_OK) rc = add_states(m);
   return rc;
 #undef TRY
 }

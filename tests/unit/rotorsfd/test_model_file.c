@@ -188,6 +188,17 @@ static void assert_models_equal(rsfd_model *a, rsfd_model *b) {
       }
     }
   }
+  const int nfs = rsfd_model_state_count(a);
+  assert_int_equal(nfs, rsfd_model_state_count(b));
+  for (int i = 0; i < nfs; ++i) {
+    assert_string_equal(rsfd_model_get_state_name(a, i), rsfd_model_get_state_name(b, i));
+    for (int e = 0; e < nel; ++e) {
+      int ea = -7, eb = -7;
+      assert_int_equal(rsfd_model_get_state_element(a, i, e, &ea), RSFD_OK);
+      assert_int_equal(rsfd_model_get_state_element(b, i, e, &eb), RSFD_OK);
+      assert_int_equal(ea, eb);
+    }
+  }
 }
 
 /* save m, load it back, compare; the re-saved file is byte-identical */
