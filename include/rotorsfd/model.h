@@ -177,6 +177,7 @@ RSFD_API rsfd_misalign2x *rsfd_model_misalign2x(rsfd_model *m, int index);
  * Optional names (1..RSFD_NAME_MAX-1 characters of [A-Za-z0-9_-], unique
  * within their kind of item; "ground" is reserved). Unnamed items report "". */
 typedef enum rsfd_item {
+  RSFD_ITEM_MODEL = 0, /* the model as a whole: its parameters by name (below); no name */
   RSFD_ITEM_STATION = 1,
   RSFD_ITEM_SPRING = 2,
   RSFD_ITEM_ELEMENT = 3
@@ -186,6 +187,32 @@ RSFD_API int rsfd_model_set_name(rsfd_model *m, rsfd_item item, int index, const
 RSFD_API const char *rsfd_model_get_name(const rsfd_model *m, rsfd_item item, int index);
 /* The index of the named item, or -1 if there is none. */
 RSFD_API int rsfd_model_find(const rsfd_model *m, rsfd_item item, const char *name);
+
+/* ---- parameters by name ---------------------------------------------------
+ * Any scalar parameter of a model's item by the name the model file gives it
+ * (docs/model-file.md), so that a caller can address one from a string (a
+ * study's design variable "sfd1.clearance"):
+ *   RSFD_ITEM_MODEL    speed (rad/s), gravity (m/s^2); index is ignored
+ *   RSFD_ITEM_STATION  mass (kg), damping (N s/m)
+ *   RSFD_ITEM_SPRING   stiffness (N/m), damping (N s/m)
+ *   RSFD_ITEM_ELEMENT  the element kind's parameters: its enum names without
+ *                      the RSFD_<KIND>_ prefix, in lower case (RSFD_SFD_CLEARANCE
+ *                      is "clearance"); enumerated ones take their numbers
+ * A value goes through the item's own setter (rsfd_model_set_station,
+ * rsfd_model_set_spring, rsfd_model_set, the element handle's rsfd_*_set), so
+ * bounds and messages are the setter's, and nothing changes on failure. An
+ * unknown parameter is RSFD_EINVAL with a message that names it and lists
+ * the item's parameters. User elements have none. */
+RSFD_API int rsfd_model_set_param_by_name(rsfd_model *m, rsfd_item item, int index,
+                                          const char *param, double value);
+/* The value into *value; RSFD_EINVAL (status only) for an unknown item,
+ * index or parameter. */
+RSFD_API int rsfd_model_get_param_by_name(const rsfd_model *m, rsfd_item item, int index,
+                                          const char *param, double *value);
+/* The unit of a parameter ("m", "N/m", "Pa s", ...), "" for a unitless or
+ * enumerated one, NULL if the item has no such parameter. kind is the
+ * rsfd_element_kind for RSFD_ITEM_ELEMENT, ignored otherwise. */
+RSFD_API const char *rsfd_model_param_unit(rsfd_item item, int kind, const char *param);
 
 /* ---- named fault states ------------------------------------------------
  * A state is a name and the elements it switches on and off; applying it

@@ -14,51 +14,29 @@
 #include <jansson.h>
 
 #include "element_kinds.h"
-#include "core/param_access.h"
+#include "param_names.h"
 #include "rotorsfd/status.h"
 
 #define FORMAT_NAME "rotorsfd-model"
 #define FORMAT_VERSION 1
 #define GROUND_NAME "ground"
 /* Longest JSON path in a message (longer ones are truncated) and the longest
- * parameter key ("contact_angle"). */
+ * parameter key. */
 #define PATH_LEN 128
-#define KEY_LEN 64
+#define KEY_LEN RSFD_PARAM_KEY_LEN
 #define MSG_MAX RSFD_MODEL_FILE_MSG_MAX
 #define DUMP_FLAGS (JSON_INDENT(2) | JSON_REAL_PRECISION(17))
 
-/* ---- the element kinds ---------------------------------------------------- */
+/* ---- the element kinds (param_names.h) --------------------------------------- */
 
-typedef struct kind_desc {
-  int kind;
-  const char *type;      /* the "type" value */
-  const char *prefix;    /* prefix of the parameter names, "RSFD_BEARING_" */
-  const char *st_key[2]; /* keys of the first and second body (NULL: none) */
-  const rsfd_param_spec *(*specs)(size_t *n);
-} kind_desc;
-
-static const kind_desc KINDS[] = {
-    {RSFD_ELEMENT_BEARING, "bearing", "RSFD_BEARING_", {"inner", "outer"},
-     rsfd_bearing_param_specs},
-    {RSFD_ELEMENT_SFD, "sfd", "RSFD_SFD_", {"journal", "housing"}, rsfd_sfd_param_specs},
-    {RSFD_ELEMENT_COUPLING, "coupling", "RSFD_COUPLING_", {"hub_a", "hub_b"},
-     rsfd_coupling_param_specs},
-    {RSFD_ELEMENT_RUB, "rub", "RSFD_RUB_", {"station", NULL}, rsfd_rub_param_specs},
-    {RSFD_ELEMENT_MISALIGN2X, "misalign2x", "RSFD_MISALIGN2X_", {"station", NULL},
-     rsfd_misalign2x_param_specs},
-};
-#define NKINDS (sizeof KINDS / sizeof KINDS[0])
+typedef rsfd_kind_desc kind_desc;
 
 /* Keys every element may carry besides its stations and parameters. */
 static const char *const ELEMENT_KEYS[] = {"type", "name", "enabled", "static", NULL};
 /* The coupling's per-tooth stiffnesses. */
 #define TOOTH_ARRAY_KEY "tooth_stiffnesses"
 
-static const kind_desc *kind_by_id(int kind) {
-  for (size_t i = 0; i < NKINDS; ++i)
-    if (KINDS[i].kind == kind) return &KINDS[i];
-  return NULL;
-}
+static const kind_desc *kind_by_id(int kind) { return rsfd_kind_desc_of(kind); }
 
 /* the descriptor of element i of m, NULL if there is none */
 static const kind_desc *kind_of_element(const rsfd_model *m, int i) {
@@ -66,28 +44,10 @@ static const kind_desc *kind_of_element(const rsfd_model *m, int i) {
   return rsfd_model_get_element_kind(m, i, &k) == RSFD_OK ? kind_by_id((int)k) : NULL;
 }
 
-static const kind_desc *kind_by_type(const char *type) {
-  for (size_t i = 0; i < NKINDS; ++i)
-    if (strcmp(KINDS[i].type, type) == 0) return &KINDS[i];
-  return NULL;
-}
+static const kind_desc *kind_by_type(const char *type) { return rsfd_kind_desc_by_type(type); }
 
-/* The JSON key of a parameter: its name after the prefix, lower-cased. */
-static const char *param_key(const kind_desc *k, const rsfd_param_spec *s,
-                             char key[KEY_LEN]) {
-  const char *src = s->name;
-  const size_t np = strlen(k->prefix);
-  if (strncmp(src, k->prefix, np) == 0) {
-    src += np;
-  } else { /* not expected: skip "RSFD_<MODEL>_" whatever it is */
-    for (int underscores = 0; *src && underscores < 2; ++src)
-      if (*src == '_') ++underscores;
-  }
-  size_t i = 0;
-  for (; src[i] && i + 1 < KEY_LEN; ++i)
-    key[i] = (char)((src[i] >= 'A' && src[i] <= 'Z') ? src[i] - 'A' + 'a' : src[i]);
-  key[i] = 0;
-  return key;
+static const char *param_key(const kind_desc *k, const rsfd_param_spec *s, char key[KEY_LEN]) {
+  return rsfd_param_key(k, s, key);
 }
 
 /* Enumerated parameters, written as strings. */
@@ -244,12 +204,7 @@ static int element_key_ok(const kind_desc *k, const char *key) {
   for (int j = 0; j < 2; ++j)
     if (k->st_key[j] && strcmp(key, k->st_key[j]) == 0) return 1;
   if (k->kind == RSFD_ELEMENT_COUPLING && strcmp(key, TOOTH_ARRAY_KEY) == 0) return 1;
-  size_t n = 0;
-  const rsfd_param_spec *tab = k->specs(&n);
-  char pk[KEY_LEN];
-  for (size_t i = 0; i < n; ++i)
-    if (strcmp(key, param_key(k, &tab[i], pk)) == 0) return 1;
-  return 0;
+  return rsfd_param_by_key(k, key) != NULL;
 }
 
 /* Every key of obj must be in allowed (or, with k, be one of that element
