@@ -16,20 +16,28 @@ add_executable(sfdopt_lhs_example tutorials/sfdopt_lhs_example.c)
 target_link_libraries(sfdopt_lhs_example PRIVATE sfdopt ${RSFD_LIBM})
 
 # ---- helpers shared by the study and the CLI (common/): output paths, what
-# they read off a model, files written whole (atomic_file), gnuplot ---------
+# they read off a model, numbers as written by hand, files written whole
+# (atomic_file), gnuplot ------------------------------------------------------
 add_library(example_common STATIC common/path_util.c common/atomic_file.c common/model_util.c
-  common/gnuplot_util.c)
+  common/number_util.c common/gnuplot_util.c)
 target_include_directories(example_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(example_common PUBLIC rotorsfd ${RSFD_LIBM})
 
 # ---- the paper's study (study/study.h, docs/study.md): one pipeline on both
 # libraries, shared by `rotorsfd study`, the C example and the benchmark ----
-add_library(study_pipeline STATIC study/study_vars.c study/study_settings.c
-  study/study_simulate.c study/study_surrogate.c study/study_pipeline.c study/study_paper.c
-  study/study_findings.c)
-target_include_directories(study_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
-target_link_libraries(study_pipeline PUBLIC example_common rotorsfd sfdopt Threads::Threads
-  ${RSFD_LIBM})
+# the rotor side (study/study_spec.h, study_outputs.h): variables, outputs and
+# states as text resolved against a model, the settings, and the simulator
+# the engine calls
+add_library(study_rotor STATIC study/study_spec_items.c study/study_spec_var.c
+  study/study_spec_output.c study/study_spec_state.c study/study_spec_file.c study/study_vars.c
+  study/study_settings.c study/study_outputs.c study/study_simulate.c study/study_ellipse.c)
+target_include_directories(study_rotor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
+target_link_libraries(study_rotor PUBLIC example_common rotorsfd sfdopt Threads::Threads
+  PkgConfig::JANSSON ${RSFD_LIBM})
+add_library(study_pipeline STATIC study/study_surrogate.c study/study_pipeline.c
+  study/study_paper.c study/study_findings.c)
+target_link_libraries(study_pipeline PUBLIC study_rotor example_common rotorsfd sfdopt
+  Threads::Threads ${RSFD_LIBM})
 # its report directory (study/study_report.h): CSVs, JSON, figures, markdown
 add_library(study_report STATIC study/study_report_write.c study/study_report_csv.c
   study/study_report_json.c study/study_report_md.c study/study_report_prune.c study/study_plot.c)

@@ -4,15 +4,35 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "study_spec.h"
 #include "study_vars.h"
+
+/* The reference model's outputs and states as the paper has them: 1X, 2X, 3X
+ * of the response; in the normal state SQP on 1X alone. */
+static void paper_outputs_states(study_settings *s, const rsfd_model *m) {
+  static const char *const OUT[3] = {"1X", "2X", "3X"};
+  static const char *const STATES[3] = {"normal", "misalignment", "misalignment-rubbing"};
+  char msg[256];
+  s->nout = 0;
+  for (int k = 0; k < 3; ++k)
+    if (study_spec_output(m, OUT[k], SFDOPT_STUDY_OBJECTIVE, &s->out[k], msg, sizeof msg) == 0)
+      s->nout = (size_t)k + 1;
+  s->n_states = 0;
+  if (study_spec_states(m, STATES, 3, s, msg, sizeof msg) == 0)
+    for (size_t k = 1; k < s->nout; ++k) s->state[0].role[k] = SFDOPT_STUDY_MONITOR;
+}
 
 void study_settings_default(study_settings *s) {
   memset(s, 0, sizeof *s);
   s->model_label = "reference model";
-  s->states[0] = RSFD_STATE_NORMAL;
-  s->states[1] = RSFD_STATE_MISALIGNMENT;
-  s->states[2] = RSFD_STATE_MISALIGNMENT_RUBBING;
-  s->n_states = 3;
+  s->reference = 1;
+  rsfd_model *m = NULL;
+  char msg[256];
+  if (rsfd_reference_create(&m, RSFD_STATE_NORMAL, NULL) == RSFD_OK) {
+    if (study_paper_vars(m, s->var, msg, sizeof msg) == 0) s->nv = STUDY_PAPER_NV;
+    paper_outputs_states(s, m);
+  }
+  rsfd_model_destroy(m);
   s->chain = 1;
   s->samples = 80;
   s->validation = 10;
@@ -20,11 +40,6 @@ void study_settings_default(study_settings *s) {
   s->threads = 2;
   const rsfd_reference_design d = rsfd_reference_initial_design();
   study_design_of(&d, s->start);
-  for (int j = 0; j < STUDY_NV; ++j) {
-    s->lo[j] = study_vars[j].lo;
-    s->hi[j] = study_vars[j].hi;
-    s->lhs_log[j] = 0; /* the paper's Table 2 lays the designs out linearly */
-  }
   s->kernel = STUDY_AUTO;
   s->output_transform = STUDY_AUTO;
   s->input_map = STUDY_AUTO;
@@ -34,34 +49,181 @@ void study_settings_default(study_settings *s) {
   s->eta_c = 10;
   s->eta_m = 20;
   s->choice = STUDY_CHOICE_IDEAL;
-  for (int k = 0; k < STUDY_NH; ++k) s->weights[k] = 1;
+  s->choice_objective = 0;
   s->sensitivity_points = 41;
   s->steps_per_rev = s->transient_revs = s->record_revs = -1;
 }
 
-int study_settings_check(const study_settings *s, char *msg, size_t n) {
-#define BAD(...) return snprintf(msg, n, __VA_ARGS__), -1
-  if (s->n_states < 1 || s->n_states > STUDY_MAX_STATES) BAD("states: 1 to 3 fault states");
-  for (size_t i = 0; i < s->n_states; ++i) {
-    if (!rsfd_reference_state_name((rsfd_reference_state)s->states[i]))
-      BAD("states: %d is not a fault state", s->states[i]);
-    for (size_t j = 0; j < i; ++j)
-      if (s->states[j] == s->states[i])
-        BAD("states: %s is given twice", rsfd_reference_state_name((rsfd_reference_state)s->states[i]));
+static const char *role_name(int role) {
+  switch (role) {
+  case SFDOPT_STUDY_OBJECTIVE: return "objective";
+  case SFDOPT_STUDY_MONITOR: return "monitor";
+  case SFDOPT_STUDY_UPPER: return "constraint <=";
+  case SFDOPT_STUDY_LOWER: return "constraint >=";
   }
-  /* the LHS wants n >= 2; an RBF with a linear tail in 3-D wants at least
-   * 4 points, and leave-one-out one more */
-  if (s->samples < 8 || s->samples > 100000) BAD("samples = %zu: must be 8 to 100000", s->samples);
+  return NULL;
+}
+
+/* Whether variable j sets a parameter an earlier one sets: that one in
+ * *other, j's target in *t. */
+static int shared_target(const study_settings *s, size_t j, size_t *other, size_t *t) {
+  for (size_t i = 0; i < j; ++i)
+    for (size_t a = 0; a < s->var[j].n_targets; ++a)
+      for (size_t b = 0; b < s->var[i].n_targets; ++b) {
+        const study_target *x = &s->var[j].target[a], *y = &s->var[i].target[b];
+        if (x->item == y->item && x->index == y->index && strcmp(x->param, y->param) == 0) {
+          *other = i;
+          *t = a;
+          return 1;
+        }
+      }
+  return 0;
+}
+
+static int check_vars(const study_settings *s, int nst, int nsp, int nel, char *msg, size_t n) {
+#define BAD(...) return snprintf(msg, n, __VA_ARGS__), -1
+  if (s->nv < 1 || s->nv > STUDY_MAX_VARS)
+    BAD("variables: %zu, must be 1 to %d", s->nv, (int)STUDY_MAX_VARS);
+  for (size_t j = 0; j < s->nv; ++j) {
+    const study_var_def *v = &s->var[j];
+    if (!v->name[0] || !v->key[0] || !v->symbol[0]) BAD("variable %zu: no name, key or symbol", j);
+    for (size_t i = 0; i < j; ++i) {
+      if (strcmp(s->var[i].name, v->name) == 0) BAD("variables: %s is given twice", v->name);
+      if (strcmp(s->var[i].key, v->key) == 0)
+        BAD("variables: %s and %s have one key, %s", s->var[i].name, v->name, v->key);
+    }
+    if (!(isfinite(v->lo) && isfinite(v->hi) && v->lo < v->hi))
+      BAD("range of %s: [%g, %g] must be finite with low < high", v->symbol, v->lo, v->hi);
+    if (v->log && !(v->lo > 0))
+      BAD("range of %s: [%g, %g] laid out logarithmically needs low > 0", v->symbol, v->lo, v->hi);
+    if (!(v->plot_scale > 0 && isfinite(v->plot_scale)))
+      BAD("variable %s: plot scale %g must be > 0", v->symbol, v->plot_scale);
+    if (v->n_targets < 1 || v->n_targets > STUDY_MAX_TARGETS)
+      BAD("variable %s: sets %zu parameters, must be 1 to %d", v->symbol, v->n_targets,
+          (int)STUDY_MAX_TARGETS);
+    for (size_t t = 0; t < v->n_targets; ++t) {
+      const study_target *g = &v->target[t];
+      const int count = g->item == RSFD_ITEM_ELEMENT   ? nel
+                        : g->item == RSFD_ITEM_SPRING  ? nsp
+                        : g->item == RSFD_ITEM_STATION ? nst
+                                                       : -1;
+      if (count < 0 || g->index < 0 || g->index >= count || !g->param[0])
+        BAD("variable %s: target %zu (item %d, index %d, '%s') is not in the model", v->symbol, t,
+            g->item, g->index, g->param);
+    }
+    size_t other, t;
+    if (shared_target(s, j, &other, &t))
+      BAD("variables %s and %s both set parameter %s of item %d", s->var[other].symbol,
+          v->symbol, v->target[t].param, v->target[t].index);
+    if (!(s->start[j] >= v->lo && s->start[j] <= v->hi))
+      BAD("start design: %s = %g is outside its range [%g, %g]", v->symbol, s->start[j], v->lo,
+          v->hi);
+  }
+  return 0;
+}
+
+static int check_outputs(const study_settings *s, const rsfd_model *m, char *msg, size_t n) {
+  const int nst = rsfd_model_station_count(m), nel = rsfd_model_element_count(m);
+  if (s->nout < 1 || s->nout > STUDY_MAX_OUTPUTS)
+    BAD("outputs: %zu, must be 1 to %d", s->nout, (int)STUDY_MAX_OUTPUTS);
+  for (size_t k = 0; k < s->nout; ++k) {
+    const study_output_def *o = &s->out[k];
+    if (!o->name[0]) BAD("output %zu: no name", k);
+    for (size_t i = 0; i < k; ++i)
+      if (strcmp(s->out[i].name, o->name) == 0) BAD("outputs: %s is given twice", o->name);
+    switch (o->quantity) {
+    case STUDY_Q_HARMONIC:
+    case STUDY_Q_ORBIT:
+      if (!(o->order > 0 && isfinite(o->order)))
+        BAD("output %s: order %g must be > 0", o->name, o->order);
+      if (o->station < -1 || o->station >= nst)
+        BAD("output %s: station %d is not in the model", o->name, o->station);
+      if (o->quantity == STUDY_Q_HARMONIC && (o->direction < -1 || o->direction > 1))
+        BAD("output %s: direction %d must be 0 (x), 1 (y) or -1 (the response's)", o->name,
+            o->direction);
+      break;
+    case STUDY_Q_ECCENTRICITY:
+    case STUDY_Q_FORCE:
+      if (o->n_elements < 1 || o->n_elements > STUDY_MAX_TARGETS)
+        BAD("output %s: %zu elements, must be 1 to %d", o->name, o->n_elements,
+            (int)STUDY_MAX_TARGETS);
+      for (size_t i = 0; i < o->n_elements; ++i) {
+        rsfd_element_kind kind = (rsfd_element_kind)0;
+        if (o->element[i] < 0 || o->element[i] >= nel)
+          BAD("output %s: element %d is not in the model", o->name, o->element[i]);
+        if (o->quantity == STUDY_Q_ECCENTRICITY &&
+            (rsfd_model_get_element_kind(m, o->element[i], &kind) != RSFD_OK ||
+             kind != RSFD_ELEMENT_SFD))
+          BAD("output %s: element %d is not a damper", o->name, o->element[i]);
+      }
+      break;
+    case STUDY_Q_GROUND: break;
+    default: BAD("output %s: quantity %d is unknown", o->name, o->quantity);
+    }
+    if (!role_name(o->role)) BAD("output %s: role %d is unknown", o->name, o->role);
+    if ((o->role == SFDOPT_STUDY_UPPER || o->role == SFDOPT_STUDY_LOWER) && !isfinite(o->limit))
+      BAD("output %s: limit %g must be finite", o->name, o->limit);
+    if (!(isfinite(o->weight) && o->weight >= 0))
+      BAD("weight of %s = %g: must be finite and >= 0", o->name, o->weight);
+  }
+  return 0;
+}
+
+static int check_states(const study_settings *s, int n_model_states, char *msg, size_t n) {
+  if (s->n_states < 1 || s->n_states > STUDY_MAX_STATES)
+    BAD("states: %zu, must be 1 to %d", s->n_states, (int)STUDY_MAX_STATES);
+  for (size_t i = 0; i < s->n_states; ++i) {
+    const study_state_def *st = &s->state[i];
+    if (!st->name[0]) BAD("state %zu: no name", i);
+    for (size_t j = 0; j < i; ++j)
+      if (strcmp(s->state[j].name, st->name) == 0) BAD("states: %s is given twice", st->name);
+    if (st->model_state < -1 || st->model_state >= n_model_states)
+      BAD("state %s: the model has no state %d", st->name, st->model_state);
+    size_t objectives = 0;
+    double wsum = 0;
+    for (size_t k = 0; k < s->nout; ++k) {
+      const int r = st->role[k];
+      if (!role_name(r)) BAD("state %s: role %d of %s is unknown", st->name, r, s->out[k].name);
+      const int constraint = s->out[k].role == SFDOPT_STUDY_UPPER || s->out[k].role == SFDOPT_STUDY_LOWER;
+      if ((r == SFDOPT_STUDY_UPPER || r == SFDOPT_STUDY_LOWER) && r != s->out[k].role)
+        BAD("state %s: %s is a %s, not a %s", st->name, s->out[k].name,
+            constraint ? role_name(s->out[k].role) : "constraint-free output", role_name(r));
+      if (r == SFDOPT_STUDY_OBJECTIVE) ++objectives, wsum += s->out[k].weight;
+    }
+    if (objectives == 0) BAD("state %s: no objective", st->name);
+    if (!(wsum > 0)) BAD("state %s: weights: at least one objective's must be > 0", st->name);
+    if (s->choice == STUDY_CHOICE_MIN && s->choice_objective >= objectives)
+      BAD("choice min: objective %zu of state %s, which has %zu", s->choice_objective, st->name,
+          objectives);
+  }
+  return 0;
+}
+
+int study_settings_check(const study_settings *s, char *msg, size_t n) {
+  if (!s) BAD("settings: NULL");
+  if (!s->model_label) BAD("model label: NULL");
+  rsfd_model *ref = NULL;
+  const rsfd_model *m = s->model;
+  if (!m) {
+    if (rsfd_reference_create(&ref, RSFD_STATE_NORMAL, NULL) != RSFD_OK)
+      BAD("the reference model cannot be built");
+    m = ref;
+  }
+  const int nst = rsfd_model_station_count(m), nsp = rsfd_model_spring_count(m),
+            nel = rsfd_model_element_count(m), nms = rsfd_model_state_count(m);
+  int rc = check_vars(s, nst, nsp, nel, msg, n);
+  if (rc == 0) rc = check_outputs(s, m, msg, n);
+  if (rc == 0) rc = check_states(s, nms, msg, n);
+  rsfd_model_destroy(ref);
+  if (rc) return rc;
+  /* the LHS wants n >= 2; an RBF with a linear tail in d dimensions wants
+   * d + 1 points, and leave-one-out and the shape searches a few more */
+  const size_t min_samples = s->nv + 5 > 8 ? s->nv + 5 : 8;
+  if (s->samples < min_samples || s->samples > 100000)
+    BAD("samples = %zu: must be %zu to 100000", s->samples, min_samples);
   if (s->validation < 2 || s->validation > 100000)
     BAD("validation = %zu: must be 2 to 100000", s->validation);
   if (s->threads < 1 || s->threads > 256) BAD("threads = %d: must be 1 to 256", s->threads);
-  for (int j = 0; j < STUDY_NV; ++j) {
-    if (!(isfinite(s->lo[j]) && isfinite(s->hi[j]) && s->lo[j] > 0 && s->lo[j] < s->hi[j]))
-      BAD("range of %s: [%g, %g] must be finite with 0 < low < high", study_vars[j].symbol, s->lo[j], s->hi[j]);
-    if (!(s->start[j] >= s->lo[j] && s->start[j] <= s->hi[j]))
-      BAD("start design: %s = %g is outside its range [%g, %g]", study_vars[j].symbol, s->start[j], s->lo[j],
-          s->hi[j]);
-  }
   if (s->kernel != STUDY_AUTO && !study_kernel_name(s->kernel)) BAD("kernel = %d is unknown", s->kernel);
   if (s->output_transform < STUDY_AUTO || s->output_transform > STUDY_PHASOR)
     BAD("output transform = %d is unknown", s->output_transform);
@@ -76,13 +238,6 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
   if (!(s->eta_c >= 0 && s->eta_c <= 1000)) BAD("eta_c = %g: must be in [0, 1000]", s->eta_c);
   if (!(s->eta_m >= 0 && s->eta_m <= 1000)) BAD("eta_m = %g: must be in [0, 1000]", s->eta_m);
   if (!study_choice_name(s->choice)) BAD("choice = %d is unknown", (int)s->choice);
-  double wsum = 0;
-  for (int k = 0; k < STUDY_NH; ++k) {
-    if (!(isfinite(s->weights[k]) && s->weights[k] >= 0))
-      BAD("weight of %dX = %g: must be finite and >= 0", k + 1, s->weights[k]);
-    wsum += s->weights[k];
-  }
-  if (!(wsum > 0)) BAD("weights: at least one must be > 0");
   if (s->sensitivity_points < 2 || s->sensitivity_points > 10000)
     BAD("sensitivity points = %zu: must be 2 to 10000", s->sensitivity_points);
   /* the simulation checks the values themselves (rsfd_sim_param_bounds) */
@@ -127,10 +282,8 @@ const char *study_output_name(int output) {
 const char *study_choice_name(study_choice c) {
   switch (c) {
   case STUDY_CHOICE_IDEAL: return "ideal";
-  case STUDY_CHOICE_MIN_1X: return "min-1x";
-  case STUDY_CHOICE_MIN_2X: return "min-2x";
-  case STUDY_CHOICE_MIN_3X: return "min-3x";
   case STUDY_CHOICE_IMPROVE: return "improve";
+  case STUDY_CHOICE_MIN: return "min";
   }
   return NULL;
 }
