@@ -158,7 +158,9 @@ target_include_directories(sfdopt_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/sfdo
 
 # ---- install: headers, libraries, pkg-config, CMake package -------------
 install(DIRECTORY include/rotorsfd DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES examples/models/reference.json DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsfd/models)
+install(FILES examples/models/reference.json examples/models/one-damper.json
+  examples/models/three-dampers.json examples/models/overhung.json
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/rotorsfd/models)
 # the documentation beside them (share/doc/rotorsfd): the pages of docs/, not
 # the study's committed report (docs/study/), and the README
 file(GLOB RSFD_DOC_PAGES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
