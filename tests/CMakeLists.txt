@@ -137,6 +137,13 @@ if(TARGET study_pipeline)
   add_executable(test_study_vars study/test_study_vars.c)
   target_link_libraries(test_study_vars PRIVATE study_report PkgConfig::CMOCKA ${RSFD_LIBM})
   add_test(NAME unit_study_vars COMMAND test_study_vars)
+  # variables, outputs, states and the study section as text against models
+  # (tests/study/test_study_spec.c)
+  add_executable(test_study_spec study/test_study_spec.c)
+  target_link_libraries(test_study_spec PRIVATE study_rotor PkgConfig::CMOCKA ${RSFD_LIBM})
+  target_compile_definitions(test_study_spec PRIVATE
+    MODELS_DIR="${PROJECT_SOURCE_DIR}/examples/models")
+  add_test(NAME unit_study_spec COMMAND test_study_spec)
   # the helpers the CLI and the study share (tests/study/test_example_common.c)
   add_executable(test_example_common study/test_example_common.c)
   target_link_libraries(test_example_common PRIVATE example_common PkgConfig::CMOCKA ${RSFD_LIBM})

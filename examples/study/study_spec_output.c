@@ -36,16 +36,13 @@ static int match_elements(const rsfd_model *m, const char *text, const char *glo
   const size_t any = spec_item_match(m, RSFD_ITEM_ELEMENT, 0, glob, idx, STUDY_MAX_TARGETS);
   const size_t found = spec_item_match(m, RSFD_ITEM_ELEMENT, kind, glob, idx, STUDY_MAX_TARGETS);
   char list[256];
-  if (found == 0) {
-    spec_item_list(m, RSFD_ITEM_ELEMENT, kind, NULL, list, sizeof list);
-    return spec_fail(msg, n, "%s: no %s matches '%s' (the model's %s: %s)", text, what,
-                     glob ? glob : "*", what, list);
-  }
-  if (glob && any != found) {
-    spec_item_list(m, RSFD_ITEM_ELEMENT, kind, NULL, list, sizeof list);
+  spec_item_list(m, RSFD_ITEM_ELEMENT, kind, NULL, list, sizeof list);
+  if (glob && any != found && any > 0)
     return spec_fail(msg, n, "%s: '%s' matches elements that are not %s (the model's %s: %s)",
                      text, glob, what, what, list);
-  }
+  if (found == 0)
+    return spec_fail(msg, n, "%s: no %s matches '%s' (the model's %s: %s)", text, what,
+                     glob ? glob : "*", what, list);
   if (found > STUDY_MAX_TARGETS)
     return spec_fail(msg, n, "%s: '%s' matches more than %d elements", text, glob,
                      (int)STUDY_MAX_TARGETS);
@@ -59,8 +56,9 @@ static int parse_station(const rsfd_model *m, const char *text, const char *at, 
                          study_output_def *o, char *msg, size_t n) {
   char name[SPEC_LABEL];
   const char *dot = strrchr(at, '.');
-  const size_t len = dot ? (size_t)(dot - at) : strlen(at);
-  if (len == 0 || len >= sizeof name) return spec_fail(msg, n, "%s: no station after '@'", text);
+  size_t len = dot ? (size_t)(dot - at) : strlen(at);
+  if (len == 0) return spec_fail(msg, n, "%s: no station after '@'", text);
+  if (len >= sizeof name) len = sizeof name - 1; /* no station has such a name */
   memcpy(name, at, len);
   name[len] = '\0';
   if (dot) {

@@ -37,6 +37,7 @@ int study_spec_states(const rsfd_model *m, const char *const *names, size_t n_na
     if (!name) return spec_fail(msg, n, "states: state %zu has no name", i);
     if (ns > 0) {
       index = rsfd_model_find_state(m, name);
+      if (index < 0) index = -2;
     } else if (strcmp(name, AS_BUILT) != 0) {
       index = -2;
     }
