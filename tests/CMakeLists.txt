@@ -144,6 +144,11 @@ if(TARGET study_pipeline)
   target_compile_definitions(test_study_spec PRIVATE
     MODELS_DIR="${PROJECT_SOURCE_DIR}/examples/models")
   add_test(NAME unit_study_spec COMMAND test_study_spec)
+  # the simulator the engine calls: outputs against closed forms, threads,
+  # failures, records (tests/study/test_study_outputs.c)
+  add_executable(test_study_outputs study/test_study_outputs.c)
+  target_link_libraries(test_study_outputs PRIVATE study_rotor PkgConfig::CMOCKA ${RSFD_LIBM})
+  add_test(NAME unit_study_outputs COMMAND test_study_outputs)
   # the helpers the CLI and the study share (tests/study/test_example_common.c)
   add_executable(test_example_common study/test_example_common.c)
   target_link_libraries(test_example_common PRIVATE example_common PkgConfig::CMOCKA ${RSFD_LIBM})

@@ -55,18 +55,20 @@ int study_outputs_prepare(const study_settings *s, rsfd_sim *sim, study_probe *p
 /* The phasor of output k's channel at order (order * w). */
 static int phasor(const study_probe *p, size_t k, rsfd_sim *sim, double order, double ph[2]) {
   if (p->record[k] < 0) return rsfd_sim_harmonic_phasor(sim, order, RSFD_WINDOW_RECTANGULAR, ph);
-  const double *data, w = order;
+  const double *data;
   size_t n;
   double t0, dt, speed;
   int rc = rsfd_sim_record_data(sim, p->record[k], (rsfd_channel)p->channel[k], &data, &n);
   if (rc == RSFD_OK) rc = rsfd_sim_record_timing(sim, p->record[k], &t0, &dt);
   if (rc == RSFD_OK) rc = rsfd_model_get(rsfd_sim_model(sim), RSFD_MODEL_SPEED, &speed);
-  return rc == RSFD_OK ? rsfd_spectrum_phasor_at(data, n, dt, w * speed, RSFD_WINDOW_RECTANGULAR, ph)
+  return rc == RSFD_OK ? rsfd_spectrum_phasor_at(data, n, dt, order * speed, RSFD_WINDOW_RECTANGULAR, ph)
                        : rc;
 }
 
 /* The largest of a per-element measure over o's elements that are enabled
- * in this run (eps: rsfd_sim_max_eccentricity, else the peak force). */
+ * in this run (eps: rsfd_sim_max_eccentricity, else the peak force). A
+ * switched-off element exerts no force (0 N) and has no film, so an
+ * eccentricity over dampers that are all off is an error. */
 static int element_max(const study_output_def *o, rsfd_sim *sim, double *y, char *why, size_t n) {
   rsfd_model *m = rsfd_sim_model(sim);
   const int eps = o->quantity == STUDY_Q_ECCENTRICITY;
@@ -87,8 +89,9 @@ static int element_max(const study_output_def *o, rsfd_sim *sim, double *y, char
     }
     if (v > best) best = v;
   }
+  if (best == -INFINITY && !eps) best = 0;
   if (best == -INFINITY) {
-    snprintf(why, n, "output %s: none of its elements is switched on in this state", o->name);
+    snprintf(why, n, "output %s: none of its dampers is switched on in this state", o->name);
     return RSFD_EINVAL;
   }
   *y = best;

@@ -12,7 +12,8 @@ typedef struct study_eval_ctx {
   const study_settings *s;
   size_t state;            /* index in s->state */
   study_record *rec[2];    /* if non-NULL: the VERIFICATION batch keeps rows 0 and 1's records
-                              (free each with study_record_free) */
+                              (empty ones: each is overwritten; free with study_record_free);
+                              zeroed where that row failed; other batches leave them alone */
 } study_eval_ctx;
 
 /* An sfdopt_study_eval_fn (ctx: a study_eval_ctx): the n designs x (n x

@@ -175,7 +175,8 @@ int study_evaluate(void *ctx, int phase, size_t n, const double *x, double *y, d
   enum { MAXT = 256 };
   const study_eval_ctx *e = ctx;
   if (!e || !e->s || e->state >= e->s->n_states || (n && (!x || !y || !status))) return -1;
-  for (int r = 0; r < 2; ++r)
+  if (n == 0) return 0;
+  for (int r = 0; r < 2 && phase == SFDOPT_STUDY_PHASE_VERIFICATION; ++r)
     if (e->rec[r]) memset(e->rec[r], 0, sizeof *e->rec[r]);
   pool p = {e, phase, n, 0, 0, study_outputs_component_count(e->s), x, y, c, status, why,
             why_size, PTHREAD_MUTEX_INITIALIZER};
