@@ -78,7 +78,13 @@ typedef enum rsfd_sim_param {
    * rsfd_sim_run, the static solve included), [0, 1e9], default 0 = none;
    * looked at every 1024 steps. A run that meets it ends with RSFD_ELIMIT,
    * at a time that depends on the machine. */
-  RSFD_SIM_TIME_LIMIT = 10
+  RSFD_SIM_TIME_LIMIT = 10,
+  /* 1: at every grid point of the record window the run evaluates each
+   * enabled element's force and the force transmitted to the ground and
+   * keeps their peak magnitudes (rsfd_sim_peak_element_force,
+   * rsfd_sim_peak_ground_force; docs/simulation.md); 0 (default): it does
+   * not, and a run is the same, bit for bit, either way. */
+  RSFD_SIM_TRACK_FORCES = 11
 } rsfd_sim_param;
 
 /* Counters and results of the last run. */
@@ -215,6 +221,23 @@ RSFD_API int rsfd_sim_record_station(const rsfd_sim *s, int record, int *station
  * the record window of the last run. RSFD_EINVAL if the element is not a
  * damper or no run has reached the record window. */
 RSFD_API int rsfd_sim_max_eccentricity(const rsfd_sim *s, int element, double *eps);
+
+/* Peak forces of the last run, with RSFD_SIM_TRACK_FORCES = 1, as the
+ * largest magnitude at the grid points of the record window (N).
+ * rsfd_sim_peak_element_force: |F| of the element's force on its first body
+ * (model.h: the inner ring, the journal, hub A, the rotor at the rub).
+ * rsfd_sim_peak_ground_force: |sum of the forces the ground receives| from
+ * every spring to ground (stiffness and dashpot), every enabled element
+ * whose second body is the ground (a user element: its forces on its
+ * RSFD_GROUND entries) and the preload of every centred station (the static
+ * load its support carries), so the static load is included; the stations'
+ * damping to ground, the 2X model's excitation, unbalances, gravity and
+ * constant forces are not connections to the ground and are left out.
+ * RSFD_EINVAL
+ * when tracking was off, the element is disabled or does not exist, or no
+ * run reached the record window. */
+RSFD_API int rsfd_sim_peak_element_force(const rsfd_sim *s, int element, double *f);
+RSFD_API int rsfd_sim_peak_ground_force(const rsfd_sim *s, double *f);
 
 /* Single-sided peak amplitude (m) of the response channel of record 0 at the
  * harmonic order `order` (order * w; any real order, e.g. the VC line), mean

@@ -559,12 +559,19 @@ static int user_element(rsfd_system *sys, const rsfd_sys_element *e, double t, d
     f[2 * i] = f[2 * i + 1] = 0.0;
   }
   if (e->fn(e->userdata, t, angle, n, x, vv, f) != 0) return RSFD_ECALLBACK;
+  double g0 = 0.0, g1 = 0.0;
   for (int i = 0; i < n; ++i) {
     const int d = dof_of(e->ust[i]);
-    if (d < 0) continue;
+    if (d < 0) {
+      g0 += f[2 * i];
+      g1 += f[2 * i + 1];
+      continue;
+    }
     F[d] += f[2 * i];
     F[d + 1] += f[2 * i + 1];
   }
+  sys->user_ground[0] = g0;
+  sys->user_ground[1] = g1;
   return RSFD_OK;
 }
 

@@ -107,6 +107,7 @@ typedef struct rsfd_system {
   void *bpmem, *spmem;
 #endif
   double *ubuf;             /* scratch for user elements: x, v, f of the largest */
+  double user_ground[2];    /* the last user element's forces on its RSFD_GROUND entries */
   int failed_element;       /* model index of the element whose error ended an evaluation */
   long long nrhs;           /* evaluations counted */
 } rsfd_system;
@@ -126,7 +127,8 @@ void rsfd_system_free(rsfd_system *sys);
 int rsfd_system_forces(rsfd_system *sys, double t, const double *restrict q,
                        const double *restrict v, double *restrict F);
 
-/* Add element i's (of sys->el) forces into F. */
+/* Add element i's (of sys->el) forces into F (a user element's forces on
+ * the ground, which F has no place for, into sys->user_ground). */
 int rsfd_system_element_force(rsfd_system *sys, int i, double t, const double *q,
                               const double *v, double *F);
 

@@ -35,6 +35,7 @@ static const rsfd_param_spec SPEC[NPARAM] = {
      "step budget (accepted + rejected steps; 0: 1000 per grid point)", 0, 9007199254740992.0, 1},
     {RSFD_SIM_TIME_LIMIT, "RSFD_SIM_TIME_LIMIT", "wall-clock limit of a run (s; 0: none)", 0, 1e9,
      0},
+    {RSFD_SIM_TRACK_FORCES, "RSFD_SIM_TRACK_FORCES", "track the peak forces (0 or 1)", 0, 1, 1},
 };
 
 static void records_free(rsfd_sim *s) {
@@ -84,6 +85,8 @@ int rsfd_sim_create(rsfd_sim **out, const rsfd_model *m) {
   s->v[RSFD_SIM_START] = RSFD_START_STATIC;
   s->v[RSFD_SIM_MAX_STEPS] = 0;
   s->v[RSFD_SIM_TIME_LIMIT] = 0;
+  s->v[RSFD_SIM_TRACK_FORCES] = 0;
+  s->peakg = NAN;
   s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
   *out = s;
   return RSFD_OK;
@@ -96,6 +99,7 @@ void rsfd_sim_destroy(rsfd_sim *s) {
   free(s->q0);
   free(s->v0);
   free(s->maxeps);
+  free(s->peakf);
   rsfd_sim_rhs_free(s);
   rsfd_model_destroy(s->m);
   free(s);
@@ -192,6 +196,9 @@ typedef struct run {
   /* RK4: the state at the last two revolution boundaries (slot rev & 1) and
    * at the start (slot 2), for the step check of a failed run; NULL: none */
   double *ck;
+  double *fbuf;      /* RSFD_SIM_TRACK_FORCES: one element's forces per dof, zero
+                        between uses; NULL when not tracking */
+  double preload[2]; /* and the sum of the centred stations' preloads */
   long long kend;    /* grid point whose step the run ended in (or reached) */
   int fail_dof;      /* divergence: the displacement beyond the bound, -1 if none */
   double fail_value; /* and its value */
@@ -222,6 +229,68 @@ static int records_alloc(rsfd_sim *s, long long npts, double t0, double dt) {
     r->cap = cap;
   }
   return RSFD_OK;
+}
+
+/* RSFD_SIM_TRACK_FORCES at a grid point of the record window: each enabled
+ * element's force on its first body, and the force the ground receives from
+ * the springs to ground (stiffness and dashpot), the elements whose second
+ * body is the ground and the preloads of the centred stations (the static
+ * load their support carries, model.h), their peak magnitudes kept. Left
+ * out of the ground's sum: the stations' damping to ground, a model of the
+ * losses (air, structure) that no support carries; the 2X misalignment
+ * model, whose force is an excitation at its station that no body of the
+ * model reacts; unbalances, gravity and constant forces, which are loads,
+ * not connections. The evaluation leaves the run untouched: an angle
+ * it looks up at the grid time is one the next step uses unchanged
+ * (model/system.h), and an element whose force fails here (a damper at
+ * eps >= 1) is skipped, since the step from this very state fails the run
+ * on its own. */
+static void track_forces(run *r, double t, const double *q, const double *v) {
+  rsfd_sim *s = r->s;
+  rsfd_system *sys = &r->sys;
+  double *F = r->fbuf, g[2] = {-r->preload[0], -r->preload[1]};
+  const int failed = sys->failed_element;
+  for (int i = 0; i < sys->nel; ++i) {
+    const rsfd_sys_element *e = &sys->el[i];
+    const int user = e->kind == RSFD_ELEMENT_USER;
+    double f[2] = {0.0, 0.0};
+    if (rsfd_system_element_force(sys, i, t, q, v, F) == RSFD_OK) {
+      if (e->d0 >= 0) {
+        f[0] = F[e->d0];
+        f[1] = F[e->d0 + 1];
+      } else if (user) { /* a user element whose first station is the ground */
+        f[0] = sys->user_ground[0];
+        f[1] = sys->user_ground[1];
+      }
+      if (user) {
+        g[0] += sys->user_ground[0];
+        g[1] += sys->user_ground[1];
+      } else if (e->d1 < 0 && e->kind != RSFD_ELEMENT_MISALIGN2X) {
+        g[0] -= f[0];
+        g[1] -= f[1];
+      }
+      const double a = hypot(f[0], f[1]);
+      if (!(a <= s->peakf[e->index])) s->peakf[e->index] = a;
+    } else {
+      sys->failed_element = failed;
+    }
+    /* back to zero where the element wrote */
+    if (user) {
+      for (int j = 0; j < e->un; ++j)
+        if (e->ust[j] >= 0) F[2 * e->ust[j]] = F[2 * e->ust[j] + 1] = 0.0;
+    } else {
+      if (e->d0 >= 0) F[e->d0] = F[e->d0 + 1] = 0.0;
+      if (e->d1 >= 0) F[e->d1] = F[e->d1 + 1] = 0.0;
+    }
+  }
+  for (int j = 0; j < sys->nsp; ++j) {
+    if (sys->spb[j] >= 0) continue;
+    const int d = sys->spa[j];
+    g[0] += sys->spk[j] * q[d] + sys->spc[j] * v[d];
+    g[1] += sys->spk[j] * q[d + 1] + sys->spc[j] * v[d + 1];
+  }
+  const double a = hypot(g[0], g[1]);
+  if (!(a <= s->peakg)) s->peakg = a;
 }
 
 /* Grid point k reached with state y: callbacks, records, damper orbits. */
@@ -256,6 +325,7 @@ static int grid_point(run *r, long long k) {
       const double e2 = x * x + yy * yy;
       if (!(e2 <= s->maxeps[e->index])) s->maxeps[e->index] = e2;
     }
+    if (r->fbuf) track_forces(r, t, q, v);
   }
   if (s->progress && k > 0 && k % r->spr == 0 &&
       s->progress(s->progress_ud, (double)k / (double)r->ktotal) != 0) {
@@ -495,6 +565,9 @@ int rsfd_sim_run(rsfd_sim *s) {
   s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
   free(s->maxeps);
   s->maxeps = NULL;
+  free(s->peakf);
+  s->peakf = NULL;
+  s->peakg = NAN;
   int rc = RSFD_OK;
   const int resp = (int)m->v[RSFD_MODEL_RESPONSE_STATION];
   if (m->nst < 1) {
@@ -534,7 +607,21 @@ int rsfd_sim_run(rsfd_sim *s) {
    * the same, and a failure is not diagnosed */
   if ((int)s->v[RSFD_SIM_INTEGRATOR] == RSFD_INTEGRATOR_RK4)
     r.ck = malloc(3 * (size_t)(2 * r.nd) * sizeof *r.ck);
-  if (!s->maxeps || !r.y || (rc = rsfd_system_build(&r.sys, m, RSFD_SYS_DYNAMIC)) != RSFD_OK ||
+  const int track = s->v[RSFD_SIM_TRACK_FORCES] != 0;
+  if (track) {
+    s->peakf = malloc((size_t)(m->nel > 0 ? m->nel : 1) * sizeof *s->peakf);
+    r.fbuf = calloc((size_t)r.nd, sizeof *r.fbuf);
+    /* NaN until the record window measures it (enabled elements only) */
+    for (int i = 0; s->peakf && i < m->nel; ++i) s->peakf[i] = NAN;
+    /* the preloads as the system applies them (model/system.c) */
+    for (int i = 0; i < m->nst; ++i)
+      if (m->st[i].centred) {
+        r.preload[0] += m->st[i].preload[0];
+        r.preload[1] += m->st[i].preload[1];
+      }
+  }
+  if (!s->maxeps || !r.y || (track && (!s->peakf || !r.fbuf)) ||
+      (rc = rsfd_system_build(&r.sys, m, RSFD_SYS_DYNAMIC)) != RSFD_OK ||
       (rc = records_alloc(s, r.ktotal - r.ktrans, (double)r.ktrans * r.dt, r.dt)) != RSFD_OK) {
     if (rc == RSFD_OK) rc = RSFD_ENOMEM;
   }
@@ -553,6 +640,7 @@ int rsfd_sim_run(rsfd_sim *s) {
   if (rc == RSFD_ENOMEM) rsfd_errmsg_set(s->msg, "rsfd_sim_run: out of memory");
   free(r.y);
   free(r.ck);
+  free(r.fbuf);
   rsfd_system_free(&r.sys);
   return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
 }
@@ -596,6 +684,20 @@ int rsfd_sim_max_eccentricity(const rsfd_sim *s, int element, double *eps) {
       isnan(s->maxeps[element]))
     return RSFD_EINVAL;
   *eps = s->maxeps[element];
+  return RSFD_OK;
+}
+
+int rsfd_sim_peak_element_force(const rsfd_sim *s, int element, double *f) {
+  if (!s || !f || !s->peakf || element < 0 || element >= s->nmaxeps ||
+      isnan(s->peakf[element]))
+    return RSFD_EINVAL;
+  *f = s->peakf[element];
+  return RSFD_OK;
+}
+
+int rsfd_sim_peak_ground_force(const rsfd_sim *s, double *f) {
+  if (!s || !f || !s->peakf || isnan(s->peakg)) return RSFD_EINVAL;
+  *f = s->peakg;
   return RSFD_OK;
 }
 

@@ -9,7 +9,7 @@
 #include "model/system.h"
 #include "rotorsfd/sim.h"
 
-#define RSFD_SIM_NPARAM 10
+#define RSFD_SIM_NPARAM 11
 #define RSFD_SIM_NSTAT 7
 
 typedef struct record {
@@ -46,6 +46,11 @@ struct rsfd_sim {
   double stat[RSFD_SIM_NSTAT + 1];
   double *maxeps; /* per model element, NaN for non-dampers */
   int nmaxeps;
+  /* RSFD_SIM_TRACK_FORCES: per model element its peak |F| over the record
+   * window (NaN: not tracked, disabled or not reached), nmaxeps of them, and
+   * the peak |F| the ground receives (NaN likewise); peakf NULL when off */
+  double *peakf;
+  double peakg;
   rsfd_sim_rhs_state rhs;
   char msg[RSFD_ERRMSG_LEN];
 };
