@@ -544,7 +544,11 @@ rsfd_misalign2x *rsfd_model_misalign2x(rsfd_model *m, int index) {
 
 /* ---- names ------------------------------------------------------------------ */
 
-int rsfd_model_name_ok(const char *name) {
+int rsfd_model_check_name(rsfd_model *m, const char *func, const char *name) {
+  if (!name) {
+    rsfd_errmsg_set(m->msg, "%s: name is NULL", func);
+    return RSFD_EINVAL;
+  }
   const size_t len = strlen(name);
   int ok = len >= 1 && len < RSFD_NAME_MAX && strcmp(name, "ground") != 0;
   for (size_t i = 0; ok && i < len; ++i) {
@@ -552,7 +556,11 @@ int rsfd_model_name_ok(const char *name) {
     ok = (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') ||
          ch == '_' || ch == '-';
   }
-  return ok;
+  if (ok) return RSFD_OK;
+  rsfd_errmsg_set(m->msg,
+                  "%s: name \"%.40s\" must be 1..%d characters of [A-Za-z0-9_-], not \"ground\"",
+                  func, name, RSFD_NAME_MAX - 1);
+  return RSFD_EINVAL;
 }
 
 /* The name slot of an item, or NULL. */
@@ -592,16 +600,7 @@ int rsfd_model_set_name(rsfd_model *m, rsfd_item item, int index, const char *na
                     index);
     return RSFD_EINVAL;
   }
-  if (!name) {
-    rsfd_errmsg_set(m->msg, "%s: name is NULL", F);
-    return RSFD_EINVAL;
-  }
-  if (!rsfd_model_name_ok(name)) {
-    rsfd_errmsg_set(m->msg,
-                    "%s: name \"%.40s\" must be 1..%d characters of [A-Za-z0-9_-], not \"ground\"",
-                    F, name, RSFD_NAME_MAX - 1);
-    return RSFD_EINVAL;
-  }
+  if (rsfd_model_check_name(m, F, name)) return RSFD_EINVAL;
   int other = find_name(m, item, name);
   if (other >= 0 && other != index) {
     rsfd_errmsg_set(m->msg, "%s: name \"%s\" is already %s %d", F, name, item_word(item), other);

@@ -332,31 +332,40 @@ static int enum_or_number(const ctx *c, json_t *j, const char *path, const enum_
 }
 
 /* A station reference: a name, "ground", or an index. */
-static int station_ref(const ctx *c, json_t *j, const char *path, int *st) {
-  const int n = rsfd_model_station_count(c->m);
+/* A reference to a station or an element: its name or its index (a
+ * station also "ground"). */
+static int item_ref(const ctx *c, json_t *j, const char *path, rsfd_item item, int *idx) {
+  const int st = item == RSFD_ITEM_STATION;
+  const char *word = st ? "station" : "element";
+  const int n = st ? rsfd_model_station_count(c->m) : rsfd_model_element_count(c->m);
   if (json_is_string(j)) {
     const char *s = json_string_value(j);
-    if (strcmp(s, GROUND_NAME) == 0) {
-      *st = RSFD_GROUND;
+    if (st && strcmp(s, GROUND_NAME) == 0) {
+      *idx = RSFD_GROUND;
       return RSFD_OK;
     }
-    const int i = rsfd_model_find(c->m, RSFD_ITEM_STATION, s);
-    if (i < 0) return fail(c, RSFD_EFILE, path, "unknown station \"%s\"", s);
-    *st = i;
+    const int i = rsfd_model_find(c->m, item, s);
+    if (i < 0) return fail(c, RSFD_EFILE, path, "unknown %s \"%s\"", word, s);
+    *idx = i;
     return RSFD_OK;
   }
   if (json_is_number(j)) {
     const double v = json_number_value(j);
     if (v != floor(v))
-      return fail(c, RSFD_EFILE, path, "station index %.17g is not an integer", v);
+      return fail(c, RSFD_EFILE, path, "%s index %.17g is not an integer", word, v);
     if (!(v >= 0 && v < n)) {
-      if (n == 0) return fail(c, RSFD_EFILE, path, "station index %.17g: no stations", v);
-      return fail(c, RSFD_EFILE, path, "station index %.17g is outside 0..%d", v, n - 1);
+      if (n == 0) return fail(c, RSFD_EFILE, path, "%s index %.17g: no %ss", word, v, word);
+      return fail(c, RSFD_EFILE, path, "%s index %.17g is outside 0..%d", word, v, n - 1);
     }
-    *st = (int)v;
+    *idx = (int)v;
     return RSFD_OK;
   }
-  return fail(c, RSFD_EFILE, path, "expected a station name or index, got %s", type_name(j));
+  return fail(c, RSFD_EFILE, path, "expected a%s %s name or index, got %s", st ? "" : "n", word,
+              type_name(j));
+}
+
+static int station_ref(const ctx *c, json_t *j, const char *path, int *st) {
+  return item_ref(c, j, path, RSFD_ITEM_STATION, st);
 }
 
 static int req_station(const ctx *c, json_t *obj, const char *path, const char *key,
@@ -706,30 +715,6 @@ static int load_response(const ctx *c, json_t *root) {
 
 /* ---- named fault states ---------------------------------------------------- */
 
-/* An element reference in a state's list: a name or an index. */
-static int element_ref(const ctx *c, json_t *j, const char *path, int *el) {
-  const int n = rsfd_model_element_count(c->m);
-  if (json_is_string(j)) {
-    const char *s = json_string_value(j);
-    const int i = rsfd_model_find(c->m, RSFD_ITEM_ELEMENT, s);
-    if (i < 0) return fail(c, RSFD_EFILE, path, "unknown element \"%s\"", s);
-    *el = i;
-    return RSFD_OK;
-  }
-  if (json_is_number(j)) {
-    const double v = json_number_value(j);
-    if (v != floor(v))
-      return fail(c, RSFD_EFILE, path, "element index %.17g is not an integer", v);
-    if (!(v >= 0 && v < n)) {
-      if (n == 0) return fail(c, RSFD_EFILE, path, "element index %.17g: no elements", v);
-      return fail(c, RSFD_EFILE, path, "element index %.17g is outside 0..%d", v, n - 1);
-    }
-    *el = (int)v;
-    return RSFD_OK;
-  }
-  return fail(c, RSFD_EFILE, path, "expected an element name or index, got %s", type_name(j));
-}
-
 /* The elements of a state's "on" (enabled 1) or "off" (0) list. */
 static int load_state_list(const ctx *c, json_t *obj, const char *path, int state, int enabled) {
   const char *key = enabled ? "on" : "off";
@@ -744,7 +729,7 @@ static int load_state_list(const ctx *c, json_t *obj, const char *path, int stat
     char p[PATH_LEN];
     path_index(p, ap, i);
     int el = -1, cur = -1;
-    rc = element_ref(c, j, p, &el);
+    rc = item_ref(c, j, p, RSFD_ITEM_ELEMENT, &el);
     if (rc != RSFD_OK) return rc;
     rsfd_model_get_state_element(c->m, state, el, &cur);
     if (cur >= 0) {

@@ -66,9 +66,10 @@ struct rsfd_model {
   char msg[RSFD_ERRMSG_LEN];
 };
 
-/* Whether name is a valid item or state name: 1..RSFD_NAME_MAX-1 characters
- * of [A-Za-z0-9_-], not "ground" (model.c). */
-int rsfd_model_name_ok(const char *name);
+/* RSFD_OK if name is a valid item or state name, 1..RSFD_NAME_MAX-1
+ * characters of [A-Za-z0-9_-] and not "ground"; else RSFD_EINVAL and a
+ * message from func naming it (model.c). */
+int rsfd_model_check_name(rsfd_model *m, const char *func, const char *name);
 /* Make room for one more item in an array of capacity *cap (zeroed). */
 int rsfd_model_grow(void **arr, int *cap, int n, size_t size);
 /* The states' storage: a deep copy into c (RSFD_ENOMEM leaves c's states

@@ -53,16 +53,7 @@ int rsfd_model_find_state(const rsfd_model *m, const char *name) {
 int rsfd_model_add_state(rsfd_model *m, const char *name, int *index) {
   static const char F[] = "rsfd_model_add_state";
   if (!m) return RSFD_EINVAL;
-  if (!name) {
-    rsfd_errmsg_set(m->msg, "%s: name is NULL", F);
-    return RSFD_EINVAL;
-  }
-  if (!rsfd_model_name_ok(name)) {
-    rsfd_errmsg_set(m->msg,
-                    "%s: name \"%.40s\" must be 1..%d characters of [A-Za-z0-9_-], not \"ground\"",
-                    F, name, RSFD_NAME_MAX - 1);
-    return RSFD_EINVAL;
-  }
+  if (rsfd_model_check_name(m, F, name)) return RSFD_EINVAL;
   const int other = rsfd_model_find_state(m, name);
   if (other >= 0) {
     rsfd_errmsg_set(m->msg, "%s: name \"%s\" is already state %d", F, name, other);

@@ -39,6 +39,18 @@ static int user_spring(void *ud, double t, double a, int n, const double *x, con
   return 0;
 }
 
+/* RK8PD at tight tolerances (the steady states to ~1e-13), spr points per
+ * revolution, trans + rec revolutions, from rest. */
+static void precise(rsfd_sim *s, int spr, int trans, int rec) {
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_INTEGRATOR, RSFD_INTEGRATOR_RK8PD), RSFD_OK);
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RTOL, 1e-12), RSFD_OK);
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_ATOL, 1e-18), RSFD_OK);
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_STEPS_PER_REV, spr), RSFD_OK);
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_TRANSIENT_REVS, trans), RSFD_OK);
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, rec), RSFD_OK);
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_START, RSFD_START_REST), RSFD_OK);
+}
+
 static rsfd_sim *linear_sim(int *user, int *rub) {
   rsfd_model *m = NULL;
   assert_int_equal(rsfd_model_create(&m), RSFD_OK);
@@ -56,14 +68,8 @@ static rsfd_sim *linear_sim(int *user, int *rub) {
   rsfd_sim *s = NULL;
   assert_int_equal(rsfd_sim_create(&s, m), RSFD_OK);
   rsfd_model_destroy(m);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_INTEGRATOR, RSFD_INTEGRATOR_RK8PD), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RTOL, 1e-12), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_ATOL, 1e-18), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_STEPS_PER_REV, 64), RSFD_OK);
   /* the transient decays as exp(-(c + cs) t / 2m): e^-250 over 100 revs */
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_TRANSIENT_REVS, 100), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 10), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_START, RSFD_START_REST), RSFD_OK);
+  precise(s, 64, 100, 10);
   return s;
 }
 
@@ -118,12 +124,9 @@ static void centred_station_preload(void **state) {
   assert_int_equal(rsfd_sim_create(&s, m), RSFD_OK);
   rsfd_model_destroy(m);
   const int spr = 64, trans = 100, rec = 10;
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_INTEGRATOR, RSFD_INTEGRATOR_RK8PD), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RTOL, 1e-12), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_ATOL, 1e-18), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_STEPS_PER_REV, spr), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_TRANSIENT_REVS, trans), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, rec), RSFD_OK);
+  precise(s, spr, trans, rec);
+  /* a centred station's run starts from the static solution (q = 0 here) */
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_START, RSFD_START_STATIC), RSFD_OK);
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_TRACK_FORCES, 1), RSFD_OK);
   assert_int_equal(rsfd_sim_run(s), RSFD_OK);
   const double dr = K - MASS * W * W, di = W * (C + CS), d2 = dr * dr + di * di;
@@ -211,13 +214,7 @@ static void damper_circular_orbit(void **state) {
   rsfd_sim *s = NULL;
   assert_int_equal(rsfd_sim_create(&s, m), RSFD_OK);
   rsfd_model_destroy(m);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_INTEGRATOR, RSFD_INTEGRATOR_RK8PD), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RTOL, 1e-12), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_ATOL, 1e-18), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_STEPS_PER_REV, 64), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_TRANSIENT_REVS, 150), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 5), RSFD_OK);
-  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_START, RSFD_START_REST), RSFD_OK);
+  precise(s, 64, 150, 5);
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_TRACK_FORCES, 1), RSFD_OK);
   assert_int_equal(rsfd_sim_run(s), RSFD_OK);
   /* the orbit's radius, and that it is a centred circle */
