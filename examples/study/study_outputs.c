@@ -7,7 +7,6 @@
 #include "model_util.h"
 #include "study_ellipse.h"
 #include "study_outputs.h"
-#include "study_rsfd_pending.h"
 #include "study_spec_items.h"
 
 int study_outputs_components(const study_settings *s, size_t k) {
