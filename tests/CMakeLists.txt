@@ -133,9 +133,10 @@ if(TARGET study_pipeline)
   add_executable(test_study_findings study/test_study_findings.c)
   target_link_libraries(test_study_findings PRIVATE study_pipeline PkgConfig::CMOCKA ${RSFD_LIBM})
   add_test(NAME unit_study_findings COMMAND test_study_findings)
-  # the design variables' table and the unit-cube map (tests/study/test_study_vars.c)
+  # the paper's design variables, the unit-cube map and the settings' defaults
+  # and checks (tests/study/test_study_vars.c)
   add_executable(test_study_vars study/test_study_vars.c)
-  target_link_libraries(test_study_vars PRIVATE study_report PkgConfig::CMOCKA ${RSFD_LIBM})
+  target_link_libraries(test_study_vars PRIVATE study_rotor PkgConfig::CMOCKA ${RSFD_LIBM})
   add_test(NAME unit_study_vars COMMAND test_study_vars)
   # variables, outputs, states and the study section as text against models
   # (tests/study/test_study_spec.c)

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "study_spec.h"
+#include "study_spec_items.h"
 #include "study_vars.h"
 
 /* The reference model's outputs and states as the paper has them: 1X, 2X, 3X
@@ -80,7 +81,9 @@ static int shared_target(const study_settings *s, size_t j, size_t *other, size_
   return 0;
 }
 
-static int check_vars(const study_settings *s, int nst, int nsp, int nel, char *msg, size_t n) {
+static int check_vars(const study_settings *s, const rsfd_model *m, char *msg, size_t n) {
+  const int nst = rsfd_model_station_count(m), nsp = rsfd_model_spring_count(m),
+            nel = rsfd_model_element_count(m);
 #define BAD(...) return snprintf(msg, n, __VA_ARGS__), -1
   if (s->nv < 1 || s->nv > STUDY_MAX_VARS)
     BAD("variables: %zu, must be 1 to %d", s->nv, (int)STUDY_MAX_VARS);
@@ -108,13 +111,16 @@ static int check_vars(const study_settings *s, int nst, int nsp, int nel, char *
                         : g->item == RSFD_ITEM_STATION ? nst
                                                        : -1;
       if (count < 0 || g->index < 0 || g->index >= count || !g->param[0])
-        BAD("variable %s: target %zu (item %d, index %d, '%s') is not in the model", v->symbol, t,
-            g->item, g->index, g->param);
+        BAD("variable %s: target %zu (%s %d, '%s') is not in the model", v->symbol, t,
+            spec_item_word(g->item), g->index, g->param);
     }
     size_t other, t;
-    if (shared_target(s, j, &other, &t))
-      BAD("variables %s and %s both set parameter %s of item %d", s->var[other].symbol,
-          v->symbol, v->target[t].param, v->target[t].index);
+    if (shared_target(s, j, &other, &t)) {
+      char label[SPEC_LABEL];
+      spec_item_label(m, v->target[t].item, v->target[t].index, label);
+      BAD("variables %s and %s both set %s.%s", s->var[other].symbol, v->symbol, label,
+          v->target[t].param);
+    }
     if (!(s->start[j] >= v->lo && s->start[j] <= v->hi))
       BAD("start design: %s = %g is outside its range [%g, %g]", v->symbol, s->start[j], v->lo,
           v->hi);
@@ -209,11 +215,9 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
       BAD("the reference model cannot be built");
     m = ref;
   }
-  const int nst = rsfd_model_station_count(m), nsp = rsfd_model_spring_count(m),
-            nel = rsfd_model_element_count(m), nms = rsfd_model_state_count(m);
-  int rc = check_vars(s, nst, nsp, nel, msg, n);
+  int rc = check_vars(s, m, msg, n);
   if (rc == 0) rc = check_outputs(s, m, msg, n);
-  if (rc == 0) rc = check_states(s, nms, msg, n);
+  if (rc == 0) rc = check_states(s, rsfd_model_state_count(m), msg, n);
   rsfd_model_destroy(ref);
   if (rc) return rc;
   /* the LHS wants n >= 2; an RBF with a linear tail in d dimensions wants
