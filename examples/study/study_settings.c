@@ -2,6 +2,7 @@
  * study_vars.c's) and their checks. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "study_spec.h"
@@ -53,6 +54,30 @@ void study_settings_default(study_settings *s) {
   s->choice_objective = 0;
   s->sensitivity_points = 41;
   s->steps_per_rev = s->transient_revs = s->record_revs = -1;
+}
+
+int study_settings_for_model(study_settings *s, const rsfd_model *m, const char *path,
+                             const char *label, char *msg, size_t n) {
+  static const char *const OUT[3] = {"1X", "2X", "3X"};
+  study_settings *w = malloc(sizeof *w);
+  if (!w) return snprintf(msg, n, "settings: out of memory (%zu bytes)", sizeof *w), -1;
+  study_settings_default(w);
+  w->model = m;
+  w->model_label = label ? label : path ? path : "the model";
+  w->reference = 0;
+  char why[256];
+  w->nv = study_paper_vars(m, w->var, why, sizeof why) == 0 ? STUDY_PAPER_NV : 0;
+  int rc = 0;
+  w->nout = 0;
+  for (int k = 0; rc == 0 && k < 3; ++k, ++w->nout)
+    rc = study_spec_output(m, OUT[k], SFDOPT_STUDY_OBJECTIVE, &w->out[k], msg, n);
+  w->n_states = 0;
+  if (rc == 0) rc = study_spec_states(m, NULL, 0, w, msg, n);
+  if (rc == 0) rc = study_spec_model_start(w, m, w->start, msg, n);
+  if (rc == 0 && path) rc = study_spec_from_file(path, m, w, msg, n);
+  if (rc == 0) *s = *w;
+  free(w);
+  return rc;
 }
 
 static const char *role_name(int role) {

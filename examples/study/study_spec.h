@@ -71,6 +71,17 @@ int study_spec_states(const rsfd_model *m, const char *const *names, size_t n_na
 int study_spec_from_file(const char *path, const rsfd_model *m, study_settings *s, char *msg,
                          size_t n);
 
+/* The defaults on a user's model m, read from the file at path (NULL: no
+ * file): study_settings_default's numbers, s->model = m, s->model_label =
+ * label, not the reference; the paper's three variables where m has their
+ * items (dampers sfd*, cage springs cage*), else none (the caller must give
+ * some: study_settings_check says so); the outputs 1X, 2X, 3X, each an
+ * objective; every state of m (or "as-built"); the start from the model
+ * (study_spec_model_start); then the file's study section
+ * (study_spec_from_file). 0, or -1 with the message and s as it was. */
+int study_settings_for_model(study_settings *s, const rsfd_model *m, const char *path,
+                             const char *label, char *msg, size_t n);
+
 /* Set every target of every variable of s on m to x[0 .. s->nv). On a
  * failure the message names the variable's path, the value and the model's
  * message, and m may hold the earlier variables' values. Returns 0 or the

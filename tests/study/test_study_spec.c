@@ -533,12 +533,63 @@ static void study_section_rejected(void **state) {
   SECTION_FAILS("{\"objectives\": [\"1X\"],}", ":8:", "study"); /* JSON syntax: the line */
 }
 
+/* The defaults on a user's model: the paper's variables where the model has
+ * their items, its own states, every output an objective; then its file. */
+static void settings_for_models(void **state) {
+  (void)state;
+  char mm[RSFD_MODEL_FILE_MSG_MAX], msg[1024];
+  rsfd_model *m;
+  study_settings s;
+  assert_int_equal(rsfd_model_load_json(&m, MODELS_DIR "/overhung.json", mm), RSFD_OK);
+  /* without its study section: cs, ka, mu on sfd1 and cage1, from the model */
+  assert_int_equal(study_settings_for_model(&s, m, NULL, "overhung", msg, sizeof msg), 0);
+  assert_true(s.model == m && s.reference == 0);
+  assert_string_equal(s.model_label, "overhung");
+  assert_int_equal(s.nv, 3);
+  assert_string_equal(s.var[0].name, "cs");
+  assert_int_equal(s.var[0].n_targets, 1);
+  assert_true(s.start[0] == 8e-5 && s.start[1] == 3e6 && s.start[2] == 0.02);
+  assert_int_equal(s.nout, 3);
+  assert_int_equal(s.n_states, 2);
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 3; ++k) assert_int_equal(s.state[i].role[k], SFDOPT_STUDY_OBJECTIVE);
+  assert_true(s.samples == 80 && s.threads == 2);
+  assert_int_equal(study_settings_check(&s, msg, sizeof msg), 0);
+  /* with it */
+  assert_int_equal(study_settings_for_model(&s, m, MODELS_DIR "/overhung.json", NULL, msg,
+                                            sizeof msg), 0);
+  assert_string_equal(s.model_label, MODELS_DIR "/overhung.json");
+  assert_int_equal(s.nv, 2);
+  assert_string_equal(s.var[0].name, "sfd1_clearance");
+  assert_string_equal(s.out[1].name, "ground");
+  assert_int_equal(s.state[0].role[1], SFDOPT_STUDY_MONITOR);
+  assert_int_equal(s.state[1].role[1], SFDOPT_STUDY_OBJECTIVE);
+  assert_int_equal(study_settings_check(&s, msg, sizeof msg), 0);
+  rsfd_model_destroy(m);
+  /* no cages, no states: no variables (the check says so), as built */
+  m = from_json(SMALL);
+  assert_int_equal(study_settings_for_model(&s, m, NULL, "small", msg, sizeof msg), 0);
+  assert_int_equal(s.nv, 0);
+  assert_int_equal(s.n_states, 1);
+  assert_string_equal(s.state[0].name, "as-built");
+  assert_int_equal(study_settings_check(&s, msg, sizeof msg), -1);
+  assert_non_null(strstr(msg, "variables: 0"));
+  /* a file the study cannot use: s as it was */
+  study_settings before = s;
+  assert_int_equal(study_settings_for_model(&s, m, MODELS_DIR "/no-such-file.json", NULL, msg,
+                                            sizeof msg), -1);
+  assert_non_null(strstr(msg, "no-such-file.json"));
+  assert_memory_equal(&s, &before, sizeof s);
+  rsfd_model_destroy(m);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(variables_reference),   cmocka_unit_test(variables_tie_kinds),
       cmocka_unit_test(variables_rejected),    cmocka_unit_test(outputs_each_form),
       cmocka_unit_test(outputs_rejected),      cmocka_unit_test(states_of_models),
       cmocka_unit_test(study_section_of_models), cmocka_unit_test(study_section_rejected),
+      cmocka_unit_test(settings_for_models),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
