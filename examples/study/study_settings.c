@@ -245,9 +245,9 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
   if (rc == 0) rc = check_states(s, rsfd_model_state_count(m), msg, n);
   rsfd_model_destroy(ref);
   if (rc) return rc;
-  /* the LHS wants n >= 2; an RBF with a linear tail in d dimensions wants
-   * d + 1 points, and leave-one-out and the shape searches a few more */
-  const size_t min_samples = s->nv + 5 > 8 ? s->nv + 5 : 8;
+  /* an RBF with a linear tail in d dimensions wants d + 1 points; the
+   * engine asks for twice that (sfdopt_study_run), the paper's study 8 */
+  const size_t min_samples = 2 * (s->nv + 1) > 8 ? 2 * (s->nv + 1) : 8;
   if (s->samples < min_samples || s->samples > 100000)
     BAD("samples = %zu: must be %zu to 100000", s->samples, min_samples);
   if (s->validation < 2 || s->validation > 100000)
@@ -258,6 +258,10 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
     BAD("output transform = %d is unknown", s->output_transform);
   if (s->input_map < STUDY_AUTO || s->input_map > STUDY_LOG)
     BAD("input map = %d is unknown", s->input_map);
+  for (size_t j = 0; s->input_map == STUDY_LOG && j < s->nv; ++j)
+    if (!(s->var[j].lo > 0))
+      BAD("input map log: the range of %s starts at %g, not above 0", s->var[j].symbol,
+          s->var[j].lo);
   if (s->population < 4 || s->population % 2 != 0 || s->population > 100000)
     BAD("population = %zu: must be even, 4 to 100000", s->population);
   if (s->generations < 1 || s->generations > 1000000)

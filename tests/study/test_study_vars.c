@@ -211,6 +211,19 @@ static void no_objective(study_settings *s) { s->state[1].role[0] = s->state[1].
 static void role_not_constraint(study_settings *s) { s->state[1].role[1] = SFDOPT_STUDY_LOWER; }
 static void min_out_of_range(study_settings *s) { s->choice = STUDY_CHOICE_MIN, s->choice_objective = 1; }
 static void few_samples(study_settings *s) { s->samples = 7; }
+static void few_for_five(study_settings *s) {
+  rsfd_model *m;
+  char msg[256];
+  rsfd_reference_create(&m, RSFD_STATE_NORMAL, NULL);
+  study_spec_variable(m, "Md*.damping=1000:2000", &s->var[3], msg, sizeof msg);
+  study_spec_variable(m, "Ms1.mass=0.5:2", &s->var[4], msg, sizeof msg);
+  rsfd_model_destroy(m);
+  s->start[3] = 1500, s->start[4] = 1;
+  s->nv = 5, s->samples = 11;
+}
+static void log_map_from_zero(study_settings *s) {
+  s->input_map = STUDY_LOG, s->var[1].lo = 0;
+}
 static void odd_population(study_settings *s) { s->population = 41; }
 static void bad_choice(study_settings *s) { s->choice = (study_choice)7; }
 static void bad_sim(study_settings *s) { s->record_revs = -2; }
@@ -243,6 +256,8 @@ static void checks_name_the_setting(void **state) {
   check_fails(role_not_constraint, "state misalignment: 2X");
   check_fails(min_out_of_range, "objective 1 of state normal");
   check_fails(few_samples, "samples = 7: must be 8");
+  check_fails(few_for_five, "samples = 11: must be 12");
+  check_fails(log_map_from_zero, "input map log: the range of Ka");
   check_fails(odd_population, "population = 41");
   check_fails(bad_choice, "choice = 7");
   check_fails(bad_sim, "simulation settings");
