@@ -23,12 +23,14 @@ typedef struct study_eval_ctx {
  * design set with study_spec_apply. y (n x s->nout) receives every
  * output's value, c the phasor (Re, Im, m) of each HARMONIC output in
  * output order (study_outputs_components; c may be NULL if none has one).
- * A design that fails gets its rsfd status and the message in why; once
- * s->stop is set, the rows not run get RSFD_ECANCELLED and "not run: the
- * study was stopped". Each result is written to its own row only, so the
- * bytes do not depend on the thread count. s->progress is called as each
- * design finishes ("designs", "validation", "verification"). Returns 0 (a
- * stop is the caller's to pass to the engine), or -1 for a NULL argument. */
+ * A design that fails gets its rsfd status and the message in why ("" for
+ * one that succeeds); once s->stop is set, the rows not run get
+ * RSFD_ECANCELLED and "not run: the study was stopped". Each result is
+ * written to its own row only, so the bytes do not depend on the thread
+ * count. s->progress is called as each design that ran finishes
+ * ("designs", "validation", "verification"). Returns 0 (a stop is the
+ * caller's to pass to the engine: the batch is kept, its rows not run
+ * marked), or -1 for a bad context. */
 int study_evaluate(void *ctx, int phase, size_t n, const double *x, double *y, double *c,
                    int *status, char *why, size_t why_size);
 

@@ -157,8 +157,8 @@ static void *worker(void *arg) {
     for (size_t k = 0; p->cc && k < p->ncomp; ++k)
       p->cc[i * p->ncomp + k] = rc == RSFD_OK ? cc[k] : NAN;
     p->status[i] = rc;
-    if (rc != RSFD_OK && p->why && p->why_size)
-      snprintf(&p->why[i * p->why_size], p->why_size, "%s", why);
+    if (p->why && p->why_size)
+      snprintf(&p->why[i * p->why_size], p->why_size, "%s", rc != RSFD_OK ? why : "");
     pthread_mutex_lock(&p->lock);
     ++p->done;
     if (s->progress && rc != RSFD_ECANCELLED)
