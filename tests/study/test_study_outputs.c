@@ -1,7 +1,8 @@
 /* The study's simulator (examples/study/study_outputs.h), the engine's batch
  * callback: outputs of short simulations against closed forms (a linear
  * rotor's unbalance orbit, a 2X force of known size) and against values the
- * test computes on its own from the library (the dampers' eccentricity);
+ * test computes on its own from the library (the dampers' eccentricity and
+ * film force, from the journals' records);
  * the reference model's 1X, 2X, 3X bit for bit as the paper's measure; the
  * same bits on any thread count and from a reused simulation; failures,
  * stops, progress and the verification records. */
@@ -185,9 +186,10 @@ static const char DAMPERS[] =
     " \"states\": {\"both\": {}, \"one\": {\"off\": [\"d2\"]}}}";
 
 /* The largest eccentricity ratio of each damper, computed here from the
- * journals' records of a separate run: max |q| / c over the record. */
+ * journals' records of a separate run: max |q| / c over the record; and
+ * d1's peak film force, rsfd_sfd_force at each recorded point. */
 static void eps_by_hand(const rsfd_model *m, const study_settings *s, int model_state, double x,
-                        double eps[2]) {
+                        double eps[2], double *force1) {
   rsfd_model *c;
   rsfd_sim *sim;
   char msg[256];
@@ -210,6 +212,18 @@ static void eps_by_hand(const rsfd_model *m, const study_settings *s, int model_
     double e = 0;
     for (size_t i = 0; i < n; ++i) e = fmax(e, hypot(qx[i], qy[i]) / clearance[j]);
     eps[j] = e;
+    if (j > 0) continue;
+    /* d1's film force at the same grid points, through the public force call */
+    const double *vx, *vy;
+    assert_int_equal(rsfd_sim_record_data(sim, rec[j], RSFD_CHANNEL_VX, &vx, &n), RSFD_OK);
+    assert_int_equal(rsfd_sim_record_data(sim, rec[j], RSFD_CHANNEL_VY, &vy, &n), RSFD_OK);
+    const rsfd_sfd *d = rsfd_model_sfd(c, 0);
+    double f = 0, fxy[2];
+    for (size_t i = 0; i < n; ++i) {
+      assert_int_equal(rsfd_sfd_force(d, qx[i], qy[i], vx[i], vy[i], fxy), RSFD_OK);
+      f = fmax(f, hypot(fxy[0], fxy[1]));
+    }
+    *force1 = f;
   }
   rsfd_sim_destroy(sim);
   rsfd_model_destroy(c);
@@ -219,14 +233,14 @@ static void eccentricity_of_dampers(void **state) {
   (void)state;
   rsfd_model *m = from_json(DAMPERS);
   const char *vars[1] = {"d1.clearance=6e-5:2e-4"};
-  const char *outs[4] = {"eps", "eps@d1", "eps@d2", "eps@d*<=0.9"};
+  const char *outs[5] = {"eps", "eps@d1", "eps@d2", "eps@d*<=0.9", "force@d1"};
   study_settings s;
-  settings_on(&s, m, vars, 1, outs, 4);
+  settings_on(&s, m, vars, 1, outs, 5);
   s.transient_revs = 40;
   s.record_revs = 10;
   assert_int_equal(study_outputs_component_count(&s), 0);
   const double X[2] = {1e-4, 7e-5};
-  double y[8], e[2];
+  double y[10], e[2], f1 = 0;
   int status[2];
   char why[2 * 256];
   study_record rec[2];
@@ -235,17 +249,19 @@ static void eccentricity_of_dampers(void **state) {
                                   why, 256), 0);
   for (int i = 0; i < 2; ++i) {
     assert_int_equal(status[i], RSFD_OK);
-    eps_by_hand(m, &s, 0, X[i], e);
+    eps_by_hand(m, &s, 0, X[i], e, &f1);
     if (!(e[0] > 0.05 && e[1] > 0.05)) fail_msg("eps %g %g", e[0], e[1]); /* the films work */
-    assert_true(fabs(y[4 * i + 1] - e[0]) < 1e-12 * e[0]);
-    assert_true(fabs(y[4 * i + 2] - e[1]) < 1e-12 * e[1]);
-    assert_true(y[4 * i] == fmax(y[4 * i + 1], y[4 * i + 2]));
-    assert_true(y[4 * i + 3] == y[4 * i]);
+    const double *yi = &y[5 * i];
+    assert_true(fabs(yi[1] - e[0]) < 1e-12 * e[0]);
+    assert_true(fabs(yi[2] - e[1]) < 1e-12 * e[1]);
+    assert_true(yi[0] == fmax(yi[1], yi[2]));
+    assert_true(yi[3] == yi[0]);
+    assert_true(f1 > 1 && fabs(yi[4] - f1) < 1e-12 * f1); /* the peak film force */
     /* the records name each damper with its eccentricity */
     assert_int_equal(rec[i].n_dampers, 2);
     assert_string_equal(rec[i].damper[0], "d1");
     assert_string_equal(rec[i].damper[1], "d2");
-    assert_true(rec[i].max_eps[0] == y[4 * i + 1] && rec[i].max_eps[1] == y[4 * i + 2]);
+    assert_true(rec[i].max_eps[0] == yi[1] && rec[i].max_eps[1] == yi[2]);
     assert_string_equal(rec[i].station, "j1");
     assert_int_equal(rec[i].direction, 0);
     assert_true(rec[i].n == 10 * 256 && rec[i].speed == 600);
