@@ -14,51 +14,29 @@
 #include <jansson.h>
 
 #include "element_kinds.h"
-#include "core/param_access.h"
+#include "param_names.h"
 #include "rotorsfd/status.h"
 
 #define FORMAT_NAME "rotorsfd-model"
 #define FORMAT_VERSION 1
 #define GROUND_NAME "ground"
 /* Longest JSON path in a message (longer ones are truncated) and the longest
- * parameter key ("contact_angle"). */
+ * parameter key. */
 #define PATH_LEN 128
-#define KEY_LEN 64
+#define KEY_LEN RSFD_PARAM_KEY_LEN
 #define MSG_MAX RSFD_MODEL_FILE_MSG_MAX
 #define DUMP_FLAGS (JSON_INDENT(2) | JSON_REAL_PRECISION(17))
 
-/* ---- the element kinds ---------------------------------------------------- */
+/* ---- the element kinds (param_names.h) --------------------------------------- */
 
-typedef struct kind_desc {
-  int kind;
-  const char *type;      /* the "type" value */
-  const char *prefix;    /* prefix of the parameter names, "RSFD_BEARING_" */
-  const char *st_key[2]; /* keys of the first and second body (NULL: none) */
-  const rsfd_param_spec *(*specs)(size_t *n);
-} kind_desc;
-
-static const kind_desc KINDS[] = {
-    {RSFD_ELEMENT_BEARING, "bearing", "RSFD_BEARING_", {"inner", "outer"},
-     rsfd_bearing_param_specs},
-    {RSFD_ELEMENT_SFD, "sfd", "RSFD_SFD_", {"journal", "housing"}, rsfd_sfd_param_specs},
-    {RSFD_ELEMENT_COUPLING, "coupling", "RSFD_COUPLING_", {"hub_a", "hub_b"},
-     rsfd_coupling_param_specs},
-    {RSFD_ELEMENT_RUB, "rub", "RSFD_RUB_", {"station", NULL}, rsfd_rub_param_specs},
-    {RSFD_ELEMENT_MISALIGN2X, "misalign2x", "RSFD_MISALIGN2X_", {"station", NULL},
-     rsfd_misalign2x_param_specs},
-};
-#define NKINDS (sizeof KINDS / sizeof KINDS[0])
+typedef rsfd_kind_desc kind_desc;
 
 /* Keys every element may carry besides its stations and parameters. */
 static const char *const ELEMENT_KEYS[] = {"type", "name", "enabled", "static", NULL};
 /* The coupling's per-tooth stiffnesses. */
 #define TOOTH_ARRAY_KEY "tooth_stiffnesses"
 
-static const kind_desc *kind_by_id(int kind) {
-  for (size_t i = 0; i < NKINDS; ++i)
-    if (KINDS[i].kind == kind) return &KINDS[i];
-  return NULL;
-}
+static const kind_desc *kind_by_id(int kind) { return rsfd_kind_desc_of(kind); }
 
 /* the descriptor of element i of m, NULL if there is none */
 static const kind_desc *kind_of_element(const rsfd_model *m, int i) {
@@ -66,28 +44,10 @@ static const kind_desc *kind_of_element(const rsfd_model *m, int i) {
   return rsfd_model_get_element_kind(m, i, &k) == RSFD_OK ? kind_by_id((int)k) : NULL;
 }
 
-static const kind_desc *kind_by_type(const char *type) {
-  for (size_t i = 0; i < NKINDS; ++i)
-    if (strcmp(KINDS[i].type, type) == 0) return &KINDS[i];
-  return NULL;
-}
+static const kind_desc *kind_by_type(const char *type) { return rsfd_kind_desc_by_type(type); }
 
-/* The JSON key of a parameter: its name after the prefix, lower-cased. */
-static const char *param_key(const kind_desc *k, const rsfd_param_spec *s,
-                             char key[KEY_LEN]) {
-  const char *src = s->name;
-  const size_t np = strlen(k->prefix);
-  if (strncmp(src, k->prefix, np) == 0) {
-    src += np;
-  } else { /* not expected: skip "RSFD_<MODEL>_" whatever it is */
-    for (int underscores = 0; *src && underscores < 2; ++src)
-      if (*src == '_') ++underscores;
-  }
-  size_t i = 0;
-  for (; src[i] && i + 1 < KEY_LEN; ++i)
-    key[i] = (char)((src[i] >= 'A' && src[i] <= 'Z') ? src[i] - 'A' + 'a' : src[i]);
-  key[i] = 0;
-  return key;
+static const char *param_key(const kind_desc *k, const rsfd_param_spec *s, char key[KEY_LEN]) {
+  return rsfd_param_key(k, s, key);
 }
 
 /* Enumerated parameters, written as strings. */
@@ -244,12 +204,7 @@ static int element_key_ok(const kind_desc *k, const char *key) {
   for (int j = 0; j < 2; ++j)
     if (k->st_key[j] && strcmp(key, k->st_key[j]) == 0) return 1;
   if (k->kind == RSFD_ELEMENT_COUPLING && strcmp(key, TOOTH_ARRAY_KEY) == 0) return 1;
-  size_t n = 0;
-  const rsfd_param_spec *tab = k->specs(&n);
-  char pk[KEY_LEN];
-  for (size_t i = 0; i < n; ++i)
-    if (strcmp(key, param_key(k, &tab[i], pk)) == 0) return 1;
-  return 0;
+  return rsfd_param_by_key(k, key) != NULL;
 }
 
 /* Every key of obj must be in allowed (or, with k, be one of that element
@@ -377,31 +332,40 @@ static int enum_or_number(const ctx *c, json_t *j, const char *path, const enum_
 }
 
 /* A station reference: a name, "ground", or an index. */
-static int station_ref(const ctx *c, json_t *j, const char *path, int *st) {
-  const int n = rsfd_model_station_count(c->m);
+/* A reference to a station or an element: its name or its index (a
+ * station also "ground"). */
+static int item_ref(const ctx *c, json_t *j, const char *path, rsfd_item item, int *idx) {
+  const int st = item == RSFD_ITEM_STATION;
+  const char *word = st ? "station" : "element";
+  const int n = st ? rsfd_model_station_count(c->m) : rsfd_model_element_count(c->m);
   if (json_is_string(j)) {
     const char *s = json_string_value(j);
-    if (strcmp(s, GROUND_NAME) == 0) {
-      *st = RSFD_GROUND;
+    if (st && strcmp(s, GROUND_NAME) == 0) {
+      *idx = RSFD_GROUND;
       return RSFD_OK;
     }
-    const int i = rsfd_model_find(c->m, RSFD_ITEM_STATION, s);
-    if (i < 0) return fail(c, RSFD_EFILE, path, "unknown station \"%s\"", s);
-    *st = i;
+    const int i = rsfd_model_find(c->m, item, s);
+    if (i < 0) return fail(c, RSFD_EFILE, path, "unknown %s \"%s\"", word, s);
+    *idx = i;
     return RSFD_OK;
   }
   if (json_is_number(j)) {
     const double v = json_number_value(j);
     if (v != floor(v))
-      return fail(c, RSFD_EFILE, path, "station index %.17g is not an integer", v);
+      return fail(c, RSFD_EFILE, path, "%s index %.17g is not an integer", word, v);
     if (!(v >= 0 && v < n)) {
-      if (n == 0) return fail(c, RSFD_EFILE, path, "station index %.17g: no stations", v);
-      return fail(c, RSFD_EFILE, path, "station index %.17g is outside 0..%d", v, n - 1);
+      if (n == 0) return fail(c, RSFD_EFILE, path, "%s index %.17g: no %ss", word, v, word);
+      return fail(c, RSFD_EFILE, path, "%s index %.17g is outside 0..%d", word, v, n - 1);
     }
-    *st = (int)v;
+    *idx = (int)v;
     return RSFD_OK;
   }
-  return fail(c, RSFD_EFILE, path, "expected a station name or index, got %s", type_name(j));
+  return fail(c, RSFD_EFILE, path, "expected a%s %s name or index, got %s", st ? "" : "n", word,
+              type_name(j));
+}
+
+static int station_ref(const ctx *c, json_t *j, const char *path, int *st) {
+  return item_ref(c, j, path, RSFD_ITEM_STATION, st);
 }
 
 static int req_station(const ctx *c, json_t *obj, const char *path, const char *key,
@@ -749,10 +713,75 @@ static int load_response(const ctx *c, json_t *root) {
   return rc;
 }
 
+/* ---- named fault states ---------------------------------------------------- */
+
+/* The elements of a state's "on" (enabled 1) or "off" (0) list. */
+static int load_state_list(const ctx *c, json_t *obj, const char *path, int state, int enabled) {
+  const char *key = enabled ? "on" : "off";
+  json_t *arr;
+  int rc = opt_array(c, obj, path, key, &arr);
+  if (rc != RSFD_OK || !arr) return rc;
+  char ap[PATH_LEN];
+  path_key(ap, path, key);
+  size_t i;
+  json_t *j;
+  json_array_foreach(arr, i, j) {
+    char p[PATH_LEN];
+    path_index(p, ap, i);
+    int el = -1, cur = -1;
+    rc = item_ref(c, j, p, RSFD_ITEM_ELEMENT, &el);
+    if (rc != RSFD_OK) return rc;
+    rsfd_model_get_state_element(c->m, state, el, &cur);
+    if (cur >= 0) {
+      const char *nm = rsfd_model_get_name(c->m, RSFD_ITEM_ELEMENT, el);
+      char label[RSFD_NAME_MAX + 16];
+      if (nm && *nm)
+        snprintf(label, sizeof label, "\"%s\"", nm);
+      else
+        snprintf(label, sizeof label, "%d", el);
+      return fail(c, RSFD_EFILE, p, "element %s is %s", label,
+                  cur == enabled ? "listed twice" : "both on and off");
+    }
+    rc = rsfd_model_set_state_element(c->m, state, el, enabled);
+    if (rc != RSFD_OK) return fail_call(c, rc, p, rsfd_model_errmsg(c->m));
+  }
+  return RSFD_OK;
+}
+
+/* "states": an object whose keys are the state names, in file order (jansson
+ * keeps an object's keys in the order it read them), each {"on": [...],
+ * "off": [...]}. */
+static int load_states(const ctx *c, json_t *root) {
+  static const char *const KEYS[] = {"on", "off", NULL};
+  json_t *states = json_object_get(root, "states");
+  if (!states) return RSFD_OK;
+  if (!json_is_object(states))
+    return fail(c, RSFD_EFILE, "states", "expected an object (state names as keys), got %s",
+                type_name(states));
+  const char *name;
+  json_t *v;
+  json_object_foreach(states, name, v) {
+    if (name[0] == '_') continue;
+    char p[PATH_LEN];
+    path_key(p, "states", name);
+    int idx = -1;
+    int rc = expect_object(c, v, p);
+    if (rc == RSFD_OK) rc = check_keys(c, v, p, KEYS, NULL);
+    if (rc != RSFD_OK) return rc;
+    rc = rsfd_model_add_state(c->m, name, &idx);
+    if (rc != RSFD_OK) return fail_call(c, rc, p, rsfd_model_errmsg(c->m));
+    if ((rc = load_state_list(c, v, p, idx, 1)) != RSFD_OK ||
+        (rc = load_state_list(c, v, p, idx, 0)) != RSFD_OK)
+      return rc;
+  }
+  return RSFD_OK;
+}
+
 static int load_root(const ctx *c, json_t *root) {
-  static const char *const KEYS[] = {"format",  "version", "speed",      "gravity",
-                                     "response", "stations", "springs",  "unbalances",
-                                     "forces",   "elements", NULL};
+  static const char *const KEYS[] = {"format",   "version",  "speed",      "gravity",
+                                     "response", "stations", "springs",    "unbalances",
+                                     "forces",   "elements", "states",     "study",
+                                     NULL};
   if (!json_is_object(root))
     return fail(c, RSFD_EFILE, "", "expected an object at the top level, got %s",
                 type_name(root));
@@ -777,6 +806,10 @@ static int load_root(const ctx *c, json_t *root) {
   if (rc == RSFD_OK) rc = each_item(c, root, "unbalances", load_unbalance);
   if (rc == RSFD_OK) rc = each_item(c, root, "forces", load_force);
   if (rc == RSFD_OK) rc = each_item(c, root, "elements", load_element);
+  if (rc == RSFD_OK) rc = load_states(c, root);
+  /* the rotorsfd command's study section: read there, only checked here */
+  json_t *study = json_object_get(root, "study");
+  if (rc == RSFD_OK && study) rc = expect_object(c, study, "study");
   double v = 0;
   int present = 0;
   if (rc == RSFD_OK) rc = get_number(c, root, "", "speed", &v, &present);
@@ -1063,6 +1096,35 @@ static json_t *build_elements(builder *b) {
   return arr;
 }
 
+/* Element i as a state's list names it: its name, or its index. */
+static json_t *element_json(const rsfd_model *m, int i) {
+  const char *name = rsfd_model_get_name(m, RSFD_ITEM_ELEMENT, i);
+  if (name && *name) return json_string(name);
+  return json_integer(i);
+}
+
+static json_t *build_states(builder *b) {
+  json_t *obj = json_object();
+  const int n = rsfd_model_state_count(b->m), nel = rsfd_model_element_count(b->m);
+  for (int s = 0; obj && s < n; ++s) {
+    json_t *o = json_object();
+    for (int on = 1; o && on >= 0; --on) {
+      json_t *arr = json_array();
+      for (int e = 0; arr && e < nel; ++e) {
+        int en = -1;
+        if (rsfd_model_get_state_element(b->m, s, e, &en) != RSFD_OK) b->bad = 1;
+        if (en == on) append(b, arr, element_json(b->m, e));
+      }
+      if (arr && json_array_size(arr) == 0)
+        json_decref(arr);
+      else
+        put(b, o, on ? "on" : "off", arr);
+    }
+    put(b, obj, rsfd_model_get_state_name(b->m, s), o);
+  }
+  return obj;
+}
+
 static json_t *build_model(builder *b) {
   const rsfd_model *m = b->m;
   json_t *root = json_object();
@@ -1089,6 +1151,7 @@ static json_t *build_model(builder *b) {
   put(b, root, "unbalances", build_unbalances(b));
   put(b, root, "forces", build_forces(b));
   put(b, root, "elements", build_elements(b));
+  if (rsfd_model_state_count(m) > 0) put(b, root, "states", build_states(b));
   return root;
 }
 
