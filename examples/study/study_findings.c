@@ -8,7 +8,6 @@
 
 #include "study_findings.h"
 #include "study_paper.h"
-#include "study_vars.h"
 
 #define PI 3.14159265358979323846
 
@@ -119,11 +118,11 @@ long study_curve_crossings(const double *U, const double *V, int nh, size_t m) {
   return count;
 }
 
-double study_sensitivity_range(const double *curve, size_t np, int k) {
-  if (!curve || np < 1 || k < 0 || k >= STUDY_NH) return NAN;
+double study_sensitivity_range(const double *curve, size_t np, size_t nout, size_t k) {
+  if (!curve || np < 1 || k >= nout) return NAN;
   double lo = INFINITY, hi = 0;
   for (size_t i = 0; i < np; ++i) {
-    const double v = curve[4 * i + 1 + k];
+    const double v = curve[(1 + nout) * i + 1 + k];
     if (!(v > 0) || !isfinite(v)) return NAN;
     lo = fmin(lo, v);
     hi = fmax(hi, v);
@@ -158,9 +157,9 @@ int study_measure_record(const study_record *rec, study_record_measures *m) {
     m->offline = study_offline_share(rec->ch[d], rec->n, (size_t)rec->record_revs,
                                      study_line_denominator(rec->vc_order, 20),
                                      STUDY_OFFLINE_HALFWIDTH);
-  double P[4][STUDY_NH][2]; /* phasors of x, y, vx, vy at 1X, 2X, 3X */
+  double P[4][STUDY_PAPER_NH][2]; /* phasors of x, y, vx, vy at 1X, 2X, 3X */
   for (int c = 0; c < 4; ++c)
-    for (int k = 0; k < STUDY_NH; ++k)
+    for (int k = 0; k < STUDY_PAPER_NH; ++k)
       if (rsfd_spectrum_phasor_at(rec->ch[c], rec->n, rec->dt, (k + 1.0) * rec->speed,
                                   RSFD_WINDOW_RECTANGULAR, P[c][k]) != RSFD_OK)
         P[c][k][0] = P[c][k][1] = NAN;
@@ -168,72 +167,134 @@ int study_measure_record(const study_record *rec, study_record_measures *m) {
   if (rec->steps_per_rev > 0)
     m->spread = study_poincare_spread(rec->ch[0], rec->ch[1], rec->n, (size_t)rec->steps_per_rev) /
                 m->major;
-  m->cross_phase = study_curve_crossings(&P[d][0][0], &P[d + 2][0][0], STUDY_NH,
+  m->cross_phase = study_curve_crossings(&P[d][0][0], &P[d + 2][0][0], STUDY_PAPER_NH,
                                          STUDY_CROSSING_POINTS);
-  m->cross_orbit = study_curve_crossings(&P[0][0][0], &P[1][0][0], STUDY_NH, STUDY_CROSSING_POINTS);
+  m->cross_orbit = study_curve_crossings(&P[0][0][0], &P[1][0][0], STUDY_PAPER_NH,
+                                         STUDY_CROSSING_POINTS);
   return 0;
 }
 
-/* ---- the chosen design against the start ---------------------------------------- */
+/* ---- the checks of every model's study ------------------------------------------ */
 
 static int verified(const study_state_result *R) {
   return R && R->complete && R->before.status == RSFD_OK && R->after.status == RSFD_OK;
 }
 
-int study_optimised_harmonics(const study_state_result *R) {
-  return R->state == RSFD_STATE_NORMAL ? 1 : STUDY_NH;
+int study_output_role(const study_settings *s, const study_state_result *R, size_t k) {
+  if (k >= s->nout) return SFDOPT_STUDY_MONITOR;
+  return R->state < s->n_states ? s->state[R->state].role[k] : s->out[k].role;
 }
 
-/* Bit k for each optimised harmonic of d above the start's; ~0u if d is
- * not a simulated design. */
-static unsigned worse_than_start(const study_state_result *R, const study_design *d) {
+unsigned study_objectives(const study_settings *s, const study_state_result *R) {
+  unsigned o = 0;
+  for (size_t k = 0; k < s->nout; ++k)
+    if (study_output_role(s, R, k) == SFDOPT_STUDY_OBJECTIVE) o |= 1u << k;
+  return o;
+}
+
+size_t study_objective_count(const study_settings *s, const study_state_result *R) {
+  size_t n = 0;
+  for (unsigned o = study_objectives(s, R); o; o &= o - 1) ++n;
+  return n;
+}
+
+int study_has_front(const study_settings *s, const study_state_result *R) {
+  return R->n_front > 0 && study_objective_count(s, R) >= 2;
+}
+
+void study_rule_name(const study_settings *s, const study_alternative *a, char *buf, size_t n) {
+  if (n == 0) return;
+  if (a->choice != STUDY_CHOICE_MIN || a->objective >= s->nout) {
+    const char *c = study_choice_name(a->choice);
+    snprintf(buf, n, "%s", c ? c : "?");
+    return;
+  }
+  snprintf(buf, n, "min-%s", s->out[a->objective].name);
+  for (char *p = buf; *p; ++p)
+    if (*p >= 'A' && *p <= 'Z') *p = (char)(*p - 'A' + 'a');
+}
+
+/* Bit k for each objective of d above the start's; ~0u if d is not a
+ * simulated design. */
+static unsigned worse_than_start(const study_settings *s, const study_state_result *R,
+                                 const study_design *d) {
   if (d->status != RSFD_OK) return ~0u;
+  const unsigned obj = study_objectives(s, R);
   unsigned w = 0;
-  for (int k = 0; k < study_optimised_harmonics(R); ++k)
-    if (!(d->amp[k] <= R->before.amp[k])) w |= 1u << k;
+  for (size_t k = 0; k < s->nout; ++k)
+    if ((obj & (1u << k)) && !(d->y[k] <= R->before.y[k])) w |= 1u << k;
   return w;
 }
 
-unsigned study_worse_harmonics(const study_state_result *R) {
-  return verified(R) ? worse_than_start(R, &R->after) : 0;
+unsigned study_worse_outputs(const study_settings *s, const study_state_result *R) {
+  return verified(R) ? worse_than_start(s, R, &R->after) : 0;
 }
 
-unsigned study_rules_no_worse(const study_state_result *R) {
+unsigned study_rules_no_worse(const study_settings *s, const study_state_result *R) {
   unsigned ok = 0;
   for (size_t i = 0; verified(R) && i < R->n_alt; ++i)
-    if (worse_than_start(R, &R->alt[i].d) == 0) ok |= 1u << i;
+    if (worse_than_start(s, R, &R->alt[i].d) == 0) ok |= 1u << i;
   return ok;
 }
 
-int study_worse_warning(const study_state_result *R, char *buf, size_t n) {
-  const unsigned worse = study_worse_harmonics(R);
-  static const char *const HK[STUDY_NH] = {"1X", "2X", "3X"};
+static size_t bits(unsigned v) {
+  size_t n = 0;
+  for (; v; v &= v - 1) ++n;
+  return n;
+}
+
+/* " m", or "" for an output without a unit */
+static const char *unit_of(const study_settings *s, size_t k, char *buf, size_t n) {
+  snprintf(buf, n, "%s%s", s->out[k].unit[0] ? " " : "", s->out[k].unit);
+  return buf;
+}
+
+int study_worse_warning(const study_settings *s, const study_state_result *R, char *buf,
+                        size_t n) {
+  const unsigned worse = study_worse_outputs(s, R), obj = study_objectives(s, R);
   if (n) buf[0] = '\0';
   if (!worse || n == 0) return 0;
   size_t len = 0;
+  char rule[STUDY_NAME + 8], u[24];
 #define PUT(...) (len += (size_t)snprintf(buf + len, len < n ? n - len : 0, __VA_ARGS__))
-  if (R->n_alt) PUT("the chosen design (rule %s) makes", study_choice_name(R->alt[0].choice));
-  else PUT("the optimum makes");
-  const int nk = study_optimised_harmonics(R), nw = (worse & 1) + !!(worse & 2) + !!(worse & 4);
-  for (int k = 0, i = 0; k < nk; ++k)
+  if (R->n_alt) {
+    study_rule_name(s, &R->alt[0], rule, sizeof rule);
+    PUT("the chosen design (rule %s) makes", rule);
+  } else {
+    PUT("the optimum makes");
+  }
+  const size_t nw = bits(worse);
+  for (size_t k = 0, i = 0; k < s->nout; ++k)
     if (worse & (1u << k)) {
       ++i;
-      PUT("%s%s", i == 1 ? " " : i == nw ? " and " : ", ", HK[k]);
+      PUT("%s%s", i == 1 ? " " : i == nw ? " and " : ", ", s->out[k].name);
     }
   PUT(" worse than the start design:");
-  for (int k = 0, i = 0; k < nk; ++k)
+  for (size_t k = 0, i = 0; k < s->nout; ++k)
     if (worse & (1u << k))
-      PUT("%s %s %.4g -> %.4g m (%+.1f%%)", i++ ? "," : "", HK[k], R->before.amp[k],
-          R->after.amp[k], 100 * (R->after.amp[k] - R->before.amp[k]) / R->before.amp[k]);
-  const unsigned ok = study_rules_no_worse(R);
+      PUT("%s %s %.4g -> %.4g%s (%+.1f%%)", i++ ? "," : "", s->out[k].name, R->before.y[k],
+          R->after.y[k], unit_of(s, k, u, sizeof u),
+          100 * (R->after.y[k] - R->before.y[k]) / R->before.y[k]);
+  const unsigned ok = study_rules_no_worse(s, R);
   if (!R->n_alt) {
     PUT("; %s offers no other design", R->optimiser[0] ? R->optimiser : "the optimiser");
   } else if (!ok) {
-    PUT("; every rule's design makes one of %s worse", nk == 1 ? "them" : "1X, 2X, 3X");
+    if (bits(obj) == 1) {
+      PUT("; every rule's design makes them worse");
+    } else {
+      PUT("; every rule's design makes one of");
+      for (size_t k = 0, i = 0; k < s->nout; ++k)
+        if (obj & (1u << k)) PUT("%s %s", i++ ? "," : "", s->out[k].name);
+      PUT(" worse");
+    }
   } else {
     PUT("; %s whose design makes none worse:", (ok & (ok - 1)) ? "the rules" : "the rule");
     for (size_t i = 0, first = 1; i < R->n_alt; ++i)
-      if (ok & (1u << i)) PUT("%s %s", first ? "" : ",", study_choice_name(R->alt[i].choice)), first = 0;
+      if (ok & (1u << i)) {
+        study_rule_name(s, &R->alt[i], rule, sizeof rule);
+        PUT("%s %s", first ? "" : ",", rule);
+        first = 0;
+      }
   }
 #undef PUT
   if (len >= n) buf[n - 1] = '\0';
@@ -243,6 +304,118 @@ int study_worse_warning(const study_state_result *R, char *buf, size_t n) {
 int study_error_above_bound(double mean, double max) {
   if (!isfinite(mean) || !isfinite(max)) return -1;
   return mean > study_paper_error_bound || max > study_paper_error_bound;
+}
+
+unsigned study_errors_above_bound(const study_settings *s, const study_state_result *R) {
+  unsigned a = 0;
+  for (size_t k = 0; k < s->nout; ++k)
+    if (study_error_above_bound(R->val_mean[k], R->val_max[k]) == 1) a |= 1u << k;
+  return a;
+}
+
+int study_constraint_met(int role, double value, double limit) {
+  if (role != SFDOPT_STUDY_UPPER && role != SFDOPT_STUDY_LOWER) return 1;
+  if (!isfinite(value)) return -1;
+  return role == SFDOPT_STUDY_UPPER ? value <= limit : value >= limit;
+}
+
+unsigned study_constraints_unmet(const study_settings *s, const study_state_result *R,
+                                 const double *y) {
+  unsigned u = 0;
+  for (size_t k = 0; k < s->nout; ++k)
+    if (study_constraint_met(study_output_role(s, R, k), y[k], s->out[k].limit) != 1)
+      u |= 1u << k;
+  return u;
+}
+
+int study_constraint_warning(const study_settings *s, const study_state_result *R, char *buf,
+                             size_t n) {
+  if (n) buf[0] = '\0';
+  if (!verified(R) || n == 0) return 0;
+  const unsigned unmet = study_constraints_unmet(s, R, R->after.y);
+  if (!unmet) return 0;
+  size_t len = 0;
+  char u[24];
+#define PUT(...) (len += (size_t)snprintf(buf + len, len < n ? n - len : 0, __VA_ARGS__))
+  PUT("the verified optimum does not meet %s:", bits(unmet) == 1 ? "a constraint" : "its constraints");
+  for (size_t k = 0, i = 0; k < s->nout; ++k)
+    if (unmet & (1u << k)) {
+      const int up = study_output_role(s, R, k) == SFDOPT_STUDY_UPPER;
+      unit_of(s, k, u, sizeof u);
+      PUT("%s %s %s %.4g%s: simulated %.4g%s, predicted %.4g%s", i++ ? ";" : "", s->out[k].name,
+          up ? "<=" : ">=", s->out[k].limit, u, R->after.y[k], u, R->optimum_pred[k], u);
+      if (study_constraint_met(up ? SFDOPT_STUDY_UPPER : SFDOPT_STUDY_LOWER, R->optimum_pred[k],
+                               s->out[k].limit) == 1)
+        PUT(" (the surrogate's error hid it)");
+    }
+#undef PUT
+  if (len >= n) buf[n - 1] = '\0';
+  return 1;
+}
+
+const char *study_warning_kind_name(study_warning_kind k) {
+  switch (k) {
+  case STUDY_WARN_WORSE: return "worse-than-start";
+  case STUDY_WARN_SURROGATE: return "surrogate-error";
+  case STUDY_WARN_CONSTRAINT: return "constraint-not-met";
+  case STUDY_WARN_FAILED: return "failed-designs";
+  case STUDY_WARN_VERIFICATION: return "verification-failed";
+  }
+  return "?";
+}
+
+/* The surrogates above the bound, in words. */
+static void surrogate_text(const study_settings *s, const study_state_result *R, unsigned above,
+                           char *buf, size_t n) {
+  size_t len = 0;
+  const size_t na = bits(above);
+#define PUT(...) (len += (size_t)snprintf(buf + len, len < n ? n - len : 0, __VA_ARGS__))
+  PUT("the surrogate%s validation errors are above %g%% for", na == 1 ? "'s" : "s'",
+      100 * study_paper_error_bound);
+  for (size_t k = 0, i = 0; k < s->nout; ++k)
+    if (above & (1u << k)) {
+      ++i;
+      PUT("%s%s (mean %.2f%%, max %.2f%%)", i == 1 ? " " : i == na ? " and " : ", ",
+          s->out[k].name, 100 * R->val_mean[k], 100 * R->val_max[k]);
+    }
+  PUT(": %s", na == 1 ? "its predictions, and the optimum found on them, are uncertain"
+                      : "their predictions, and the optimum found on them, are uncertain");
+#undef PUT
+  if (n && len >= n) buf[n - 1] = '\0';
+}
+
+size_t study_warnings(const study_result *r, study_warning *w, size_t max) {
+  const study_settings *s = &r->settings;
+  size_t n = 0;
+#define NEXT(k, o)                                                                               \
+  (n < max ? (w[n].state = i, w[n].kind = (k), w[n].outputs = (o), w[n].text[0] = '\0', &w[n++]) \
+           : NULL)
+  for (size_t i = 0; i < r->n_states; ++i) {
+    const study_state_result *R = &r->st[i];
+    study_warning *x;
+    if (verified(R)) {
+      const unsigned worse = study_worse_outputs(s, R);
+      const unsigned unmet = study_constraints_unmet(s, R, R->after.y);
+      if (worse && (x = NEXT(STUDY_WARN_WORSE, worse)) != NULL)
+        study_worse_warning(s, R, x->text, sizeof x->text);
+      if (unmet && (x = NEXT(STUDY_WARN_CONSTRAINT, unmet)) != NULL)
+        study_constraint_warning(s, R, x->text, sizeof x->text);
+    } else if (R->complete && (x = NEXT(STUDY_WARN_VERIFICATION, 0)) != NULL) {
+      snprintf(x->text, sizeof x->text, "the %s could not be simulated again: %s",
+               R->before.status != RSFD_OK ? "start design" : "optimum",
+               R->before.status != RSFD_OK ? R->before.why : R->after.why);
+    }
+    const unsigned above = R->complete ? study_errors_above_bound(s, R) : 0;
+    if (above && (x = NEXT(STUDY_WARN_SURROGATE, above)) != NULL)
+      surrogate_text(s, R, above, x->text, sizeof x->text);
+    if ((R->n_failed || R->n_validation_failed) && (x = NEXT(STUDY_WARN_FAILED, 0)) != NULL)
+      snprintf(x->text, sizeof x->text, "%zu of %zu training designs and %zu of %zu "
+               "validation designs failed (left out of the surrogates; each with its reason "
+               "in designs.csv and validation.csv)",
+               R->n_failed, R->n_designs, R->n_validation_failed, R->n_validation);
+  }
+#undef NEXT
+  return n;
 }
 
 /* ---- the findings ---------------------------------------------------------------- */
@@ -268,10 +441,13 @@ const char *study_verdict_name(study_verdict v) {
 
 static const char *const H[STUDY_FINDING_ORDERS] = {"1X", "2X", "3X", "4X", "5X"};
 
+/* The paper's states, by rsfd_reference_state. */
+enum { N_REF = 3 };
+
 typedef struct ctx {
   const study_result *r;
-  const study_state_result *st[STUDY_MAX_STATES]; /* by rsfd_reference_state; NULL if not run */
-  study_record_measures before[STUDY_MAX_STATES], after[STUDY_MAX_STATES];
+  const study_state_result *st[N_REF]; /* by rsfd_reference_state; NULL if not run */
+  study_record_measures before[N_REF], after[N_REF];
   study_finding *f, scratch;
   size_t n, max;
 } ctx;
@@ -422,7 +598,7 @@ static void misalignment_adds(ctx *c, int k) {
       "", "Misalignment adds 2X (Sec. 3.3, Fig. 10a: 2X/1X = 0.0766/0.6916 = 0.111).",
       "Misalignment adds 3X (Sec. 3.3, Fig. 10a: 3X/1X = 0.2591/0.6916 = 0.375)."};
   study_finding *f = begin(c, ID[k], PAPER[k]);
-  const study_paper_state *p = study_paper(RSFD_STATE_MISALIGNMENT);
+  const study_paper_state *p = study_paper_of(RSFD_STATE_MISALIGNMENT);
   const double paper = p->before[k] / p->before[0];
   snprintf(f->rule, sizeof f->rule, "agree if, at one design simulated in both states, "
            "misalignment multiplies %s by at least %g against the normal state and %s/1X is of "
@@ -568,8 +744,8 @@ static void rubbing_continuous(ctx *c) {
            "misalignment alone, and below %g%% (low energy)",
            lines, 100 * CONT_MIN, CONT_NEW, 100 * CONT_LOW);
   /* every state's start-design share, so that the comparison is visible */
-  for (int st = 0; st < STUDY_MAX_STATES; ++st) {
-    static const char *const KEY[STUDY_MAX_STATES] = {"offline_share_normal_start",
+  for (int st = 0; st < N_REF; ++st) {
+    static const char *const KEY[N_REF] = {"offline_share_normal_start",
                                                       "offline_share_misalignment_start",
                                                       "offline_share_rubbing_start"};
     const double v = verified(c->st[st]) ? c->before[st].offline : NAN;
@@ -644,7 +820,7 @@ static void eight_shaped(ctx *c, int st) {
  * sensitivity curves' range. */
 static void sensitivity(ctx *c, int st) {
   const int mis = st == RSFD_STATE_MISALIGNMENT;
-  static const int PAPER_MIS[STUDY_NH] = {1, 1, 1}, PAPER_RUB[STUDY_NH] = {0, 2, 1};
+  static const int PAPER_MIS[STUDY_PAPER_NH] = {1, 1, 1}, PAPER_RUB[STUDY_PAPER_NH] = {0, 2, 1};
   const int *want = mis ? PAPER_MIS : PAPER_RUB;
   study_finding *f =
       begin(c, mis ? "sensitivity-misalignment" : "sensitivity-rubbing",
@@ -663,29 +839,29 @@ static void sensitivity(ctx *c, int st) {
         !R ? "this study did not run that state" : "the state was not finished");
     return;
   }
-  static const char *const KEY[STUDY_NV][STUDY_NH] = {
+  static const char *const KEY[STUDY_PAPER_NV][STUDY_PAPER_NH] = {
       {"range_cs_1x", "range_cs_2x", "range_cs_3x"},
       {"range_ka_1x", "range_ka_2x", "range_ka_3x"},
       {"range_mu_1x", "range_mu_2x", "range_mu_3x"}};
   int measured = 1, all = 1;
   char differ[64] = "";
-  for (int k = 0; k < STUDY_NH; ++k) {
-    double g[STUDY_NV];
+  for (int k = 0; k < STUDY_PAPER_NH; ++k) {
+    double g[STUDY_PAPER_NV];
     int best = 0;
-    for (int j = 0; j < STUDY_NV; ++j) {
-      g[j] = study_sensitivity_range(R->sens[j], R->n_sens, k);
+    for (int j = 0; j < STUDY_PAPER_NV; ++j) {
+      g[j] = study_sensitivity_range(R->sens[j], R->n_sens, c->r->settings.nout, (size_t)k);
       num(f, KEY[j][k], g[j]);
       if (!isfinite(g[j])) measured = 0;
       if (g[j] > g[best]) best = j;
     }
-    add(f->ours, "%s%s: %s ×%.3g (", k ? "; " : "", H[k], study_vars[best].symbol_md, g[best]);
-    for (int j = 0, first = 1; j < STUDY_NV; ++j)
-      if (j != best) add(f->ours, "%s%s ×%.3g", first ? "" : ", ", study_vars[j].symbol_md, g[j]), first = 0;
+    add(f->ours, "%s%s: %s ×%.3g (", k ? "; " : "", H[k], c->r->settings.var[best].symbol_md, g[best]);
+    for (int j = 0, first = 1; j < STUDY_PAPER_NV; ++j)
+      if (j != best) add(f->ours, "%s%s ×%.3g", first ? "" : ", ", c->r->settings.var[j].symbol_md, g[j]), first = 0;
     add(f->ours, ")%s", best == want[k] ? "" : " ≠ the paper's");
     if (best != want[k]) {
       all = 0;
       snprintf(differ + strlen(differ), sizeof differ - strlen(differ), "%s%s (%s, the paper %s)",
-               differ[0] ? ", " : "", H[k], study_vars[best].symbol_md, study_vars[want[k]].symbol_md);
+               differ[0] ? ", " : "", H[k], c->r->settings.var[best].symbol_md, c->r->settings.var[want[k]].symbol_md);
     }
   }
   judge(f, measured, all);
@@ -713,24 +889,27 @@ static void lowers(ctx *c, int st) {
            "otherwise), by simulation");
   if (need(c, f, st)) return;
   const study_state_result *R = c->st[st];
-  static const char *const KEY[STUDY_NH] = {"change_1x_percent", "change_2x_percent",
+  static const char *const KEY[STUDY_PAPER_NH] = {"change_1x_percent", "change_2x_percent",
                                             "change_3x_percent"};
-  const int nk = study_optimised_harmonics(R);
+  const study_settings *s = &c->r->settings;
+  const unsigned obj = study_objectives(s, R);
   int measured = 1;
-  for (int k = 0; k < nk; ++k) {
-    const double ch = 100 * (R->after.amp[k] - R->before.amp[k]) / R->before.amp[k];
+  for (int k = 0, first = 1; k < STUDY_PAPER_NH; ++k) {
+    if (!(obj & (1u << k))) continue;
+    const double ch = 100 * (R->after.y[k] - R->before.y[k]) / R->before.y[k];
     num(f, KEY[k], ch);
     measured &= isfinite(ch);
-    add(f->ours, "%s%s %+.1f%%", k ? ", " : "", H[k], ch);
+    add(f->ours, "%s%s %+.1f%%", first ? "" : ", ", H[k], ch);
+    first = 0;
   }
-  const unsigned worse = study_worse_harmonics(R);
+  const unsigned worse = study_worse_outputs(s, R);
   judge(f, measured, worse == 0);
   if (f->verdict != STUDY_DIFFER) return;
   add(f->why, "The chosen design makes");
-  for (int k = 0, first = 1; k < nk; ++k)
+  for (int k = 0, first = 1; k < STUDY_PAPER_NH; ++k)
     if (worse & (1u << k)) add(f->why, "%s %s", first ? "" : " and", H[k]), first = 0;
   add(f->why, " worse than the start design: %s (the warning in the %s section says more). ",
-      R->n_front ? "the rule trades it for the other harmonics on the front"
+      study_has_front(s, R) ? "the rule trades it for the other harmonics on the front"
                  : "the surrogate's optimum is not the model's",
       state_name(st));
 }
@@ -740,9 +919,9 @@ static int relation(double a, double b, double tol) { return a < b - tol ? -1 : 
 
 /* 17-19. Sec. 3.5, Table 3: how the optimum moves between the states. */
 static void optimum_order(ctx *c, int j) {
-  static const char *const ID[STUDY_NV] = {"optimum-order-cs", "optimum-order-ka",
+  static const char *const ID[STUDY_PAPER_NV] = {"optimum-order-cs", "optimum-order-ka",
                                            "optimum-order-mu"};
-  static const char *const PAPER[STUDY_NV] = {
+  static const char *const PAPER[STUDY_PAPER_NV] = {
       "Sec. 3.5, Table 3: the optimum CS is least in the normal state and largest with "
       "misalignment (normal < misalignment–rubbing < misalignment).",
       "Sec. 3.5, Table 3: the optimum Ka is largest in the normal state and the same in the "
@@ -750,17 +929,17 @@ static void optimum_order(ctx *c, int j) {
       "Sec. 3.5, Table 3: the optimum μs is largest with misalignment–rubbing and least with "
       "misalignment (misalignment < normal < misalignment–rubbing)."};
   /* the paper's relations of (normal, misalignment), (normal, rubbing), (misalignment, rubbing) */
-  static const int WANT[STUDY_NV][3] = {{-1, -1, 1}, {1, 1, 0}, {1, -1, -1}};
+  static const int WANT[STUDY_PAPER_NV][3] = {{-1, -1, 1}, {1, 1, 0}, {1, -1, -1}};
   static const int PA[3] = {0, 0, 1}, PB[3] = {1, 2, 2};
   study_finding *f = begin(c, ID[j], PAPER[j]);
-  const double tol = ORDER_TOL * (c->r->settings.hi[j] - c->r->settings.lo[j]);
+  const double tol = ORDER_TOL * (c->r->settings.var[j].hi - c->r->settings.var[j].lo);
   snprintf(f->rule, sizeof f->rule, "the three states' optima of %s compared pairwise, equal "
            "when within %g%% of its range (%.3g): agree if every pair is ordered as in the "
-           "paper", study_vars[j].symbol_md, 100 * ORDER_TOL, tol);
-  static const char *const KEY[STUDY_MAX_STATES] = {"normal", "misalignment",
+           "paper", c->r->settings.var[j].symbol_md, 100 * ORDER_TOL, tol);
+  static const char *const KEY[N_REF] = {"normal", "misalignment",
                                                     "misalignment_rubbing"};
   int ok = 1;
-  for (int st = 0; st < STUDY_MAX_STATES; ++st) {
+  for (int st = 0; st < N_REF; ++st) {
     const study_state_result *R = c->st[st];
     if (!R || !R->complete) {
       add(f->why, "Needs the %s state's optimum: %s. ", state_name(st),
@@ -769,9 +948,9 @@ static void optimum_order(ctx *c, int j) {
     }
   }
   if (!ok) return;
-  double v[STUDY_MAX_STATES];
-  int idx[STUDY_MAX_STATES] = {0, 1, 2};
-  for (int st = 0; st < STUDY_MAX_STATES; ++st) num(f, KEY[st], v[st] = c->st[st]->optimum[j]);
+  double v[N_REF];
+  int idx[N_REF] = {0, 1, 2};
+  for (int st = 0; st < N_REF; ++st) num(f, KEY[st], v[st] = c->st[st]->optimum[j]);
   for (int a = 0; a < 2; ++a) /* ascending, for the text */
     for (int b = 0; b < 2 - a; ++b)
       if (v[idx[b]] > v[idx[b + 1]]) {
@@ -779,7 +958,7 @@ static void optimum_order(ctx *c, int j) {
         idx[b] = idx[b + 1];
         idx[b + 1] = t;
       }
-  for (int i = 0; i < STUDY_MAX_STATES; ++i)
+  for (int i = 0; i < N_REF; ++i)
     add(f->ours, "%s%s %.3g", i == 0 ? "" : relation(v[idx[i - 1]], v[idx[i]], tol) ? " < " : " ≈ ",
         state_name(idx[i]), v[idx[i]]);
   int all = 1;
@@ -806,17 +985,21 @@ static void experiment(ctx *c) {
 }
 
 size_t study_findings(const study_result *r, study_finding *f, size_t max) {
+  if (!r->settings.reference || r->settings.nout < STUDY_PAPER_NH ||
+      r->settings.nv < STUDY_PAPER_NV)
+    return 0; /* the paper's findings are of its own model */
   ctx *c = calloc(1, sizeof *c);
   if (!c) return 0;
   c->r = r;
   c->f = f;
   c->max = max;
   for (size_t i = 0; i < r->n_states; ++i) {
-    const int st = r->st[i].state;
-    if (st < 0 || st >= STUDY_MAX_STATES) continue;
+    const size_t k = r->st[i].state;
+    const int st = k < r->settings.n_states ? study_paper_state_of(r->settings.state[k].name) : -1;
+    if (st < 0 || st >= N_REF) continue;
     c->st[st] = &r->st[i];
   }
-  for (int st = 0; st < STUDY_MAX_STATES; ++st) {
+  for (int st = 0; st < N_REF; ++st) {
     const study_state_result *R = c->st[st];
     study_measure_record(verified(R) ? &R->before_rec : NULL, &c->before[st]);
     study_measure_record(verified(R) ? &R->after_rec : NULL, &c->after[st]);
@@ -834,8 +1017,8 @@ size_t study_findings(const study_result *r, study_finding *f, size_t max) {
   eight_shaped(c, RSFD_STATE_MISALIGNMENT_RUBBING);
   sensitivity(c, RSFD_STATE_MISALIGNMENT);
   sensitivity(c, RSFD_STATE_MISALIGNMENT_RUBBING);
-  for (int st = 0; st < STUDY_MAX_STATES; ++st) lowers(c, st);
-  for (int j = 0; j < STUDY_NV; ++j) optimum_order(c, j);
+  for (int st = 0; st < N_REF; ++st) lowers(c, st);
+  for (int j = 0; j < STUDY_PAPER_NV; ++j) optimum_order(c, j);
   experiment(c);
   const size_t n = c->n < max ? c->n : max;
   for (size_t i = 0; i < n; ++i) { /* the sentences' last space */

@@ -1,7 +1,9 @@
 /* The paper's qualitative findings, measured on the study's results
  * (docs/study.md, "The paper's findings, measured"): the measures on the
- * verification records, the verdicts they give by stated rules, and the
- * check that the chosen design made no optimised harmonic worse.
+ * verification records and the verdicts they give by stated rules (the
+ * reference model only); and the checks the report makes of every model's
+ * study: the chosen design against the start in each objective, the
+ * surrogates' errors against 10%, the constraints at the verified design.
  *
  * The measures take plain arrays, so that each can be checked on a record
  * of known form; study_findings puts them together. Nothing here prints,
@@ -61,11 +63,11 @@ double study_poincare_spread(const double *x, const double *y, size_t n, size_t 
  * -1 for m < 4 or a phasor that is not finite. */
 long study_curve_crossings(const double *U, const double *V, int nh, size_t m);
 
-/* Along one sensitivity curve (np rows of value, 1X, 2X, 3X, as
- * study_state_result.sens), harmonic k's largest predicted amplitude over
- * its least: 1 where the variable has no effect. NaN if a value is not
- * finite and > 0 (a surrogate of A that dips to zero). */
-double study_sensitivity_range(const double *curve, size_t np, int k);
+/* Along one sensitivity curve (np rows of the value and nout outputs, as
+ * study_state_result.sens), output k's largest predicted value over its
+ * least: 1 where the variable has no effect. NaN if a value is not finite
+ * and > 0 (a surrogate of A that dips to zero). */
+double study_sensitivity_range(const double *curve, size_t np, size_t nout, size_t k);
 
 /* What one record shows, for the findings (NaN where it cannot be
  * measured). */
@@ -92,32 +94,86 @@ enum { STUDY_OFFLINE_HALFWIDTH = 0, STUDY_CROSSING_POINTS = 1024 };
 /* The measures of rec; -1 (all NaN) if rec holds no record. */
 int study_measure_record(const study_record *rec, study_record_measures *m);
 
-/* ---- the chosen design against the start ---------------------------------------- */
+/* ---- the checks of every model's study ------------------------------------------ */
 
-/* The harmonics a state's optimiser minimised: 1 (1X, the normal state's
- * SQP) or STUDY_NH (1X, 2X, 3X, NSGA-II). */
-int study_optimised_harmonics(const study_state_result *R);
+/* The roles of the outputs in state R (study_state_def.role): bit k set for
+ * each output k that is an objective; the number of objectives. */
+unsigned study_objectives(const study_settings *s, const study_state_result *R);
+size_t study_objective_count(const study_settings *s, const study_state_result *R);
+/* Output k's sfdopt_study_role in state R. */
+int study_output_role(const study_settings *s, const study_state_result *R, size_t k);
+/* Whether the state's optimiser gave a front to choose from (NSGA-II on two
+ * or more objectives): its pareto.csv, figure and rules. */
+int study_has_front(const study_settings *s, const study_state_result *R);
 
-/* Bit k set for each optimised harmonic k the verified optimum makes worse
- * than the start design (after.amp[k] > before.amp[k]); 0 when it makes
- * none worse or the state was not verified. */
-unsigned study_worse_harmonics(const study_state_result *R);
+/* A rule of the front as the report names it: "ideal", "improve", or
+ * "min-<objective>" in lower case ("min-1x"), into buf[0 .. n). */
+void study_rule_name(const study_settings *s, const study_alternative *a, char *buf, size_t n);
+
+/* Bit k set for each objective k of the state that the verified optimum
+ * makes worse than the start design (after.y[k] > before.y[k]); 0 when it
+ * makes none worse or the state was not verified. */
+unsigned study_worse_outputs(const study_settings *s, const study_state_result *R);
 
 /* Bit i set for each rule of R->alt whose simulated design makes no
- * optimised harmonic worse than the start design. */
-unsigned study_rules_no_worse(const study_state_result *R);
+ * objective worse than the start design. */
+unsigned study_rules_no_worse(const study_settings *s, const study_state_result *R);
 
-/* The warning when the verified optimum makes an optimised harmonic worse
- * than the start design, as one line of plain text into buf[0 .. n): each
- * such harmonic with its change, and the rules of R->alt whose simulated
- * design would make none worse (or that none would). Returns 0 and writes
- * "" when there is nothing to warn of. */
-int study_worse_warning(const study_state_result *R, char *buf, size_t n);
+/* The warning when the verified optimum makes an objective worse than the
+ * start design, as one line of plain text into buf[0 .. n): each such
+ * objective with its change, and the rules of R->alt whose simulated design
+ * would make none worse (or that none would). Returns 0 and writes "" when
+ * there is nothing to warn of. */
+int study_worse_warning(const study_settings *s, const study_state_result *R, char *buf,
+                        size_t n);
 
 /* 1 if a validation error (mean or max, relative) is above the paper's
  * bound (study_paper_error_bound, 10%), 0 if both are within it, -1 if
  * either was not measured. */
 int study_error_above_bound(double mean, double max);
+/* Bit k set for each output whose validation error is above the bound. */
+unsigned study_errors_above_bound(const study_settings *s, const study_state_result *R);
+
+/* Whether value meets a constraint of role (SFDOPT_STUDY_UPPER: value <=
+ * limit, SFDOPT_STUDY_LOWER: value >= limit): 1, 0, or -1 if value is not
+ * finite; 1 for a role that is not a constraint. */
+int study_constraint_met(int role, double value, double limit);
+/* Bit k set for each constraint of state R that the values y[] do not meet
+ * (a value that is not finite does not meet it). */
+unsigned study_constraints_unmet(const study_settings *s, const study_state_result *R,
+                                 const double *y);
+/* The warning when the verified optimum does not meet a constraint, as one
+ * line into buf[0 .. n): each constraint, its limit, the simulated value
+ * and what the surrogate predicted. 0 and "" when there is nothing to warn
+ * of (also when the state was not verified). */
+int study_constraint_warning(const study_settings *s, const study_state_result *R, char *buf,
+                             size_t n);
+
+/* Every warning of a study's report, for any model, state by state in the
+ * order of r->st: a chosen design worse than its start in an objective
+ * (simulated), surrogates whose validation errors are above 10%, a
+ * constraint the verified optimum does not meet, failed designs, a failed
+ * verification. */
+typedef enum study_warning_kind {
+  STUDY_WARN_WORSE = 0,
+  STUDY_WARN_SURROGATE = 1,
+  STUDY_WARN_CONSTRAINT = 2,
+  STUDY_WARN_FAILED = 3,
+  STUDY_WARN_VERIFICATION = 4
+} study_warning_kind;
+enum { STUDY_WARNING_TEXT = 1024, STUDY_WARNING_KINDS = 5 };
+typedef struct study_warning {
+  size_t state;         /* index in r->st */
+  study_warning_kind kind;
+  unsigned outputs;     /* bit k: output k concerned (WORSE, SURROGATE, CONSTRAINT) */
+  char text[STUDY_WARNING_TEXT]; /* one sentence, without its full stop */
+} study_warning;
+/* The warnings of r into w[0 .. max): their number (at most
+ * STUDY_WARNING_KINDS per state begun). */
+size_t study_warnings(const study_result *r, study_warning *w, size_t max);
+/* "worse-than-start", "surrogate-error", "constraint-not-met",
+ * "failed-designs", "verification-failed". */
+const char *study_warning_kind_name(study_warning_kind k);
 
 /* ---- the findings ---------------------------------------------------------------- */
 
@@ -150,7 +206,9 @@ typedef struct study_finding {
 } study_finding;
 
 /* The findings of r, in the report's order, into f[0 .. max): their
- * number. The same results give the same findings, bit for bit. */
+ * number; 0 unless r is the reference study (settings.reference), whose
+ * outputs 0, 1, 2 are 1X, 2X, 3X and whose states are found by name. The
+ * same results give the same findings, bit for bit. */
 size_t study_findings(const study_result *r, study_finding *f, size_t max);
 
 #endif /* ROTORSFD_STUDY_FINDINGS_H */

@@ -2,10 +2,11 @@
  * Section 4 (docs/study.md sets them beside ours). */
 #include <math.h>
 #include <stddef.h>
+#include <string.h>
 
 #include "study_paper.h"
 
-const double study_paper_initial[STUDY_NV] = {8e-5, 3e6, 0.02};
+const double study_paper_initial[STUDY_PAPER_NV] = {8e-5, 3e6, 0.02};
 const double study_paper_error_bound = 0.10; /* "controlled within 10%" (Secs. 3.2-3.4) */
 
 static const study_paper_state PAPER[] = {
@@ -23,8 +24,21 @@ static const study_paper_state PAPER[] = {
      {0.56, 1.47, 0.47}, {1.44, 4.10, 1.2}},
 };
 
-const study_paper_state *study_paper(int st) {
-  for (size_t i = 0; i < sizeof PAPER / sizeof PAPER[0]; ++i)
-    if (PAPER[i].state == st) return &PAPER[i];
+int study_paper_state_of(const char *name) {
+  for (size_t i = 0; name && i < sizeof PAPER / sizeof PAPER[0]; ++i) {
+    const char *n = rsfd_reference_state_name((rsfd_reference_state)PAPER[i].state);
+    if (n && strcmp(n, name) == 0) return PAPER[i].state;
+  }
+  return -1;
+}
+
+const study_paper_state *study_paper_of(int state) {
+  for (size_t k = 0; k < sizeof PAPER / sizeof PAPER[0]; ++k)
+    if (PAPER[k].state == state) return &PAPER[k];
   return NULL;
+}
+
+const study_paper_state *study_paper(const study_settings *s, size_t i) {
+  if (!s || !s->reference || i >= s->n_states) return NULL;
+  return study_paper_of(study_paper_state_of(s->state[i].name));
 }

@@ -1,6 +1,8 @@
-/* The study's report directory (docs/study.md):
- *   report.md      readable on its own: method, settings, the paper's tables
- *                  beside ours, failures, figures;
+/* The study's report directory (docs/study.md), for any model:
+ *   report.md      readable on its own: method, settings, the model's
+ *                  variables, outputs and states, the warnings, failures,
+ *                  figures; for the paper's reference model its tables and
+ *                  findings beside ours;
  *   report.json    every number, deterministic for a seed (no timings);
  *   timings.json   wall times of the parts, the machine, the thread count;
  *   <state>/       designs.csv, validation.csv, pareto.csv, sensitivity_*.csv,
@@ -57,11 +59,22 @@ int study_report_markdown(const char *dir, const study_result *r, const study_re
  * points (order, amplitude) into *out (malloc'd). */
 int study_report_spectrum(const study_record *rec, int direction, double max_order, double **out,
                           size_t *n_out);
-/* The CSV columns of a design, "cs_m,ka_n_per_m,mu_pa_s" (study_vars.h's
- * keys), and the file of variable j's sensitivity curve,
+/* The CSV columns of a design, its variables' keys ("cs_m,ka_n_per_m,mu_pa_s"
+ * for the reference model), and the file of variable j's sensitivity curve,
  * "sensitivity_<name>.csv"; buf of n bytes. */
-void study_report_var_columns(char *buf, size_t n);
-void study_report_sensitivity_file(int j, char *buf, size_t n);
+void study_report_var_columns(const study_settings *s, char *buf, size_t n);
+void study_report_sensitivity_file(const study_settings *s, size_t j, char *buf, size_t n);
+/* Output k's column in the CSVs and its key in report.json's column lists:
+ * prefix "_" its name in lower case (other characters than letters and
+ * digits made "_") "_" its unit ("sim_1x_m", "loo_eps@sfd*" -> "loo_eps_sfd",
+ * "pred_ground_n"); an output whose name gives an earlier one's column gets
+ * "_<k>" after it. prefix "" gives the name's part alone ("1x"). */
+void study_report_output_column(const study_settings *s, size_t k, const char *prefix, char *buf,
+                                size_t n);
+/* A state's folder in the report directory: its name (study_state_def); -1
+ * with a message if the name cannot be a folder's ("", ".", "..", a "/"). */
+int study_report_state_dir(const char *dir, const study_settings *s, size_t state, char *buf,
+                           size_t n);
 /* A design's status as the report writes it: "ok", "not-run" or "failed". */
 const char *study_report_status(int status);
 /* The gear coupling's kinematics the study ran with: "sleeve" or "projection"

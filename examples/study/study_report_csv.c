@@ -10,7 +10,7 @@
 #include "atomic_file.h"
 #include "path_util.h"
 #include "study_report.h"
-#include "study_vars.h"
+#include "study_findings.h"
 
 #define ERR "rotorsfd study: "
 
@@ -24,13 +24,112 @@ static FILE *open_csv(const char *dir, const char *name, const char *header, ato
 
 static int close_csv(atomic_file *a) { return atomic_file_commit(a); }
 
-void study_report_var_columns(char *buf, size_t n) {
-  snprintf(buf, n, "%s,%s,%s", study_vars[0].key, study_vars[1].key, study_vars[2].key);
+void study_report_var_columns(const study_settings *s, char *buf, size_t n) {
+  size_t len = 0;
+  if (n) buf[0] = '\0';
+  for (size_t j = 0; j < s->nv && len < n; ++j)
+    len += (size_t)snprintf(buf + len, n - len, "%s%s", j ? "," : "", s->var[j].key);
 }
 
-void study_report_sensitivity_file(int j, char *buf, size_t n) {
-  snprintf(buf, n, "sensitivity_%s.csv", study_vars[j].name);
+void study_report_sensitivity_file(const study_settings *s, size_t j, char *buf, size_t n) {
+  snprintf(buf, n, "sensitivity_%s.csv", s->var[j].name);
 }
+
+/* text in lower case into buf at *len, each run of other characters than
+ * letters and digits one "_" ("/" reads "_per_": "m/s" -> "m_per_s") */
+static void token(const char *text, char *buf, size_t n, size_t *len) {
+  int gap = *len > 0 && buf[*len - 1] != '_';
+  for (const char *p = text; *p && *len + 7 < n; ++p) {
+    const char c = *p;
+    const int alnum = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    if (!alnum) {
+      if (c == '/') {
+        memcpy(buf + *len, gap ? "_per_" : "per_", gap ? 5 : 4);
+        *len += gap ? 5 : 4;
+        gap = 0;
+      } else if (gap) {
+        buf[(*len)++] = '_';
+        gap = 0;
+      }
+      continue;
+    }
+    buf[(*len)++] = (char)(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    gap = 1;
+  }
+  while (*len > 0 && buf[*len - 1] == '_') --*len;
+  buf[*len] = '\0';
+}
+
+/* Output k's column without its "_<k>" for a repeat. */
+static void column_of(const study_settings *s, size_t k, const char *prefix, char *buf, size_t n) {
+  size_t len = 0;
+  if (n < 8) {
+    if (n) buf[0] = '\0';
+    return;
+  }
+  buf[0] = '\0';
+  token(prefix, buf, n, &len);
+  if (len) buf[len++] = '_';
+  buf[len] = '\0';
+  token(s->out[k].name, buf, n, &len);
+  if (s->out[k].unit[0]) {
+    buf[len++] = '_';
+    buf[len] = '\0';
+    token(s->out[k].unit, buf, n, &len);
+  }
+}
+
+void study_report_output_column(const study_settings *s, size_t k, const char *prefix, char *buf,
+                                size_t n) {
+  char other[160];
+  if (prefix[0] == '\0') { /* the name's part alone */
+    size_t len = 0;
+    if (n) buf[0] = '\0';
+    if (n >= 8) token(s->out[k].name, buf, n, &len);
+    return;
+  }
+  column_of(s, k, prefix, buf, n);
+  for (size_t j = 0; j < k; ++j) {
+    column_of(s, j, prefix, other, sizeof other);
+    if (strcmp(other, buf) == 0) {
+      const size_t len = strlen(buf);
+      snprintf(buf + len, len < n ? n - len : 0, "_%zu", k);
+      return;
+    }
+  }
+}
+
+int study_report_state_dir(const char *dir, const study_settings *s, size_t state, char *buf,
+                           size_t n) {
+  const char *name = state < s->n_states ? s->state[state].name : "";
+  if (!name[0] || strcmp(name, ".") == 0 || strcmp(name, "..") == 0 || strchr(name, '/')) {
+    fprintf(stderr, ERR "the state \"%s\" cannot name a folder of the report\n", name);
+    return -1;
+  }
+  return path_join(buf, n, dir, name, ERR);
+}
+
+/* Whether state R has a constraint: its designs' files get a "met" column. */
+static int has_constraints(const study_settings *s, const study_state_result *R) {
+  for (size_t k = 0; k < s->nout; ++k) {
+    const int role = study_output_role(s, R, k);
+    if (role == SFDOPT_STUDY_UPPER || role == SFDOPT_STUDY_LOWER) return 1;
+  }
+  return 0;
+}
+
+/* ",<prefix>_<output>" for every output, into buf at *len */
+static void output_columns(const study_settings *s, const char *prefix, char *buf, size_t n,
+                           size_t *len) {
+  char col[160];
+  for (size_t k = 0; k < s->nout && *len < n; ++k) {
+    study_report_output_column(s, k, prefix, col, sizeof col);
+    *len += (size_t)snprintf(buf + *len, n - *len, ",%s", col);
+  }
+}
+
+/* "1", "0" or "" (unknown) for a design's constraints */
+static const char *met_field(int met) { return met == 1 ? "1" : met == 0 ? "0" : ""; }
 
 const char *study_report_status(int status) {
   return status == RSFD_OK ? "ok" : status == RSFD_ECANCELLED ? "not-run" : "failed";
@@ -42,21 +141,28 @@ static void num(FILE *f, double v) {
   else fputc(',', f);
 }
 
-static int designs_csv(const char *dir, const char *name, const char *pred, size_t n,
+static int designs_csv(const char *dir, const char *name, const char *pred,
+                       const study_settings *s, const study_state_result *R, size_t n,
                        const study_design *d) {
   atomic_file af;
-  char header[256], vars[128];
-  study_report_var_columns(vars, sizeof vars);
-  snprintf(header, sizeof header,
-           "index,%s,status,sim_1x_m,sim_2x_m,sim_3x_m,%s_1x_m,%s_2x_m,%s_3x_m", vars, pred,
-           pred, pred);
+  char header[8192];
+  size_t len = (size_t)snprintf(header, sizeof header, "index,");
+  study_report_var_columns(s, header + len, sizeof header - len);
+  len = strlen(header);
+  len += (size_t)snprintf(header + len, sizeof header - len, ",status");
+  output_columns(s, "sim", header, sizeof header, &len);
+  output_columns(s, pred, header, sizeof header, &len);
+  const int met = has_constraints(s, R);
+  if (met && len < sizeof header) snprintf(header + len, sizeof header - len, ",met");
   FILE *f = open_csv(dir, name, header, &af);
   if (!f) return -1;
   for (size_t i = 0; i < n; ++i) {
-    fprintf(f, "%zu,%.10g,%.10g,%.10g,%s", i, d[i].x[0], d[i].x[1], d[i].x[2],
-            study_report_status(d[i].status));
-    for (int k = 0; k < STUDY_NH; ++k) num(f, d[i].status == RSFD_OK ? d[i].amp[k] : NAN);
-    for (int k = 0; k < STUDY_NH; ++k) num(f, d[i].status == RSFD_OK ? d[i].pred[k] : NAN);
+    fprintf(f, "%zu", i);
+    for (size_t j = 0; j < s->nv; ++j) fprintf(f, ",%.10g", d[i].x[j]);
+    fprintf(f, ",%s", study_report_status(d[i].status));
+    for (size_t k = 0; k < s->nout; ++k) num(f, d[i].status == RSFD_OK ? d[i].y[k] : NAN);
+    for (size_t k = 0; k < s->nout; ++k) num(f, d[i].status == RSFD_OK ? d[i].pred[k] : NAN);
+    if (met) fprintf(f, ",%s", met_field(d[i].status == RSFD_OK ? d[i].met : -1));
     fputc('\n', f);
   }
   return close_csv(&af);
@@ -109,43 +215,53 @@ static int record_csvs(const char *dir, const char *which, const study_record *r
   return close_csv(&af);
 }
 
-static int state_csvs(const char *dir, const study_state_result *R) {
+static int state_csvs(const char *dir, const study_settings *s, const study_state_result *R) {
   atomic_file af;
-  if (designs_csv(dir, "designs.csv", "loo", R->n_designs, R->designs) ||
-      designs_csv(dir, "validation.csv", "pred", R->n_validation, R->validation))
+  if (designs_csv(dir, "designs.csv", "loo", s, R, R->n_designs, R->designs) ||
+      designs_csv(dir, "validation.csv", "pred", s, R, R->n_validation, R->validation))
     return -1;
   if (!R->complete) return 0;
-  char vars[128], header[256], name[64];
-  study_report_var_columns(vars, sizeof vars);
-  for (int j = 0; j < STUDY_NV; ++j) {
-    study_report_sensitivity_file(j, name, sizeof name);
-    FILE *f = open_csv(dir, name, "value,pred_1x_m,pred_2x_m,pred_3x_m", &af);
+  char vars[4096], header[8192], name[STUDY_NAME + 32];
+  size_t len;
+  study_report_var_columns(s, vars, sizeof vars);
+  for (size_t j = 0; j < s->nv; ++j) {
+    study_report_sensitivity_file(s, j, name, sizeof name);
+    len = (size_t)snprintf(header, sizeof header, "value");
+    output_columns(s, "pred", header, sizeof header, &len);
+    FILE *f = open_csv(dir, name, header, &af);
     if (!f) return -1;
     for (size_t i = 0; i < R->n_sens; ++i) {
-      const double *row = &R->sens[j][4 * i];
+      const double *row = &R->sens[j][(1 + s->nout) * i];
       fprintf(f, "%.10g", row[0]);
-      for (int k = 0; k < STUDY_NH; ++k) num(f, row[1 + k]);
+      for (size_t k = 0; k < s->nout; ++k) num(f, row[1 + k]);
       fputc('\n', f);
     }
     if (close_csv(&af)) return -1;
   }
-  snprintf(header, sizeof header, "%s,pred_1x_m,pred_2x_m,pred_3x_m,sim_1x_m,sim_2x_m,sim_3x_m",
-           vars);
+  const int met = has_constraints(s, R);
+  len = (size_t)snprintf(header, sizeof header, "%s", vars);
+  output_columns(s, "pred", header, sizeof header, &len);
+  output_columns(s, "sim", header, sizeof header, &len);
+  if (met && len < sizeof header) snprintf(header + len, sizeof header - len, ",met");
   FILE *f = open_csv(dir, "optimum.csv", header, &af);
   if (!f) return -1;
-  fprintf(f, "%.10g,%.10g,%.10g", R->optimum[0], R->optimum[1], R->optimum[2]);
-  for (int k = 0; k < STUDY_NH; ++k) num(f, R->optimum_pred[k]);
-  for (int k = 0; k < STUDY_NH; ++k) num(f, R->after.status == RSFD_OK ? R->after.amp[k] : NAN);
+  for (size_t j = 0; j < s->nv; ++j) fprintf(f, j ? ",%.10g" : "%.10g", R->optimum[j]);
+  for (size_t k = 0; k < s->nout; ++k) num(f, R->optimum_pred[k]);
+  for (size_t k = 0; k < s->nout; ++k) num(f, R->after.status == RSFD_OK ? R->after.y[k] : NAN);
+  if (met) fprintf(f, ",%s", met_field(R->after.status == RSFD_OK ? R->after.met : -1));
   fputc('\n', f);
   if (close_csv(&af)) return -1;
-  if (R->n_front) {
-    snprintf(header, sizeof header, "%s,pred_1x_m,pred_2x_m,pred_3x_m,chosen", vars);
+  if (study_has_front(s, R)) {
+    len = (size_t)snprintf(header, sizeof header, "%s", vars);
+    output_columns(s, "pred", header, sizeof header, &len);
+    if (len < sizeof header) snprintf(header + len, sizeof header - len, ",chosen");
     if (!(f = open_csv(dir, "pareto.csv", header, &af)))
       return -1;
     for (size_t i = 0; i < R->n_front; ++i) {
-      const double *x = &R->front_x[STUDY_NV * i], *p = &R->front_pred[STUDY_NH * i];
-      fprintf(f, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d\n", x[0], x[1], x[2], p[0], p[1], p[2],
-              i == R->chosen);
+      const double *x = &R->front_x[s->nv * i], *p = &R->front_pred[s->nout * i];
+      for (size_t j = 0; j < s->nv; ++j) fprintf(f, j ? ",%.10g" : "%.10g", x[j]);
+      for (size_t k = 0; k < s->nout; ++k) fprintf(f, ",%.10g", p[k]);
+      fprintf(f, ",%d\n", i == R->chosen);
     }
     if (close_csv(&af)) return -1;
   }
@@ -158,8 +274,8 @@ int study_report_csv(const char *dir, const study_result *r) {
   for (size_t i = 0; i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
     char sub[4200];
-    if (path_join(sub, sizeof sub, dir, rsfd_reference_state_name(R->state), ERR) ||
-        path_make_dir(sub, "the report directory", ERR) || state_csvs(sub, R))
+    if (study_report_state_dir(dir, &r->settings, R->state, sub, sizeof sub) ||
+        path_make_dir(sub, "the report directory", ERR) || state_csvs(sub, &r->settings, R))
       return -1;
   }
   return 0;
