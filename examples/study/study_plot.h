@@ -1,22 +1,30 @@
 /* The gnuplot figures of one state of the study report: spectra, orbits and
- * phase portraits, surrogate vs simulation, sensitivity and (faulted states)
- * the Pareto front, drawn from the state's CSVs. Each figure's script stays
+ * phase portraits, surrogate vs simulation of each output, sensitivity along
+ * each variable and (states of two or more objectives) the Pareto front,
+ * drawn from the state's CSVs and labelled with the model's own names. Each figure's script stays
  * beside its PNG so `cd DIR && gnuplot spectra.gp` redraws it. */
 #ifndef ROTORSFD_STUDY_PLOT_H
 #define ROTORSFD_STUDY_PLOT_H
 
 #include <signal.h>
+#include <stddef.h>
+
+#include "study.h"
 
 typedef struct study_plot_info {
   const char *dir;      /* a state's report directory, holding the CSVs below */
   const char *title;    /* e.g. "misalignment, reference model" (plain text, may contain quotes) */
-  int has_pareto;       /* pareto.csv exists (the faulted states) */
+  int has_pareto;       /* pareto.csv exists (two or more objectives) */
   double vc_order;      /* order of the VC line to mark on the spectra; <= 0: none */
   int direction;        /* response direction: 0 x, 1 y */
   long steps_per_rev;   /* samples per revolution in the time series (once-per-rev points) */
   /* a stop signal's number as a handler records it: set (non-zero) before a
    * figure, the figures stop there (STUDY_PLOT_STOPPED); NULL: never */
   const volatile sig_atomic_t *stop;
+  /* the study, for the names, units and roles of its variables and outputs
+   * (the CSVs' columns, study_report.h), and the state's index in it */
+  const study_settings *settings;
+  size_t state;
 } study_plot_info;
 /* study_plot_state's status when a signal stopped gnuplot (gnuplot_util.h). */
 enum { STUDY_PLOT_STOPPED = -2 };

@@ -60,6 +60,12 @@ static void token(const char *text, char *buf, size_t n, size_t *len) {
   buf[*len] = '\0';
 }
 
+void study_report_unit_token(const char *unit, char *buf, size_t n) {
+  size_t len = 0;
+  if (n) buf[0] = '\0';
+  if (n >= 8) token(unit, buf, n, &len);
+}
+
 /* Output k's column without its "_<k>" for a repeat. */
 static void column_of(const study_settings *s, size_t k, const char *prefix, char *buf, size_t n) {
   size_t len = 0;

@@ -17,9 +17,6 @@
 #include "study_findings.h"
 #include "study_paper.h"
 #include "study_report.h"
-#include "study_vars.h"
-
-static const char *const H[STUDY_NH] = {"1X", "2X", "3X"};
 
 /* A number; NaN and infinities (which JSON lacks) become null. */
 static json_t *num(double v) { return isfinite(v) ? json_real(v) : json_null(); }
@@ -30,27 +27,66 @@ static json_t *nums(const double *v, size_t n) {
   return a;
 }
 
-/* A design by its variables' keys (study_vars.h). */
-static json_t *design_obj(const double x[STUDY_NV]) {
+/* A design by its variables' keys. */
+static json_t *design_obj(const study_settings *s, const double *x) {
   json_t *o = json_object();
-  for (int j = 0; j < STUDY_NV; ++j) json_object_set_new(o, study_vars[j].key, num(x[j]));
+  for (size_t j = 0; j < s->nv; ++j) json_object_set_new(o, s->var[j].key, num(x[j]));
   return o;
 }
 
-static json_t *harmonics(const double a[STUDY_NH]) {
-  return json_pack("{s:o, s:o, s:o}", H[0], num(a[0]), H[1], num(a[1]), H[2], num(a[2]));
+/* Values of the outputs by their names ({"1X": ..., "2X": ..., "3X": ...}). */
+static json_t *outputs(const study_settings *s, const double *v) {
+  json_t *o = json_object();
+  for (size_t k = 0; k < s->nout; ++k) json_object_set_new(o, s->out[k].name, num(v[k]));
+  return o;
 }
 
-static json_t *designs(size_t n, const study_design *d, const char *pred) {
+/* The key of the outputs' values: base and their unit when all have one
+ * ("simulated_m" for amplitudes), else base alone (the units are in the
+ * settings' outputs). */
+static const char *key(const study_settings *s, const char *base, char *buf, size_t n) {
+  int same = s->nout > 0 && s->out[0].unit[0];
+  for (size_t k = 1; same && k < s->nout; ++k) same = strcmp(s->out[k].unit, s->out[0].unit) == 0;
+  char unit[64];
+  if (same) study_report_unit_token(s->out[0].unit, unit, sizeof unit);
+  snprintf(buf, n, "%s%s%s", base, same ? "_" : "", same ? unit : "");
+  return buf;
+}
+
+static const char *role_name(int role) {
+  switch (role) {
+  case SFDOPT_STUDY_OBJECTIVE: return "objective";
+  case SFDOPT_STUDY_MONITOR: return "monitor";
+  case SFDOPT_STUDY_UPPER: return "upper";
+  case SFDOPT_STUDY_LOWER: return "lower";
+  }
+  return "?";
+}
+
+static int is_constraint(int role) { return role == SFDOPT_STUDY_UPPER || role == SFDOPT_STUDY_LOWER; }
+
+static int has_constraints(const study_settings *s, const study_state_result *R) {
+  for (size_t k = 0; k < s->nout; ++k)
+    if (is_constraint(study_output_role(s, R, k))) return 1;
+  return 0;
+}
+
+static json_t *met_value(int met) { return met < 0 ? json_null() : json_boolean(met); }
+
+static json_t *designs(const study_settings *s, const study_state_result *R, size_t n,
+                       const study_design *d, const char *pred) {
   json_t *a = json_array();
+  const int con = has_constraints(s, R);
+  char k1[96], k2[96];
   for (size_t i = 0; i < n; ++i) {
     json_t *o = json_object();
-    json_object_set_new(o, "design", nums(d[i].x, STUDY_NV));
+    json_object_set_new(o, "design", nums(d[i].x, s->nv));
     json_object_set_new(o, "status", json_string(study_report_status(d[i].status)));
     if (d[i].status == RSFD_OK) {
-      json_object_set_new(o, "simulated_m", nums(d[i].amp, STUDY_NH));
-      json_object_set_new(o, "phasor_re_im_m", nums(&d[i].phasor[0][0], 2 * STUDY_NH));
-      json_object_set_new(o, pred, nums(d[i].pred, STUDY_NH));
+      json_object_set_new(o, key(s, "simulated", k1, sizeof k1), nums(d[i].y, s->nout));
+      json_object_set_new(o, "phasor_re_im_m", nums(&d[i].phasor[0][0], 2 * s->nout));
+      json_object_set_new(o, key(s, pred, k2, sizeof k2), nums(d[i].pred, s->nout));
+      if (con) json_object_set_new(o, "constraints_met", met_value(d[i].met));
     } else {
       json_object_set_new(o, "reason", json_string(d[i].why));
     }
@@ -59,50 +95,88 @@ static json_t *designs(size_t n, const study_design *d, const char *pred) {
   return a;
 }
 
-static json_t *verification(const study_design *d, const study_record *rec) {
-  json_t *o = json_pack("{s:o, s:s}", "design", design_obj(d->x), "status", study_report_status(d->status));
+static json_t *verification(const study_settings *s, const study_state_result *R,
+                            const study_design *d, const study_record *rec) {
+  char k1[96], k2[96];
+  json_t *o = json_pack("{s:o, s:s}", "design", design_obj(s, d->x), "status",
+                        study_report_status(d->status));
   if (d->status == RSFD_OK) {
-    json_object_set_new(o, "simulated_m", harmonics(d->amp));
-    json_object_set_new(o, "surrogate_m", harmonics(d->pred));
+    json_object_set_new(o, key(s, "simulated", k1, sizeof k1), outputs(s, d->y));
+    json_object_set_new(o, key(s, "surrogate", k2, sizeof k2), outputs(s, d->pred));
     json_object_set_new(o, "simulation",
                         json_pack("{s:I, s:I, s:I}", "steps_per_rev", (json_int_t)rec->steps_per_rev,
                                   "transient_revs", (json_int_t)rec->transient_revs,
                                   "record_revs", (json_int_t)rec->record_revs));
-    json_object_set_new(o, "max_eccentricity_ratio", json_pack("{s:o, s:o}", "sfd1",
-                                                              num(rec->max_eps[0]), "sfd2",
-                                                              num(rec->max_eps[1])));
+    json_t *eps = json_object();
+    for (size_t i = 0; i < rec->n_dampers && i < STUDY_MAX_TARGETS; ++i)
+      json_object_set_new(eps, rec->damper[i], num(rec->max_eps[i]));
+    json_object_set_new(o, "max_eccentricity_ratio", eps);
+    if (has_constraints(s, R)) json_object_set_new(o, "constraints_met", met_value(d->met));
   } else {
     json_object_set_new(o, "reason", json_string(d->why));
   }
   return o;
 }
 
-static json_t *paper(int st) {
-  const study_paper_state *p = study_paper(st);
+/* The paper's three harmonics by name. */
+static json_t *paper_harmonics(const double a[STUDY_PAPER_NH]) {
+  return json_pack("{s:o, s:o, s:o}", "1X", num(a[0]), "2X", num(a[1]), "3X", num(a[2]));
+}
+
+static json_t *paper(const study_settings *s, size_t i) {
+  const study_paper_state *p = study_paper(s, i);
   if (!p) return json_null();
-  return json_pack("{s:o, s:o, s:o, s:o, s:o, s:o}", "before", harmonics(p->before), "after",
-                   harmonics(p->after), "change_percent", harmonics(p->change), "optimum",
-                   design_obj(p->optimum), "surrogate_mean_error_percent",
-                   harmonics(p->err_mean), "surrogate_max_error_percent", harmonics(p->err_max));
+  json_t *opt = json_object();
+  for (size_t j = 0; j < STUDY_PAPER_NV && j < s->nv; ++j)
+    json_object_set_new(opt, s->var[j].key, num(p->optimum[j]));
+  return json_pack("{s:o, s:o, s:o, s:o, s:o, s:o}", "before", paper_harmonics(p->before), "after",
+                   paper_harmonics(p->after), "change_percent", paper_harmonics(p->change),
+                   "optimum", opt, "surrogate_mean_error_percent", paper_harmonics(p->err_mean),
+                   "surrogate_max_error_percent", paper_harmonics(p->err_max));
+}
+
+static const char *state_name(const study_settings *s, const study_state_result *R) {
+  return R->state < s->n_states ? s->state[R->state].name : "?";
+}
+
+/* Each constraint of the state at the verified optimum: limit, simulated
+ * and predicted values, met or not. */
+static json_t *constraints(const study_settings *s, const study_state_result *R) {
+  json_t *a = json_array();
+  const int ok = R->after.status == RSFD_OK;
+  for (size_t k = 0; k < s->nout; ++k) {
+    const int role = study_output_role(s, R, k);
+    if (!is_constraint(role)) continue;
+    const double y = ok ? R->after.y[k] : NAN;
+    const int met = study_constraint_met(role, y, s->out[k].limit);
+    const int pmet = study_constraint_met(role, R->optimum_pred[k], s->out[k].limit);
+    json_array_append_new(
+        a, json_pack("{s:s, s:s, s:o, s:o, s:o, s:o, s:o}", "output", s->out[k].name, "bound",
+                     role == SFDOPT_STUDY_UPPER ? "<=" : ">=", "limit", num(s->out[k].limit),
+                     "simulated", num(y), "surrogate", num(R->optimum_pred[k]), "met",
+                     met_value(met), "predicted_met", met_value(pmet)));
+  }
+  return a;
 }
 
 static json_t *state_obj(const study_settings *s, const study_state_result *R) {
+  char k1[96], rule[STUDY_NAME + 8];
   json_t *o = json_object();
-  json_object_set_new(o, "state", json_string(rsfd_reference_state_name(R->state)));
+  json_object_set_new(o, "state", json_string(state_name(s, R)));
   json_object_set_new(o, "complete", json_boolean(R->complete));
-  json_object_set_new(o, "start", design_obj(R->start));
+  json_object_set_new(o, "start", design_obj(s, R->start));
   json_object_set_new(o, "designs", json_pack("{s:I, s:I, s:I, s:o, s:o}", "count",
                                               (json_int_t)R->n_designs, "failed",
                                               (json_int_t)R->n_failed, "not_run",
                                               (json_int_t)R->n_cancelled, "min_distance_unit",
                                               num(R->lhs_min_distance), "list",
-                                              designs(R->n_designs, R->designs, "loo_m")));
+                                              designs(s, R, R->n_designs, R->designs, "loo")));
   json_t *sur = json_array();
-  for (int k = 0; R->complete && k < STUDY_NH; ++k) {
+  for (size_t k = 0; R->complete && k < s->nout; ++k) {
     const study_surrogate *u = &R->sur[k];
     json_array_append_new(
-        sur, json_pack("{s:s, s:s, s:s, s:s, s:o, s:I, s:o, s:o}", "output", H[k], "kernel",
-                       study_kernel_name(u->kernel), "output_transform",
+        sur, json_pack("{s:s, s:s, s:s, s:s, s:o, s:I, s:o, s:o}", "output", s->out[k].name,
+                       "kernel", study_kernel_name(u->kernel), "output_transform",
                        study_output_name(u->output), "input_map",
                        u->input_log ? "log" : "linear", "epsilon", num(u->epsilon), "candidates",
                        (json_int_t)u->candidates, "loo_mean_error", num(u->loo_mean),
@@ -113,97 +187,191 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
       o, "validation",
       json_pack("{s:I, s:I, s:o, s:o, s:o, s:o, s:o}", "count", (json_int_t)R->n_validation, "failed",
                 (json_int_t)R->n_validation_failed, "min_distance_unit",
-                num(R->validation_min_distance), "mean_error", harmonics(R->val_mean),
-                "max_error", harmonics(R->val_max), "max_error_at_m", harmonics(R->val_worst), "list",
-                designs(R->n_validation, R->validation, "surrogate_m")));
-  /* the paper asks < 10%: true where the mean or the max error is above it */
+                num(R->validation_min_distance), "mean_error", outputs(s, R->val_mean),
+                "max_error", outputs(s, R->val_max), key(s, "max_error_at", k1, sizeof k1),
+                outputs(s, R->val_worst), "list",
+                designs(s, R, R->n_validation, R->validation, "surrogate")));
+  /* the paper asks < 10%, of every model here: true where the mean or the
+   * max error is above it */
   json_t *above = json_object();
-  for (int k = 0; k < STUDY_NH; ++k) {
+  for (size_t k = 0; k < s->nout; ++k) {
     const int a = study_error_above_bound(R->val_mean[k], R->val_max[k]);
-    json_object_set_new(above, H[k], a < 0 ? json_null() : json_boolean(a));
+    json_object_set_new(above, s->out[k].name, a < 0 ? json_null() : json_boolean(a));
   }
   json_object_set_new(json_object_get(o, "validation"), "above_paper_bound", above);
   if (!R->complete) return o;
   json_t *opt = json_pack("{s:s, s:s, s:I, s:I, s:o, s:o}", "method", R->optimiser,
                           "termination", R->termination, "iterations", (json_int_t)R->iterations,
                           "surrogate_evaluations", (json_int_t)R->evaluations, "optimum",
-                          design_obj(R->optimum), "surrogate_m", harmonics(R->optimum_pred));
-  if (R->n_front) {
+                          design_obj(s, R->optimum), key(s, "surrogate", k1, sizeof k1),
+                          outputs(s, R->optimum_pred));
+  if (study_has_front(s, R)) {
     json_t *f = json_array();
     for (size_t i = 0; i < R->n_front; ++i)
       json_array_append_new(f, json_pack("{s:o, s:o}", "design",
-                                         nums(&R->front_x[STUDY_NV * i], STUDY_NV), "surrogate_m",
-                                         nums(&R->front_pred[STUDY_NH * i], STUDY_NH)));
+                                         nums(&R->front_x[s->nv * i], s->nv),
+                                         key(s, "surrogate", k1, sizeof k1),
+                                         nums(&R->front_pred[s->nout * i], s->nout)));
     json_object_set_new(opt, "front", f);
     json_object_set_new(opt, "chosen", json_integer((json_int_t)R->chosen));
-    json_object_set_new(opt, "choice", json_string(study_choice_name(s->choice)));
+    json_object_set_new(opt, "choice", json_string(R->n_alt ? (study_rule_name(s, &R->alt[0], rule,
+                                                                              sizeof rule), rule)
+                                                            : study_choice_name(s->choice)));
     json_t *alt = json_array();
     for (size_t i = 0; i < R->n_alt; ++i) {
       const study_design *d = &R->alt[i].d;
-      json_t *a = json_pack("{s:s, s:I, s:o, s:s, s:o}", "rule", study_choice_name(R->alt[i].choice),
-                            "front_index", (json_int_t)R->alt[i].index, "design", design_obj(d->x),
-                            "status", study_report_status(d->status), "surrogate_m", harmonics(d->pred));
-      if (d->status == RSFD_OK) json_object_set_new(a, "simulated_m", harmonics(d->amp));
-      else json_object_set_new(a, "reason", json_string(d->why));
+      study_rule_name(s, &R->alt[i], rule, sizeof rule);
+      json_t *a = json_pack("{s:s, s:I, s:o, s:s, s:o}", "rule", rule, "front_index",
+                            (json_int_t)R->alt[i].index, "design", design_obj(s, d->x), "status",
+                            study_report_status(d->status), key(s, "surrogate", k1, sizeof k1),
+                            outputs(s, d->pred));
+      if (d->status == RSFD_OK) {
+        json_object_set_new(a, key(s, "simulated", k1, sizeof k1), outputs(s, d->y));
+        if (has_constraints(s, R)) json_object_set_new(a, "constraints_met", met_value(d->met));
+      } else {
+        json_object_set_new(a, "reason", json_string(d->why));
+      }
       json_array_append_new(alt, a);
     }
     json_object_set_new(opt, "rules", alt);
   }
   json_object_set_new(o, "optimisation", opt);
-  json_t *ver = json_pack("{s:o, s:o}", "before", verification(&R->before, &R->before_rec),
-                          "after", verification(&R->after, &R->after_rec));
+  json_t *ver = json_pack("{s:o, s:o}", "before", verification(s, R, &R->before, &R->before_rec),
+                          "after", verification(s, R, &R->after, &R->after_rec));
   if (R->before.status == RSFD_OK && R->after.status == RSFD_OK) {
-    double ch[STUDY_NH];
-    for (int k = 0; k < STUDY_NH; ++k)
-      ch[k] = 100 * (R->after.amp[k] - R->before.amp[k]) / R->before.amp[k];
-    json_object_set_new(ver, "change_percent", harmonics(ch));
-    /* the optimised harmonics the optimum makes worse, and the rules that would not */
-    const unsigned worse = study_worse_harmonics(R), ok = study_rules_no_worse(R);
+    double ch[STUDY_MAX_OUTPUTS];
+    for (size_t k = 0; k < s->nout; ++k)
+      ch[k] = 100 * (R->after.y[k] - R->before.y[k]) / R->before.y[k];
+    json_object_set_new(ver, "change_percent", outputs(s, ch));
+    /* the objectives the optimum makes worse, and the rules that would not */
+    const unsigned worse = study_worse_outputs(s, R), ok = study_rules_no_worse(s, R);
     json_t *w = json_array(), *rules = json_array();
-    for (int k = 0; k < STUDY_NH; ++k)
-      if (worse & (1u << k)) json_array_append_new(w, json_string(H[k]));
+    for (size_t k = 0; k < s->nout; ++k)
+      if (worse & (1u << k)) json_array_append_new(w, json_string(s->out[k].name));
     for (size_t i = 0; i < R->n_alt; ++i)
-      if (ok & (1u << i)) json_array_append_new(rules, json_string(study_choice_name(R->alt[i].choice)));
+      if (ok & (1u << i)) {
+        study_rule_name(s, &R->alt[i], rule, sizeof rule);
+        json_array_append_new(rules, json_string(rule));
+      }
     json_object_set_new(ver, "worse_than_start", w);
     if (R->n_alt) json_object_set_new(ver, "rules_no_worse", rules);
     else json_decref(rules);
   }
+  if (has_constraints(s, R)) json_object_set_new(ver, "constraints", constraints(s, R));
   json_object_set_new(o, "verification", ver);
-  json_t *sens = json_object();
-  for (int j = 0; j < STUDY_NV; ++j) {
-    json_t *rows = json_array();
-    for (size_t i = 0; i < R->n_sens; ++i) json_array_append_new(rows, nums(&R->sens[j][4 * i], 4));
-    json_object_set_new(sens, study_vars[j].key, rows);
+  /* the curves' key names their columns: "sensitivity_value_1x_2x_3x" */
+  char skey[1024] = "sensitivity_value";
+  for (size_t k = 0; k < s->nout; ++k) {
+    char c[80];
+    study_report_output_column(s, k, "", c, sizeof c);
+    const size_t len = strlen(skey);
+    snprintf(skey + len, sizeof skey - len, "_%s", c);
   }
-  json_object_set_new(o, "sensitivity_value_1x_2x_3x", sens);
-  json_object_set_new(o, "paper", paper(R->state));
+  json_t *sens = json_object();
+  for (size_t j = 0; j < s->nv; ++j) {
+    json_t *rows = json_array();
+    for (size_t i = 0; i < R->n_sens; ++i)
+      json_array_append_new(rows, nums(&R->sens[j][(1 + s->nout) * i], 1 + s->nout));
+    json_object_set_new(sens, s->var[j].key, rows);
+  }
+  json_object_set_new(o, skey, sens);
+  json_object_set_new(o, "paper", paper(s, R->state));
+  json_t *roles = json_object();
+  for (size_t k = 0; k < s->nout; ++k)
+    json_object_set_new(roles, s->out[k].name, json_string(role_name(study_output_role(s, R, k))));
+  json_object_set_new(o, "roles", roles);
   return o;
 }
 
+static const char *quantity_name(int q) {
+  switch (q) {
+  case STUDY_Q_HARMONIC: return "harmonic";
+  case STUDY_Q_ORBIT: return "orbit";
+  case STUDY_Q_ECCENTRICITY: return "eccentricity";
+  case STUDY_Q_FORCE: return "force";
+  case STUDY_Q_GROUND: return "ground";
+  }
+  return "?";
+}
+
+/* An input map as the options spell it. */
+static const char *input_map_name(int m) {
+  return m == STUDY_AUTO ? "auto" : m == STUDY_LINEAR ? "linear" : m == STUDY_LOG ? "log"
+         : m == SFDOPT_STUDY_FIT_LAYOUT ? "layout" : "?";
+}
+
+/* The settings' choice rule: "ideal", "improve", "min-<objective>". */
+static void choice_of(const study_settings *s, char *buf, size_t n) {
+  study_alternative a;
+  memset(&a, 0, sizeof a);
+  a.choice = s->choice;
+  a.objective = s->nout;
+  for (size_t k = 0, rank = 0; k < s->nout; ++k)
+    if (s->out[k].role == SFDOPT_STUDY_OBJECTIVE && rank++ == s->choice_objective) a.objective = k;
+  study_rule_name(s, &a, buf, n);
+}
+
 static json_t *settings_obj(const study_settings *s) {
-  json_t *st = json_array();
-  for (size_t i = 0; i < s->n_states; ++i)
-    json_array_append_new(st, json_string(rsfd_reference_state_name(s->states[i])));
-  json_t *lhs_log = json_array();
-  for (int j = 0; j < STUDY_NV; ++j) json_array_append_new(lhs_log, json_boolean(s->lhs_log[j]));
-  const char *tri[3] = {"auto", "linear", "log"};
+  json_t *st = json_array(), *lhs_log = json_array(), *lo = json_object(), *hi = json_object();
+  for (size_t i = 0; i < s->n_states; ++i) json_array_append_new(st, json_string(s->state[i].name));
+  for (size_t j = 0; j < s->nv; ++j) {
+    json_array_append_new(lhs_log, json_boolean(s->var[j].log));
+    json_object_set_new(lo, s->var[j].key, num(s->var[j].lo));
+    json_object_set_new(hi, s->var[j].key, num(s->var[j].hi));
+  }
+  double w[STUDY_MAX_OUTPUTS];
+  for (size_t k = 0; k < s->nout; ++k) w[k] = s->out[k].weight;
+  char choice[STUDY_NAME + 8];
+  choice_of(s, choice, sizeof choice);
   /* no thread count: the results do not depend on it (timings.json has it);
    * simulation settings -1: the simulation's default (each verification
    * gives the values run) */
-  return json_pack(
+  json_t *o = json_pack(
       "{s:s, s:s, s:o, s:b, s:o, s:I, s:I, s:I, s:o, s:o, s:o, s:s, s:s, s:s, s:I, s:I, s:o, "
       "s:o, s:o, s:s, s:o, s:I, s:I, s:I, s:I}",
-      "model", s->model_label, "coupling", study_report_coupling(s), "states", st, "chain", s->chain, "start", design_obj(s->start),
-      "samples", (json_int_t)s->samples, "validation", (json_int_t)s->validation, "seed",
-      (json_int_t)s->seed, "low", design_obj(s->lo), "high", design_obj(s->hi), "log_layout",
-      lhs_log, "kernel", s->kernel == STUDY_AUTO ? "auto" : study_kernel_name(s->kernel),
-      "output_transform", study_output_name(s->output_transform), "input_map", tri[s->input_map + 1],
+      "model", s->model_label ? s->model_label : "", "coupling", study_report_coupling(s),
+      "states", st, "chain", s->chain, "start", design_obj(s, s->start), "samples",
+      (json_int_t)s->samples, "validation", (json_int_t)s->validation, "seed", (json_int_t)s->seed,
+      "low", lo, "high", hi, "log_layout", lhs_log, "kernel",
+      s->kernel == STUDY_AUTO ? "auto" : study_kernel_name(s->kernel), "output_transform",
+      study_output_name(s->output_transform), "input_map", input_map_name(s->input_map),
       "population", (json_int_t)s->population, "generations", (json_int_t)s->generations,
       "crossover_prob", num(s->crossover_prob), "eta_c", num(s->eta_c), "eta_m", num(s->eta_m),
-      "choice", study_choice_name(s->choice), "weights", nums(s->weights, STUDY_NH),
-      "sensitivity_points", (json_int_t)s->sensitivity_points, "steps_per_rev",
-      (json_int_t)s->steps_per_rev, "transient_revs", (json_int_t)s->transient_revs,
-      "record_revs", (json_int_t)s->record_revs);
+      "choice", choice, "weights", nums(w, s->nout), "sensitivity_points",
+      (json_int_t)s->sensitivity_points, "steps_per_rev", (json_int_t)s->steps_per_rev,
+      "transient_revs", (json_int_t)s->transient_revs, "record_revs", (json_int_t)s->record_revs);
+  /* the model's own study: its variables, outputs and states */
+  json_t *vars = json_array(), *outs = json_array(), *defs = json_array();
+  for (size_t j = 0; j < s->nv; ++j) {
+    const study_var_def *v = &s->var[j];
+    json_array_append_new(
+        vars, json_pack("{s:s, s:s, s:s, s:s, s:s, s:s, s:o, s:o, s:b, s:I}", "name", v->name,
+                        "path", v->path, "symbol", v->symbol, "unit", v->unit, "key", v->key,
+                        "what", v->what, "low", num(v->lo), "high", num(v->hi), "log", v->log,
+                        "parameters", (json_int_t)v->n_targets));
+  }
+  for (size_t k = 0; k < s->nout; ++k) {
+    const study_output_def *d = &s->out[k];
+    json_array_append_new(
+        outs, json_pack("{s:s, s:s, s:s, s:s, s:s, s:o, s:o}", "name", d->name, "label", d->label,
+                        "unit", d->unit, "quantity", quantity_name(d->quantity), "role",
+                        role_name(d->role), "limit",
+                        is_constraint(d->role) ? num(d->limit) : json_null(), "weight",
+                        num(d->weight)));
+  }
+  for (size_t i = 0; i < s->n_states; ++i) {
+    json_t *roles = json_object();
+    for (size_t k = 0; k < s->nout; ++k)
+      json_object_set_new(roles, s->out[k].name, json_string(role_name(s->state[i].role[k])));
+    json_array_append_new(defs, json_pack("{s:s, s:s, s:o}", "name", s->state[i].name, "from",
+                                          s->state[i].model_state < 0 ? "as-built" : "model",
+                                          "roles", roles));
+  }
+  json_object_set_new(o, "reference", json_boolean(s->reference));
+  json_object_set_new(o, "variables", vars);
+  json_object_set_new(o, "outputs", outs);
+  json_object_set_new(o, "state_definitions", defs);
+  return o;
 }
 
 static int dump(json_t *root, const char *dir, const char *name) {
@@ -248,6 +416,25 @@ static json_t *findings(const study_result *r) {
   return a;
 }
 
+/* Every model's warnings (study_findings.h), state by state. */
+static json_t *warnings(const study_result *r) {
+  const size_t max = STUDY_WARNING_KINDS * STUDY_MAX_STATES;
+  study_warning *w = malloc(sizeof *w * max);
+  json_t *a = json_array();
+  const size_t n = w ? study_warnings(r, w, max) : 0;
+  for (size_t i = 0; i < n; ++i) {
+    json_t *outs = json_array();
+    for (size_t k = 0; k < r->settings.nout; ++k)
+      if (w[i].outputs & (1u << k)) json_array_append_new(outs, json_string(r->settings.out[k].name));
+    json_array_append_new(a, json_pack("{s:s, s:s, s:o, s:s}", "state",
+                                       state_name(&r->settings, &r->st[w[i].state]), "kind",
+                                       study_warning_kind_name(w[i].kind), "outputs", outs,
+                                       "text", w[i].text));
+  }
+  free(w);
+  return a;
+}
+
 int study_report_json(const char *dir, const study_result *r, const study_report_info *info) {
   char why[1024];
   const int complete = study_report_complete(r, info, why, sizeof why);
@@ -262,6 +449,7 @@ int study_report_json(const char *dir, const study_result *r, const study_report
                            "stopped", r->stopped, "error",
                            r->msg[0] ? json_string(r->msg) : json_null(), "states", states,
                            "findings", findings(r));
+  if (root) json_object_set_new(root, "warnings", warnings(r));
   return dump(root, dir, "report.json");
 }
 
@@ -309,7 +497,7 @@ int study_report_timings(const char *dir, const study_result *r, const study_rep
     sur += R->t_surrogate;
     opt += R->t_optimisation;
     json_array_append_new(st, json_pack("{s:s, s:f, s:f, s:f, s:f}", "state",
-                                        rsfd_reference_state_name(R->state), "design_s",
+                                        state_name(&r->settings, R), "design_s",
                                         R->t_design,
                                         "simulation_s",
                                         R->t_simulation, "surrogate_s", R->t_surrogate,

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "path_util.h"
+#include "study_findings.h"
 #include "study_plot.h"
 #include "study_report.h"
 
@@ -28,7 +29,9 @@ int study_report_complete(const study_result *r, const study_report_info *info, 
   }
   for (size_t i = 0; i < r->n_states; ++i)
     if (!r->st[i].complete) {
-      snprintf(buf, n, "the state %s did not finish", rsfd_reference_state_name(r->st[i].state));
+      snprintf(buf, n, "the state %s did not finish",
+               r->st[i].state < r->settings.n_states ? r->settings.state[r->st[i].state].name
+                                                      : "?");
       return 0;
     }
   if (info && info->figures_stopped) {
@@ -49,11 +52,18 @@ int study_report_write(const char *dir, const study_result *r, const study_repor
     const study_state_result *R = &r->st[i];
     if (!R->complete || R->before.status != RSFD_OK || R->after.status != RSFD_OK) continue;
     char sub[4200], title[256];
-    if (path_join(sub, sizeof sub, dir, rsfd_reference_state_name(R->state), ERR)) return -1;
-    snprintf(title, sizeof title, "%s, %s", rsfd_reference_state_name(R->state),
-             r->settings.model_label);
-    const study_plot_info pi = {sub, title, R->n_front > 0, R->after_rec.vc_order,
-                                R->after_rec.direction, R->after_rec.steps_per_rev, in.signal};
+    if (study_report_state_dir(dir, &r->settings, R->state, sub, sizeof sub)) return -1;
+    snprintf(title, sizeof title, "%s, %s", r->settings.state[R->state].name,
+             r->settings.model_label ? r->settings.model_label : "the model");
+    const study_plot_info pi = {sub,
+                                title,
+                                study_has_front(&r->settings, R),
+                                R->after_rec.vc_order,
+                                R->after_rec.direction,
+                                R->after_rec.steps_per_rev,
+                                in.signal,
+                                &r->settings,
+                                R->state};
     const int pr = study_plot_state(&pi);
     if (pr == STUDY_PLOT_STOPPED) {
       in.figures_stopped = 1;
