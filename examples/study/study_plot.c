@@ -3,10 +3,14 @@
  *   spectra.png      spectra before and after, 1X/2X/3X and VC marked
  *                    (the paper's Figs 6/9, 10/13, 14/17);
  *   phase.png        orbits and phase portraits, before (top), after (bottom);
- *   surrogate.png    surrogate vs simulation of 1X, 2X, 3X (Figs 7, 11, 15);
- *   sensitivity.png  the surrogate along CS, Ka, mu_s about the optimum
+ *   surrogate.png    surrogate vs simulation, a panel per output (Figs 7, 11, 15);
+ *   sensitivity.png  the surrogates along each variable about the optimum, a
+ *                    column per variable, a row per unit of the outputs
  *                    (Figs 8, 12, 16);
- *   pareto.png       pairwise projections of the front (faulted states).
+ *   pareto.png       pairwise projections of the front (two or more
+ *                    objectives; of the first four when there are more).
+ * Every axis and legend takes the model's own names and units
+ * (study_var_def, study_output_def); lengths in metres are drawn in µm.
  * The CSVs are read here only to check their columns and to find the axis
  * ranges (a log axis needs its positive range before gnuplot starts); the
  * scripts read the CSVs themselves and stay beside the figures, so
@@ -25,7 +29,6 @@
 #include "path_util.h"
 #include "study_plot.h"
 #include "study_report.h"
-#include "study_vars.h"
 
 #define ERR "rotorsfd study: plot: "
 #define PATH_LEN 4200
@@ -94,7 +97,7 @@ typedef void (*row_fn)(void *ctx, const double *v);
 static long scan_csv(const char *dir, const char *name, int nc, const char *const names[],
                      int col[], row_fn fn, void *ctx) {
   char path[PATH_LEN], line[LINE_LEN];
-  double v[16];
+  double v[2 * STUDY_MAX_OUTPUTS + 8];
   if (nc > (int)(sizeof v / sizeof v[0]) || path_join(path, sizeof path, dir, name, ERR)) return -1;
   FILE *f = fopen(path, "r");
   if (!f) {
@@ -154,40 +157,44 @@ static long scan_csv(const char *dir, const char *name, int nc, const char *cons
 /* Row handlers: the spans the axes need. */
 static void add_second(void *ctx, const double *v) { span_add(ctx, v[1]); }
 
-/* Simulated amplitudes and their predictions (v[0..2], v[3..5]): one span
- * per harmonic over both, where both are known, and the designs a log-log
- * plot can show. */
+/* A simulated value and its prediction (v[0], v[1]): one span over both,
+ * where both are known, and the designs a log-log plot can show. */
 typedef struct pair_scan {
-  span s[3];
-  long shown[3];
+  span s;
+  long shown;
 } pair_scan;
 
-static void add_pairs(void *ctx, const double *v) {
+static void add_pair(void *ctx, const double *v) {
   pair_scan *p = ctx;
-  for (int h = 0; h < 3; ++h)
-    if (isfinite(v[h]) && isfinite(v[h + 3])) {
-      span_add(&p->s[h], v[h]);
-      span_add(&p->s[h], v[h + 3]);
-      p->shown[h] += v[h] > 0 && v[h + 3] > 0;
-    }
+  if (isfinite(v[0]) && isfinite(v[1])) {
+    span_add(&p->s, v[0]);
+    span_add(&p->s, v[1]);
+    p->shown += v[0] > 0 && v[1] > 0;
+  }
 }
 
-/* A sensitivity row: the variable into s[0], the three harmonics into s[1]. */
+/* A sensitivity row: the variable into s[0], the n outputs drawn into s[1]. */
+typedef struct sens_scan {
+  span s[2];
+  int n;
+} sens_scan;
+
 static void add_sensitivity(void *ctx, const double *v) {
-  span *s = ctx;
-  span_add(&s[0], v[0]);
-  for (int h = 1; h <= 3; ++h) span_add(&s[1], v[h]);
+  sens_scan *c = ctx;
+  span_add(&c->s[0], v[0]);
+  for (int h = 1; h <= c->n; ++h) span_add(&c->s[1], v[h]);
 }
 
 typedef struct pareto_scan {
-  span s[3];
+  span s[STUDY_MAX_OUTPUTS];
+  int n;        /* objectives, then "chosen" in v[n] */
   long chosen;
 } pareto_scan;
 
 static void add_pareto(void *ctx, const double *v) {
   pareto_scan *p = ctx;
-  for (int h = 0; h < 3; ++h) span_add(&p->s[h], v[h]);
-  if (v[3] == 1) ++p->chosen;
+  for (int h = 0; h < p->n; ++h) span_add(&p->s[h], v[h]);
+  if (v[p->n] == 1) ++p->chosen;
 }
 
 /* Time-series rows whose four channels are all numbers. */
@@ -196,7 +203,7 @@ static void count_full(void *ctx, const double *v) {
 }
 
 typedef struct first_row {
-  double v[3];
+  double v[STUDY_MAX_VARS];
   long n;
 } first_row;
 
@@ -301,9 +308,32 @@ static FILE *script(const char *dir, const char *name, const char *about, int wi
 
 static int close_out(atomic_file *a) { return atomic_file_commit(a); }
 
-/* Colours: before/after and the three harmonics. */
+/* Colours: before/after and the outputs (the first three the harmonics'). */
 static const char *const BEFORE = "#c03020", *const AFTER = "#1f4e9c";
-static const char *const HARM[3] = {"#1f4e9c", "#c03020", "#2a9d3a"};
+enum { N_COLOURS = 8 };
+static const char *const HARM[N_COLOURS] = {"#1f4e9c", "#c03020", "#2a9d3a", "#e08000",
+                                            "#7b3294", "#008080", "#8c510a", "#555555"};
+
+/* Output k on an axis: its scale (µm for metres) and its unit as the axis
+ * says it, "(µm)", "(N)", or "" for none. */
+static double out_scale(const study_output_def *o) { return strcmp(o->unit, "m") == 0 ? 1e6 : 1; }
+
+static void out_unit(const study_output_def *o, char *buf, size_t n) {
+  if (strcmp(o->unit, "m") == 0) snprintf(buf, n, " (µm)");
+  else if (o->unit[0]) snprintf(buf, n, " (%s)", o->unit);
+  else if (n) buf[0] = '\0';
+}
+
+/* What an output's axis calls its values: "amplitude" for a harmonic or an
+ * orbit, else "value". */
+static const char *out_what(const study_output_def *o) {
+  return o->quantity == STUDY_Q_HARMONIC || o->quantity == STUDY_Q_ORBIT ? "amplitude" : "value";
+}
+
+/* Panels in rows of at most three. */
+static int panel_cols(int n) { return n < 3 ? (n < 1 ? 1 : n) : 3; }
+static int panel_rows(int n) { return (n + 2) / 3 < 1 ? 1 : (n + 2) / 3; }
+static int fig_width(int cols) { return cols * 400 < 600 ? 600 : cols * 400; }
 
 /* ---- the figures ---- */
 
@@ -442,181 +472,281 @@ static int phase(const study_plot_info *in) {
 }
 
 static int surrogate(const study_plot_info *in) {
-  static const char *const dn[] = {"sim_1x_m", "sim_2x_m", "sim_3x_m", "loo_1x_m",
-                                   "loo_2x_m", "loo_3x_m", "status"};
-  static const char *const vn[] = {"sim_1x_m",  "sim_2x_m",  "sim_3x_m", "pred_1x_m",
-                                   "pred_2x_m", "pred_3x_m", "status"};
-  int dc[7], vc[7];
-  pair_scan pd, pv; /* the training and the validation designs */
+  const study_settings *st = in->settings;
+  const int n = (int)st->nout;
+  pair_scan pd[STUDY_MAX_OUTPUTS], pv[STUDY_MAX_OUTPUTS]; /* the training and validation designs */
+  int dc[STUDY_MAX_OUTPUTS][3], vc[STUDY_MAX_OUTPUTS][3];
+  char col[6][160], unit[40];
   atomic_file af;
-  for (int h = 0; h < 3; ++h) {
-    span_init(&pd.s[h]);
-    span_init(&pv.s[h]);
-    pd.shown[h] = pv.shown[h] = 0;
+  for (int h = 0; h < n; ++h) {
+    const char *dn[3] = {col[0], col[1], "status"}, *vn[3] = {col[2], col[3], "status"};
+    study_report_output_column(st, (size_t)h, "sim", col[0], sizeof col[0]);
+    study_report_output_column(st, (size_t)h, "loo", col[1], sizeof col[1]);
+    study_report_output_column(st, (size_t)h, "sim", col[2], sizeof col[2]);
+    study_report_output_column(st, (size_t)h, "pred", col[3], sizeof col[3]);
+    span_init(&pd[h].s);
+    span_init(&pv[h].s);
+    pd[h].shown = pv[h].shown = 0;
+    if (scan_csv(in->dir, "designs.csv", 3, dn, dc[h], add_pair, &pd[h]) < 0 ||
+        scan_csv(in->dir, "validation.csv", 3, vn, vc[h], add_pair, &pv[h]) < 0)
+      return -1;
   }
-  if (scan_csv(in->dir, "designs.csv", 7, dn, dc, add_pairs, &pd) < 0 ||
-      scan_csv(in->dir, "validation.csv", 7, vn, vc, add_pairs, &pv) < 0)
-    return -1;
+  const int cols = panel_cols(n), rows = panel_rows(n);
   FILE *f = script(in->dir, "surrogate",
-                   "The surrogates of 1X, 2X, 3X against the simulation: the training designs\n"
+                   "The surrogates of the outputs against the simulation: the training designs\n"
                    "# at their leave-one-out predictions (designs.csv, loo_*) and the validation\n"
                    "# designs (validation.csv, pred_*). Designs whose status is not \"ok\" are\n"
                    "# left out; so are values <= 0, which the log axes cannot show.",
-                   1200, 500, &af);
+                   fig_width(cols), 500 * rows, &af);
   if (!f) return -1;
-  multiplot(f, 1, 3, in->title);
+  multiplot(f, rows, cols, in->title);
   fputs("set size square\n"
         "# a surrogate is seldom far above the simulation: the top left is free\n"
-        "set key top left Left reverse samplen 1\n"
-        "set xlabel \"simulated amplitude (µm)\"\n"
-        "set ylabel \"surrogate prediction (µm)\"\n",
+        "set key top left Left reverse samplen 1\n",
         f);
-  for (int h = 0; h < 3; ++h) {
+  for (int h = 0; h < n; ++h) {
+    const study_output_def *o = &st->out[h];
+    const double sc = out_scale(o);
     /* the same range on both axes, so that y = x is the diagonal; a set
      * with nothing to show is left out (gnuplot would warn) */
-    const long nd = pd.shown[h], nv = pv.shown[h];
-    span r = pd.s[h];
-    r.lo = fmin(r.lo, pv.s[h].lo);
-    r.hi = fmax(r.hi, pv.s[h].hi);
-    r.pos += pv.s[h].pos;
-    r.nonpos += pv.s[h].nonpos;
-    fprintf(f, "set title \"%dX\"\n", h + 1);
+    const long nd = pd[h].shown, nv = pv[h].shown;
+    span r = pd[h].s;
+    r.lo = fmin(r.lo, pv[h].s.lo);
+    r.hi = fmax(r.hi, pv[h].s.hi);
+    r.pos += pv[h].s.pos;
+    r.nonpos += pv[h].s.nonpos;
+    out_unit(o, unit, sizeof unit);
+    fputs("set title ", f);
+    gp_title(f, o->name, NULL);
+    fputs(" noenhanced\nset xlabel ", f);
+    fprintf(f, "\"simulated %s", out_what(o));
+    gp_chars(f, unit);
+    fprintf(f, "\"\nset ylabel \"surrogate prediction");
+    gp_chars(f, unit);
+    fputs("\"\n", f);
     if (nd + nv == 0) {
       r.lo = 1e-9;
       r.hi = 1e-3;
       r.pos = 1;
       fputs("set label 1 \"no design to show\" at graph 0.5,0.5 center\n", f);
     }
-    axis(f, "x", &r, 1e6, 1.5);
-    axis(f, "y", &r, 1e6, 1.5);
+    axis(f, "x", &r, sc, 1.5);
+    axis(f, "y", &r, sc, 1.5);
     fputs("plot x with lines dt 2 lc rgb \"#555555\" title \"y = x\"", f);
     if (nd > 0)
       fprintf(f,
               ", \\\n     'designs.csv' skip 1 "
-              "using (strcol(%d) eq \"ok\" ? $%d*1e6 : NaN):($%d*1e6) "
+              "using (strcol(%d) eq \"ok\" ? $%d*%g : NaN):($%d*%g) "
               "with points pt 7 ps 0.6 lc rgb \"#999999\" title \"training (leave-one-out)\"",
-              dc[6], dc[h], dc[h + 3]);
+              dc[h][2], dc[h][0], sc, dc[h][1], sc);
     if (nv > 0)
       fprintf(f,
               ", \\\n     'validation.csv' skip 1 "
-              "using (strcol(%d) eq \"ok\" ? $%d*1e6 : NaN):($%d*1e6) "
+              "using (strcol(%d) eq \"ok\" ? $%d*%g : NaN):($%d*%g) "
               "with points pt 7 ps 1.2 lc rgb \"#c03020\" title \"validation\"",
-              vc[6], vc[h], vc[h + 3]);
+              vc[h][2], vc[h][0], sc, vc[h][1], sc);
     fputs("\nunset label 1\n", f);
   }
   fputs("unset multiplot\n", f);
   return close_out(&af);
 }
 
-static int sensitivity(const study_plot_info *in) {
-  static const char *const sn[] = {"value", "pred_1x_m", "pred_2x_m", "pred_3x_m"};
-  const char *on[STUDY_NV], *label[STUDY_NV], *what[STUDY_NV];
-  char file[STUDY_NV][64];
-  double scale[STUDY_NV];
-  for (int j = 0; j < STUDY_NV; ++j) {
-    on[j] = study_vars[j].key;
-    label[j] = study_vars[j].plot_label;
-    what[j] = study_vars[j].plot_what;
-    scale[j] = study_vars[j].plot_scale;
-    study_report_sensitivity_file(j, file[j], sizeof file[j]);
+/* The outputs in groups of one unit, in their order: group[k] for output k;
+ * the number of groups. */
+static int unit_groups(const study_settings *st, int group[STUDY_MAX_OUTPUTS]) {
+  int ng = 0;
+  for (size_t k = 0; k < st->nout; ++k) {
+    group[k] = -1;
+    for (size_t j = 0; j < k && group[k] < 0; ++j)
+      if (strcmp(st->out[j].unit, st->out[k].unit) == 0) group[k] = group[j];
+    if (group[k] < 0) group[k] = ng++;
   }
-  int oc[3], sc[3][4];
-  span s[3][2];
+  return ng;
+}
+
+static int sensitivity(const study_plot_info *in) {
+  const study_settings *st = in->settings;
+  const int nv = (int)st->nv, no = (int)st->nout;
+  int group[STUDY_MAX_OUTPUTS];
+  const int ng = unit_groups(st, group);
+  const char *on[STUDY_MAX_VARS];
+  char file[STUDY_MAX_VARS][STUDY_NAME + 32];
+  for (int j = 0; j < nv; ++j) {
+    on[j] = st->var[j].key;
+    study_report_sensitivity_file(st, (size_t)j, file[j], sizeof file[j]);
+  }
+  /* the columns of each group: "value", then its outputs' predictions */
+  char colname[STUDY_MAX_OUTPUTS][160];
+  const char *sn[STUDY_MAX_OUTPUTS][STUDY_MAX_OUTPUTS + 1];
+  int members[STUDY_MAX_OUTPUTS][STUDY_MAX_OUTPUTS], nm[STUDY_MAX_OUTPUTS] = {0};
+  for (int k = 0; k < no; ++k) {
+    study_report_output_column(st, (size_t)k, "pred", colname[k], sizeof colname[k]);
+    members[group[k]][nm[group[k]]++] = k;
+  }
+  for (int g = 0; g < ng; ++g) {
+    sn[g][0] = "value";
+    for (int m = 0; m < nm[g]; ++m) sn[g][1 + m] = colname[members[g][m]];
+  }
+  int sc[STUDY_MAX_VARS][STUDY_MAX_OUTPUTS][STUDY_MAX_OUTPUTS + 1];
+  sens_scan ss[STUDY_MAX_VARS][STUDY_MAX_OUTPUTS];
   first_row opt = {{0}, 0};
+  int oc[STUDY_MAX_VARS];
   atomic_file af;
-  if (scan_csv(in->dir, "optimum.csv", 3, on, oc, keep_first, &opt) < 0) return -1;
-  for (int i = 0; i < 3; ++i) {
+  if (scan_csv(in->dir, "optimum.csv", nv, on, oc, keep_first, &opt) < 0) return -1;
+  for (int i = 0; i < nv; ++i) {
     if (!isfinite(opt.v[i])) {
       fprintf(stderr, ERR "%s/optimum.csv: %s is not a number\n", in->dir, on[i]);
       return -1;
     }
-    span_init(&s[i][0]);
-    span_init(&s[i][1]);
-    span_add(&s[i][0], opt.v[i]); /* the marker stays inside the axis */
-    if (scan_csv(in->dir, file[i], 4, sn, sc[i], add_sensitivity, s[i]) < 0) return -1;
+    for (int g = 0; g < ng; ++g) {
+      span_init(&ss[i][g].s[0]);
+      span_init(&ss[i][g].s[1]);
+      ss[i][g].n = nm[g];
+      span_add(&ss[i][g].s[0], opt.v[i]); /* the marker stays inside the axis */
+      if (scan_csv(in->dir, file[i], 1 + nm[g], sn[g], sc[i][g], add_sensitivity, &ss[i][g]) < 0)
+        return -1;
+    }
   }
   FILE *f = script(in->dir, "sensitivity",
-                   "The surrogates' 1X, 2X, 3X along each variable, the other two held at\n"
-                   "# the optimum (dashed line; optimum.csv). Data: sensitivity_cs.csv,\n"
-                   "# sensitivity_ka.csv, sensitivity_mu.csv (value in m, N/m, Pa s;\n"
-                   "# amplitudes in m).",
-                   1200, 500, &af);
+                   "The surrogates' outputs along each variable, the others held at the\n"
+                   "# optimum (dashed line; optimum.csv); a column per variable, a row per\n"
+                   "# unit of the outputs. Data: sensitivity_<variable>.csv (the value in the\n"
+                   "# variable's SI unit, then each output's prediction in its own).",
+                   fig_width(nv), 500 * ng, &af);
   if (!f) return -1;
-  multiplot(f, 1, 3, in->title);
-  fputs("set ylabel \"predicted amplitude (µm)\"\n"
-        "set key bmargin center horizontal samplen 2\n",
-        f);
-  for (int i = 0; i < 3; ++i) {
-    const span *x = &s[i][0];
-    const double o = opt.v[i] * scale[i];
-    fprintf(f, "set title \"along the %s\"\nset xlabel \"%s\"\n", what[i], label[i]);
-    /* a variable over more than a decade, all positive, is shown on a log
-     * axis (as a logarithmic design range would be laid out) */
-    if (x->nonpos == 0 && x->pos > 0 && x->hi >= 10 * x->lo) {
-      axis(f, "x", x, scale[i], 1);
-    } else {
-      fputs("unset logscale x\nset xrange [*:*]\nset autoscale xfix\nset format x \"%g\"\n"
-            "set xtics autofreq\n",
-            f);
-    }
-    axis(f, "y", &s[i][1], 1e6, 1.3);
-    /* the optimum's label on the side with more room */
-    const double mid = x->nonpos == 0 && x->pos > 0 && x->hi >= 10 * x->lo
-                           ? sqrt(x->lo * x->hi) * scale[i]
-                           : 0.5 * (x->lo + x->hi) * scale[i];
-    fprintf(f,
-            "set arrow 1 from %.10g, graph 0 to %.10g, graph 1 nohead dt 2 lw 1.5 lc rgb "
-            "\"#555555\"\n"
-            "set label 1 \"optimum\" at first %.10g, graph 0.04 %s offset %s,0\n",
-            o, o, o, o > mid ? "right" : "left", o > mid ? "-0.5" : "0.5");
-    fputs("plot ", f);
-    for (int h = 0; h < 3; ++h)
+  multiplot(f, ng, nv, in->title);
+  fputs("set key bmargin center horizontal samplen 2\n", f);
+  for (int g = 0; g < ng; ++g) {
+    const study_output_def *o0 = &st->out[members[g][0]];
+    const double ys = out_scale(o0);
+    int amp = 1;
+    for (int m = 0; m < nm[g]; ++m) amp &= strcmp(out_what(&st->out[members[g][m]]), "amplitude") == 0;
+    char unit[40];
+    out_unit(o0, unit, sizeof unit);
+    fprintf(f, "set ylabel \"predicted %s", amp ? "amplitude" : "value");
+    gp_chars(f, unit);
+    fputs("\"\n", f);
+    for (int i = 0; i < nv; ++i) {
+      const span *x = &ss[i][g].s[0];
+      const double scale = st->var[i].plot_scale > 0 ? st->var[i].plot_scale : 1;
+      const double o = opt.v[i] * scale;
+      fputs("set title \"along the ", f);
+      gp_chars(f, st->var[i].plot_what[0] ? st->var[i].plot_what : st->var[i].symbol);
+      fputs("\" noenhanced\nset xlabel \"", f);
+      if (st->var[i].plot_label[0]) gp_chars(f, st->var[i].plot_label);
+      else {
+        gp_chars(f, st->var[i].symbol);
+        if (st->var[i].unit[0]) fputs(" (", f), gp_chars(f, st->var[i].unit), fputs(")", f);
+      }
+      fputs("\" noenhanced\n", f);
+      /* a variable over more than a decade, all positive, is shown on a log
+       * axis (as a logarithmic design range would be laid out) */
+      const int logx = x->nonpos == 0 && x->pos > 0 && x->hi >= 10 * x->lo;
+      if (logx) {
+        axis(f, "x", x, scale, 1);
+      } else {
+        fputs("unset logscale x\nset xrange [*:*]\nset autoscale xfix\nset format x \"%g\"\n"
+              "set xtics autofreq\n",
+              f);
+      }
+      axis(f, "y", &ss[i][g].s[1], ys, 1.3);
+      /* the optimum's label on the side with more room */
+      const double mid = logx ? sqrt(x->lo * x->hi) * scale : 0.5 * (x->lo + x->hi) * scale;
       fprintf(f,
-              "%s'%s' skip 1 using ($%d*%g):($%d*1e6) with lines lw 2 lc rgb \"%s\" "
-              "title \"%dX\"",
-              h ? ", \\\n     " : "", file[i], sc[i][0], scale[i], sc[i][h + 1], HARM[h], h + 1);
-    fputs("\nunset arrow 1\nunset label 1\n", f);
+              "set arrow 1 from %.10g, graph 0 to %.10g, graph 1 nohead dt 2 lw 1.5 lc rgb "
+              "\"#555555\"\n"
+              "set label 1 \"optimum\" at first %.10g, graph 0.04 %s offset %s,0\n",
+              o, o, o, o > mid ? "right" : "left", o > mid ? "-0.5" : "0.5");
+      fputs("plot ", f);
+      for (int m = 0; m < nm[g]; ++m) {
+        const int k = members[g][m];
+        fprintf(f, "%s'", m ? ", \\\n     " : "");
+        gp_chars(f, file[i]);
+        fprintf(f, "' skip 1 using ($%d*%g):($%d*%g) with lines lw 2 lc rgb \"%s\" title ",
+                sc[i][g][0], scale, sc[i][g][1 + m], ys, HARM[k % N_COLOURS]);
+        gp_title(f, st->out[k].name, NULL);
+      }
+      fputs("\nunset arrow 1\nunset label 1\n", f);
+    }
   }
   fputs("unset multiplot\n", f);
   return close_out(&af);
 }
 
+/* Pairs of the first four objectives at most (six panels). */
+enum { PARETO_MAX = 4 };
+
 static int pareto(const study_plot_info *in) {
-  static const char *const pn[] = {"pred_1x_m", "pred_2x_m", "pred_3x_m", "chosen"};
-  static const int pair[3][2] = {{0, 1}, {0, 2}, {1, 2}};
-  int pc[4];
+  const study_settings *st = in->settings;
+  int obj[STUDY_MAX_OUTPUTS], nobj = 0;
+  for (size_t k = 0; k < st->nout; ++k)
+    if ((in->state < st->n_states ? st->state[in->state].role[k] : st->out[k].role) ==
+        SFDOPT_STUDY_OBJECTIVE)
+      obj[nobj++] = (int)k;
+  if (nobj < 2) {
+    fprintf(stderr, ERR "%s: a Pareto front needs two objectives\n", in->dir);
+    return -1;
+  }
+  const int shown = nobj < PARETO_MAX ? nobj : PARETO_MAX;
+  char cols[PARETO_MAX][160];
+  const char *pn[PARETO_MAX + 1];
+  for (int h = 0; h < shown; ++h) {
+    study_report_output_column(st, (size_t)obj[h], "pred", cols[h], sizeof cols[h]);
+    pn[h] = cols[h];
+  }
+  pn[shown] = "chosen";
+  int pc[PARETO_MAX + 1];
   pareto_scan p;
   atomic_file af;
-  for (int h = 0; h < 3; ++h) span_init(&p.s[h]);
+  for (int h = 0; h < shown; ++h) span_init(&p.s[h]);
+  p.n = shown;
   p.chosen = 0;
-  if (scan_csv(in->dir, "pareto.csv", 4, pn, pc, add_pareto, &p) < 0) return -1;
+  if (scan_csv(in->dir, "pareto.csv", shown + 1, pn, pc, add_pareto, &p) < 0) return -1;
+  const int npairs = shown * (shown - 1) / 2, ncol = panel_cols(npairs), nrow = panel_rows(npairs);
   FILE *f = script(in->dir, "pareto",
-                   "The Pareto front of the predicted 1X, 2X, 3X, projected pairwise, with\n"
-                   "# the chosen design (chosen = 1). Data: pareto.csv (amplitudes in m).",
-                   1200, 500, &af);
+                   "The Pareto front of the predicted objectives, projected pairwise, with\n"
+                   "# the chosen design (chosen = 1). Data: pareto.csv (each output in its unit).",
+                   fig_width(ncol), 500 * nrow, &af);
   if (!f) return -1;
-  multiplot(f, 1, 3, in->title);
+  char title[512];
+  if (nobj > PARETO_MAX)
+    snprintf(title, sizeof title, "%s (the first %d of %d objectives; pareto.csv has all)",
+             in->title ? in->title : "", PARETO_MAX, nobj);
+  else
+    snprintf(title, sizeof title, "%s", in->title ? in->title : "");
+  multiplot(f, nrow, ncol, title);
   fputs("set size square\nset key bmargin center horizontal samplen 1\n", f);
-  for (int k = 0; k < 3; ++k) {
-    const int a = pair[k][0], b = pair[k][1];
-    fprintf(f,
-            "set title \"Pareto front: %dX and %dX\"\n"
-            "set xlabel \"predicted %dX (µm)\"\n"
-            "set ylabel \"predicted %dX (µm)\"\n",
-            a + 1, b + 1, a + 1, b + 1);
-    axis(f, "x", &p.s[a], 1e6, 1.3);
-    axis(f, "y", &p.s[b], 1e6, 1.3);
-    fprintf(f,
-            "plot 'pareto.csv' skip 1 using ($%d*1e6):($%d*1e6) with points pt 7 ps 0.7 "
-            "lc rgb \"%s\" title \"front\"",
-            pc[a], pc[b], AFTER);
-    if (p.chosen > 0)
+  for (int a = 0; a < shown; ++a)
+    for (int b = a + 1; b < shown; ++b) {
+      const study_output_def *oa = &st->out[obj[a]], *ob = &st->out[obj[b]];
+      const double sa = out_scale(oa), sb = out_scale(ob);
+      char ua[40], ub[40];
+      out_unit(oa, ua, sizeof ua);
+      out_unit(ob, ub, sizeof ub);
+      fputs("set title \"Pareto front: ", f);
+      gp_chars(f, oa->name);
+      fputs(" and ", f);
+      gp_chars(f, ob->name);
+      fputs("\" noenhanced\nset xlabel \"predicted ", f);
+      gp_chars(f, oa->name);
+      gp_chars(f, ua);
+      fputs("\" noenhanced\nset ylabel \"predicted ", f);
+      gp_chars(f, ob->name);
+      gp_chars(f, ub);
+      fputs("\" noenhanced\n", f);
+      axis(f, "x", &p.s[a], sa, 1.3);
+      axis(f, "y", &p.s[b], sb, 1.3);
       fprintf(f,
-              ", \\\n     'pareto.csv' skip 1 using ($%d == 1 ? $%d*1e6 : NaN):($%d*1e6) "
-              "with points pt 6 ps 2.5 lw 2 lc rgb \"%s\" title \"chosen design\"",
-              pc[3], pc[a], pc[b], BEFORE);
-    fputc('\n', f);
-  }
+              "plot 'pareto.csv' skip 1 using ($%d*%g):($%d*%g) with points pt 7 ps 0.7 "
+              "lc rgb \"%s\" title \"front\"",
+              pc[a], sa, pc[b], sb, AFTER);
+      if (p.chosen > 0)
+        fprintf(f,
+                ", \\\n     'pareto.csv' skip 1 using ($%d == 1 ? $%d*%g : NaN):($%d*%g) "
+                "with points pt 6 ps 2.5 lw 2 lc rgb \"%s\" title \"chosen design\"",
+                pc[shown], pc[a], sa, pc[b], sb, BEFORE);
+      fputc('\n', f);
+    }
   fputs("unset multiplot\n", f);
   return close_out(&af);
 }
@@ -633,6 +763,11 @@ int study_plot_state(const study_plot_info *in) {
              {"pareto", pareto}};
   if (!in || !in->dir || !in->dir[0]) {
     fprintf(stderr, ERR "no directory\n");
+    return -1;
+  }
+  if (!in->settings || in->settings->nv < 1 || in->settings->nv > STUDY_MAX_VARS ||
+      in->settings->nout < 1 || in->settings->nout > STUDY_MAX_OUTPUTS) {
+    fprintf(stderr, ERR "no study settings (variables and outputs) to label the figures\n");
     return -1;
   }
   if (strpbrk(in->dir, "\n\r")) { /* it would end gnuplot's `cd` command */
