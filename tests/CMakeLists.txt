@@ -133,6 +133,12 @@ if(TARGET study_pipeline)
   add_executable(test_study_findings study/test_study_findings.c)
   target_link_libraries(test_study_findings PRIVATE study_pipeline PkgConfig::CMOCKA ${RSFD_LIBM})
   add_test(NAME unit_study_findings COMMAND test_study_findings)
+  # the report of any model, and of the reference model, from results built
+  # by hand (tests/study/test_report_general.c)
+  add_executable(test_report_general study/test_report_general.c)
+  target_link_libraries(test_report_general PRIVATE study_report PkgConfig::JANSSON
+                        PkgConfig::CMOCKA ${RSFD_LIBM})
+  add_test(NAME unit_study_report_general COMMAND test_report_general)
   # the design variables' table and the unit-cube map (tests/study/test_study_vars.c)
   add_executable(test_study_vars study/test_study_vars.c)
   target_link_libraries(test_study_vars PRIVATE study_report PkgConfig::CMOCKA ${RSFD_LIBM})

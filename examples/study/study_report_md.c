@@ -20,6 +20,7 @@ static void pct(FILE *f, double v, int sign) {
 /* The mark of a validation error above the paper's bound, and its legend. */
 #define ABOVE " †"
 #define ABOVE_LEGEND "† above the 10% the paper asks of its surrogates' errors.\n"
+#define ABOVE_LEGEND_OWN "† above 10% (the bound the paper asks of its surrogates, held to every model).\n"
 
 /* A validation error (relative), marked if above the paper's bound. */
 static void err_cell(FILE *f, double e) {
@@ -203,7 +204,10 @@ static void method_md(FILE *f, const study_result *r) {
   } else {
     fputs("The design (", f);
     for (size_t j = 0; j < s->nv; ++j)
-      fprintf(f, "%s%s %s", j ? ", " : "", s->var[j].what, s->var[j].symbol_md);
+      if (strcmp(s->var[j].what, s->var[j].symbol_md) == 0 || !s->var[j].what[0])
+        fprintf(f, "%s%s", j ? ", " : "", s->var[j].symbol_md);
+      else
+        fprintf(f, "%s%s %s", j ? ", " : "", s->var[j].what, s->var[j].symbol_md);
     fprintf(f, ") of %s, optimised against ", s->model_label ? s->model_label : "the model");
     names(f, s, default_roles(s, SFDOPT_STUDY_OBJECTIVE), "no objective");
     if (default_roles(s, SFDOPT_STUDY_UPPER)) {
@@ -291,9 +295,10 @@ static void definitions_md(FILE *f, const study_settings *s) {
   fputs("### Design variables\n\n| variable | model parameters | range | layout |\n|---|---|---|---|\n", f);
   for (size_t j = 0; j < s->nv; ++j) {
     const study_var_def *v = &s->var[j];
-    fprintf(f, "| %s (%s) | `%s` (%zu) | %g–%g%s | %s |\n", v->symbol_md, v->what,
-            v->path[0] ? v->path : v->name, v->n_targets, v->lo, v->hi,
-            unit_after(v->unit_md, u, sizeof u), v->log ? "log" : "linear");
+    const int same = !v->what[0] || strcmp(v->what, v->symbol_md) == 0;
+    fprintf(f, "| %s%s%s%s | `%s` (%zu) | %g–%g%s | %s |\n", v->symbol_md, same ? "" : " (",
+            same ? "" : v->what, same ? "" : ")", v->path[0] ? v->path : v->name, v->n_targets,
+            v->lo, v->hi, unit_after(v->unit_md, u, sizeof u), v->log ? "log" : "linear");
   }
   fputs("\n### Outputs\n\n| output | what | unit | role (default) |\n|---|---|---|---|\n", f);
   for (size_t k = 0; k < s->nout; ++k) {
@@ -335,7 +340,7 @@ static void settings_md(FILE *f, const study_result *r, const study_report_info 
           : strcmp(kin, "projection") == 0 ? " (the isotropic spring of rev 2, docs/model.md)"
                                            : "");
   for (size_t i = 0; i < s->n_states; ++i) fprintf(f, "%s%s", i ? ", " : "", s->state[i].name);
-  fprintf(f, "%s |\n", s->chain ? " (chained: each starts from the previous optimum)" : "");
+  fprintf(f, "%s |\n", s->chain && s->n_states > 1 ? " (chained: each starts from the previous optimum)" : "");
   fputs("| start design | ", f);
   var_list(f, s, "%s %g %s", s->start);
   fputs(" |\n", f);
@@ -517,7 +522,7 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
     }
     fputc('\n', f);
   }
-  if (study_errors_above_bound(s, R)) fputs("\n" ABOVE_LEGEND, f);
+  if (study_errors_above_bound(s, R)) fputs(s->reference ? "\n" ABOVE_LEGEND : "\n" ABOVE_LEGEND_OWN, f);
   fprintf(f, "\n**Optimisation**: %s on the surrogate (%s; %zu surrogate evaluations)",
           R->optimiser, R->termination, R->evaluations);
   char rule[STUDY_NAME + 8];
@@ -727,7 +732,7 @@ static void summary_md(FILE *f, const study_result *r) {
     }
     above |= study_errors_above_bound(s, R) != 0;
   }
-  if (above) fputs("\n" ABOVE_LEGEND, f);
+  if (above) fputs("\n" ABOVE_LEGEND_OWN, f);
   fputc('\n', f);
 }
 

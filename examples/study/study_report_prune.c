@@ -61,7 +61,7 @@ static int drop_sensitivity(const char *dir, const study_settings *s, int done) 
     const size_t len = strlen(e->d_name);
     if (len < 64 && len > 16 && strncmp(e->d_name, "sensitivity_", 12) == 0 &&
         strcmp(e->d_name + len - 4, ".csv") == 0)
-      snprintf(name[n++], sizeof name[0], "%s", e->d_name);
+      memcpy(name[n++], e->d_name, len + 1);
   }
   closedir(d);
   for (size_t i = 0; i < n; ++i) rc |= drop(dir, name[i], done && own_sensitivity(s, name[i]));
