@@ -189,10 +189,14 @@ static void sensitivity_ranges(void **state) {
   (void)state;
   /* rows (value, 1X, 2X, 3X): 1X flat, 2X from 1 to 4, 3X down to 0 */
   const double curve[12] = {1, 2, 1, 1, 2, 2, 4, 0.5, 3, 2, 2, 0};
-  near(study_sensitivity_range(curve, 3, 0), 1, 0);
-  near(study_sensitivity_range(curve, 3, 1), 4, 0);
-  assert_true(isnan(study_sensitivity_range(curve, 3, 2))); /* not > 0 */
-  near(study_sensitivity_range(curve, 2, 2), 2, 0);
+  near(study_sensitivity_range(curve, 3, 3, 0), 1, 0);
+  near(study_sensitivity_range(curve, 3, 3, 1), 4, 0);
+  assert_true(isnan(study_sensitivity_range(curve, 3, 3, 2))); /* not > 0 */
+  near(study_sensitivity_range(curve, 2, 3, 2), 2, 0);
+  assert_true(isnan(study_sensitivity_range(curve, 3, 3, 3))); /* no such output */
+  /* one output: rows (value, y), y from 2 to 8 */
+  const double one[4] = {1, 2, 2, 8};
+  near(study_sensitivity_range(one, 2, 1, 0), 4, 0);
 }
 
 static void error_bound(void **state) {
@@ -206,9 +210,29 @@ static void error_bound(void **state) {
 
 static void set_amp(study_design *d, double a1, double a2, double a3) {
   d->status = RSFD_OK;
-  d->amp[0] = a1;
-  d->amp[1] = a2;
-  d->amp[2] = a3;
+  d->y[0] = a1;
+  d->y[1] = a2;
+  d->y[2] = a3;
+}
+
+/* Outputs 1X, 2X, 3X (m); state 0 "misalignment" minimises all three,
+ * state 1 "normal" 1X alone (2X and 3X monitored), as the paper's. */
+static void three_harmonics(study_settings *s) {
+  static const char *const name[3] = {"1X", "2X", "3X"};
+  memset(s, 0, sizeof *s);
+  s->nout = 3;
+  for (int k = 0; k < 3; ++k) {
+    snprintf(s->out[k].name, sizeof s->out[k].name, "%s", name[k]);
+    snprintf(s->out[k].unit, sizeof s->out[k].unit, "m");
+    s->out[k].role = SFDOPT_STUDY_OBJECTIVE;
+  }
+  s->n_states = 2;
+  snprintf(s->state[0].name, sizeof s->state[0].name, "misalignment");
+  snprintf(s->state[1].name, sizeof s->state[1].name, "normal");
+  for (int k = 0; k < 3; ++k) {
+    s->state[0].role[k] = SFDOPT_STUDY_OBJECTIVE;
+    s->state[1].role[k] = k ? SFDOPT_STUDY_MONITOR : SFDOPT_STUDY_OBJECTIVE;
+  }
 }
 
 /* The warning names the optimised harmonics made worse and the rules whose
@@ -216,8 +240,11 @@ static void set_amp(study_design *d, double a1, double a2, double a3) {
 static void worse_than_start(void **state) {
   (void)state;
   study_state_result *R = calloc(1, sizeof *R);
+  study_settings *st = calloc(1, sizeof *st);
   assert_non_null(R);
-  R->state = RSFD_STATE_MISALIGNMENT;
+  assert_non_null(st);
+  three_harmonics(st);
+  R->state = 0;
   R->complete = 1;
   snprintf(R->optimiser, sizeof R->optimiser, "NSGA-II");
   set_amp(&R->before, 1, 1, 1);
@@ -225,17 +252,19 @@ static void worse_than_start(void **state) {
   R->n_alt = 4;
   R->alt[0].choice = STUDY_CHOICE_IDEAL;
   R->alt[0].d = R->after;
-  R->alt[1].choice = STUDY_CHOICE_MIN_1X;
+  R->alt[1].choice = STUDY_CHOICE_MIN;
+  R->alt[1].objective = 0;
   set_amp(&R->alt[1].d, 0.9, 1.2, 1);
   R->alt[2].choice = STUDY_CHOICE_IMPROVE;
   set_amp(&R->alt[2].d, 0.95, 0.9, 1);
-  R->alt[3].choice = STUDY_CHOICE_MIN_3X;
+  R->alt[3].choice = STUDY_CHOICE_MIN;
+  R->alt[3].objective = 2;
   R->alt[3].d.status = RSFD_EDIVERGED; /* failed: no design to offer */
-  assert_int_equal(study_optimised_harmonics(R), 3);
-  assert_int_equal(study_worse_harmonics(R), 1);
-  assert_int_equal(study_rules_no_worse(R), 1u << 2);
+  assert_int_equal(study_objective_count(st, R), 3);
+  assert_int_equal(study_worse_outputs(st, R), 1);
+  assert_int_equal(study_rules_no_worse(st, R), 1u << 2);
   char w[512];
-  assert_int_equal(study_worse_warning(R, w, sizeof w), 1);
+  assert_int_equal(study_worse_warning(st, R, w, sizeof w), 1);
   assert_non_null(strstr(w, "(rule ideal) makes 1X worse"));
   assert_non_null(strstr(w, "+10.0%"));
   assert_non_null(strstr(w, "the rule whose design makes none worse: improve"));
@@ -243,36 +272,37 @@ static void worse_than_start(void **state) {
   assert_null(strstr(w, "2X"));
   /* a short buffer is cut, not overrun */
   char s[16];
-  assert_int_equal(study_worse_warning(R, s, sizeof s), 1);
+  assert_int_equal(study_worse_warning(st, R, s, sizeof s), 1);
   assert_int_equal(strlen(s), sizeof s - 1);
   /* no rule better: said so */
   set_amp(&R->alt[2].d, 0.95, 1.1, 1);
-  assert_int_equal(study_worse_warning(R, w, sizeof w), 1);
+  assert_int_equal(study_worse_warning(st, R, w, sizeof w), 1);
   assert_non_null(strstr(w, "every rule's design makes one of 1X, 2X, 3X worse"));
   /* 2X and 3X worse */
   set_amp(&R->after, 0.9, 1.5, 2);
   R->alt[0].d = R->after;
-  assert_int_equal(study_worse_harmonics(R), 6);
-  assert_int_equal(study_worse_warning(R, w, sizeof w), 1);
+  assert_int_equal(study_worse_outputs(st, R), 6);
+  assert_int_equal(study_worse_warning(st, R, w, sizeof w), 1);
   assert_non_null(strstr(w, "makes 2X and 3X worse than the start design: 2X"));
   /* the normal state optimises 1X alone: 2X and 3X may grow */
-  R->state = RSFD_STATE_NORMAL;
+  R->state = 1;
   R->n_alt = 0;
   snprintf(R->optimiser, sizeof R->optimiser, "SQP");
-  assert_int_equal(study_optimised_harmonics(R), 1);
-  assert_int_equal(study_worse_harmonics(R), 0);
-  assert_int_equal(study_worse_warning(R, w, sizeof w), 0);
+  assert_int_equal(study_objective_count(st, R), 1);
+  assert_int_equal(study_worse_outputs(st, R), 0);
+  assert_int_equal(study_worse_warning(st, R, w, sizeof w), 0);
   assert_string_equal(w, "");
   set_amp(&R->after, 1.2, 1.5, 2);
-  assert_int_equal(study_worse_harmonics(R), 1);
-  assert_int_equal(study_worse_warning(R, w, sizeof w), 1);
+  assert_int_equal(study_worse_outputs(st, R), 1);
+  assert_int_equal(study_worse_warning(st, R, w, sizeof w), 1);
   assert_non_null(strstr(w, "the optimum makes 1X worse than the start design: 1X 1 -> 1.2 m"));
   assert_non_null(strstr(w, "(+20.0%); SQP offers no other design"));
   /* a failed verification warns of nothing */
   R->after.status = RSFD_EDIVERGED;
-  assert_int_equal(study_worse_harmonics(R), 0);
-  assert_int_equal(study_worse_warning(R, w, sizeof w), 0);
+  assert_int_equal(study_worse_outputs(st, R), 0);
+  assert_int_equal(study_worse_warning(st, R, w, sizeof w), 0);
   free(R);
+  free(st);
 }
 
 /* Results without states, or with states not verified, give every finding,
@@ -295,7 +325,7 @@ static void findings_without_results(void **state) {
   r->n_states = 3;
   for (int s = 0; s < 3; ++s) {
     r->st[s].state = s;
-    for (int k = 0; k < STUDY_NH; ++k) r->st[s].val_mean[k] = r->st[s].val_max[k] = NAN;
+    for (int k = 0; k < 3; ++k) r->st[s].val_mean[k] = r->st[s].val_max[k] = NAN;
   }
   r->st[1].complete = 1;
   r->st[1].before.status = RSFD_OK;
@@ -304,6 +334,10 @@ static void findings_without_results(void **state) {
   assert_int_equal(n, 20);
   for (size_t i = 0; i < n; ++i) assert_int_equal(f[i].verdict, STUDY_NOT_COMPARABLE);
   assert_non_null(strstr(f[2].why, "could not be verified"));
+  /* a model not the paper's has none of its findings */
+  r->settings.reference = 0;
+  assert_int_equal(study_findings(r, f, STUDY_MAX_FINDINGS), 0);
+  r->settings.reference = 1;
   /* fewer slots than findings: the first ones, the same */
   study_finding g[3];
   assert_int_equal(study_findings(r, g, 3), 3);
