@@ -399,9 +399,9 @@ static void warnings_md(FILE *f, const study_result *r) {
           "state and meets its constraints, every surrogate's validation errors are within 10%, "
           "and no design failed.\n\n",
           f);
-  for (size_t i = 0; i < n; ++i)
-    fprintf(f, "- **%s (%s):** %s.\n", study_warning_kind_name(w[i].kind),
-            state_name(&r->settings, &r->st[w[i].state]), w[i].text);
+  for (size_t i = 0; i < n; ++i) /* report.json names the kind */
+    fprintf(f, "- **Warning (%s):** %s.\n", state_name(&r->settings, &r->st[w[i].state]),
+            w[i].text);
   if (n) fputc('\n', f);
   free(w);
 }

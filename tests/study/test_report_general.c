@@ -516,10 +516,10 @@ static void user_model_report(void **unused) {
   has(md, "`sfd1.clearance`");
   has(md, "2X@disk1.y");
   has(md, "| eps | largest damper eccentricity ratio | – | constraint ≤ 0.4 |");
-  has(md, "- **worse-than-start (as-built):** the chosen design (rule ideal) makes 1X worse");
-  has(md, "- **constraint-not-met (as-built):** the verified optimum does not meet a constraint:");
-  has(md, "- **surrogate-error (as-built):** the surrogate's validation errors are above 10%");
-  has(md, "- **failed-designs (as-built):** 1 of 4 training designs");
+  has(md, "- **Warning (as-built):** the chosen design (rule ideal) makes 1X worse");
+  has(md, "- **Warning (as-built):** the verified optimum does not meet a constraint:");
+  has(md, "- **Warning (as-built):** the surrogate's validation errors are above 10%");
+  has(md, "- **Warning (as-built):** 1 of 4 training designs");
   has(md, "| as-built | eps | constraint ≤ 0.4 | 0.3 → 0.45 | +50.0% | **not met** |");
   has(md, "| 2X@disk1.y | 8.00% | 25.00% † |");
   has(md, "- design 2 (0.00013 m) failed: the simulation diverged");
