@@ -198,6 +198,20 @@ size_t study_objective_count(const study_settings *s, const study_state_result *
   return n;
 }
 
+int study_is_constraint(int role) {
+  return role == SFDOPT_STUDY_UPPER || role == SFDOPT_STUDY_LOWER;
+}
+
+int study_has_constraints(const study_settings *s, const study_state_result *R) {
+  for (size_t k = 0; k < s->nout; ++k)
+    if (study_is_constraint(study_output_role(s, R, k))) return 1;
+  return 0;
+}
+
+const char *study_state_name(const study_settings *s, const study_state_result *R) {
+  return R->state < s->n_states ? s->state[R->state].name : "?";
+}
+
 int study_has_front(const study_settings *s, const study_state_result *R) {
   return R->n_front > 0 && study_objective_count(s, R) >= 2;
 }

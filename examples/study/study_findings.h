@@ -102,6 +102,12 @@ unsigned study_objectives(const study_settings *s, const study_state_result *R);
 size_t study_objective_count(const study_settings *s, const study_state_result *R);
 /* Output k's sfdopt_study_role in state R. */
 int study_output_role(const study_settings *s, const study_state_result *R, size_t k);
+/* Whether a role is a constraint (SFDOPT_STUDY_UPPER or _LOWER), and whether
+ * state R has one. */
+int study_is_constraint(int role);
+int study_has_constraints(const study_settings *s, const study_state_result *R);
+/* State R's name (study_state_def), "?" if its index is not a state's. */
+const char *study_state_name(const study_settings *s, const study_state_result *R);
 /* Whether the state's optimiser gave a front to choose from (NSGA-II on two
  * or more objectives): its pareto.csv, figure and rules. */
 int study_has_front(const study_settings *s, const study_state_result *R);

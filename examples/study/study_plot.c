@@ -521,9 +521,9 @@ static int surrogate(const study_plot_info *in) {
     fputs(" noenhanced\nset xlabel ", f);
     fprintf(f, "\"simulated %s", out_what(o));
     gp_chars(f, unit);
-    fprintf(f, "\"\nset ylabel \"surrogate prediction");
+    fprintf(f, "\" noenhanced\nset ylabel \"surrogate prediction");
     gp_chars(f, unit);
-    fputs("\"\n", f);
+    fputs("\" noenhanced\n", f);
     if (nd + nv == 0) {
       r.lo = 1e-9;
       r.hi = 1e-3;
@@ -625,7 +625,7 @@ static int sensitivity(const study_plot_info *in) {
     out_unit(o0, unit, sizeof unit);
     fprintf(f, "set ylabel \"predicted %s", amp ? "amplitude" : "value");
     gp_chars(f, unit);
-    fputs("\"\n", f);
+    fputs("\" noenhanced\n", f);
     for (int i = 0; i < nv; ++i) {
       const span *x = &ss[i][g].s[0];
       const double scale = st->var[i].plot_scale > 0 ? st->var[i].plot_scale : 1;
@@ -665,6 +665,7 @@ static int sensitivity(const study_plot_info *in) {
         fprintf(f, "' skip 1 using ($%d*%g):($%d*%g) with lines lw 2 lc rgb \"%s\" title ",
                 sc[i][g][0], scale, sc[i][g][1 + m], ys, HARM[k % N_COLOURS]);
         gp_title(f, st->out[k].name, NULL);
+        fputs(" noenhanced", f);
       }
       fputs("\nunset arrow 1\nunset label 1\n", f);
     }

@@ -115,15 +115,6 @@ int study_report_state_dir(const char *dir, const study_settings *s, size_t stat
   return path_join(buf, n, dir, name, ERR);
 }
 
-/* Whether state R has a constraint: its designs' files get a "met" column. */
-static int has_constraints(const study_settings *s, const study_state_result *R) {
-  for (size_t k = 0; k < s->nout; ++k) {
-    const int role = study_output_role(s, R, k);
-    if (role == SFDOPT_STUDY_UPPER || role == SFDOPT_STUDY_LOWER) return 1;
-  }
-  return 0;
-}
-
 /* ",<prefix>_<output>" for every output, into buf at *len */
 static void output_columns(const study_settings *s, const char *prefix, char *buf, size_t n,
                            size_t *len) {
@@ -158,7 +149,7 @@ static int designs_csv(const char *dir, const char *name, const char *pred,
   len += (size_t)snprintf(header + len, sizeof header - len, ",status");
   output_columns(s, "sim", header, sizeof header, &len);
   output_columns(s, pred, header, sizeof header, &len);
-  const int met = has_constraints(s, R);
+  const int met = study_has_constraints(s, R);
   if (met && len < sizeof header) snprintf(header + len, sizeof header - len, ",met");
   FILE *f = open_csv(dir, name, header, &af);
   if (!f) return -1;
@@ -244,7 +235,7 @@ static int state_csvs(const char *dir, const study_settings *s, const study_stat
     }
     if (close_csv(&af)) return -1;
   }
-  const int met = has_constraints(s, R);
+  const int met = study_has_constraints(s, R);
   len = (size_t)snprintf(header, sizeof header, "%s", vars);
   output_columns(s, "pred", header, sizeof header, &len);
   output_columns(s, "sim", header, sizeof header, &len);

@@ -63,20 +63,13 @@ static const char *role_name(int role) {
   return "?";
 }
 
-static int is_constraint(int role) { return role == SFDOPT_STUDY_UPPER || role == SFDOPT_STUDY_LOWER; }
-
-static int has_constraints(const study_settings *s, const study_state_result *R) {
-  for (size_t k = 0; k < s->nout; ++k)
-    if (is_constraint(study_output_role(s, R, k))) return 1;
-  return 0;
-}
 
 static json_t *met_value(int met) { return met < 0 ? json_null() : json_boolean(met); }
 
 static json_t *designs(const study_settings *s, const study_state_result *R, size_t n,
                        const study_design *d, const char *pred) {
   json_t *a = json_array();
-  const int con = has_constraints(s, R);
+  const int con = study_has_constraints(s, R);
   char k1[96], k2[96];
   for (size_t i = 0; i < n; ++i) {
     json_t *o = json_object();
@@ -111,7 +104,7 @@ static json_t *verification(const study_settings *s, const study_state_result *R
     for (size_t i = 0; i < rec->n_dampers && i < STUDY_MAX_TARGETS; ++i)
       json_object_set_new(eps, rec->damper[i], num(rec->max_eps[i]));
     json_object_set_new(o, "max_eccentricity_ratio", eps);
-    if (has_constraints(s, R)) json_object_set_new(o, "constraints_met", met_value(d->met));
+    if (study_has_constraints(s, R)) json_object_set_new(o, "constraints_met", met_value(d->met));
   } else {
     json_object_set_new(o, "reason", json_string(d->why));
   }
@@ -135,9 +128,6 @@ static json_t *paper(const study_settings *s, size_t i) {
                    "surrogate_max_error_percent", paper_harmonics(p->err_max));
 }
 
-static const char *state_name(const study_settings *s, const study_state_result *R) {
-  return R->state < s->n_states ? s->state[R->state].name : "?";
-}
 
 /* Each constraint of the state at the verified optimum: limit, simulated
  * and predicted values, met or not. */
@@ -146,7 +136,7 @@ static json_t *constraints(const study_settings *s, const study_state_result *R)
   const int ok = R->after.status == RSFD_OK;
   for (size_t k = 0; k < s->nout; ++k) {
     const int role = study_output_role(s, R, k);
-    if (!is_constraint(role)) continue;
+    if (!study_is_constraint(role)) continue;
     const double y = ok ? R->after.y[k] : NAN;
     const int met = study_constraint_met(role, y, s->out[k].limit);
     const int pmet = study_constraint_met(role, R->optimum_pred[k], s->out[k].limit);
@@ -162,7 +152,7 @@ static json_t *constraints(const study_settings *s, const study_state_result *R)
 static json_t *state_obj(const study_settings *s, const study_state_result *R) {
   char k1[96], rule[STUDY_NAME + 8];
   json_t *o = json_object();
-  json_object_set_new(o, "state", json_string(state_name(s, R)));
+  json_object_set_new(o, "state", json_string(study_state_name(s, R)));
   json_object_set_new(o, "complete", json_boolean(R->complete));
   json_object_set_new(o, "start", design_obj(s, R->start));
   json_object_set_new(o, "designs", json_pack("{s:I, s:I, s:I, s:o, s:o}", "count",
@@ -227,7 +217,7 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
                             outputs(s, d->pred));
       if (d->status == RSFD_OK) {
         json_object_set_new(a, key(s, "simulated", k1, sizeof k1), outputs(s, d->y));
-        if (has_constraints(s, R)) json_object_set_new(a, "constraints_met", met_value(d->met));
+        if (study_has_constraints(s, R)) json_object_set_new(a, "constraints_met", met_value(d->met));
       } else {
         json_object_set_new(a, "reason", json_string(d->why));
       }
@@ -257,7 +247,7 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
     if (R->n_alt) json_object_set_new(ver, "rules_no_worse", rules);
     else json_decref(rules);
   }
-  if (has_constraints(s, R)) json_object_set_new(ver, "constraints", constraints(s, R));
+  if (study_has_constraints(s, R)) json_object_set_new(ver, "constraints", constraints(s, R));
   json_object_set_new(o, "verification", ver);
   /* the curves' key names their columns: "sensitivity_value_1x_2x_3x" */
   char skey[1024] = "sensitivity_value";
@@ -356,7 +346,7 @@ static json_t *settings_obj(const study_settings *s) {
         outs, json_pack("{s:s, s:s, s:s, s:s, s:s, s:o, s:o}", "name", d->name, "label", d->label,
                         "unit", d->unit, "quantity", quantity_name(d->quantity), "role",
                         role_name(d->role), "limit",
-                        is_constraint(d->role) ? num(d->limit) : json_null(), "weight",
+                        study_is_constraint(d->role) ? num(d->limit) : json_null(), "weight",
                         num(d->weight)));
   }
   for (size_t i = 0; i < s->n_states; ++i) {
@@ -427,7 +417,7 @@ static json_t *warnings(const study_result *r) {
     for (size_t k = 0; k < r->settings.nout; ++k)
       if (w[i].outputs & (1u << k)) json_array_append_new(outs, json_string(r->settings.out[k].name));
     json_array_append_new(a, json_pack("{s:s, s:s, s:o, s:s}", "state",
-                                       state_name(&r->settings, &r->st[w[i].state]), "kind",
+                                       study_state_name(&r->settings, &r->st[w[i].state]), "kind",
                                        study_warning_kind_name(w[i].kind), "outputs", outs,
                                        "text", w[i].text));
   }
@@ -497,7 +487,7 @@ int study_report_timings(const char *dir, const study_result *r, const study_rep
     sur += R->t_surrogate;
     opt += R->t_optimisation;
     json_array_append_new(st, json_pack("{s:s, s:f, s:f, s:f, s:f}", "state",
-                                        state_name(&r->settings, R), "design_s",
+                                        study_state_name(&r->settings, R), "design_s",
                                         R->t_design,
                                         "simulation_s",
                                         R->t_simulation, "surrogate_s", R->t_surrogate,

@@ -38,9 +38,6 @@ static void pair_cell(FILE *f, double ours, double paper) {
   else fputs("– |", f);
 }
 
-static const char *state_name(const study_settings *s, const study_state_result *R) {
-  return R->state < s->n_states ? s->state[R->state].name : "?";
-}
 
 /* " (m)", or "" for an output without a unit. */
 static const char *unit_paren(const char *unit, char *buf, size_t n) {
@@ -105,14 +102,13 @@ static unsigned default_roles(const study_settings *s, int role) {
   return b;
 }
 
-static int is_constraint(int role) { return role == SFDOPT_STUDY_UPPER || role == SFDOPT_STUDY_LOWER; }
 
 /* The outputs of a role in state R (UPPER: every constraint). */
 static unsigned state_roles(const study_settings *s, const study_state_result *R, int role) {
   unsigned b = 0;
   for (size_t k = 0; k < s->nout; ++k) {
     const int r = study_output_role(s, R, k);
-    if (r == role || (role == SFDOPT_STUDY_UPPER && is_constraint(r))) b |= 1u << k;
+    if (r == role || (role == SFDOPT_STUDY_UPPER && study_is_constraint(r))) b |= 1u << k;
   }
   return b;
 }
@@ -213,7 +209,7 @@ static void method_md(FILE *f, const study_result *r) {
     if (default_roles(s, SFDOPT_STUDY_UPPER)) {
       fputs(" subject to ", f);
       for (size_t k = 0, i = 0; k < s->nout; ++k)
-        if (is_constraint(s->out[k].role))
+        if (study_is_constraint(s->out[k].role))
           fprintf(f, "%s%s %s %g%s", i++ ? ", " : "", s->out[k].name,
                   s->out[k].role == SFDOPT_STUDY_UPPER ? "≤" : "≥", s->out[k].limit,
                   s->out[k].unit[0] ? " " : ""),
@@ -285,7 +281,7 @@ static const char *role_text(int role) {
 /* A role with its limit: "constraint ≤ 0.4". */
 static void role_cell(FILE *f, const study_settings *s, size_t k, int role) {
   fprintf(f, " %s", role_text(role));
-  if (is_constraint(role)) fprintf(f, " %g%s%s", s->out[k].limit, s->out[k].unit[0] ? " " : "", s->out[k].unit);
+  if (study_is_constraint(role)) fprintf(f, " %g%s%s", s->out[k].limit, s->out[k].unit[0] ? " " : "", s->out[k].unit);
   fputs(" |", f);
 }
 
@@ -314,7 +310,7 @@ static void definitions_md(FILE *f, const study_settings *s) {
     for (size_t k = 0; k < s->nout; ++k) {
       const int role = s->state[i].role[k];
       if (role == SFDOPT_STUDY_OBJECTIVE) ob |= 1u << k;
-      else if (is_constraint(role)) co |= 1u << k;
+      else if (study_is_constraint(role)) co |= 1u << k;
       else mo |= 1u << k;
     }
     fprintf(f, "| %s | %s | ", s->state[i].name,
@@ -400,7 +396,7 @@ static void warnings_md(FILE *f, const study_result *r) {
           "and no design failed.\n\n",
           f);
   for (size_t i = 0; i < n; ++i) /* report.json names the kind */
-    fprintf(f, "- **Warning (%s):** %s.\n", state_name(&r->settings, &r->st[w[i].state]),
+    fprintf(f, "- **Warning (%s):** %s.\n", study_state_name(&r->settings, &r->st[w[i].state]),
             w[i].text);
   if (n) fputc('\n', f);
   free(w);
@@ -457,7 +453,7 @@ static void own_change_cells(FILE *f, const study_state_result *R, size_t k) {
 
 /* " met |", " **not met** |" or " – |" for output k of role at value y. */
 static void met_cell(FILE *f, const study_settings *s, size_t k, int role, double y) {
-  if (!is_constraint(role)) {
+  if (!study_is_constraint(role)) {
     fputs(" – |", f);
     return;
   }
@@ -467,7 +463,7 @@ static void met_cell(FILE *f, const study_settings *s, size_t k, int role, doubl
 
 static void state_md(FILE *f, const study_result *r, const study_state_result *R) {
   const study_settings *s = &r->settings;
-  const char *name = state_name(s, R);
+  const char *name = study_state_name(s, R);
   const study_paper_state *p = study_paper(s, R->state);
   char u[40];
   fprintf(f, "## %s\n\n", name);
@@ -638,7 +634,7 @@ static void paper_summary_md(FILE *f, const study_result *r) {
     const study_paper_state *p = study_paper(s, R->state);
     if (!verified(R)) continue;
     for (size_t k = 0; k < s->nout; ++k) {
-      fprintf(f, "| %s | %s |", state_name(s, R), s->out[k].name);
+      fprintf(f, "| %s | %s |", study_state_name(s, R), s->out[k].name);
       change_cells(f, R, p, k);
       fputc('\n', f);
     }
@@ -659,7 +655,7 @@ static void paper_summary_md(FILE *f, const study_result *r) {
     const study_state_result *R = &r->st[i];
     const study_paper_state *p = study_paper(s, R->state);
     if (!R->complete || !p) continue;
-    fprintf(f, "| %s |", state_name(s, R));
+    fprintf(f, "| %s |", study_state_name(s, R));
     for (size_t j = 0; j < s->nv; ++j)
       fprintf(f, " %.*g / %.*g |", digits(s, j), R->optimum[j], digits(s, j),
               j < STUDY_PAPER_NV ? p->optimum[j] : NAN);
@@ -673,7 +669,7 @@ static void paper_summary_md(FILE *f, const study_result *r) {
     const study_paper_state *p = study_paper(s, R->state);
     if (!R->complete) continue;
     for (size_t k = 0; k < s->nout; ++k) {
-      fprintf(f, "| %s | %s |", state_name(s, R), s->out[k].name);
+      fprintf(f, "| %s | %s |", study_state_name(s, R), s->out[k].name);
       pair_cell(f, 100 * R->val_mean[k], p && k < STUDY_PAPER_NH ? p->err_mean[k] : NAN);
       pair_cell(f, 100 * R->val_max[k], p && k < STUDY_PAPER_NH ? p->err_max[k] : NAN);
       fputc('\n', f);
@@ -697,7 +693,7 @@ static void summary_md(FILE *f, const study_result *r) {
     if (!verified(R)) continue;
     for (size_t k = 0; k < s->nout; ++k) {
       const int role = study_output_role(s, R, k);
-      fprintf(f, "| %s | %s%s |", state_name(s, R), s->out[k].name,
+      fprintf(f, "| %s | %s%s |", study_state_name(s, R), s->out[k].name,
               unit_paren(s->out[k].unit, u, sizeof u));
       role_cell(f, s, k, role);
       own_change_cells(f, R, k);
@@ -715,7 +711,7 @@ static void summary_md(FILE *f, const study_result *r) {
   for (size_t i = 0; i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
     if (!R->complete) continue;
-    fprintf(f, "| %s: optimum |", state_name(s, R));
+    fprintf(f, "| %s: optimum |", study_state_name(s, R));
     design_cells(f, s, R->optimum);
     fputc('\n', f);
   }
@@ -725,7 +721,7 @@ static void summary_md(FILE *f, const study_result *r) {
     const study_state_result *R = &r->st[i];
     if (!R->complete) continue;
     for (size_t k = 0; k < s->nout; ++k) {
-      fprintf(f, "| %s | %s |", state_name(s, R), s->out[k].name);
+      fprintf(f, "| %s | %s |", study_state_name(s, R), s->out[k].name);
       err_cell(f, R->val_mean[k]);
       err_cell(f, R->val_max[k]);
       fputc('\n', f);
@@ -750,7 +746,7 @@ static void agreement(FILE *f, const study_result *r) {
       if (list[0]) strncat(list, ", ", 255 - strlen(list));
       strncat(list, s->var[j].symbol_md, 255 - strlen(list));
     }
-    fprintf(f, "- %s: %s%s%s%s%s.\n", state_name(s, R), yes[0] ? yes : "",
+    fprintf(f, "- %s: %s%s%s%s%s.\n", study_state_name(s, R), yes[0] ? yes : "",
             yes[0] ? " as the paper's (within 10% of its range)" : "",
             yes[0] && no[0] ? "; " : "", no[0] ? no : "", no[0] ? " away from the paper's" : "");
   }
