@@ -614,9 +614,15 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
     fputs("\n", f);
   }
   if (s->n_states && R->before_rec.n) {
-    fprintf(f, "![spectra](%s/spectra.png)\n![phase](%s/phase.png)\n", name, name);
-    fprintf(f, "![surrogate](%s/surrogate.png)\n![sensitivity](%s/sensitivity.png)\n", name, name);
-    if (study_has_front(s, R)) fprintf(f, "![pareto](%s/pareto.png)\n", name);
+    static const char *const fig[5] = {"spectra", "phase", "surrogate", "sensitivity", "pareto"};
+    char link[3 * STUDY_NAME + 1]; /* the folder in a link: a space as %20 */
+    size_t len = 0;
+    for (const char *c = name; *c && len + 4 < sizeof link; ++c)
+      if (*c == ' ') memcpy(link + len, "%20", 3), len += 3;
+      else link[len++] = *c;
+    link[len] = '\0';
+    for (int i = 0; i < (study_has_front(s, R) ? 5 : 4); ++i)
+      fprintf(f, "![%s](%s/%s.png)\n", fig[i], link, fig[i]);
     fputc('\n', f);
   }
 }

@@ -525,6 +525,8 @@ static void user_model_report(void **unused) {
   has(md, "- design 2 (0.00013 m) failed: the simulation diverged");
   has(md, "| min-2x@disk1.y |");
   has(md, "(sfd1).");
+  has(md, "![surrogate](as-built/surrogate.png)\n![sensitivity](as-built/sensitivity.png)\n"
+          "![pareto](as-built/pareto.png)\n");
   free(md);
   /* report.json: the model's definitions, its warnings, no paper */
   json_t *j = load(dir);
@@ -617,6 +619,8 @@ static void reference_report(void **unused) {
   has(md, "Largest damper eccentricity ratio: before 0.150 / 0.090, after 0.150 / 0.090 "
           "(sfd1 / sfd2).");
   has(md, "| choice from the front | ideal, weights 1, 1, 1 |");
+  has(md, "![pareto](misalignment/pareto.png)");
+  lacks(md, "![pareto](normal/pareto.png)");
   free(md);
   /* report.json: today's keys */
   json_t *j = load(dir);
