@@ -210,10 +210,9 @@ static void method_md(FILE *f, const study_result *r) {
       fputs(" subject to ", f);
       for (size_t k = 0, i = 0; k < s->nout; ++k)
         if (study_is_constraint(s->out[k].role))
-          fprintf(f, "%s%s %s %g%s", i++ ? ", " : "", s->out[k].name,
+          fprintf(f, "%s%s %s %g%s%s", i++ ? ", " : "", s->out[k].name,
                   s->out[k].role == SFDOPT_STUDY_UPPER ? "≤" : "≥", s->out[k].limit,
-                  s->out[k].unit[0] ? " " : ""),
-              fputs(s->out[k].unit, f);
+                  s->out[k].unit[0] ? " " : "", s->out[k].unit);
     }
     fprintf(f, " in %zu state%s (docs/study.md; the roles of each state below).", s->n_states,
             s->n_states == 1 ? "" : "s");

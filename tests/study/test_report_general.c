@@ -512,6 +512,7 @@ static void user_model_report(void **unused) {
   lacks(md, "Summary beside the paper");
   lacks(md, "The paper's findings");
   lacks(md, "Appl. Sci.");
+  has(md, "optimised against 1X and 2X@disk1.y subject to eps ≤ 0.4 in 1 state");
   has(md, "## as-built");
   has(md, "`sfd1.clearance`");
   has(md, "2X@disk1.y");
