@@ -18,6 +18,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmocka.h>
@@ -666,6 +667,66 @@ static void reference_report(void **unused) {
   free_result(r);
 }
 
+static void touch(const char *dir, const char *name) {
+  char path[4400];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  FILE *f = fopen(path, "w");
+  assert_non_null(f);
+  fputs("x\n", f);
+  fclose(f);
+}
+
+static int exists(const char *dir, const char *name) {
+  char path[4400];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  return access(path, F_OK) == 0;
+}
+
+/* A rerun removes what an earlier run of other states and variables left:
+ * the folder of a state not run (one holding a user's file is kept, emptied
+ * of the study's files), a sensitivity curve of a variable not in this run;
+ * a folder without a designs.csv is not the study's and is left alone. */
+static void stale_files_pruned(void **unused) {
+  (void)unused;
+  study_result *r = user_result();
+  char dir[4096], old[4200], mine[4200], other[4200], sub[4200];
+  write_report(r, dir, sizeof dir);
+  snprintf(old, sizeof old, "%s/hot", dir);
+  snprintf(mine, sizeof mine, "%s/warm", dir);
+  snprintf(other, sizeof other, "%s/plots", dir);
+  snprintf(sub, sizeof sub, "%s/as-built", dir);
+  assert_int_equal(mkdir(old, 0777), 0);
+  assert_int_equal(mkdir(mine, 0777), 0);
+  assert_int_equal(mkdir(other, 0777), 0);
+  touch(old, "designs.csv");
+  touch(old, "sensitivity_cs.csv");
+  touch(mine, "designs.csv");
+  touch(mine, "spectra.png");
+  touch(mine, "notes.txt");
+  touch(other, "spectra.png");
+  touch(sub, "sensitivity_cs.csv");
+  touch(sub, "notes.txt");
+  const study_report_info info = {"test_report_general", 0, 1.5, NULL, 0};
+  assert_int_equal(study_report_write(dir, r, &info), 0);
+  assert_int_not_equal(access(old, F_OK), 0);
+  assert_false(exists(mine, "designs.csv") || exists(mine, "spectra.png"));
+  assert_true(exists(mine, "notes.txt"));
+  assert_true(exists(other, "spectra.png"));
+  assert_false(exists(sub, "sensitivity_cs.csv"));
+  assert_true(exists(sub, "sensitivity_sfd1_clearance.csv") && exists(sub, "notes.txt"));
+  char path[4400];
+  snprintf(path, sizeof path, "%s/notes.txt", mine);
+  assert_int_equal(remove(path), 0);
+  assert_int_equal(rmdir(mine), 0);
+  snprintf(path, sizeof path, "%s/spectra.png", other);
+  assert_int_equal(remove(path), 0);
+  assert_int_equal(rmdir(other), 0);
+  snprintf(path, sizeof path, "%s/notes.txt", sub);
+  assert_int_equal(remove(path), 0);
+  remove_report(dir, r);
+  free_result(r);
+}
+
 /* A state's name that cannot name a folder is refused, nothing written for it. */
 static void bad_state_name(void **unused) {
   (void)unused;
@@ -688,6 +749,7 @@ int main(void) {
       cmocka_unit_test(user_model_checks),
       cmocka_unit_test(user_model_report),
       cmocka_unit_test(reference_report),
+      cmocka_unit_test(stale_files_pruned),
       cmocka_unit_test(bad_state_name),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
