@@ -11,5 +11,6 @@
 #include "rotorsfd/sfdopt/pareto.h" /* non-dominated sorting, hypervolume, IGD */
 #include "rotorsfd/sfdopt/nsga2.h"  /* NSGA-II */
 #include "rotorsfd/sfdopt/sqp.h"    /* sequential quadratic programming */
+#include "rotorsfd/sfdopt/study.h"  /* the surrogate-based design study as one engine */
 
 #endif /* SFDOPT_H */

@@ -1,0 +1,257 @@
+/* The study's surrogates (step 3; docs/sfdopt-study.md, "Surrogates"): for
+ * each output, RBF candidates over input maps (every variable linear, every
+ * variable log, each as it is laid out), output transforms (the value, its
+ * logarithm, or an output's components with the value their norm) and
+ * kernels, each with its shape parameter chosen by leave-one-out RMS
+ * (sfdopt_rbf_select_epsilon), are fitted on the unit cube to the designs
+ * that succeeded, and the one whose leave-one-out predictions (Rippa's
+ * formula, no refits) have the least mean relative error in the value is
+ * kept; on a tie the candidate tried first stays. The criterion is the
+ * validation's own measure taken on the training designs, so the validation
+ * designs stay unseen.
+ *
+ * Why the components: where a quantity such as a harmonic's phasor passes
+ * close to zero as the design changes, its modulus has a sharp, V-shaped
+ * minimum that neither it nor its logarithm fits smoothly, while the
+ * components stay smooth through it. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rotorsfd/sfdopt/rbf.h"
+#include "study/study_internal.h"
+
+/* The order of the candidates, kept from the study application. */
+static const int KERNELS[] = {SFDOPT_RBF_THIN_PLATE_SPLINE,    SFDOPT_RBF_CUBIC,
+                              SFDOPT_RBF_LINEAR,               SFDOPT_RBF_MULTIQUADRIC,
+                              SFDOPT_RBF_INVERSE_MULTIQUADRIC, SFDOPT_RBF_GAUSSIAN};
+#define N_KERNELS (sizeof KERNELS / sizeof KERNELS[0])
+static const int TRANSFORMS[] = {SFDOPT_STUDY_FIT_LOG, SFDOPT_STUDY_FIT_LINEAR,
+                                 SFDOPT_STUDY_FIT_NORM};
+static const int MAPS[] = {SFDOPT_STUDY_FIT_LINEAR, SFDOPT_STUDY_FIT_LOG,
+                           SFDOPT_STUDY_FIT_LAYOUT};
+
+void study_fit_free(study_fit *fit) {
+  sfdopt_rbf_destroy(fit->rbf);
+  fit->rbf = NULL;
+}
+
+/* Values fitted per design: the components for the norm, else 1. */
+static size_t n_fitted(const study_output *o, int transform) {
+  return transform == SFDOPT_STUDY_FIT_NORM ? o->comp : 1;
+}
+
+/* The value of fitted values v (q of them). A fit of the value itself can
+ * dip below zero between designs where the value cannot; it is left signed,
+ * so that leave-one-out counts such a prediction as the error it is. */
+static double value_of(int transform, size_t q, const double *v) {
+  if (transform == SFDOPT_STUDY_FIT_LOG) return exp(v[0]);
+  if (transform != SFDOPT_STUDY_FIT_NORM) return v[0];
+  double r = hypot(v[0], v[1]);
+  for (size_t c = 2; c < q; ++c) r = hypot(r, v[c]);
+  return r;
+}
+
+/* Whether input map im is a candidate, with the option's setting. */
+static int map_wanted(const sfdopt_study *h, int im) {
+  const int set = study_opt_int(h, SFDOPT_STUDY_INPUT_MAP);
+  if (set != SFDOPT_STUDY_AUTO) return set == im;
+  size_t n_log = 0, n_pos = 0;
+  for (size_t j = 0; j < h->nv; ++j) {
+    n_log += h->var[j].layout == SFDOPT_STUDY_LOG;
+    n_pos += h->var[j].lo > 0;
+  }
+  if (im == SFDOPT_STUDY_FIT_LOG) return n_pos == h->nv;
+  if (im == SFDOPT_STUDY_FIT_LAYOUT) return n_log > 0 && n_log < h->nv;
+  return 1;
+}
+
+static int transform_wanted(const sfdopt_study *h, const study_output *o, int t) {
+  int set = study_opt_int(h, SFDOPT_STUDY_OUTPUT_TRANSFORM);
+  if (set == SFDOPT_STUDY_FIT_NORM && o->comp == 0) set = SFDOPT_STUDY_AUTO;
+  if (t == SFDOPT_STUDY_FIT_NORM && o->comp == 0) return 0;
+  return set == SFDOPT_STUDY_AUTO || set == t;
+}
+
+/* The fitted values (m x q) of output k for a transform; 0 when the
+ * transform does not apply (a logarithm of a value <= 0). */
+static int fitted_values(const sfdopt_study *h, size_t k, int t, size_t m, const double *y,
+                         const double *c, double *v) {
+  const study_output *o = &h->out[k];
+  for (size_t i = 0; i < m; ++i) {
+    const double a = y[h->no * i + k];
+    if (t == SFDOPT_STUDY_FIT_NORM) {
+      memcpy(&v[o->comp * i], &c[h->ncomp * i + o->offset], sizeof *v * o->comp);
+    } else if (t == SFDOPT_STUDY_FIT_LOG) {
+      if (!(a > 0)) return 0;
+      v[i] = log(a);
+    } else {
+      v[i] = a;
+    }
+  }
+  return 1;
+}
+
+/* One candidate fitted on the unit cube; on success *out owns it. */
+static int fit_candidate(size_t nv, size_t m, const double *z, const double *v, size_t q,
+                         int kernel, sfdopt_rbf **out, double *eps) {
+  sfdopt_rbf *r;
+  int rc = sfdopt_rbf_create(&r, nv, q);
+  if (rc != SFDOPT_OK) return rc;
+  double *lo = calloc(nv, sizeof *lo), *hi = malloc(sizeof *hi * nv);
+  if (!lo || !hi) rc = SFDOPT_ENOMEM;
+  for (size_t j = 0; hi && j < nv; ++j) hi[j] = 1;
+  if (rc == SFDOPT_OK && (rc = sfdopt_rbf_set(r, SFDOPT_RBF_KERNEL, kernel)) == SFDOPT_OK &&
+      (rc = sfdopt_rbf_set(r, SFDOPT_RBF_DEGREE, 1)) == SFDOPT_OK &&
+      (rc = sfdopt_rbf_set_bounds(r, lo, hi)) == SFDOPT_OK)
+    rc = sfdopt_rbf_select_epsilon(r, m, z, v, eps, NULL);
+  free(lo);
+  free(hi);
+  if (rc != SFDOPT_OK) {
+    sfdopt_rbf_destroy(r);
+    return rc;
+  }
+  *out = r;
+  return SFDOPT_OK;
+}
+
+/* A fitted candidate's leave-one-out values (m); e is scratch of m x q. */
+static int loo_values(const sfdopt_rbf *rbf, int t, size_t m, size_t q, const double *v,
+                      double *e, double *w, double *loo) {
+  int rc = sfdopt_rbf_loo_errors(rbf, e);
+  if (rc != SFDOPT_OK) return rc;
+  for (size_t i = 0; i < m; ++i) {
+    for (size_t c = 0; c < q; ++c) w[c] = v[q * i + c] - e[q * i + c]; /* the fit without i */
+    loo[i] = value_of(t, q, w);
+  }
+  return SFDOPT_OK;
+}
+
+int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const double *y,
+                     const double *c, study_fit *fit, double *loo) {
+  const study_output *o = &h->out[k];
+  const size_t qmax = o->comp > 1 ? o->comp : 1, nv = h->nv, mm = m ? m : 1;
+  const int kernel_set = study_opt_int(h, SFDOPT_STUDY_KERNEL);
+  memset(fit, 0, sizeof *fit);
+  fit->loo_mean = INFINITY;
+  fit->val_mean = fit->val_max = fit->val_worst = NAN;
+  for (size_t i = 0; i < m; ++i) fit->scale = fmax(fit->scale, fabs(y[h->no * i + k]));
+  double *z = malloc(sizeof *z * nv * mm), *v = malloc(sizeof *v * qmax * mm);
+  double *e = malloc(sizeof *e * qmax * mm), *pred = malloc(sizeof *pred * mm);
+  double *w = malloc(sizeof *w * qmax);
+  int *flags = malloc(sizeof *flags * nv);
+  int rc = (z && v && e && pred && w && flags) ? SFDOPT_OK : SFDOPT_ENOMEM, last = SFDOPT_OK;
+  for (size_t mi = 0; rc == SFDOPT_OK && mi < sizeof MAPS / sizeof MAPS[0]; ++mi) {
+    if (!map_wanted(h, MAPS[mi])) continue;
+    study_map_flags(h, MAPS[mi], flags);
+    for (size_t i = 0; i < m; ++i) study_to_unit(h, flags, &x[nv * i], &z[nv * i]);
+    for (size_t ti = 0; rc == SFDOPT_OK && ti < sizeof TRANSFORMS / sizeof TRANSFORMS[0]; ++ti) {
+      const int t = TRANSFORMS[ti];
+      const size_t q = n_fitted(o, t);
+      if (!transform_wanted(h, o, t) || !fitted_values(h, k, t, m, y, c, v)) continue;
+      for (size_t kk = 0; rc == SFDOPT_OK && kk < N_KERNELS; ++kk) {
+        if (kernel_set != SFDOPT_STUDY_AUTO && kernel_set != KERNELS[kk]) continue;
+        sfdopt_rbf *r = NULL;
+        double eps = 1;
+        int frc = fit_candidate(nv, m, z, v, q, KERNELS[kk], &r, &eps);
+        if (frc == SFDOPT_OK) frc = loo_values(r, t, m, q, v, e, w, pred);
+        if (frc == SFDOPT_ENOMEM) rc = frc;
+        if (frc != SFDOPT_OK) { /* singular for this kernel: not a candidate */
+          last = frc;
+          sfdopt_rbf_destroy(r);
+          continue;
+        }
+        ++fit->candidates;
+        double sum = 0, top = 0;
+        for (size_t i = 0; i < m; ++i) {
+          const double err = study_rel_error(pred[i], y[h->no * i + k], fit->scale);
+          sum += err;
+          top = err > top ? err : top;
+        }
+        const double mean = m ? sum / (double)m : NAN;
+        if (mean < fit->loo_mean) {
+          sfdopt_rbf_destroy(fit->rbf);
+          fit->rbf = r;
+          fit->kernel = KERNELS[kk];
+          fit->transform = t;
+          fit->input_map = MAPS[mi];
+          fit->epsilon = eps;
+          fit->loo_mean = mean;
+          fit->loo_max = top;
+          memcpy(loo, pred, sizeof *loo * m);
+        } else {
+          sfdopt_rbf_destroy(r);
+        }
+      }
+    }
+  }
+  free(z);
+  free(v);
+  free(e);
+  free(pred);
+  free(w);
+  free(flags);
+  if (rc == SFDOPT_OK && !fit->rbf) rc = last != SFDOPT_OK ? last : SFDOPT_EINVAL;
+  if (rc != SFDOPT_OK) {
+    study_msg(h, "sfdopt_study_run: surrogates: output %zu (%s): no candidate could be fitted "
+                 "to %zu designs (%s)", k, o->name, m, sfdopt_strerror(rc));
+    study_fit_free(fit);
+  }
+  return rc;
+}
+
+/* Scratch of n doubles: on the stack up to 256, else allocated. */
+#define SMALL 256
+
+int study_predict_output(const sfdopt_study *h, size_t k, const double *x, double *value,
+                         double *grad_u) {
+  const study_fit *fit = &h->r.fit[k];
+  const size_t nv = h->nv, q = n_fitted(&h->out[k], fit->transform);
+  const size_t need = nv + q + (grad_u ? nv * q : 0);
+  double small[SMALL], *buf = need <= SMALL ? small : malloc(sizeof *buf * need);
+  int small_flags[SMALL], *flags = nv <= SMALL ? small_flags : malloc(sizeof *flags * nv);
+  int rc = buf && flags ? SFDOPT_OK : SFDOPT_ENOMEM;
+  double *z = buf, *v = buf + nv, *g = buf + nv + q;
+  if (rc == SFDOPT_OK) {
+    study_map_flags(h, fit->input_map, flags);
+    study_to_unit(h, flags, x, z);
+    rc = sfdopt_rbf_predict(fit->rbf, z, v);
+  }
+  if (rc == SFDOPT_OK && grad_u) rc = sfdopt_rbf_gradient(fit->rbf, z, g);
+  double a = NAN;
+  if (rc == SFDOPT_OK) {
+    a = value_of(fit->transform, q, v);
+    if (!isfinite(a)) rc = SFDOPT_ENONFINITE;
+  }
+  if (rc == SFDOPT_OK && grad_u)
+    for (size_t j = 0; j < nv; ++j) {
+      /* chain rule from the RBF's cube (g[j q + c] = d v_c / d z_j) to the
+       * optimisers' linear one (u_j): z_j = (s - s_lo) / w with s = ln x or
+       * x, w = s_hi - s_lo, so dz_j/du_j = (1 / w) ds/dx (hi - lo),
+       * ds/dx = 1/x or 1 */
+      const double lo = h->var[j].lo, hi = h->var[j].hi;
+      const double w = flags[j] ? log(hi) - log(lo) : hi - lo;
+      const double dy = (hi - lo) / (flags[j] ? x[j] : 1.0);
+      double da;
+      if (fit->transform == SFDOPT_STUDY_FIT_NORM) { /* d|v| = (v . dv) / |v|; 0 at v = 0 */
+        double s = v[0] * (g[j * q] / w);
+        for (size_t c = 1; c < q; ++c) s += v[c] * (g[j * q + c] / w);
+        da = a > 0 ? s / a : 0.0;
+      } else {
+        da = (fit->transform == SFDOPT_STUDY_FIT_LOG ? a : 1.0) * (g[j * q] / w);
+      }
+      grad_u[j] = da * dy;
+    }
+  if (buf != small) free(buf);
+  if (flags != small_flags) free(flags);
+  if (rc == SFDOPT_OK) *value = a;
+  return rc;
+}
+
+int study_predict_all(const sfdopt_study *h, const double *x, double *y) {
+  for (size_t k = 0; k < h->no; ++k) {
+    const int rc = study_predict_output(h, k, x, &y[k], NULL);
+    if (rc != SFDOPT_OK) return rc;
+  }
+  return SFDOPT_OK;
+}
