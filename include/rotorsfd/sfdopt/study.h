@@ -190,14 +190,16 @@ SFDOPT_API int sfdopt_study_param_bounds(sfdopt_study_param p, double *lo, doubl
  * one fails; never NULL. */
 SFDOPT_API const char *sfdopt_study_errmsg(const sfdopt_study *h);
 
-/* Variable j: name (copied; NULL keeps "x<j>"), finite lo < hi, a layout. */
+/* Variable j: name (copied; NULL keeps the name it has, first "x<j>"),
+ * finite lo < hi, a layout. */
 SFDOPT_API int sfdopt_study_set_variable(sfdopt_study *h, size_t j, const char *name, double lo,
                                          double hi, sfdopt_study_layout layout);
 SFDOPT_API int sfdopt_study_get_variable(const sfdopt_study *h, size_t j, const char **name,
                                          double *lo, double *hi, int *layout);
 /* Output k: name (copied; NULL keeps "y<k>"), role, limit (constraints only;
  * finite), weight (objectives, for CHOICE_IDEAL; finite, >= 0), components
- * (0, or >= 2: the callback writes them and the value is their norm). */
+ * (0, or >= 2: the callback writes them and the value is their norm; the
+ * engine takes the norm itself, hypot for two, whatever y holds). */
 SFDOPT_API int sfdopt_study_set_output(sfdopt_study *h, size_t k, const char *name,
                                        sfdopt_study_role role, double limit, double weight,
                                        size_t components);
@@ -226,21 +228,30 @@ SFDOPT_API int sfdopt_study_force_stop(sfdopt_study *h);
 /* Run every step. SFDOPT_OK: complete. SFDOPT_ECANCELLED: stopped (force
  * stop or progress callback), the results of the steps done readable.
  * SFDOPT_EINVAL (no evaluator, a start outside the bounds, CHOICE_MIN's
- * objective out of range, SQP with several objectives, no objective),
+ * objective out of range, SQP with several objectives, no objective, fewer
+ * SAMPLES than 2 (n_vars + 1), INPUT_MAP log with a variable's lo <= 0),
  * SFDOPT_ECALLBACK (the callback returned non-zero), SFDOPT_EINFEASIBLE
  * (too few training designs succeeded to fit a surrogate: fewer than
- * n_vars + 2), SFDOPT_ENOMEM, or an optimiser's failure; the message says
- * which step. A new run discards the previous run's results. */
+ * 2 (n_vars + 1)), SFDOPT_ENOMEM, or an optimiser's failure; the message says
+ * which step. A new run discards the previous run's results. A progress
+ * callback that asks to stop as the last step ends stops nothing: the run is
+ * complete (SFDOPT_OK). */
 SFDOPT_API int sfdopt_study_run(sfdopt_study *h);
 
 SFDOPT_API int sfdopt_study_result(const sfdopt_study *h, sfdopt_study_result_id what,
                                    double *value);
 
-/* Designs of a phase: the count (0 before the phase ran), and design i's x
- * (n_vars), y (n_outputs; NaN where it failed), components (may be NULL),
- * status and message ("" if it succeeded). pred (may be NULL) receives the
- * surrogates' values at the design: for training designs their leave-one-out
- * prediction, else the prediction (NaN before the surrogates are fitted). */
+/* Designs of a phase: the count (0 before the phase ran; the training and
+ * validation designs are there from step 1 on, each with status
+ * SFDOPT_ECANCELLED and message "not evaluated" until its batch ran), and
+ * design i's x (n_vars), y (n_outputs; NaN where it failed), components
+ * (may be NULL), status and message ("" if it succeeded). Any of x, y,
+ * pred, status may be NULL. pred receives the surrogates' values at the
+ * design: for training designs their leave-one-out prediction (NaN for a
+ * failed one), else the prediction (NaN before the surrogates are fitted or
+ * where they fail). A successful design whose value is NaN or infinite is
+ * failed by the engine (status SFDOPT_ENONFINITE, the message names the
+ * output). */
 SFDOPT_API size_t sfdopt_study_design_count(const sfdopt_study *h, sfdopt_study_phase phase);
 SFDOPT_API int sfdopt_study_design(const sfdopt_study *h, sfdopt_study_phase phase, size_t i,
                                    double *x, double *y, double *pred, int *status);
@@ -248,8 +259,9 @@ SFDOPT_API int sfdopt_study_design_components(const sfdopt_study *h, sfdopt_stud
                                               size_t i, double *c);
 SFDOPT_API const char *sfdopt_study_design_message(const sfdopt_study *h,
                                                    sfdopt_study_phase phase, size_t i);
-/* Whether design i meets every constraint, with its evaluated values (1) or,
- * if it failed, unknown (-1); 1 when there are no constraints. */
+/* Whether design i meets every constraint with its evaluated values (1 met,
+ * 0 not; within a relative 1e-9 of a limit counts as met), or, if it
+ * failed, unknown (-1); 1 when there are no constraints. */
 SFDOPT_API int sfdopt_study_design_feasible(const sfdopt_study *h, sfdopt_study_phase phase,
                                             size_t i, int *met);
 

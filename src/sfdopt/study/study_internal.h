@@ -17,6 +17,9 @@
 #define STUDY_WHY 256        /* bytes of a failed design's message */
 #define STUDY_MSG 512        /* bytes of the handle's message */
 #define STUDY_N_PARAMS 15    /* options are indexed by sfdopt_study_param, 1 .. 14 */
+/* A constraint is met within this fraction of |limit|: an optimum on a
+ * constraint lands on either side of it by rounding. */
+#define STUDY_FEASIBILITY_TOL 1e-9
 
 typedef struct study_var {
   char *name;
@@ -159,7 +162,8 @@ int study_optimise(sfdopt_study *h);
  * zero limit, by the training values' largest magnitude, fit_scale): <= 0
  * where it is met (NSGA-II's g; SQP's c is -g). */
 double study_constraint_g(const study_output *o, double fit_scale, double v);
-/* Whether the values y[n_outputs] meet every constraint. */
+/* Whether the values y[n_outputs] meet every constraint (within
+ * STUDY_FEASIBILITY_TOL |limit|). */
 int study_values_feasible(const sfdopt_study *h, const double *y);
 
 /* The front index rule r picks among the front's predictions (n x n_outputs);

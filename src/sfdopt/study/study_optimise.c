@@ -26,8 +26,9 @@ double study_constraint_g(const study_output *o, double fit_scale, double v) {
 int study_values_feasible(const sfdopt_study *h, const double *y) {
   for (size_t k = 0; k < h->no; ++k) {
     const study_output *o = &h->out[k];
-    if (o->role == SFDOPT_STUDY_UPPER && !(y[k] <= o->limit)) return 0;
-    if (o->role == SFDOPT_STUDY_LOWER && !(y[k] >= o->limit)) return 0;
+    const double tol = STUDY_FEASIBILITY_TOL * fabs(o->limit);
+    if (o->role == SFDOPT_STUDY_UPPER && !(y[k] <= o->limit + tol)) return 0;
+    if (o->role == SFDOPT_STUDY_LOWER && !(y[k] >= o->limit - tol)) return 0;
   }
   return 1;
 }
@@ -105,6 +106,8 @@ static int sqp_from(surrogate_problem *p, const char *label, double *u, double *
   free(lo), free(hi);
   if (rc == SFDOPT_OK) rc = sfdopt_sqp_set_objective(q, sqp_objective, 1, p);
   if (rc == SFDOPT_OK && ncon) rc = sfdopt_sqp_set_constraints(q, sqp_constraints, 1, p);
+  /* well inside the tolerance a verified design is judged by */
+  if (rc == SFDOPT_OK && ncon) rc = sfdopt_sqp_set(q, SFDOPT_SQP_CTOL, 1e-3 * STUDY_FEASIBILITY_TOL);
   if (rc == SFDOPT_OK) rc = sfdopt_sqp_run(q, u, f);
   R->iterations += sfdopt_sqp_iteration_count(q);
   R->sur_evaluations += sfdopt_sqp_evaluation_count(q);
@@ -191,8 +194,7 @@ static int optimise_sqp(sfdopt_study *h, surrogate_problem *p) {
   if (rc == SFDOPT_OK) {
     int second = f[1] < f[0];
     if (study_constraint_count(h)) { /* feasible first, then the less violation */
-      const double ctol = 1e-9; /* SFDOPT_SQP_CTOL's default */
-      const int feas0 = viol[0] <= ctol, feas1 = viol[1] <= ctol;
+      const int feas0 = viol[0] <= STUDY_FEASIBILITY_TOL, feas1 = viol[1] <= STUDY_FEASIBILITY_TOL;
       if (feas0 != feas1) second = feas1;
       else if (!feas0) second = viol[1] < viol[0];
     }
