@@ -14,6 +14,9 @@ add_executable(host_odeiv2 tutorials/host_odeiv2.c)
 target_link_libraries(host_odeiv2 PRIVATE rotorsfd rsfd_deps ${RSFD_LIBM})
 add_executable(sfdopt_lhs_example tutorials/sfdopt_lhs_example.c)
 target_link_libraries(sfdopt_lhs_example PRIVATE sfdopt ${RSFD_LIBM})
+# the study engine on a closed-form "simulator" with a known optimum
+add_executable(study_engine_example tutorials/study_engine_example.c)
+target_link_libraries(study_engine_example PRIVATE sfdopt ${RSFD_LIBM})
 
 # ---- helpers shared by the study and the CLI (common/): output paths, what
 # they read off a model, files written whole (atomic_file), gnuplot ---------

@@ -118,6 +118,11 @@ if(TARGET study_example)
     COMMAND sh -c "rm -rf \"$1\" && \"$0\" 8 2 1 2 \"$1\" >/dev/null && test -s \"$1/report.json\" && test -s \"$1/report.md\" && test -s \"$1/normal/designs.csv\""
             $<TARGET_FILE:study_example> ${CMAKE_CURRENT_BINARY_DIR}/example-study-report)
 endif()
+# the study engine finds a closed-form problem's known optimum
+# (examples/tutorials/study_engine_example.c exits non-zero if not)
+if(TARGET study_engine_example)
+  add_test(NAME example_study_engine COMMAND study_engine_example)
+endif()
 # a host's GSL integrator on the public right-hand side gives the run's bits
 if(TARGET host_odeiv2)
   add_test(NAME example_host_odeiv2 COMMAND host_odeiv2 8)

@@ -260,7 +260,7 @@ SFDOPT_API int sfdopt_study_design_components(const sfdopt_study *h, sfdopt_stud
 SFDOPT_API const char *sfdopt_study_design_message(const sfdopt_study *h,
                                                    sfdopt_study_phase phase, size_t i);
 /* Whether design i meets every constraint with its evaluated values (1 met,
- * 0 not; within a relative 1e-9 of a limit counts as met), or, if it
+ * 0 not; within a relative 1e-6 of a limit counts as met), or, if it
  * failed, unknown (-1); 1 when there are no constraints. */
 SFDOPT_API int sfdopt_study_design_feasible(const sfdopt_study *h, sfdopt_study_phase phase,
                                             size_t i, int *met);

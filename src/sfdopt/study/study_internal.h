@@ -17,9 +17,11 @@
 #define STUDY_WHY 256        /* bytes of a failed design's message */
 #define STUDY_MSG 512        /* bytes of the handle's message */
 #define STUDY_N_PARAMS 15    /* options are indexed by sfdopt_study_param, 1 .. 14 */
-/* A constraint is met within this fraction of |limit|: an optimum on a
- * constraint lands on either side of it by rounding. */
-#define STUDY_FEASIBILITY_TOL 1e-9
+/* A verified design meets a constraint within this fraction of |limit|: an
+ * optimum on a constraint lands on either side of it, by SQP's tolerance
+ * (SFDOPT_SQP_CTOL, 1e-9 of the scaled constraint) and the surrogate's
+ * rounding. */
+#define STUDY_FEASIBILITY_TOL 1e-6
 
 typedef struct study_var {
   char *name;

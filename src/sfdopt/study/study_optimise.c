@@ -106,12 +106,13 @@ static int sqp_from(surrogate_problem *p, const char *label, double *u, double *
   free(lo), free(hi);
   if (rc == SFDOPT_OK) rc = sfdopt_sqp_set_objective(q, sqp_objective, 1, p);
   if (rc == SFDOPT_OK && ncon) rc = sfdopt_sqp_set_constraints(q, sqp_constraints, 1, p);
-  /* well inside the tolerance a verified design is judged by */
-  if (rc == SFDOPT_OK && ncon) rc = sfdopt_sqp_set(q, SFDOPT_SQP_CTOL, 1e-3 * STUDY_FEASIBILITY_TOL);
   if (rc == SFDOPT_OK) rc = sfdopt_sqp_run(q, u, f);
   R->iterations += sfdopt_sqp_iteration_count(q);
   R->sur_evaluations += sfdopt_sqp_evaluation_count(q);
-  *viol = ncon ? sfdopt_sqp_violation(q) : 0;
+  /* the violation in units of SQP's own tolerance: <= 1 is feasible */
+  double ctol = 1;
+  sfdopt_sqp_get(q, SFDOPT_SQP_CTOL, &ctol);
+  *viol = ncon ? sfdopt_sqp_violation(q) / ctol : 0;
   if (rc == SFDOPT_ECANCELLED || study_stop_requested(h)) {
     study_msg(h, "sfdopt_study_run: optimisation: stopped (SQP %s)", label);
     sfdopt_sqp_destroy(q);
@@ -194,7 +195,7 @@ static int optimise_sqp(sfdopt_study *h, surrogate_problem *p) {
   if (rc == SFDOPT_OK) {
     int second = f[1] < f[0];
     if (study_constraint_count(h)) { /* feasible first, then the less violation */
-      const int feas0 = viol[0] <= STUDY_FEASIBILITY_TOL, feas1 = viol[1] <= STUDY_FEASIBILITY_TOL;
+      const int feas0 = viol[0] <= 1, feas1 = viol[1] <= 1;
       if (feas0 != feas1) second = feas1;
       else if (!feas0) second = viol[1] < viol[0];
     }

@@ -112,7 +112,7 @@ static void nsga2_lower(void **state) {
   double x[2], y[3];
   study_test_verified(h, row, x, y);
   assert_close(y[0], 1, 0.01, 1);
-  assert_true(y[2] >= 0.25 * (1 - 1e-9));
+  assert_true(y[2] >= 0.25 * (1 - 1e-9)); /* predicted feasible, by an exact surrogate */
   for (size_t r = 0; r < sfdopt_study_design_count(h, SFDOPT_STUDY_PHASE_VERIFICATION); ++r) {
     int met;
     assert_int_equal(sfdopt_study_design_feasible(h, SFDOPT_STUDY_PHASE_VERIFICATION, r, &met),
