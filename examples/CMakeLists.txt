@@ -37,7 +37,7 @@ add_library(study_rotor STATIC study/study_spec_items.c study/study_spec_var.c
 target_include_directories(study_rotor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
 target_link_libraries(study_rotor PUBLIC example_common rotorsfd sfdopt Threads::Threads
   PkgConfig::JANSSON ${RSFD_LIBM})
-add_library(study_pipeline STATIC study/study_surrogate.c study/study_pipeline.c
+add_library(study_pipeline STATIC study/study_pipeline.c
   study/study_paper.c study/study_findings.c)
 target_link_libraries(study_pipeline PUBLIC study_rotor example_common rotorsfd sfdopt
   Threads::Threads ${RSFD_LIBM})

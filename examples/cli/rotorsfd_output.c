@@ -50,9 +50,9 @@ int cli_write_json(const cli_report *r) {
   PUT(root, "coupling", r->coupling >= 0 ? json_string(model_coupling_kind_name(r->coupling)) : json_null());
   json_t *design = r->have_design ? json_object() : json_null();
   if (r->have_design) {
-    double x[STUDY_NV];
+    double x[STUDY_PAPER_NV];
     study_design_of(&r->design, x);
-    for (int j = 0; j < STUDY_NV; ++j) PUT(design, study_vars[j].name, json_real(x[j]));
+    for (int j = 0; j < STUDY_PAPER_NV; ++j) PUT(design, study_vars[j].name, json_real(x[j]));
   }
   PUT(root, "design", design);
   PUT(root, "speed", num(r->speed));

@@ -418,10 +418,10 @@ static void print_summary(const cli_report *r) {
   if (r->state_name) printf(", state %s", r->state_name);
   printf("\n");
   if (r->have_design) {
-    double x[STUDY_NV];
+    double x[STUDY_PAPER_NV];
     study_design_of(&r->design, x);
     printf("  design    ");
-    for (int j = 0; j < STUDY_NV; ++j)
+    for (int j = 0; j < STUDY_PAPER_NV; ++j)
       printf("%s %s = %g %s", j ? "," : "", study_vars[j].symbol, x[j], study_vars[j].unit);
     printf("\n");
   }

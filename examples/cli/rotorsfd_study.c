@@ -69,8 +69,9 @@ static void usage(FILE *f) {
         "  --coupling KIND        sleeve | projection: the gear coupling's kinematics\n"
         "                         (default: the model's; sleeve for the reference model,\n"
         "                         docs/model.md)\n"
-        "\n"
-        "Design of experiments:\n"
+        "\n",
+        f);
+  fputs("Design of experiments:\n"
         "  --samples N            training designs per state (default 80)\n"
         "  --validation N         validation designs per state (default 10)\n"
         "  --cs-range LO,HI       the paper's variables' ranges: oil film gap CS, m\n"
