@@ -400,20 +400,20 @@ static int apply(study_cli *c, rsfd_model **mp) {
     const int rc = rsfd_model_load_json(&m, c->model_path, line);
     if (rc != RSFD_OK)
       return cli_usage_error(CMD, "--model %s: %s", c->model_path, line[0] ? line : rsfd_strerror(rc));
-    /* a user's model: no paper variables, 1X, 2X, 3X at its response station,
-     * its own states; then its file's study section */
-    s->model = m;
-    s->model_label = c->model_path;
-    s->reference = 0;
-    s->nv = 0;
-    s->nout = 0;
-    static const char *const H[3] = {"1X", "2X", "3X"};
-    for (int k = 0; k < 3; ++k)
-      if (study_spec_output(m, H[k], SFDOPT_STUDY_OBJECTIVE, &s->out[s->nout++], msg, sizeof msg))
-        goto bad;
-    if (study_spec_states(m, NULL, 0, s, msg, sizeof msg) ||
-        study_spec_from_file(c->model_path, m, s, msg, sizeof msg))
-      goto bad;
+    /* a user's model: its defaults and its file's study section; the run's
+     * numbers (samples, threads, ...) stay as the options set them */
+    static study_settings u;
+    if (study_settings_for_model(&u, m, c->model_path, c->model_path, msg, sizeof msg)) goto bad;
+    s->model = u.model;
+    s->model_label = u.model_label;
+    s->reference = u.reference;
+    s->nv = u.nv;
+    memcpy(s->var, u.var, sizeof s->var);
+    memcpy(s->start, u.start, sizeof s->start);
+    s->nout = u.nout;
+    memcpy(s->out, u.out, sizeof s->out);
+    s->n_states = u.n_states;
+    memcpy(s->state, u.state, sizeof s->state);
   }
   *mp = m;
   if (c->coupling >= 0) {

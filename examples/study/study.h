@@ -144,7 +144,9 @@ typedef struct study_settings {
   size_t population, generations;
   double crossover_prob, eta_c, eta_m;
   study_choice choice;
-  size_t choice_objective;  /* STUDY_CHOICE_MIN: which objective (rank among the objectives) */
+  size_t choice_objective;  /* STUDY_CHOICE_MIN: which objective (its rank among the outputs
+                               whose role is objective); a state in which that output is
+                               not optimised takes the ideal rule */
   size_t sensitivity_points;
   long steps_per_rev, transient_revs, record_revs; /* -1: the simulation's defaults */
   study_progress_fn progress;

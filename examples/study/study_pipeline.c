@@ -39,6 +39,25 @@ static int on_step(void *ud, int step, int done) {
   return study_stop_requested(c->s) ? 1 : 0;
 }
 
+/* The rule of state st as the engine numbers it (rule_pick's rule), and
+ * the engine's CHOICE and CHOICE_OBJECTIVE: MIN of the settings' objective
+ * where the state optimises it, else the ideal rule. */
+static size_t state_rule(const study_settings *s, size_t st, int *choice, size_t *rank) {
+  *choice = (int)s->choice;
+  *rank = 0;
+  if (s->choice != STUDY_CHOICE_MIN) return (size_t)s->choice;
+  for (size_t k = 0, global = 0, local = 0; k < s->nout; ++k) {
+    const int own = s->state[st].role[k] == SFDOPT_STUDY_OBJECTIVE;
+    if (s->out[k].role == SFDOPT_STUDY_OBJECTIVE && global++ == s->choice_objective && own) {
+      *rank = local;
+      return 2 + local;
+    }
+    local += own;
+  }
+  *choice = STUDY_CHOICE_IDEAL;
+  return 0;
+}
+
 /* The engine of state st, set up from the settings, starting from start. */
 static int configure(const study_settings *s, size_t st, const double *start, sfdopt_study *h,
                      study_eval_ctx *ctx, run_clock *clk, char *msg, size_t msgn) {
@@ -57,6 +76,9 @@ static int configure(const study_settings *s, size_t st, const double *start, sf
                                  role == SFDOPT_STUDY_OBJECTIVE ? o->weight : 1,
                                  (size_t)study_outputs_components(s, k));
   }
+  int choice;
+  size_t rank;
+  state_rule(s, st, &choice, &rank);
   const struct {
     sfdopt_study_param p;
     double v;
@@ -67,8 +89,8 @@ static int configure(const study_settings *s, size_t st, const double *start, sf
              {SFDOPT_STUDY_CROSSOVER_PROB, s->crossover_prob},
              {SFDOPT_STUDY_ETA_C, s->eta_c},
              {SFDOPT_STUDY_ETA_M, s->eta_m},
-             {SFDOPT_STUDY_CHOICE, (double)s->choice},
-             {SFDOPT_STUDY_CHOICE_OBJECTIVE, (double)s->choice_objective},
+             {SFDOPT_STUDY_CHOICE, (double)choice},
+             {SFDOPT_STUDY_CHOICE_OBJECTIVE, (double)rank},
              {SFDOPT_STUDY_KERNEL, (double)s->kernel},
              {SFDOPT_STUDY_OUTPUT_TRANSFORM, (double)s->output_transform},
              {SFDOPT_STUDY_INPUT_MAP, (double)s->input_map},
@@ -138,7 +160,9 @@ static void copy_rules(const study_settings *s, const sfdopt_study *h, study_sta
   order[n++] = 0;
   for (size_t k = 0; k < nobj; ++k) order[n++] = 2 + k;
   order[n++] = 1;
-  const size_t own = s->choice == STUDY_CHOICE_MIN ? 2 + s->choice_objective : (size_t)s->choice;
+  int choice;
+  size_t rank;
+  const size_t own = state_rule(s, R->state, &choice, &rank);
   R->n_alt = 0;
   for (int pass = 0; pass < 2; ++pass)
     for (size_t r = 0; r < n; ++r) {
@@ -204,7 +228,9 @@ static int copy_results(const study_settings *s, const sfdopt_study *h, study_st
     for (size_t i = 0; i < nf; ++i)
       sfdopt_study_front(h, i, &R->front_x[s->nv * i], &R->front_pred[s->nout * i]);
     size_t row;
-    const size_t own = s->choice == STUDY_CHOICE_MIN ? 2 + s->choice_objective : (size_t)s->choice;
+    int choice;
+    size_t rank;
+    const size_t own = state_rule(s, R->state, &choice, &rank);
     if (sfdopt_study_rule_pick(h, own, &R->chosen, &row) != SFDOPT_OK) R->chosen = 0;
   }
   if (step < SFDOPT_STUDY_STEP_VERIFICATION) return 0;

@@ -569,7 +569,7 @@ static int sensitivity(const study_plot_info *in) {
   const int nv = (int)st->nv, no = (int)st->nout;
   int group[STUDY_MAX_OUTPUTS];
   const int ng = unit_groups(st, group);
-  const char *on[STUDY_MAX_VARS];
+  const char *on[STUDY_MAX_VARS] = {0};
   char file[STUDY_MAX_VARS][STUDY_NAME + 32];
   for (int j = 0; j < nv; ++j) {
     on[j] = st->var[j].key;

@@ -223,9 +223,12 @@ static int check_states(const study_settings *s, int n_model_states, char *msg, 
     }
     if (objectives == 0) BAD("state %s: no objective", st->name);
     if (!(wsum > 0)) BAD("state %s: weights: at least one objective's must be > 0", st->name);
-    if (s->choice == STUDY_CHOICE_MIN && s->choice_objective >= objectives)
-      BAD("choice min: objective %zu of state %s, which has %zu", s->choice_objective, st->name,
-          objectives);
+  }
+  if (s->choice == STUDY_CHOICE_MIN) {
+    size_t objectives = 0;
+    for (size_t k = 0; k < s->nout; ++k) objectives += s->out[k].role == SFDOPT_STUDY_OBJECTIVE;
+    if (s->choice_objective >= objectives)
+      BAD("choice min: objective %zu, but the study has %zu", s->choice_objective, objectives);
   }
   return 0;
 }

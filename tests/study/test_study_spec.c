@@ -452,12 +452,27 @@ static void study_section_of_models(void **state) {
   assert_int_equal(study_settings_check(&s, msg, sizeof msg), 0);
   rsfd_model_destroy(m);
 
-  /* the reference model's file has no study section: s is unchanged */
+  /* the reference model's file: its section is the paper's study, the same
+   * paths, ranges, start, outputs and roles as the built-in defaults */
   study_settings_default(&s);
   study_settings before = s;
   assert_int_equal(rsfd_model_load_json(&m, MODELS_DIR "/reference.json", mm), RSFD_OK);
+  s.model = m;
   assert_int_equal(study_spec_from_file(MODELS_DIR "/reference.json", m, &s, msg, sizeof msg), 0);
-  assert_memory_equal(&s, &before, sizeof s);
+  assert_int_equal(s.nv, before.nv);
+  for (size_t j = 0; j < s.nv; ++j) {
+    assert_string_equal(s.var[j].path, before.var[j].path);
+    assert_true(s.var[j].lo == before.var[j].lo && s.var[j].hi == before.var[j].hi);
+    assert_int_equal(s.var[j].log, before.var[j].log);
+    assert_true(s.start[j] == before.start[j]);
+  }
+  assert_int_equal(s.nout, before.nout);
+  for (size_t k = 0; k < s.nout; ++k) assert_string_equal(s.out[k].name, before.out[k].name);
+  assert_int_equal(s.n_states, before.n_states);
+  for (size_t i = 0; i < s.n_states; ++i) {
+    assert_string_equal(s.state[i].name, before.state[i].name);
+    assert_memory_equal(s.state[i].role, before.state[i].role, sizeof(int) * s.nout);
+  }
   rsfd_model_destroy(m);
 }
 
