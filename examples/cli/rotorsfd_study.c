@@ -473,16 +473,13 @@ static int apply(study_cli *c, rsfd_model **mp) {
     const char *item[STUDY_MAX_STATES];
     char buf[512];
     size_t n = 0;
+    /* new outputs: every state takes their default roles; else a state keeps
+     * its row of roles (the paper's normal state optimises 1X alone) */
+    if (c->n_outs) s->n_states = 0;
     if (c->states && split_list("--states", c->states, buf, sizeof buf, item, STUDY_MAX_STATES, &n))
       rc = CLI_EXIT_USAGE;
     else if (study_spec_states(mm, c->states ? item : NULL, n, s, msg, sizeof msg))
       rc = cli_usage_error(CMD, "--states %s", msg);
-    if (rc == 0 && !c->model_path && !c->n_outs && !c->n_vars) {
-      /* the paper's states keep the paper's roles: only 1X in the normal state */
-      for (size_t i = 0; i < s->n_states; ++i)
-        if (strcmp(s->state[i].name, "normal") == 0)
-          for (size_t k = 1; k < s->nout; ++k) s->state[i].role[k] = SFDOPT_STUDY_MONITOR;
-    }
   }
   for (size_t i = 0; rc == 0 && i < c->n_state_obj; ++i) rc = apply_state_objectives(c->state_obj[i], s);
   static const char *const RANGE_OPT[3] = {"--cs-range", "--ka-range", "--mu-range"};
@@ -590,8 +587,9 @@ static void print_summary(const study_result *r) {
              R->before.y[k], u, o->unit, R->after.y[k], u, o->unit,
              100 * (R->after.y[k] - R->before.y[k]) / R->before.y[k], 100 * R->val_mean[k],
              100 * R->val_max[k],
-             study_error_above_bound(R->val_mean[k], R->val_max[k]) == 1 ? " (above the paper's 10%)"
-                                                                         : "");
+             study_error_above_bound(R->val_mean[k], R->val_max[k]) != 1 ? ""
+             : s->reference                                              ? " (above the paper's 10%)"
+                                                                         : " (above 10%)");
       const int role = sd->role[k];
       if (role == SFDOPT_STUDY_UPPER || role == SFDOPT_STUDY_LOWER)
         printf("; constraint %s %g %s", role == SFDOPT_STUDY_UPPER ? "<=" : ">=", o->limit,

@@ -209,7 +209,7 @@ static void twin_states(study_settings *s) { s->state[1] = s->state[0]; }
 static void far_state(study_settings *s) { s->state[2].model_state = 3; }
 static void no_objective(study_settings *s) { s->state[1].role[0] = s->state[1].role[1] = s->state[1].role[2] = SFDOPT_STUDY_MONITOR; }
 static void role_not_constraint(study_settings *s) { s->state[1].role[1] = SFDOPT_STUDY_LOWER; }
-static void min_out_of_range(study_settings *s) { s->choice = STUDY_CHOICE_MIN, s->choice_objective = 1; }
+static void min_out_of_range(study_settings *s) { s->choice = STUDY_CHOICE_MIN, s->choice_objective = 3; }
 static void few_samples(study_settings *s) { s->samples = 7; }
 static void few_for_five(study_settings *s) {
   rsfd_model *m;
@@ -254,7 +254,7 @@ static void checks_name_the_setting(void **state) {
   check_fails(far_state, "state misalignment-rubbing: the model has no state 3");
   check_fails(no_objective, "state misalignment: no objective");
   check_fails(role_not_constraint, "state misalignment: 2X");
-  check_fails(min_out_of_range, "objective 1 of state normal");
+  check_fails(min_out_of_range, "objective 3, but the study has 3");
   check_fails(few_samples, "samples = 7: must be 8");
   check_fails(few_for_five, "samples = 11: must be 12");
   check_fails(log_map_from_zero, "input map log: the range of Ka");
