@@ -1,4 +1,4 @@
-# The surrogates of 1X, 2X, 3X against the simulation: the training designs
+# The surrogates of the outputs against the simulation: the training designs
 # at their leave-one-out predictions (designs.csv, loo_*) and the validation
 # designs (validation.csv, pred_*). Designs whose status is not "ok" are
 # left out; so are values <= 0, which the log axes cannot show.
@@ -21,9 +21,9 @@ set multiplot layout 1,3 title "misalignment, reference model" noenhanced
 set size square
 # a surrogate is seldom far above the simulation: the top left is free
 set key top left Left reverse samplen 1
-set xlabel "simulated amplitude (µm)"
-set ylabel "surrogate prediction (µm)"
-set title "1X"
+set title "1X" noenhanced
+set xlabel "simulated amplitude (µm)" noenhanced
+set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
 set xrange [6.85124:22.2411]
 set format x "%g"
@@ -33,10 +33,12 @@ set yrange [6.85124:22.2411]
 set format y "%g"
 set ytics (7, 8, 9, 10, 20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
-     'designs.csv' skip 1 using (strcol(5) eq "ok" ? $6*1e6 : NaN):($9*1e6) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
-     'validation.csv' skip 1 using (strcol(5) eq "ok" ? $6*1e6 : NaN):($9*1e6) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"
+     'designs.csv' skip 1 using (strcol(5) eq "ok" ? $6*1e+06 : NaN):($9*1e+06) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
+     'validation.csv' skip 1 using (strcol(5) eq "ok" ? $6*1e+06 : NaN):($9*1e+06) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"
 unset label 1
-set title "2X"
+set title "2X" noenhanced
+set xlabel "simulated amplitude (µm)" noenhanced
+set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
 set xrange [0.260133:0.976528]
 set format x "%g"
@@ -46,10 +48,12 @@ set yrange [0.260133:0.976528]
 set format y "%g"
 set ytics (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
-     'designs.csv' skip 1 using (strcol(5) eq "ok" ? $7*1e6 : NaN):($10*1e6) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
-     'validation.csv' skip 1 using (strcol(5) eq "ok" ? $7*1e6 : NaN):($10*1e6) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"
+     'designs.csv' skip 1 using (strcol(5) eq "ok" ? $7*1e+06 : NaN):($10*1e+06) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
+     'validation.csv' skip 1 using (strcol(5) eq "ok" ? $7*1e+06 : NaN):($10*1e+06) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"
 unset label 1
-set title "3X"
+set title "3X" noenhanced
+set xlabel "simulated amplitude (µm)" noenhanced
+set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
 set xrange [7.6651e-05:0.0570414]
 set format x "%g"
@@ -59,7 +63,7 @@ set yrange [7.6651e-05:0.0570414]
 set format y "%g"
 set ytics autofreq
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
-     'designs.csv' skip 1 using (strcol(5) eq "ok" ? $8*1e6 : NaN):($11*1e6) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
-     'validation.csv' skip 1 using (strcol(5) eq "ok" ? $8*1e6 : NaN):($11*1e6) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"
+     'designs.csv' skip 1 using (strcol(5) eq "ok" ? $8*1e+06 : NaN):($11*1e+06) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
+     'validation.csv' skip 1 using (strcol(5) eq "ok" ? $8*1e+06 : NaN):($11*1e+06) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"
 unset label 1
 unset multiplot

@@ -1,7 +1,7 @@
-# The surrogates' 1X, 2X, 3X along each variable, the other two held at
-# the optimum (dashed line; optimum.csv). Data: sensitivity_cs.csv,
-# sensitivity_ka.csv, sensitivity_mu.csv (value in m, N/m, Pa s;
-# amplitudes in m).
+# The surrogates' outputs along each variable, the others held at the
+# optimum (dashed line; optimum.csv); a column per variable, a row per
+# unit of the outputs. Data: sensitivity_<variable>.csv (the value in the
+# variable's SI unit, then each output's prediction in its own).
 # Written by `rotorsfd study`; rerun in this directory: gnuplot sensitivity.gp
 set encoding utf8
 if (strstrt(GPVAL_TERMINALS, "pngcairo") > 0) {
@@ -18,10 +18,10 @@ undefine rsfd_png
 set datafile separator comma
 set grid lc rgb "#dddddd"
 set multiplot layout 1,3 title "normal, reference model" noenhanced
-set ylabel "predicted amplitude (µm)"
 set key bmargin center horizontal samplen 2
-set title "along the clearance C_S"
-set xlabel "C_S (µm)"
+set ylabel "predicted amplitude (µm)" noenhanced
+set title "along the clearance C_S" noenhanced
+set xlabel "C_S (µm)" noenhanced
 unset logscale x
 set xrange [*:*]
 set autoscale xfix
@@ -33,13 +33,13 @@ set format y "%g"
 set ytics autofreq
 set arrow 1 from 68.485693, graph 0 to 68.485693, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
 set label 1 "optimum" at first 68.485693, graph 0.04 left offset 0.5,0
-plot 'sensitivity_cs.csv' skip 1 using ($1*1e+06):($2*1e6) with lines lw 2 lc rgb "#1f4e9c" title "1X", \
-     'sensitivity_cs.csv' skip 1 using ($1*1e+06):($3*1e6) with lines lw 2 lc rgb "#c03020" title "2X", \
-     'sensitivity_cs.csv' skip 1 using ($1*1e+06):($4*1e6) with lines lw 2 lc rgb "#2a9d3a" title "3X"
+plot 'sensitivity_cs.csv' skip 1 using ($1*1e+06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
+     'sensitivity_cs.csv' skip 1 using ($1*1e+06):($3*1e+06) with lines lw 2 lc rgb "#c03020" title "2X" noenhanced, \
+     'sensitivity_cs.csv' skip 1 using ($1*1e+06):($4*1e+06) with lines lw 2 lc rgb "#2a9d3a" title "3X" noenhanced
 unset arrow 1
 unset label 1
-set title "along the stiffness K_a"
-set xlabel "K_a (MN/m)"
+set title "along the stiffness K_a" noenhanced
+set xlabel "K_a (MN/m)" noenhanced
 set logscale x
 set xrange [0.6:10]
 set format x "%g"
@@ -50,13 +50,13 @@ set format y "%g"
 set ytics autofreq
 set arrow 1 from 1.098719641, graph 0 to 1.098719641, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
 set label 1 "optimum" at first 1.098719641, graph 0.04 left offset 0.5,0
-plot 'sensitivity_ka.csv' skip 1 using ($1*1e-06):($2*1e6) with lines lw 2 lc rgb "#1f4e9c" title "1X", \
-     'sensitivity_ka.csv' skip 1 using ($1*1e-06):($3*1e6) with lines lw 2 lc rgb "#c03020" title "2X", \
-     'sensitivity_ka.csv' skip 1 using ($1*1e-06):($4*1e6) with lines lw 2 lc rgb "#2a9d3a" title "3X"
+plot 'sensitivity_ka.csv' skip 1 using ($1*1e-06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
+     'sensitivity_ka.csv' skip 1 using ($1*1e-06):($3*1e+06) with lines lw 2 lc rgb "#c03020" title "2X" noenhanced, \
+     'sensitivity_ka.csv' skip 1 using ($1*1e-06):($4*1e+06) with lines lw 2 lc rgb "#2a9d3a" title "3X" noenhanced
 unset arrow 1
 unset label 1
-set title "along the viscosity μ_s"
-set xlabel "μ_s (Pa s)"
+set title "along the viscosity μ_s" noenhanced
+set xlabel "μ_s (Pa s)" noenhanced
 set logscale x
 set xrange [0.005:0.05]
 set format x "%g"
@@ -67,9 +67,9 @@ set format y "%g"
 set ytics autofreq
 set arrow 1 from 0.0261426236, graph 0 to 0.0261426236, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
 set label 1 "optimum" at first 0.0261426236, graph 0.04 right offset -0.5,0
-plot 'sensitivity_mu.csv' skip 1 using ($1*1):($2*1e6) with lines lw 2 lc rgb "#1f4e9c" title "1X", \
-     'sensitivity_mu.csv' skip 1 using ($1*1):($3*1e6) with lines lw 2 lc rgb "#c03020" title "2X", \
-     'sensitivity_mu.csv' skip 1 using ($1*1):($4*1e6) with lines lw 2 lc rgb "#2a9d3a" title "3X"
+plot 'sensitivity_mu.csv' skip 1 using ($1*1):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
+     'sensitivity_mu.csv' skip 1 using ($1*1):($3*1e+06) with lines lw 2 lc rgb "#c03020" title "2X" noenhanced, \
+     'sensitivity_mu.csv' skip 1 using ($1*1):($4*1e+06) with lines lw 2 lc rgb "#2a9d3a" title "3X" noenhanced
 unset arrow 1
 unset label 1
 unset multiplot
