@@ -124,6 +124,12 @@ static void copy_design(const study_settings *s, const sfdopt_study *h, sfdopt_s
   }
   const char *why = sfdopt_study_design_message(h, ph, i);
   snprintf(d->why, sizeof d->why, "%s", why ? why : "");
+  if (d->status == SFDOPT_STUDY_NOT_EVALUATED) { /* its batch never ran: a stop */
+    d->status = RSFD_ECANCELLED;
+    snprintf(d->why, sizeof d->why, "not run: the study was stopped");
+  } else if (d->status == SFDOPT_STUDY_NOT_FINITE) {
+    d->status = RSFD_ENONFINITE;
+  }
   if (sfdopt_study_design_feasible(h, ph, i, &d->met) != SFDOPT_OK) d->met = -1;
 }
 

@@ -58,6 +58,14 @@ typedef enum sfdopt_study_role {
   SFDOPT_STUDY_LOWER = 3       /* constraint value >= limit */
 } sfdopt_study_role;
 
+/* The statuses the engine itself gives a design: positive, so that they
+ * never collide with the callback's own codes (0 or negative). */
+enum {
+  SFDOPT_STUDY_NOT_EVALUATED = 1, /* its batch has not run (a stop) or was discarded */
+  SFDOPT_STUDY_NOT_FINITE = 2     /* the callback reported success with a NaN or
+                                     infinite value */
+};
+
 /* The batches the callback is given. */
 typedef enum sfdopt_study_phase {
   SFDOPT_STUDY_PHASE_DESIGNS = 1,      /* the training designs (step 2) */
@@ -243,7 +251,8 @@ SFDOPT_API int sfdopt_study_result(const sfdopt_study *h, sfdopt_study_result_id
 
 /* Designs of a phase: the count (0 before the phase ran; the training and
  * validation designs are there from step 1 on, each with status
- * SFDOPT_ECANCELLED and message "not evaluated" until its batch ran), and
+ * SFDOPT_STUDY_NOT_EVALUATED and message "not evaluated" until its batch
+ * ran), and
  * design i's x (n_vars), y (n_outputs; NaN where it failed), components
  * (may be NULL), status and message ("" if it succeeded). Any of x, y,
  * pred, status may be NULL. pred receives the surrogates' values at the

@@ -28,7 +28,7 @@ int study_batch_alloc(study_batch *b, size_t n, size_t nv, size_t no, size_t nco
   for (size_t i = 0; i < m * no; ++i) b->y[i] = b->pred[i] = NAN;
   for (size_t i = 0; i < m * ncomp; ++i) b->c[i] = NAN;
   for (size_t i = 0; i < m; ++i) {
-    b->status[i] = SFDOPT_ECANCELLED;
+    b->status[i] = SFDOPT_STUDY_NOT_EVALUATED;
     strcpy(&b->why[STUDY_WHY * i], "not evaluated");
   }
   b->n = n;

@@ -90,7 +90,7 @@ static void accept_row(sfdopt_study *h, study_batch *b, size_t i, const double *
     const study_output *o = &h->out[k];
     yi[k] = o->comp ? norm_of(&ci[o->offset], o->comp) : y[h->no * i + k];
     if (!isfinite(yi[k])) {
-      b->status[i] = SFDOPT_ENONFINITE;
+      b->status[i] = SFDOPT_STUDY_NOT_FINITE;
       snprintf(&b->why[STUDY_WHY * i], STUDY_WHY, "output %zu (%s) is %g", k, o->name, yi[k]);
       break;
     }

@@ -172,7 +172,7 @@ static void callback_error(void **state) {
     if (phase != SFDOPT_STUDY_PHASE_VERIFICATION) {
       assert_int_equal(sfdopt_study_design(h, (sfdopt_study_phase)phase, 0, NULL, NULL, NULL, &st),
                        SFDOPT_OK);
-      assert_int_equal(st, SFDOPT_ECANCELLED);
+      assert_int_equal(st, SFDOPT_STUDY_NOT_EVALUATED);
       assert_string_equal(sfdopt_study_design_message(h, (sfdopt_study_phase)phase, 0),
                           "not evaluated");
     }
@@ -200,7 +200,7 @@ static void nonfinite_value(void **state) {
     int st;
     assert_int_equal(sfdopt_study_design(h, SFDOPT_STUDY_PHASE_DESIGNS, i, NULL, NULL, NULL, &st),
                      SFDOPT_OK);
-    if (st == SFDOPT_ENONFINITE) {
+    if (st == SFDOPT_STUDY_NOT_FINITE) {
       ++n_nan;
       assert_contains(sfdopt_study_design_message(h, SFDOPT_STUDY_PHASE_DESIGNS, i), "y0");
     }
