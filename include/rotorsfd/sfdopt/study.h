@@ -199,7 +199,8 @@ SFDOPT_API int sfdopt_study_param_bounds(sfdopt_study_param p, double *lo, doubl
 SFDOPT_API const char *sfdopt_study_errmsg(const sfdopt_study *h);
 
 /* Variable j: name (copied; NULL keeps the name it has, first "x<j>"),
- * finite lo < hi, a layout. */
+ * finite lo < hi, a layout. This and sfdopt_study_set_output discard the
+ * last run's results (they belong to the old bounds and components). */
 SFDOPT_API int sfdopt_study_set_variable(sfdopt_study *h, size_t j, const char *name, double lo,
                                          double hi, sfdopt_study_layout layout);
 SFDOPT_API int sfdopt_study_get_variable(const sfdopt_study *h, size_t j, const char **name,
@@ -230,14 +231,18 @@ SFDOPT_API int sfdopt_study_set_progress_callback(sfdopt_study *h, sfdopt_study_
 /* Ask a running study to stop; safe from any thread and from a signal
  * handler (an atomic flag). Seen between steps and inside the optimisers;
  * the callback's batch is not interrupted (the caller stops its own
- * simulations). Each run starts with the request cleared. */
+ * simulations). Each run starts with the request cleared, so a request made
+ * while no run is under way (or just as one starts) has no effect: to stop a
+ * study from another thread for sure, also have the evaluator or progress
+ * callback return non-zero. */
 SFDOPT_API int sfdopt_study_force_stop(sfdopt_study *h);
 
 /* Run every step. SFDOPT_OK: complete. SFDOPT_ECANCELLED: stopped (force
  * stop or progress callback), the results of the steps done readable.
  * SFDOPT_EINVAL (no evaluator, a start outside the bounds, CHOICE_MIN's
  * objective out of range, SQP with several objectives, no objective, fewer
- * SAMPLES than 2 (n_vars + 1), INPUT_MAP log with a variable's lo <= 0),
+ * SAMPLES than 2 (n_vars + 1), INPUT_MAP log with a variable's lo <= 0, SQP's
+ * objective zero on every training design),
  * SFDOPT_ECALLBACK (the callback returned non-zero), SFDOPT_EINFEASIBLE
  * (too few training designs succeeded to fit a surrogate: fewer than
  * 2 (n_vars + 1)), SFDOPT_ENOMEM, or an optimiser's failure; the message says
@@ -259,7 +264,7 @@ SFDOPT_API int sfdopt_study_result(const sfdopt_study *h, sfdopt_study_result_id
  * design: for training designs their leave-one-out prediction (NaN for a
  * failed one), else the prediction (NaN before the surrogates are fitted or
  * where they fail). A successful design whose value is NaN or infinite is
- * failed by the engine (status SFDOPT_ENONFINITE, the message names the
+ * failed by the engine (status SFDOPT_STUDY_NOT_FINITE, the message names the
  * output). */
 SFDOPT_API size_t sfdopt_study_design_count(const sfdopt_study *h, sfdopt_study_phase phase);
 SFDOPT_API int sfdopt_study_design(const sfdopt_study *h, sfdopt_study_phase phase, size_t i,

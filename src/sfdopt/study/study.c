@@ -218,6 +218,8 @@ int sfdopt_study_set_variable(sfdopt_study *h, size_t j, const char *name, doubl
   h->var[j].lo = lo;
   h->var[j].hi = hi;
   h->var[j].layout = (int)layout;
+  /* the last run's surrogates and designs belong to the old bounds */
+  study_results_free(&h->r, h->no);
   return SFDOPT_OK;
 }
 
@@ -275,6 +277,8 @@ int sfdopt_study_set_output(sfdopt_study *h, size_t k, const char *name, sfdopt_
   h->out[k].limit = constraint ? limit : 0;
   h->out[k].weight = weight;
   h->out[k].comp = components;
+  /* the last run's batches are laid out for the old components */
+  study_results_free(&h->r, h->no);
   h->ncomp = 0;
   for (size_t i = 0; i < h->no; ++i) {
     h->out[i].offset = h->ncomp;

@@ -44,7 +44,7 @@ typedef struct study_batch {
   double *y;      /* n x n_outputs, NaN where failed or not evaluated */
   double *c;      /* n x n_components (NULL if none) */
   double *pred;   /* n x n_outputs */
-  int *status;    /* 0, the callback's code, or SFDOPT_ECANCELLED: not evaluated */
+  int *status;    /* 0, the callback's code, or the engine's (SFDOPT_STUDY_NOT_EVALUATED, _NOT_FINITE) */
   char *why;      /* n x STUDY_WHY */
 } study_batch;
 

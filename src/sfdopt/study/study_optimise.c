@@ -170,13 +170,16 @@ static int optimise_sqp(sfdopt_study *h, surrogate_problem *p) {
   study_to_physical(h, NULL, u, p->x);
   int rc = study_predict_output(h, k, p->x, &p->a0, NULL);
   free(start);
-  if (rc != SFDOPT_OK || !(p->a0 != 0)) {
+  /* a start whose prediction is near zero would blow the objective up:
+   * the scale is at least a thousandth of the training values' largest */
+  if (rc == SFDOPT_OK) p->a0 = fmax(fabs(p->a0), 1e-3 * R->fit[k].scale);
+  if (rc != SFDOPT_OK || !(p->a0 > 0)) {
     free(u);
-    study_msg(h, "sfdopt_study_run: optimisation: SQP: the surrogate of output %zu (%s) is zero "
-                 "or cannot be evaluated at the start design", k, h->out[k].name);
+    study_msg(h, "sfdopt_study_run: optimisation: SQP: the surrogate of output %zu (%s) cannot "
+                 "be evaluated at the start design, or every training value is zero", k,
+              h->out[k].name);
     return rc != SFDOPT_OK ? rc : SFDOPT_EINVAL;
   }
-  p->a0 = fabs(p->a0);
   /* the second start: the least evaluated objective, among the designs
    * meeting the constraints when any does */
   int any_feasible = 0;

@@ -127,6 +127,11 @@ static int evaluate(sfdopt_study *h, int phase, int step) {
   }
   size_t failed = 0;
   for (size_t i = 0; i < n; ++i) {
+    if (status[i] > 0) { /* positive statuses are the engine's own: never the caller's */
+      snprintf(&why[STUDY_WHY * i], STUDY_WHY, "the evaluator gave status %d, which is not 0 or "
+               "negative", status[i]);
+      status[i] = SFDOPT_ECALLBACK;
+    }
     b->status[i] = status[i];
     memcpy(&b->why[STUDY_WHY * i], &why[STUDY_WHY * i], STUDY_WHY);
     b->why[STUDY_WHY * i + STUDY_WHY - 1] = '\0';
@@ -204,31 +209,34 @@ static int step_validation(sfdopt_study *h) {
   int rc = evaluate(h, SFDOPT_STUDY_PHASE_VALIDATION, SFDOPT_STUDY_STEP_VALIDATION);
   if (rc != SFDOPT_OK) return rc;
   predict_batch(h, b);
-  size_t m = 0;
+  /* per output, the designs validated: a design the surrogate cannot be
+   * evaluated at (its prediction NaN) is left out of that output's errors */
+  size_t *m = calloc(h->no, sizeof *m);
+  if (!m) {
+    study_msg(h, "sfdopt_study_run: validation: out of memory");
+    return SFDOPT_ENOMEM;
+  }
   for (size_t k = 0; k < h->no; ++k) R->fit[k].val_mean = R->fit[k].val_max = 0;
   for (size_t i = 0; i < b->n; ++i) {
     if (b->status[i] != 0) continue;
     for (size_t k = 0; k < h->no; ++k) {
       study_fit *f = &R->fit[k];
       const double a = b->y[h->no * i + k], p = b->pred[h->no * i + k];
-      if (isnan(p)) {
-        study_msg(h, "sfdopt_study_run: validation: the surrogate of output %zu (%s) cannot be "
-                     "evaluated at validation design %zu", k, h->out[k].name, i);
-        return SFDOPT_ENONFINITE;
-      }
+      if (isnan(p)) continue;
       const double e = study_rel_error(p, a, f->scale);
       f->val_mean += e;
       if (e >= f->val_max) {
         f->val_max = e;
         f->val_worst = a;
       }
+      ++m[k];
     }
-    ++m;
   }
   for (size_t k = 0; k < h->no; ++k) { /* NaN: nothing validated */
-    R->fit[k].val_mean = m ? R->fit[k].val_mean / (double)m : NAN;
-    if (!m) R->fit[k].val_max = NAN;
+    R->fit[k].val_mean = m[k] ? R->fit[k].val_mean / (double)m[k] : NAN;
+    if (!m[k]) R->fit[k].val_max = NAN;
   }
+  free(m);
   return SFDOPT_OK;
 }
 

@@ -209,11 +209,67 @@ static void nonfinite_value(void **state) {
   sfdopt_study_destroy(h);
 }
 
+/* An evaluator that gives a positive status (the engine's own range): the
+ * design is failed as the callback's, with a message saying so, never read
+ * back as "not evaluated". */
+static int positive_eval(void *ud, int phase, size_t n, const double *x, double *y, double *c,
+                         int *status, char *why, size_t why_size) {
+  const int rc = study_test_eval(ud, phase, n, x, y, c, status, why, why_size);
+  if (phase == SFDOPT_STUDY_PHASE_DESIGNS) status[0] = SFDOPT_STUDY_NOT_EVALUATED;
+  return rc;
+}
+
+static void positive_status_refused(void **state) {
+  (void)state;
+  study_test_sim sim = {plane, NULL, 2, 1, 0, 0, 0, 0, 0, 0, NULL, 0};
+  sfdopt_study *h = study_test_make(&sim);
+  assert_int_equal(sfdopt_study_set_evaluator(h, positive_eval, &sim), SFDOPT_OK);
+  assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_SAMPLES, 20), SFDOPT_OK);
+  assert_int_equal(sfdopt_study_run(h), SFDOPT_OK);
+  int st;
+  assert_int_equal(sfdopt_study_design(h, SFDOPT_STUDY_PHASE_DESIGNS, 0, NULL, NULL, NULL, &st),
+                   SFDOPT_OK);
+  assert_int_equal(st, SFDOPT_ECALLBACK);
+  assert_contains(sfdopt_study_design_message(h, SFDOPT_STUDY_PHASE_DESIGNS, 0),
+                  "status 1, which is not 0 or negative");
+  double v;
+  assert_int_equal(sfdopt_study_result(h, SFDOPT_STUDY_RESULT_FAILED_DESIGNS, &v), SFDOPT_OK);
+  assert_int_equal((int)v, 1);
+  sfdopt_study_destroy(h);
+}
+
+/* A setter that changes the outputs' components or a variable's bounds
+ * discards the last run's results, which were laid out for the old ones. */
+static void setters_discard_results(void **state) {
+  (void)state;
+  study_test_sim sim = {plane, NULL, 2, 1, 0, 0, 0, 0, 0, 0, NULL, 0};
+  sfdopt_study *h = study_test_make(&sim);
+  assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_SAMPLES, 20), SFDOPT_OK);
+  assert_int_equal(sfdopt_study_run(h), SFDOPT_OK);
+  assert_int_equal(sfdopt_study_design_count(h, SFDOPT_STUDY_PHASE_DESIGNS), 20);
+  assert_int_equal(sfdopt_study_set_output(h, 0, NULL, SFDOPT_STUDY_OBJECTIVE, 0, 1, 2),
+                   SFDOPT_OK);
+  assert_int_equal(sfdopt_study_design_count(h, SFDOPT_STUDY_PHASE_DESIGNS), 0);
+  double c[2], y[1], x[2] = {0.5, 0.5};
+  assert_int_not_equal(sfdopt_study_design_components(h, SFDOPT_STUDY_PHASE_DESIGNS, 0, c),
+                       SFDOPT_OK);
+  assert_int_not_equal(sfdopt_study_predict(h, x, y), SFDOPT_OK);
+  assert_int_equal(sfdopt_study_set_output(h, 0, NULL, SFDOPT_STUDY_OBJECTIVE, 0, 1, 0),
+                   SFDOPT_OK);
+  assert_int_equal(sfdopt_study_run(h), SFDOPT_OK);
+  assert_int_equal(sfdopt_study_predict(h, x, y), SFDOPT_OK);
+  assert_int_equal(sfdopt_study_set_variable(h, 1, NULL, 0, 2, SFDOPT_STUDY_LINEAR), SFDOPT_OK);
+  assert_int_not_equal(sfdopt_study_predict(h, x, y), SFDOPT_OK);
+  assert_int_equal(sfdopt_study_design_count(h, SFDOPT_STUDY_PHASE_VERIFICATION), 0);
+  sfdopt_study_destroy(h);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(failed_designs_kept), cmocka_unit_test(failed_and_constrained),
       cmocka_unit_test(too_many_failures),   cmocka_unit_test(rerun_all_failing),
       cmocka_unit_test(nothing_validated),   cmocka_unit_test(callback_error),
-      cmocka_unit_test(nonfinite_value)};
+      cmocka_unit_test(nonfinite_value),     cmocka_unit_test(positive_status_refused),
+      cmocka_unit_test(setters_discard_results)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
