@@ -169,6 +169,7 @@ typedef struct study_cli {
   const char *range[3]; /* --cs-range, --ka-range, --mu-range */
   const char *state_obj[MAX_ARGS];
   size_t n_state_obj;
+  study_settings file; /* a model file's defaults and study section */
 } study_cli;
 
 static int parse_size(const char *opt, const char *val, long lo, long hi, size_t *out) {
@@ -402,18 +403,18 @@ static int apply(study_cli *c, rsfd_model **mp) {
       return cli_usage_error(CMD, "--model %s: %s", c->model_path, line[0] ? line : rsfd_strerror(rc));
     /* a user's model: its defaults and its file's study section; the run's
      * numbers (samples, threads, ...) stay as the options set them */
-    static study_settings u;
-    if (study_settings_for_model(&u, m, c->model_path, c->model_path, msg, sizeof msg)) goto bad;
-    s->model = u.model;
-    s->model_label = u.model_label;
-    s->reference = u.reference;
-    s->nv = u.nv;
-    memcpy(s->var, u.var, sizeof s->var);
-    memcpy(s->start, u.start, sizeof s->start);
-    s->nout = u.nout;
-    memcpy(s->out, u.out, sizeof s->out);
-    s->n_states = u.n_states;
-    memcpy(s->state, u.state, sizeof s->state);
+    study_settings *u = &c->file;
+    if (study_settings_for_model(u, m, c->model_path, c->model_path, msg, sizeof msg)) goto bad;
+    s->model = u->model;
+    s->model_label = u->model_label;
+    s->reference = u->reference;
+    s->nv = u->nv;
+    memcpy(s->var, u->var, sizeof s->var);
+    memcpy(s->start, u->start, sizeof s->start);
+    s->nout = u->nout;
+    memcpy(s->out, u->out, sizeof s->out);
+    s->n_states = u->n_states;
+    memcpy(s->state, u->state, sizeof s->state);
   }
   *mp = m;
   if (c->coupling >= 0) {

@@ -175,7 +175,9 @@ typedef struct study_design {
 typedef struct study_surrogate {
   int kernel;           /* sfdopt_rbf_kernel */
   int output;           /* STUDY_LINEAR, STUDY_LOG or STUDY_PHASOR */
-  int input_log;        /* inputs ln x rather than x */
+  int input_map;        /* STUDY_LINEAR: every input x; STUDY_LOG: every input ln x;
+                           SFDOPT_STUDY_FIT_LAYOUT: each as its variable is laid out */
+  int input_log;        /* input_map == STUDY_LOG */
   double epsilon;       /* shape (1 for shape-free kernels) */
   double loo_mean, loo_max; /* relative LOO errors */
   size_t candidates;    /* fits compared */
@@ -210,7 +212,7 @@ typedef struct study_state_result {
   size_t n_designs, n_failed, n_cancelled;
   double lhs_min_distance, validation_min_distance; /* maximin criterion, unit cube */
   study_design *designs;
-  size_t n_validation, n_validation_failed;
+  size_t n_validation, n_validation_failed, n_validation_cancelled;
   study_design *validation;
   double val_mean[STUDY_MAX_OUTPUTS], val_max[STUDY_MAX_OUTPUTS]; /* relative errors */
   double val_worst[STUDY_MAX_OUTPUTS]; /* the simulated value where the error is largest */

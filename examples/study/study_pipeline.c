@@ -150,6 +150,13 @@ static int copy_phase(const study_settings *s, const sfdopt_study *h, sfdopt_stu
   return 0;
 }
 
+/* Field f of output k's surrogate, or fallback before there is one. */
+static double surrogate_field(const sfdopt_study *h, size_t k, sfdopt_study_surrogate_field f,
+                              double fallback) {
+  double v;
+  return sfdopt_study_surrogate_get(h, k, f, &v) == SFDOPT_OK ? v : fallback;
+}
+
 static double result_of(const sfdopt_study *h, sfdopt_study_result_id id) {
   double v = NAN;
   sfdopt_study_result(h, id, &v);
@@ -191,32 +198,26 @@ static void copy_rules(const study_settings *s, const sfdopt_study *h, study_sta
 static int copy_results(const study_settings *s, const sfdopt_study *h, study_state_result *R,
                         char *msg, size_t msgn) {
   const double step = result_of(h, SFDOPT_STUDY_RESULT_STEP);
-  size_t dummy;
   if (copy_phase(s, h, SFDOPT_STUDY_PHASE_DESIGNS, &R->designs, &R->n_designs, &R->n_failed,
                  &R->n_cancelled) ||
       copy_phase(s, h, SFDOPT_STUDY_PHASE_VALIDATION, &R->validation, &R->n_validation,
-                 &R->n_validation_failed, &dummy))
+                 &R->n_validation_failed, &R->n_validation_cancelled))
     return FAIL("out of memory for the designs");
-  R->n_validation_failed += dummy;
   R->lhs_min_distance = result_of(h, SFDOPT_STUDY_RESULT_LHS_MIN_DISTANCE);
   R->validation_min_distance = result_of(h, SFDOPT_STUDY_RESULT_VALIDATION_MIN_DISTANCE);
   for (size_t k = 0; k < s->nout; ++k) {
     study_surrogate *u = &R->sur[k];
-    double v[10];
-    for (int f = 0; f < 10; ++f) {
-      v[f] = NAN;
-      sfdopt_study_surrogate_get(h, k, (sfdopt_study_surrogate_field)(f + 1), &v[f]);
-    }
-    u->kernel = isnan(v[0]) ? 0 : (int)v[0];
-    u->output = isnan(v[1]) ? 0 : (int)v[1];
-    u->input_log = v[2] == SFDOPT_STUDY_FIT_LOG;
-    u->epsilon = v[3];
-    u->candidates = isnan(v[4]) ? 0 : (size_t)v[4];
-    u->loo_mean = v[5];
-    u->loo_max = v[6];
-    R->val_mean[k] = v[7];
-    R->val_max[k] = v[8];
-    R->val_worst[k] = v[9];
+    u->kernel = (int)surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_KERNEL, 0);
+    u->output = (int)surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_TRANSFORM, STUDY_LINEAR);
+    u->input_map = (int)surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_INPUT_MAP, STUDY_LINEAR);
+    u->input_log = u->input_map == STUDY_LOG;
+    u->epsilon = surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_EPSILON, NAN);
+    u->candidates = (size_t)surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_CANDIDATES, 0);
+    u->loo_mean = surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_LOO_MEAN, NAN);
+    u->loo_max = surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_LOO_MAX, NAN);
+    R->val_mean[k] = surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_VALIDATION_MEAN, NAN);
+    R->val_max[k] = surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_VALIDATION_MAX, NAN);
+    R->val_worst[k] = surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_VALIDATION_WORST, NAN);
   }
   if (step < SFDOPT_STUDY_STEP_OPTIMISATION) return 0;
   const int opt = (int)result_of(h, SFDOPT_STUDY_RESULT_OPTIMISER);

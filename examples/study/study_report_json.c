@@ -168,15 +168,16 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
         sur, json_pack("{s:s, s:s, s:s, s:s, s:o, s:I, s:o, s:o}", "output", s->out[k].name,
                        "kernel", study_kernel_name(u->kernel), "output_transform",
                        study_output_name(u->output), "input_map",
-                       u->input_log ? "log" : "linear", "epsilon", num(u->epsilon), "candidates",
+                       sfdopt_study_fit_name(u->input_map), "epsilon", num(u->epsilon), "candidates",
                        (json_int_t)u->candidates, "loo_mean_error", num(u->loo_mean),
                        "loo_max_error", num(u->loo_max)));
   }
   json_object_set_new(o, "surrogates", sur);
   json_object_set_new(
       o, "validation",
-      json_pack("{s:I, s:I, s:o, s:o, s:o, s:o, s:o}", "count", (json_int_t)R->n_validation, "failed",
-                (json_int_t)R->n_validation_failed, "min_distance_unit",
+      json_pack("{s:I, s:I, s:I, s:o, s:o, s:o, s:o, s:o}", "count", (json_int_t)R->n_validation,
+                "failed", (json_int_t)R->n_validation_failed, "not_run",
+                (json_int_t)R->n_validation_cancelled, "min_distance_unit",
                 num(R->validation_min_distance), "mean_error", outputs(s, R->val_mean),
                 "max_error", outputs(s, R->val_max), key(s, "max_error_at", k1, sizeof k1),
                 outputs(s, R->val_worst), "list",

@@ -229,7 +229,8 @@ static void method_md(FILE *f, const study_result *r) {
                "leave-one-out error; validation on a second hypercube; ");
   else
     fprintf(f, "; an RBF surrogate of each output, its kernel, fitted quantity (ln y, y, or a "
-               "harmonic's phasor) and input map (ln x or x) chosen by leave-one-out error; "
+               "harmonic's phasor) and input map (ln x, x, or each variable as laid out) chosen by "
+               "leave-one-out error; "
                "validation on a second hypercube; ");
   if (single) {
     fputs("SQP on the surrogate's ", f);
@@ -484,9 +485,12 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
     fprintf(f, "This state was not finished%s.\n\n", r->stopped ? " (the study was stopped)" : "");
     return;
   }
-  fprintf(f, "**Surrogates** (each chosen by leave-one-out error among %zu candidates) and their "
-             "errors on %zu validation designs (%zu failed):\n\n",
-          R->sur[0].candidates, R->n_validation, R->n_validation_failed);
+  size_t most = 0; /* candidates differ: a harmonic's include its phasor's */
+  for (size_t k = 0; k < s->nout; ++k)
+    if (R->sur[k].candidates > most) most = R->sur[k].candidates;
+  fprintf(f, "**Surrogates** (each chosen by leave-one-out error among up to %zu candidates) and "
+             "their errors on %zu validation designs (%zu failed):\n\n",
+          most, R->n_validation, R->n_validation_failed);
   if (p)
     fputs("| output | kernel | fitted | inputs | LOO mean | validation mean | validation max | "
           "where the max is (m) | paper mean | paper max |\n"
@@ -503,7 +507,9 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
             su->output == STUDY_LOG      ? (amp ? "ln A" : "ln y")
             : su->output == STUDY_PHASOR ? "phasor (Re, Im)"
                                          : (amp ? "A" : "y"),
-            su->input_log ? "ln x" : "x");
+            su->input_map == STUDY_LOG      ? "ln x"
+            : su->input_map == STUDY_LINEAR ? "x"
+                                            : "x or ln x, as laid out");
     pct(f, 100 * su->loo_mean, 0);
     err_cell(f, R->val_mean[k]);
     err_cell(f, R->val_max[k]);

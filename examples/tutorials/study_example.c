@@ -33,7 +33,7 @@ static void print_state(const study_settings *s, const study_state_result *R) {
     printf("  surrogate %s: %s kernel, %s output, %s inputs (best of %zu by LOO error %.2f%%); "
            "validation mean %.2f%%, max %.2f%%\n",
            s->out[k].name, study_kernel_name(u->kernel), study_output_name(u->output),
-           u->input_log ? "log" : "linear", u->candidates, 100 * u->loo_mean, 100 * R->val_mean[k],
+           sfdopt_study_fit_name(u->input_map), u->candidates, 100 * u->loo_mean, 100 * R->val_mean[k],
            100 * R->val_max[k]);
   }
   printf("  %s: %s, %zu surrogate evaluations", R->optimiser, R->termination, R->evaluations);
