@@ -5,9 +5,11 @@
  * report. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "study_internal.h"
 
@@ -258,6 +260,42 @@ static int copy_results(const study_settings *s, const sfdopt_study *h, study_st
   return 0;
 }
 
+/* The stop flag (set by a signal handler) seen inside the engine's steps
+ * too: the engine checks its own force-stop within SQP and NSGA-II, so a
+ * watcher thread passes the flag on while a run lasts. */
+typedef struct stop_watch {
+  const study_settings *s;
+  sfdopt_study *h;
+  int done; /* written by the running thread, read by the watcher (atomic) */
+} stop_watch;
+
+static void *watch_stop(void *arg) {
+  stop_watch *w = arg;
+  const struct timespec nap = {0, 20 * 1000 * 1000};
+  while (!__atomic_load_n(&w->done, __ATOMIC_ACQUIRE)) {
+    if (study_stop_requested(w->s)) {
+      sfdopt_study_force_stop(w->h);
+      break;
+    }
+    nanosleep(&nap, NULL);
+  }
+  return NULL;
+}
+
+/* sfdopt_study_run with the stop flag watched (where a thread can be had). */
+static int run_watched(const study_settings *s, sfdopt_study *h) {
+  if (!s->stop) return sfdopt_study_run(h);
+  stop_watch w = {s, h, 0};
+  pthread_t t;
+  const int watched = pthread_create(&t, NULL, watch_stop, &w) == 0;
+  const int rc = sfdopt_study_run(h);
+  if (watched) {
+    __atomic_store_n(&w.done, 1, __ATOMIC_RELEASE);
+    pthread_join(t, NULL);
+  }
+  return rc;
+}
+
 /* One state: the engine run, its results copied. */
 static int run_state(const study_settings *s, study_state_result *R, const double *start,
                      char *msg, size_t msgn) {
@@ -271,7 +309,7 @@ static int run_state(const study_settings *s, study_state_result *R, const doubl
   study_eval_ctx ctx = {s, R->state, {&R->before_rec, &R->after_rec}};
   run_clock clk = {s, R, 0};
   if (configure(s, R->state, start, h, &ctx, &clk, msg, msgn)) return -1;
-  const int rc = sfdopt_study_run(h);
+  const int rc = run_watched(s, h);
   if (copy_results(s, h, R, msg, msgn)) return -1;
   if (rc == SFDOPT_ECANCELLED && study_stop_requested(s)) return 0;
   if (rc != SFDOPT_OK)

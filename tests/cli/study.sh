@@ -353,5 +353,24 @@ assert s["designs"]["not_run"] > 0 and s["designs"]["not_run"] + len(ok) + s["de
 EOF
 then pass; else fail "Ctrl-C: status $RC, stderr: $(cat "$TMP/err")"; fi
 
+# ---- Ctrl-C while NSGA-II runs on the surrogates (a million generations):
+# the engine's optimiser sees the stop too, the study ends at once -------------
+"$BIN" study --samples 8 --validation 2 --population 40 --generations 1000000 --transient-revs 5 \
+  --record-revs 5 --states misalignment --no-plots --quiet --out "$TMP/optstop" >"$TMP/out" 2>"$TMP/err" &
+pid=$!
+sleep 4
+kill -INT $pid
+t0=$(date +%s)
+wait $pid
+RC=$?
+t1=$(date +%s)
+if [ $RC -eq 130 ] && [ $((t1 - t0)) -le 2 ] && "$PY" - "$TMP/optstop/report.json" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["stopped"] is True and r["complete"] is False and not r["states"][0]["complete"]
+assert r["states"][0]["designs"]["count"] == 8
+EOF
+then pass; else fail "Ctrl-C during NSGA-II: status $RC after $((t1 - t0)) s, stderr: $(cat "$TMP/err")"; fi
+
 echo "study: $PASSES passed, $FAILS failed"
 [ "$FAILS" -eq 0 ]
