@@ -83,6 +83,10 @@ typedef enum sfdopt_sqp_reason {
   SFDOPT_SQP_CALLBACK_ERROR = 10,   /* a callback returned non-zero (SFDOPT_ECALLBACK) */
   SFDOPT_SQP_NONFINITE = 11,        /* a callback gave NaN/Inf, or the QP subproblem
                                        overflowed from finite values (SFDOPT_ENONFINITE) */
+  SFDOPT_SQP_STALLED = 12,          /* a stopping test (KKT_TOL, FTOL or XTOL) was met
+                                       where the KKT conditions with least-squares
+                                       multipliers do not hold, again after the BFGS
+                                       matrix was reset (SFDOPT_ENOCONVERGE) */
   /* Deprecated, kept through 0.x: the old name of SFDOPT_SQP_CANCELLED. */
   SFDOPT_SQP_STOPPED SFDOPT_DEPRECATED_ENUMERATOR("use SFDOPT_SQP_CANCELLED") =
       SFDOPT_SQP_CANCELLED

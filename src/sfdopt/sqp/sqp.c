@@ -188,6 +188,7 @@ const char *sfdopt_sqp_reason_to_string(sfdopt_sqp_reason r) {
     case SFDOPT_SQP_CANCELLED: return "stopped by the user";
     case SFDOPT_SQP_CALLBACK_ERROR: return "a callback returned an error";
     case SFDOPT_SQP_NONFINITE: return "a callback returned a non-finite value";
+    case SFDOPT_SQP_STALLED: return "stalled (stopping test met away from a KKT point)";
   }
   return "unknown reason";
 }

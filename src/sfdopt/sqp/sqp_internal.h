@@ -129,6 +129,27 @@ int sfdopt_sqp_sub_solve(sfdopt_sqp_sub *q, const sfdopt_sqp *s, const double *B
 void sfdopt_sqp_sub_multipliers(const sfdopt_sqp_sub *q, double *lambda, double *mu_lo,
                                 double *mu_hi);
 
+/* ---- the KKT conditions with least-squares multipliers (sqp_kkt.c) ------- */
+
+/* The KKT error at a point: max-norm of grad f - J_A' lambda - mu_lo + mu_hi
+ * with non-negative least-squares multipliers of the active set A (the
+ * equalities, the inequalities with c_i <= act, the bounds within
+ * act (1 + |x_j|) of x_j), the complementarity sum |lambda_i c_i| +
+ * sum mu_j (slack of bound j), the violation and |grad f|_inf. */
+typedef struct sfdopt_sqp_kkt {
+  double stationarity, complementarity, violation, grad_norm;
+} sfdopt_sqp_kkt;
+
+/* Doubles of workspace sfdopt_sqp_kkt_check needs (size_t: n more). */
+#define SFDOPT_SQP_KKT_WORK(n, m) (2 * (n) * (n) + 4 * (n) + 2 * (m))
+
+/* Evaluate the KKT conditions at the evaluated point p (with derivatives):
+ * *out, and the multipliers lambda (m), mu_lo, mu_hi (n each). work:
+ * SFDOPT_SQP_KKT_WORK(n, m) doubles, iwork: n. */
+void sfdopt_sqp_kkt_check(const sfdopt_sqp *s, const sfdopt_sqp_point *p, double act,
+                          sfdopt_sqp_kkt *out, double *lambda, double *mu_lo, double *mu_hi,
+                          double *work, size_t *iwork);
+
 /* ---- L1 exact-penalty line search (sqp_linesearch.c) ---------------------- */
 
 /* phi(x) = f + sum_i w_i |c_i| (equalities) + sum_i w_i max(0, -c_i) (inequalities). */

@@ -18,7 +18,12 @@ typedef struct run_work {
   double *w;                   /* m: merit weights */
   double *lambda, *mu_lo, *mu_hi; /* m, n, n: multipliers of the last QP, 0 before it */
   double *gl, *y, *tmp;        /* n each */
+  double *kkt_work;            /* SFDOPT_SQP_KKT_WORK(n, m) + m + 2n: the KKT check */
+  size_t *kkt_iwork;           /* n */
   size_t iters;
+  int restarts;                /* BFGS resets after a stopping test failed the KKT check */
+  int fresh_weights;           /* the next merit weights are |lambda| (a start or restart) */
+  size_t last_hit;             /* 1 + the last iteration with a false hit, 0 before one */
   sfdopt_sqp_eval ev;          /* with the counts and the reason */
   sfdopt_sqp_sub sub;
 } run_work;
@@ -28,7 +33,7 @@ typedef struct run_work {
 static size_t work_doubles(const sfdopt_sqp *s) {
   const size_t n = s->n, m = s->n_eq + s->n_ineq;
   const size_t per_point = 2 * n + m + m * n;
-  return 2 * per_point + n * n + 4 * m + 6 * n;
+  return 2 * per_point + n * n + 4 * m + 6 * n + SFDOPT_SQP_KKT_WORK(n, m) + m + 2 * n;
 }
 
 static int work_alloc(run_work *r, sfdopt_sqp *s) {
@@ -55,8 +60,11 @@ static int work_alloc(run_work *r, sfdopt_sqp *s) {
   r->ev.s = s;
   r->ev.xt = p, p += n;
   r->ev.c_plus = p, p += m;
-  r->ev.c_minus = p;
-  if (sfdopt_sqp_sub_init(&r->sub, n, m)) {
+  r->ev.c_minus = p, p += m;
+  r->kkt_work = p;
+  r->kkt_iwork = malloc(n * sizeof *r->kkt_iwork);
+  if (!r->kkt_iwork || sfdopt_sqp_sub_init(&r->sub, n, m)) {
+    free(r->kkt_iwork);
     free(r->block);
     return SFDOPT_ENOMEM;
   }
@@ -65,6 +73,7 @@ static int work_alloc(run_work *r, sfdopt_sqp *s) {
 
 static void work_free(run_work *r) {
   free(r->block);
+  free(r->kkt_iwork);
   sfdopt_sqp_sub_free(&r->sub);
 }
 
@@ -237,12 +246,68 @@ static void diagnose_infeasible(sfdopt_sqp *s, run_work *r, const sfdopt_sqp_poi
   r->ev.reason = SFDOPT_SQP_QP_INFEASIBLE;
 }
 
+/* Resets of the BFGS matrix after a stopping test is met away from a KKT
+ * point, per run, before SFDOPT_SQP_STALLED. */
+#define MAX_RESTARTS 2
+
+/* Whether the KKT conditions hold at p with least-squares multipliers
+ * computed there (sqp_kkt.c), to tau = sqrt(KKT_TOL): stationarity
+ * <= tau (1 + |grad f|_inf), complementarity <= tau (1 + |f|), violation
+ * <= CTOL. With B = I the QP's |g'd| is the squared projected gradient, so
+ * tau is the gradient's share of the QP measure KKT_TOL. */
+static int kkt_holds(const sfdopt_sqp *s, run_work *r, const sfdopt_sqp_point *p,
+                     sfdopt_sqp_kkt *k) {
+  const size_t n = s->n, m = s->n_eq + s->n_ineq;
+  const double tau = sqrt(s->opt[SFDOPT_SQP_KKT_TOL]), ctol = s->opt[SFDOPT_SQP_CTOL];
+  double *lambda = r->kkt_work + SFDOPT_SQP_KKT_WORK(n, m), *mu_lo = lambda + m,
+         *mu_hi = mu_lo + n;
+  sfdopt_sqp_kkt_check(s, p, fmax(ctol, tau), k, lambda, mu_lo, mu_hi, r->kkt_work,
+                       r->kkt_iwork);
+  return k->violation <= ctol && k->stationarity <= tau * (1 + k->grad_norm) &&
+         k->complementarity <= tau * (1 + fabs(p->f));
+}
+
+/* What a false hit (a stopping test met where the KKT conditions do not
+ * hold) leads to. */
+enum { HIT_PROCEED, HIT_RESTARTED, HIT_STALLED };
+
+/* A stopping test (what) was met at iteration k where the KKT conditions do
+ * not hold. Once, the iteration goes on: near a solution with curvature
+ * above 1, |g'd| ~ |grad L|^2 / curvature passes KKT_TOL an iteration
+ * before |grad L| passes tau, and the next step closes the gap. At the
+ * second such iteration in a row, B has grown huge along a direction
+ * grad L still points in, so the QP's step and its predicted change vanish
+ * there: B is reset to I, and the merit weights to the next QP's |lambda|
+ * (weights left from the huge multipliers that made B so would hold every
+ * step to a crawl on the constraints), at most MAX_RESTARTS times; then
+ * SFDOPT_SQP_STALLED. */
+static int false_hit(sfdopt_sqp *s, run_work *r, const sfdopt_sqp_kkt *kk, size_t k,
+                     const char *what) {
+  const int again = r->last_hit == k; /* the previous iteration was one too */
+  r->last_hit = k + 1;
+  if (!again) return HIT_PROCEED;
+  if (r->restarts < MAX_RESTARTS) {
+    ++r->restarts;
+    sfdopt_sqp_bfgs_reset(s->n, r->B, 1);
+    r->fresh_weights = 1;
+    return HIT_RESTARTED;
+  }
+  sfdopt_errmsg_set(s->errmsg,
+                    "sfdopt_sqp_run: stalled at iteration %zu: %s, but the KKT conditions do "
+                    "not hold there (stationarity %g, complementarity %g with least-squares "
+                    "multipliers), after %d resets of the BFGS matrix",
+                    k, what, kk->stationarity, kk->complementarity, MAX_RESTARTS);
+  r->ev.reason = SFDOPT_SQP_STALLED;
+  return HIT_STALLED;
+}
+
 /* The iteration proper; the current point ends in *cur. */
 static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
   const size_t n = s->n, m = s->n_eq + s->n_ineq;
   const double ctol = s->opt[SFDOPT_SQP_CTOL];
   sfdopt_sqp_point *cur = *cur_io, *trial = cur == &r->pt[0] ? &r->pt[1] : &r->pt[0];
   sfdopt_sqp_bfgs_reset(n, r->B, 1);
+  r->fresh_weights = 1;
   for (size_t k = 0;; ++k) {
     if (solve_subproblem(s, r, cur, k)) {
       diagnose_infeasible(s, r, cur, k);
@@ -252,8 +317,14 @@ static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
     const double viol = sfdopt_sqp_violation_of(s, cur->c);
     if (!r->sub.relaxed && viol <= ctol &&
         kkt_error(s, r, cur, d) <= s->opt[SFDOPT_SQP_KKT_TOL] * (1 + fabs(cur->f))) {
-      r->ev.reason = SFDOPT_SQP_CONVERGED_KKT;
-      break;
+      sfdopt_sqp_kkt kk;
+      if (kkt_holds(s, r, cur, &kk)) {
+        r->ev.reason = SFDOPT_SQP_CONVERGED_KKT;
+        break;
+      }
+      const int h = false_hit(s, r, &kk, k, "the QP's KKT measure is below KKT_TOL");
+      if (h == HIT_STALLED) break;
+      if (h == HIT_RESTARTED) continue; /* the QP again, at the same point with B = I */
     }
     const double delta = r->sub.delta;
     if (r->sub.relaxed && delta >= 1 - 1e-8 &&
@@ -271,7 +342,8 @@ static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
       r->ev.reason = SFDOPT_SQP_MAX_ITERATIONS;
       break;
     }
-    update_weights(m, r->w, r->lambda, k == 0);
+    update_weights(m, r->w, r->lambda, r->fresh_weights);
+    r->fresh_weights = 0;
     const double D =
         sfdopt_dot(cur->g, d, n) - (1 - delta) * penalty_term(s, r->w, cur->c);
     double alpha;
@@ -296,13 +368,18 @@ static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
     cur = trial;
     trial = t;
     if (sfdopt_sqp_violation_of(s, cur->c) <= ctol) {
-      if (df < s->opt[SFDOPT_SQP_FTOL] * (1 + fabs(cur->f))) {
-        r->ev.reason = SFDOPT_SQP_CONVERGED_FTOL;
-        break;
-      }
-      if (dx < s->opt[SFDOPT_SQP_XTOL] * (1 + norm_inf(n, cur->x))) {
-        r->ev.reason = SFDOPT_SQP_CONVERGED_XTOL;
-        break;
+      const int ftol = df < s->opt[SFDOPT_SQP_FTOL] * (1 + fabs(cur->f));
+      const int xtol = !ftol && dx < s->opt[SFDOPT_SQP_XTOL] * (1 + norm_inf(n, cur->x));
+      if (ftol || xtol) {
+        sfdopt_sqp_kkt kk;
+        if (kkt_holds(s, r, cur, &kk)) {
+          r->ev.reason = ftol ? SFDOPT_SQP_CONVERGED_FTOL : SFDOPT_SQP_CONVERGED_XTOL;
+          break;
+        }
+        if (false_hit(s, r, &kk, k,
+                      ftol ? "the change of f is below FTOL" : "the change of x is below XTOL") ==
+            HIT_STALLED)
+          break;
       }
     }
   }
