@@ -209,6 +209,30 @@ static void reason_ftol_xtol(void **state) {
   sfdopt_sqp_destroy(s);
 }
 
+/* FTOL = 0.9 on Rosenbrock from (-2, 1) (HS001) is met far from (1, 1):
+ * the KKT check at the point refuses it, the iteration goes on, and at the
+ * second such iteration in a row B is reset; after two resets the run
+ * ends SFDOPT_SQP_STALLED with the last accepted iterate, not a success. */
+static void reason_stalled(void **state) {
+  (void)state;
+  const hs_problem *p = hs("HS001");
+  double x[HS_NMAX], f;
+  sfdopt_sqp *s = make(p, 0, NULL);
+  assert_int_equal(sfdopt_sqp_set(s, SFDOPT_SQP_FTOL, 0.9), SFDOPT_OK);
+  assert_int_equal(run_hs(s, p, x, &f), SFDOPT_ENOCONVERGE);
+  assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_STALLED);
+  assert_int_equal((int)SFDOPT_SQP_STALLED, 12);
+  assert_contains(sfdopt_sqp_errmsg(s), "FTOL");
+  assert_contains(sfdopt_sqp_errmsg(s), "after 2 resets");
+  assert_contains(sfdopt_sqp_reason_to_string(SFDOPT_SQP_STALLED), "stalled");
+  double fx, g[2];
+  p->obj(NULL, x, &fx, g);
+  assert_true(fx == f);
+  /* not a stationary point: |grad f| well above the tolerance */
+  assert_true(fmax(fabs(g[0]), fabs(g[1])) > 1e-3);
+  sfdopt_sqp_destroy(s);
+}
+
 /* A gradient of the wrong sign makes every QP step an ascent direction of
  * the merit function: the line search must fail, not loop. */
 static int wrong_gradient(void *ud, const double *x, double *f, double *g) {
@@ -690,6 +714,7 @@ int main(void) {
       cmocka_unit_test(finite_differences),
       cmocka_unit_test(reason_limits),
       cmocka_unit_test(reason_ftol_xtol),
+      cmocka_unit_test(reason_stalled),
       cmocka_unit_test(reason_linesearch),
       cmocka_unit_test(reason_infeasible),
       cmocka_unit_test(reason_callbacks),
