@@ -49,11 +49,17 @@ typedef enum sfdopt_sqp_param {
                                    default 0 = no limit, [0, 1e15] */
   SFDOPT_SQP_KKT_TOL = 3,       /* stop when the QP's predicted change
                                    |g'd| + sum |lambda_i c_i| <= KKT_TOL (1 + |f|)
-                                   and violation <= CTOL; default 1e-10, [0, 1] */
-  SFDOPT_SQP_FTOL = 4,          /* stop when |f_k - f_k-1| < FTOL (1 + |f|) and
-                                   violation <= CTOL; default 0 (off), [0, 1] */
-  SFDOPT_SQP_XTOL = 5,          /* stop when |x_k - x_k-1|_inf < XTOL (1 + |x|_inf) and
-                                   violation <= CTOL; default 0 (off), [0, 1] */
+                                   and violation <= CTOL, and the KKT conditions hold
+                                   at the point with least-squares multipliers to
+                                   tau = sqrt(KKT_TOL): stationarity <= tau (1 + |g|),
+                                   complementarity <= tau (1 + |f|); default 1e-10,
+                                   [0, 1] */
+  SFDOPT_SQP_FTOL = 4,          /* stop when |f_k - f_k-1| < FTOL (1 + |f|),
+                                   violation <= CTOL and the KKT check above holds;
+                                   default 0 (off), [0, 1] */
+  SFDOPT_SQP_XTOL = 5,          /* stop when |x_k - x_k-1|_inf < XTOL (1 + |x|_inf),
+                                   violation <= CTOL and the KKT check above holds;
+                                   default 0 (off), [0, 1] */
   SFDOPT_SQP_CTOL = 6,          /* constraint violation accepted as feasible
                                    (max norm), default 1e-9, [0, 1e300] */
   SFDOPT_SQP_FD_METHOD = 7,     /* finite differences: 0 forward (default), 1 central */
@@ -135,7 +141,9 @@ SFDOPT_API int sfdopt_sqp_set_constraints(sfdopt_sqp *s, sfdopt_sqp_constraints_
 SFDOPT_API int sfdopt_sqp_force_stop(sfdopt_sqp *s);
 
 /* Minimise from x[0..n) (clipped into the bounds first). Returns SFDOPT_OK
- * on convergence, else the status listed with the reason. Once the starting
+ * on convergence, only ever at a point where the KKT conditions hold with
+ * least-squares multipliers computed there (docs/sfdopt-sqp.md,
+ * "Termination"), else the status listed with the reason. Once the starting
  * point is evaluated (with its derivatives), the run ends with x and *f
  * (f may be NULL) holding the last accepted iterate and the results below
  * all describing this run. A run that fails before (SFDOPT_EINVAL,
