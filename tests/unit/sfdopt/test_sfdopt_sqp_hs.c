@@ -94,9 +94,10 @@ static void derivatives_match_differences(void **state) {
  * bounded Rosenbrock function (so do scipy's and NLopt's SLSQP, see
  * docs/sfdopt-sqp.md); HS013's optimum violates the constraint
  * qualification and no SLSQP-type method reaches it to 1e-6. Both are
- * checked separately below. */
+ * checked separately below. HS033 (hs_problems_more.h) ends at a KKT point
+ * that is not the book's optimum, accepted by no_false_success. */
 static int is_special(const hs_problem *p) {
-  return !strcmp(p->name, "HS002") || !strcmp(p->name, "HS013");
+  return !strcmp(p->name, "HS002") || !strcmp(p->name, "HS013") || !strcmp(p->name, "HS033");
 }
 
 static sfdopt_sqp *solve(const hs_problem *p, double *x, double *f, int *status) {
@@ -111,10 +112,10 @@ static sfdopt_sqp *solve(const hs_problem *p, double *x, double *f, int *status)
   return s;
 }
 
-static void reach_optimum(void **state) {
-  (void)state;
-  for (size_t k = 0; k < HS_COUNT; ++k) {
-    const hs_problem *p = &hs_problems[k];
+/* Every problem of the table but the special ones to the benchmark's bar. */
+static void check_reach(const hs_problem *table, size_t count) {
+  for (size_t k = 0; k < count; ++k) {
+    const hs_problem *p = &table[k];
     if (is_special(p)) continue;
     double x[HS_NMAX], f;
     int st;
@@ -127,6 +128,11 @@ static void reach_optimum(void **state) {
                violation(p, x));
     sfdopt_sqp_destroy(s);
   }
+}
+
+static void reach_optimum(void **state) {
+  (void)state;
+  check_reach(hs_problems, HS_COUNT);
 }
 
 /* HS002: the local minimum on the bound x2 = 1.5 at negative x1, where
@@ -307,23 +313,11 @@ static void no_false_success(void **state) {
   assert_int_equal(n_ok, (int)(HS_COUNT + HS_MORE_COUNT) - 1);
 }
 
-/* The wider set from the book's starts: all but HS033 (see above) reach f*
- * to the benchmark's bar. */
+/* The wider set from the book's starts: all but HS033 (ends at the KKT
+ * point above) reach f* to the benchmark's bar. */
 static void more_reach_optimum(void **state) {
   (void)state;
-  for (size_t k = 0; k < HS_MORE_COUNT; ++k) {
-    const hs_problem *p = &hs_more[k];
-    if (!strcmp(p->name, "HS033")) continue;
-    double x[HS_NMAX], f;
-    int st;
-    sfdopt_sqp *s = solve(p, x, &f, &st);
-    assert_close(sfdopt_sqp_violation(s), violation(p, x), 1e-12, 1e-300);
-    if (st != SFDOPT_OK || !(fabs(f - p->fstar) <= 1e-6) || !(violation(p, x) <= 1e-8))
-      fail_msg("%s: status %d (%s), f = %.12g, f* = %.12g, violation %g", p->name, st,
-               sfdopt_sqp_reason_to_string(sfdopt_sqp_termination(s)), f, p->fstar,
-               violation(p, x));
-    sfdopt_sqp_destroy(s);
-  }
+  check_reach(hs_more, HS_MORE_COUNT);
 }
 
 /* HS061 from (0, 0, 0): the parallel constraint gradients of the start
