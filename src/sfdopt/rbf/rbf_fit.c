@@ -17,47 +17,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/input_map.h"
 #include "rbf_internal.h"
-
-/* Unit-cube map from the user's box, or the data's min/max (a constant
- * input keeps width 1), or the identity when scaling is off. */
-static void input_map(const sfdopt_rbf *h, size_t n, const double *x, double *xlo,
-                      double *xw) {
-  const size_t d = h->d;
-  for (size_t k = 0; k < d; ++k) {
-    if (!h->unit_scaling) {
-      xlo[k] = 0.0;
-      xw[k] = 1.0;
-    } else if (h->lo) {
-      xlo[k] = h->lo[k];
-      xw[k] = h->hi[k] - h->lo[k];
-    } else {
-      double mn = x[k], mx = x[k];
-      for (size_t i = 1; i < n; ++i) {
-        double v = x[i * d + k];
-        mn = v < mn ? v : mn;
-        mx = v > mx ? v : mx;
-      }
-      xlo[k] = mn;
-      xw[k] = mx > mn ? mx - mn : 1.0;
-    }
-  }
-}
-
-/* The tail's coordinates are centred and scaled to [-1, 1] over the centres
- * (scipy's _build_system does the same): only conditioning changes. */
-static void tail_map(size_t n, size_t d, const double *u, double *pmid, double *pscale) {
-  for (size_t k = 0; k < d; ++k) {
-    double mn = u[k], mx = u[k];
-    for (size_t i = 1; i < n; ++i) {
-      double v = u[i * d + k];
-      mn = v < mn ? v : mn;
-      mx = v > mx ? v : mx;
-    }
-    pmid[k] = 0.5 * (mx + mn);
-    pscale[k] = mx > mn ? 0.5 * (mx - mn) : 1.0;
-  }
-}
 
 /* phi(e2 r2) in place over v[0..len), the switch hoisted out of the loop so
  * that each case's loop is straight-line code. */
@@ -256,9 +217,9 @@ int sfdopt_rbf_fit_model(const sfdopt_rbf *h, double eps, size_t n, const double
     sfdopt_errmsg_set(msg, "%s: out of memory for %zu points", func, n);
     return SFDOPT_ENOMEM;
   }
-  input_map(h, n, x, mo.xlo, mo.xw);
+  sfdopt_input_map(h->unit_scaling, h->lo, h->hi, n, d, x, mo.xlo, mo.xw);
   for (size_t i = 0; i < n; ++i) sfdopt_rbf_map(&mo, x + i * d, d, mo.centres + i * d);
-  tail_map(n, d, mo.centres, mo.pmid, mo.pscale);
+  sfdopt_centre_map(n, d, mo.centres, mo.pmid, mo.pscale);
 
   double *ut = w->scratch;
   for (size_t i = 0; i < n; ++i)

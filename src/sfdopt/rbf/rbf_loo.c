@@ -30,21 +30,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/lapack_aux.h"
 #include "rbf_internal.h"
-
-/* LAPACK's dtrti2 (an auxiliary routine: lapack.h declares no prototype). */
-#define sfdopt_lapack_dtrti2_base LAPACK_GLOBAL(dtrti2, DTRTI2)
-void sfdopt_lapack_dtrti2_base(const char *uplo, const char *diag, const lapack_int *n,
-                               double *a, const lapack_int *lda, lapack_int *info
-#ifdef LAPACK_FORTRAN_STRLEN_END
-                               , size_t uplo_len, size_t diag_len
-#endif
-);
-#ifdef LAPACK_FORTRAN_STRLEN_END
-#define sfdopt_lapack_dtrti2(...) sfdopt_lapack_dtrti2_base(__VA_ARGS__, 1, 1)
-#else
-#define sfdopt_lapack_dtrti2(...) sfdopt_lapack_dtrti2_base(__VA_ARGS__)
-#endif
 
 /* The diagonal of M^-1 for the first n rows (the data points), into dinv. */
 static int inverse_diagonal(const rbf_model *mo, double *dinv) {

@@ -1,0 +1,216 @@
+/* Internal to the Gaussian-process surrogate: the handle, the fitted model,
+ * the kernels and the likelihood, shared by gp.c (handle and options),
+ * gp_kernels.c, gp_cholesky.c, gp_likelihood.c, gp_search.c, gp_fit.c,
+ * gp_predict.c and gp_loo.c. */
+#ifndef SFDOPT_GP_INTERNAL_H
+#define SFDOPT_GP_INTERNAL_H
+
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "common/internal.h"
+#include "rotorsfd/sfdopt/gp.h"
+
+/* One output's fitted GP, in the standardised units (docs/sfdopt-gp.md). */
+typedef struct gp_output {
+  double *ell;        /* d length scales */
+  double sf2, sn2;    /* signal variance, nugget */
+  double ll;          /* log marginal likelihood (profile over beta) */
+  double ymean, ystd; /* y = ymean + ystd * (standardised y) */
+  double *L;          /* n x n Cholesky factor of K, column-major, lower */
+  double *alpha;      /* n: K^-1 (y - F beta) */
+  double *beta;       /* q trend coefficients */
+  double *H;          /* n x q, column-major: K^-1 F */
+  double *A;          /* q x q Cholesky factor of F^T K^-1 F, column-major, lower */
+  double *kinv_diag;  /* n: diagonal of Q = K^-1 - H A^-1 H^T (Dubrule) */
+} gp_output;
+
+/* What one fit produced; predictions use only this. */
+typedef struct gp_model {
+  size_t n, q;        /* points (0: not fitted), trend terms */
+  int kernel;
+  double jitter;
+  double *xlo, *xw;   /* input map u = (x - xlo) / xw */
+  double *pmid, *pscale; /* linear trend coordinates (u - pmid) / pscale */
+  double *centres;    /* n x d mapped inputs */
+  gp_output *out;     /* m */
+} gp_model;
+
+struct sfdopt_gp {
+  size_t d, m;
+  int kernel, trend, normalize_y, unit_scaling, optimize, fit_nugget, starts, max_iter;
+  double sf2, sn2, ell_min, ell_max, sf2_min, sf2_max, sn2_min, sn2_max, tol, jitter;
+  double *ell0;       /* d initial length scales */
+  double *lo, *hi;    /* user box, or NULL */
+  uint64_t seed;
+  gp_model model;
+  char errmsg[SFDOPT_ERRMSG_LEN];
+};
+
+/* Correlations of s = r^2, and eta(s) = -2 dk/ds, which gives both the
+ * derivative of k by ln l_k, eta(s) s_k (s_k = ((u_k - u'_k) / l_k)^2), and
+ * its gradient in u, -eta(s) (u_k - u'_k) / l_k^2. Finite at s = 0 for every
+ * kernel. Inline: they sit in the O(n^2) loops. */
+static inline double sfdopt_gp_corr(int kernel, double s) {
+  switch (kernel) {
+    case SFDOPT_GP_SQUARED_EXPONENTIAL: return exp(-0.5 * s);
+    case SFDOPT_GP_MATERN32: {
+      double r = sqrt(3.0 * s);
+      return (1.0 + r) * exp(-r);
+    }
+    default: { /* SFDOPT_GP_MATERN52 */
+      double r = sqrt(5.0 * s);
+      return (1.0 + r + r * r / 3.0) * exp(-r);
+    }
+  }
+}
+
+static inline double sfdopt_gp_eta(int kernel, double s) {
+  switch (kernel) {
+    case SFDOPT_GP_SQUARED_EXPONENTIAL: return exp(-0.5 * s);
+    case SFDOPT_GP_MATERN32: return 3.0 * exp(-sqrt(3.0 * s));
+    default: { /* SFDOPT_GP_MATERN52 */
+      double r = sqrt(5.0 * s);
+      return 5.0 / 3.0 * (1.0 + r) * exp(-r);
+    }
+  }
+}
+
+/* Both at once, sharing the exponential: returns k, *eta = eta(s). */
+static inline double sfdopt_gp_corr_eta(int kernel, double s, double *eta) {
+  switch (kernel) {
+    case SFDOPT_GP_SQUARED_EXPONENTIAL: return *eta = exp(-0.5 * s);
+    case SFDOPT_GP_MATERN32: {
+      double r = sqrt(3.0 * s), e = exp(-r);
+      *eta = 3.0 * e;
+      return (1.0 + r) * e;
+    }
+    default: { /* SFDOPT_GP_MATERN52 */
+      double r = sqrt(5.0 * s), e = exp(-r);
+      *eta = 5.0 / 3.0 * (1.0 + r) * e;
+      return (1.0 + r + r * r / 3.0) * e;
+    }
+  }
+}
+
+/* Scaled squared distance of u and v over the length scales ell. */
+static inline double sfdopt_gp_dist2(const double *u, const double *v, const double *ell,
+                                     size_t d) {
+  double s = 0.0;
+  for (size_t k = 0; k < d; ++k) {
+    const double t = (u[k] - v[k]) / ell[k];
+    s += t * t;
+  }
+  return s;
+}
+
+/* Trend basis at mapped u (q terms: none, 1, or 1 and the centred u). */
+static inline void sfdopt_gp_basis(const gp_model *mo, const double *u, size_t d, double *f) {
+  if (mo->q == 0) return;
+  f[0] = 1.0;
+  if (mo->q > 1)
+    for (size_t k = 0; k < d; ++k) f[1 + k] = (u[k] - mo->pmid[k]) / mo->pscale[k];
+}
+
+/* Trend terms of a sfdopt_gp_trend in d dimensions. */
+size_t sfdopt_gp_trend_terms(int trend, size_t d);
+
+/* Model storage: init, free, deep copy (SFDOPT_ENOMEM). */
+void sfdopt_gp_model_init(gp_model *mo);
+void sfdopt_gp_model_free(gp_model *mo, size_t m);
+int sfdopt_gp_model_copy(gp_model *dst, const gp_model *src, size_t d, size_t m);
+
+/* ---- Cholesky (gp_cholesky.c) ------------------------------------------
+ * Up to this many points the factor and the inverse use LAPACK's unblocked
+ * dpotf2, dtrti2 and dlauu2, which OpenBLAS runs on one thread at any size:
+ * the same bits on any OPENBLAS_NUM_THREADS (its dpotrf and dpotri differ
+ * between 1 and 4 threads already at n = 64, OpenBLAS 0.3.21), and as fast as
+ * the blocked routines up to about 600 points on this machine. Beyond, dpotrf
+ * and dpotri: faster, but the last bits may follow the thread count. */
+#define SFDOPT_GP_UNTHREADED_N 512
+
+/* In-place lower Cholesky factor of the n x n column-major A; returns 0 or
+ * the order of the first non-positive leading minor (LAPACK's info). */
+long sfdopt_gp_cholesky(double *A, size_t n);
+/* A := (L L^T)^-1 in place from the factor L (lower triangle); 0 or info. */
+long sfdopt_gp_cholesky_inverse(double *A, size_t n);
+/* B := (L L^T)^-1 B for nrhs columns (dpotrs), column-major, ldb = n. */
+void sfdopt_gp_cholesky_solve(const double *L, size_t n, double *B, size_t nrhs);
+/* b := L^-1 b (forward substitution, dtrsv). */
+void sfdopt_gp_forward(const double *L, size_t n, double *b);
+/* b := L^-T b (back substitution, dtrsv). */
+void sfdopt_gp_backward(const double *L, size_t n, double *b);
+
+/* ---- Kernel matrices (gp_kernels.c) --------------------------------------- */
+
+/* Lower triangle (column-major) of K = sf2 R + (sn2 + tau) I over the n
+ * mapped centres u (n x d); returns 0 or 1 + a column with a non-finite entry. */
+size_t sfdopt_gp_build_covariance(int kernel, const double *u, size_t n, size_t d,
+                                  const double *ell, double sf2, double sn2, double tau,
+                                  double *K);
+/* 1/2 tr(W dK/d theta) for the length scales and the signal variance, W
+ * symmetric (its lower triangle, column-major): g_k = sum_(i<j) W_ij sf2
+ * eta(s_ij) s_k,ij for ln l_k, and g[d] = sum_(i<j) W_ij sf2 k(s_ij) + 1/2
+ * sum_i W_ii sf2 for ln s2. With W = alpha alpha^T - K^-1 that is
+ * the likelihood's gradient (Rasmussen & Williams 2006, eq. 5.9). */
+void sfdopt_gp_kernel_gradient(int kernel, const double *u, size_t n, size_t d,
+                               const double *ell, double sf2, const double *W,
+                               double *g);
+
+/* ---- The likelihood (gp_likelihood.c) ------------------------------------- */
+
+/* One output's data for the likelihood: mapped inputs, trend basis, targets. */
+typedef struct gp_problem {
+  int kernel;
+  size_t n, d, q;
+  const double *u;   /* n x d */
+  const double *F;   /* n x q, column-major */
+  const double *y;   /* n */
+  int fit_nugget;    /* 1: theta has ln n2 last */
+  double sn2_fixed;  /* n2 when not fitted */
+  double tau;        /* jitter, added to the diagonal with the nugget */
+} gp_problem;
+
+/* Hyperparameters theta: ln l_1 .. ln l_d, ln s2, [ln n2]. */
+static inline size_t sfdopt_gp_theta_count(const gp_problem *p) {
+  return p->d + 1 + (p->fit_nugget ? 1 : 0);
+}
+
+/* Scratch of one likelihood evaluation (n^2 twice, plus vectors). */
+typedef struct gp_work {
+  double *K, *W, *v; /* n^2, n^2, n (1 + q) + q^2 + q */
+  size_t n, q;
+} gp_work;
+int sfdopt_gp_work_alloc(gp_work *w, size_t n, size_t q);
+void sfdopt_gp_work_free(gp_work *w);
+
+/* ln L(theta) (profile over beta) and, if grad is non-NULL, its gradient by
+ * theta. SFDOPT_ELINALG: K or F^T K^-1 F not positive definite, or a value
+ * not finite (*ll untouched). On success w->K holds the factor L of K. */
+int sfdopt_gp_likelihood(const gp_problem *p, const double *theta, gp_work *w, double *ll,
+                         double *grad);
+
+/* ---- The search (gp_search.c) --------------------------------------------- */
+
+typedef struct gp_search_opts {
+  int starts, max_iter;
+  double tol;
+  uint64_t seed, stream; /* the random starts: sub-stream stream of seed */
+} gp_search_opts;
+
+/* Maximises ln L over the box [lo, hi] (theta units) from theta0 (inside
+ * the box) and starts - 1 uniform random points; theta receives the best
+ * point, *ll its value. SFDOPT_ELINALG when no start had a positive definite
+ * matrix; SFDOPT_ENOMEM. */
+int sfdopt_gp_search(const gp_problem *p, const double *lo, const double *hi,
+                     const double *theta0, const gp_search_opts *o, gp_work *w,
+                     double *theta, double *ll);
+
+/* ---- Fit and leave-one-out (gp_fit.c, gp_loo.c) --------------------------- */
+
+/* Diagonal of Q = K^-1 - H A^-1 H^T for output o of a model being built;
+ * uses K^-1 in Kinv (n x n, lower). */
+void sfdopt_gp_loo_diagonal(const gp_model *mo, gp_output *o, const double *Kinv);
+
+#endif /* SFDOPT_GP_INTERNAL_H */
