@@ -184,8 +184,8 @@ static void fitted_case(FILE *f, const ref_set *s) {
     fail_msg("fitted %dD kernel %d nugget %d: ln L %.17g below scikit-learn's %.17g", s->d,
              kernel, fit_nugget, ll, want_ll);
   worst_gain = fmax(worst_gain, ll - want_ll);
-  print_message("fitted %dD kernel %d nugget %d: ln L %.10g, scikit-learn %.10g\n", s->d,
-                kernel, fit_nugget, ll, want_ll);
+  print_message("fitted %dD kernel %d nugget %d: ln L %.12g, scikit-learn %.12g (%+.2g)\n", s->d,
+                kernel, fit_nugget, ll, want_ll, ll - want_ll);
   sfdopt_gp_destroy(h);
   free(ell);
   free(v);
