@@ -100,7 +100,7 @@ int main(int argc, char **argv) {
     sfdopt_gp_get_hyperparameters(h, 0, l, &s2, &n2);
     printf("%s\n    {\"n\": %d, \"fit_s\": %.4g, \"predict_us_per_point\": %.4g, \"loo_s\": "
            "%.3g, \"nrmse\": %.4g, \"loo_nrmse\": %.4g, \"inside_2sd\": %.3f, "
-           "\"log_likelihood\": %.6g, \"length_scales\": [%.3g, %.3g, %.3g, %.3g, %.3g], "
+           "\"log_likelihood\": %.10g, \"length_scales\": [%.3g, %.3g, %.3g, %.3g, %.3g], "
            "\"signal_variance\": %.3g, \"nugget\": %.3g}",
            s ? "," : "", n, t1 - t0, 1e6 * (t2 - t1) / NTEST, t3 - t2,
            sqrt(se / NTEST / var), rms / sqrt(var), (double)inside / NTEST, ll, l[0], l[1], l[2],

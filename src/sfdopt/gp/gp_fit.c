@@ -99,7 +99,10 @@ static int fit_output(sfdopt_gp *h, gp_model *mo, const gp_problem *p, size_t j,
       st = sfdopt_gp_search(p, tlo, thi, t0, &so, w, th, &ll);
       free(t0);
     }
-    if (st == SFDOPT_ELINALG)
+    if (st == SFDOPT_ENOMEM)
+      sfdopt_errmsg_set(h->errmsg, "sfdopt_gp_fit: output %zu: out of memory for the search",
+                        j);
+    else if (st == SFDOPT_ELINALG)
       sfdopt_errmsg_set(h->errmsg,
                         "sfdopt_gp_fit: output %zu: no start of the likelihood search (%d) "
                         "gave a positive definite covariance matrix; coincident points? fit "
