@@ -157,14 +157,17 @@ static void gradients_match_differences(void **state) {
 }
 
 /* Dubrule's LOO errors equal refits without each point (fixed
- * hyperparameters, the same box, raw targets), for every trend. */
+ * hyperparameters, the same box, raw targets), zero and constant trend. (A
+ * refit would centre a linear trend's coordinates on the remaining points:
+ * the linear trend's LOO errors are checked against numpy refits that keep
+ * the full fit's, in test_sfdopt_gp_sklearn.c.) */
 static void loo_equals_refits(void **state) {
   (void)state;
   enum { N = 15, D = 2 };
   double x[N * D], y[N], xr[N * D], yr[N], e[N];
   const double lo[D] = {-1, -1}, hi[D] = {2, 2};
   data(N, D, 1, x, y);
-  for (int trend = 0; trend <= 2; ++trend) {
+  for (int trend = 0; trend <= 1; ++trend) {
     sfdopt_gp *h = fixed(D, SFDOPT_GP_MATERN52, trend, 1.3, 0.7);
     assert_int_equal(sfdopt_gp_set(h, SFDOPT_GP_UNIT_SCALING, 1), SFDOPT_OK);
     assert_int_equal(sfdopt_gp_set(h, SFDOPT_GP_NUGGET, 1e-4), SFDOPT_OK);
@@ -181,7 +184,6 @@ static void loo_equals_refits(void **state) {
       }
       sfdopt_gp *g;
       assert_int_equal(sfdopt_gp_clone(h, &g), SFDOPT_OK);
-      if (trend == 2) continue; /* the linear trend's centring follows the points: below */
       assert_int_equal(sfdopt_gp_fit(g, N - 1, xr, yr), SFDOPT_OK);
       double m;
       assert_int_equal(sfdopt_gp_predict(g, x + i * D, &m, NULL), SFDOPT_OK);
@@ -189,10 +191,8 @@ static void loo_equals_refits(void **state) {
       rms += e[i] * e[i] / N;
       sfdopt_gp_destroy(g);
     }
-    if (trend < 2) {
-      assert_int_equal(sfdopt_gp_loo_rms(h, &got), SFDOPT_OK);
-      assert_close(got, sqrt(rms), 1e-12, 1e-12);
-    }
+    assert_int_equal(sfdopt_gp_loo_rms(h, &got), SFDOPT_OK);
+    assert_close(got, sqrt(rms), 1e-12, 1e-12);
     sfdopt_gp_destroy(h);
   }
 }
