@@ -48,6 +48,10 @@ struct sfdopt_gp {
   char errmsg[SFDOPT_ERRMSG_LEN];
 };
 
+/* Beyond this scaled distance exp(-r) underflows to 0; the Matérn
+ * polynomials are cut there so that r = inf gives 0, not inf * 0. */
+#define SFDOPT_GP_FAR 1e3
+
 /* Correlations of s = r^2, and eta(s) = -2 dk/ds, which gives both the
  * derivative of k by ln l_k, eta(s) s_k (s_k = ((u_k - u'_k) / l_k)^2), and
  * its gradient in u, -eta(s) (u_k - u'_k) / l_k^2. Finite at s = 0 for every
@@ -57,11 +61,11 @@ static inline double sfdopt_gp_corr(int kernel, double s) {
     case SFDOPT_GP_SQUARED_EXPONENTIAL: return exp(-0.5 * s);
     case SFDOPT_GP_MATERN32: {
       double r = sqrt(3.0 * s);
-      return (1.0 + r) * exp(-r);
+      return r < SFDOPT_GP_FAR ? (1.0 + r) * exp(-r) : 0.0;
     }
     default: { /* SFDOPT_GP_MATERN52 */
       double r = sqrt(5.0 * s);
-      return (1.0 + r + r * r / 3.0) * exp(-r);
+      return r < SFDOPT_GP_FAR ? (1.0 + r + r * r / 3.0) * exp(-r) : 0.0;
     }
   }
 }
@@ -72,7 +76,7 @@ static inline double sfdopt_gp_eta(int kernel, double s) {
     case SFDOPT_GP_MATERN32: return 3.0 * exp(-sqrt(3.0 * s));
     default: { /* SFDOPT_GP_MATERN52 */
       double r = sqrt(5.0 * s);
-      return 5.0 / 3.0 * (1.0 + r) * exp(-r);
+      return r < SFDOPT_GP_FAR ? 5.0 / 3.0 * (1.0 + r) * exp(-r) : 0.0;
     }
   }
 }
@@ -83,11 +87,13 @@ static inline double sfdopt_gp_corr_eta(int kernel, double s, double *eta) {
     case SFDOPT_GP_SQUARED_EXPONENTIAL: return *eta = exp(-0.5 * s);
     case SFDOPT_GP_MATERN32: {
       double r = sqrt(3.0 * s), e = exp(-r);
+      if (!(r < SFDOPT_GP_FAR)) return *eta = 0.0;
       *eta = 3.0 * e;
       return (1.0 + r) * e;
     }
     default: { /* SFDOPT_GP_MATERN52 */
       double r = sqrt(5.0 * s), e = exp(-r);
+      if (!(r < SFDOPT_GP_FAR)) return *eta = 0.0;
       *eta = 5.0 / 3.0 * (1.0 + r) * e;
       return (1.0 + r + r * r / 3.0) * e;
     }

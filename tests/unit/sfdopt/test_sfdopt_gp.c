@@ -403,6 +403,17 @@ static void bad_data_and_calls(void **state) {
   p[1] = 0.2;
   assert_int_equal(sfdopt_gp_predict_many(h, 1, p, NULL, NULL, NULL), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_gp_predict_many(h, 0, p, &m, NULL, NULL), SFDOPT_OK);
+  /* far outside, the linear trend's variance (~|x|^2) overflows: ENONFINITE,
+   * the outputs untouched; the mean alone, and the gradients (~|x|), are
+   * finite there (the Matérn kernel at r = inf is 0, not inf * 0) */
+  const double huge[D] = {1e300, -1e300};
+  double mh = 7, vh = 7, sh = 7, gh[D] = {7, 7};
+  assert_int_equal(sfdopt_gp_predict_many(h, 1, huge, &mh, &vh, &sh), SFDOPT_ENONFINITE);
+  assert_true(mh == 7 && vh == 7 && sh == 7);
+  assert_int_equal(sfdopt_gp_gradient(h, huge, gh, NULL), SFDOPT_OK);
+  assert_true(isfinite(gh[0]) && isfinite(gh[1]));
+  assert_int_equal(sfdopt_gp_predict_many(h, 1, huge, &mh, NULL, NULL), SFDOPT_OK);
+  assert_true(isfinite(mh));
   assert_int_equal(sfdopt_gp_get_hyperparameters(h, 1, NULL, &v, NULL), SFDOPT_EINVAL);
   assert_int_equal(sfdopt_gp_get_log_likelihood(h, 1, &v), SFDOPT_EINVAL);
   sfdopt_gp_destroy(h);
