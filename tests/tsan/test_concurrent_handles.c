@@ -6,8 +6,8 @@
  *   - librotorsfd: simulations created from one shared const model, half
  *     directly (rsfd_sim_create reads it concurrently), half from a clone
  *     made on the thread (rsfd_model_clone), over all three integrators;
- *   - libsfdopt: a Latin hypercube, an RBF surrogate fitted and evaluated,
- *     and a short NSGA-II run per thread.
+ *   - libsfdopt: a Latin hypercube, an RBF surrogate and a GP fitted and
+ *     evaluated, and a short NSGA-II run per thread.
  * Exit status 0 when every thread matched, 1 otherwise. */
 #define _POSIX_C_SOURCE 200809L
 #include <pthread.h>
@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "rotorsfd/reference.h"
+#include "rotorsfd/sfdopt/gp.h"
 #include "rotorsfd/sfdopt/lhs.h"
 #include "rotorsfd/sfdopt/nsga2.h"
 #include "rotorsfd/sfdopt/rbf.h"
@@ -30,13 +31,14 @@
 #define NSGA_VARS 2
 
 /* What one thread computes; compared with memcmp against the serial run. */
-typedef struct result { /* four ints last: no padding bytes for memcmp */
+typedef struct result { /* six ints last: no padding bytes for memcmp */
   double response[SAMPLES];
   double lhs[LHS_N * LHS_D];
   double rbf[LHS_N];
+  double gp[2 * LHS_N]; /* means, then variances */
   double front[8 * 2];
   int sim_status;
-  int status[3];
+  int status[5];
 } result;
 
 typedef struct job {
@@ -95,6 +97,15 @@ static int optimise(result *r)
   r->status[1] = sfdopt_rbf_fit(f, LHS_N, r->lhs, y);
   if (r->status[1] == SFDOPT_OK) sfdopt_rbf_predict_many(f, LHS_N, r->lhs, r->rbf);
   sfdopt_rbf_destroy(f);
+
+  sfdopt_gp *k = NULL;
+  if (sfdopt_gp_create(&k, LHS_D, 1) != SFDOPT_OK) return -1;
+  sfdopt_gp_set(k, SFDOPT_GP_STARTS, 3);
+  sfdopt_gp_set_seed(k, 5);
+  r->status[3] = sfdopt_gp_fit(k, LHS_N, r->lhs, y);
+  if (r->status[3] == SFDOPT_OK)
+    r->status[4] = sfdopt_gp_predict_many(k, LHS_N, r->lhs, r->gp, r->gp + LHS_N, NULL);
+  sfdopt_gp_destroy(k);
 
   sfdopt_nsga2 *g = NULL;
   if (sfdopt_nsga2_create(&g, NSGA_VARS, 2, 0) != SFDOPT_OK) return -1;

@@ -184,6 +184,19 @@ static void fitted_case(FILE *f, const ref_set *s) {
     fail_msg("fitted %dD kernel %d nugget %d: ln L %.17g below scikit-learn's %.17g", s->d,
              kernel, fit_nugget, ll, want_ll);
   worst_gain = fmax(worst_gain, ll - want_ll);
+  /* GP_FITTED_OUT=file: our optimum, for examples/peers/gp_check_fitted.py to
+   * recompute scikit-learn's ln L there */
+  const char *out = getenv("GP_FITTED_OUT");
+  FILE *fo = out ? fopen(out, "a") : NULL;
+  if (fo) {
+    double l[8], s2o, n2o;
+    assert_true(s->d <= 8);
+    assert_int_equal(sfdopt_gp_get_hyperparameters(h, 0, l, &s2o, &n2o), SFDOPT_OK);
+    fprintf(fo, "%d %d %d %.17g %.17g %.17g %.17g", id, kernel, fit_nugget, tau, s2o, n2o, ll);
+    for (int k = 0; k < s->d; ++k) fprintf(fo, " %.17g", l[k]);
+    fputc('\n', fo);
+    fclose(fo);
+  }
   print_message("fitted %dD kernel %d nugget %d: ln L %.12g, scikit-learn %.12g (%+.2g)\n", s->d,
                 kernel, fit_nugget, ll, want_ll, ll - want_ll);
   sfdopt_gp_destroy(h);
