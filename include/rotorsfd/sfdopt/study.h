@@ -8,10 +8,12 @@
  *   2. evaluation: the designs through the callback, in one batch (the caller
  *      decides threads, MPI or a job queue); a design the callback marks as
  *      failed is kept with its message and left out of the surrogates;
- *   3. surrogates: one RBF per output, chosen by leave-one-out among kernels
- *      (shape parameters by LOO too), output transforms (the value, its
- *      logarithm, or for an output with components, the components' norm) and
- *      input maps (each variable's own layout, or all linear / all log);
+ *   3. surrogates: one per output, chosen by leave-one-out among families
+ *      (RBF, and with SFDOPT_STUDY_SURROGATE_FAMILIES kriging too), kernels
+ *      (RBF shape parameters by LOO too, GP hyperparameters by maximum
+ *      likelihood), output transforms (the value, its logarithm, or for an
+ *      output with components, the components' norm) and input maps (each
+ *      variable's own layout, or all linear / all log);
  *   4. validation: a second Latin hypercube of SFDOPT_STUDY_VALIDATION
  *      designs, evaluated, its mean and largest relative errors per output;
  *   5. optimisation on the surrogates: SQP for one objective (from the start
@@ -117,6 +119,18 @@ enum {
   SFDOPT_STUDY_FIT_LAYOUT = 3   /* input map: each variable as it is laid out */
 };
 
+/* Surrogate families: SFDOPT_STUDY_SURROGATE_FAMILIES is a mask of them,
+ * SFDOPT_STUDY_SURROGATE_FAMILY reports the chosen one. */
+enum {
+  SFDOPT_STUDY_FAMILY_RBF = 1, /* sfdopt_rbf */
+  SFDOPT_STUDY_FAMILY_GP = 2   /* sfdopt_gp: kriging */
+};
+
+/* SFDOPT_STUDY_SURROGATE_KERNEL of a GP surrogate is this plus its
+ * sfdopt_gp_kernel (101 squared exponential, 102 Matern 3/2, 103 Matern 5/2),
+ * apart from the RBF kernels' values. */
+enum { SFDOPT_STUDY_GP_KERNEL_BASE = 100 };
+
 /* Options (sfdopt_study_set / _get / _param_bounds); defaults in brackets. */
 typedef enum sfdopt_study_param {
   SFDOPT_STUDY_SAMPLES = 1,            /* training designs, [2, 1e6] [80] */
@@ -134,7 +148,10 @@ typedef enum sfdopt_study_param {
   SFDOPT_STUDY_OUTPUT_TRANSFORM = 12,  /* FIT_LINEAR, FIT_LOG, FIT_NORM (where an output has
                                           components, else its LOO choice) or AUTO [AUTO] */
   SFDOPT_STUDY_INPUT_MAP = 13,         /* FIT_LINEAR, FIT_LOG, FIT_LAYOUT or AUTO [AUTO] */
-  SFDOPT_STUDY_SENSITIVITY_POINTS = 14 /* per variable, 0 none, [0, 1e6] [41] */
+  SFDOPT_STUDY_SENSITIVITY_POINTS = 14, /* per variable, 0 none, [0, 1e6] [41] */
+  SFDOPT_STUDY_SURROGATE_FAMILIES = 15  /* the candidates' families, a mask of
+                                           SFDOPT_STUDY_FAMILY_*, [1, 3] [RBF];
+                                           SFDOPT_STUDY_KERNEL restricts the RBF ones only */
 } sfdopt_study_param;
 
 /* What sfdopt_study_result reports (a run must have reached the step). */
@@ -152,16 +169,19 @@ typedef enum sfdopt_study_result_id {
 
 /* What sfdopt_study_surrogate_get reports about output k's surrogate. */
 typedef enum sfdopt_study_surrogate_field {
-  SFDOPT_STUDY_SURROGATE_KERNEL = 1,          /* sfdopt_rbf_kernel */
+  SFDOPT_STUDY_SURROGATE_KERNEL = 1,          /* sfdopt_rbf_kernel, or for a GP
+                                                 SFDOPT_STUDY_GP_KERNEL_BASE + sfdopt_gp_kernel */
   SFDOPT_STUDY_SURROGATE_TRANSFORM = 2,       /* FIT_LINEAR, FIT_LOG or FIT_NORM */
   SFDOPT_STUDY_SURROGATE_INPUT_MAP = 3,       /* FIT_LINEAR, FIT_LOG or FIT_LAYOUT */
-  SFDOPT_STUDY_SURROGATE_EPSILON = 4,         /* shape parameter (1 for shape-free kernels) */
+  SFDOPT_STUDY_SURROGATE_EPSILON = 4,         /* shape parameter (1 for shape-free kernels
+                                                 and for a GP) */
   SFDOPT_STUDY_SURROGATE_CANDIDATES = 5,      /* fits compared */
   SFDOPT_STUDY_SURROGATE_LOO_MEAN = 6,        /* relative leave-one-out errors of the value */
   SFDOPT_STUDY_SURROGATE_LOO_MAX = 7,
   SFDOPT_STUDY_SURROGATE_VALIDATION_MEAN = 8, /* relative errors on the validation designs */
   SFDOPT_STUDY_SURROGATE_VALIDATION_MAX = 9,
-  SFDOPT_STUDY_SURROGATE_VALIDATION_WORST = 10 /* the evaluated value where the error is largest */
+  SFDOPT_STUDY_SURROGATE_VALIDATION_WORST = 10, /* the evaluated value where the error is largest */
+  SFDOPT_STUDY_SURROGATE_FAMILY = 11           /* SFDOPT_STUDY_FAMILY_RBF or _GP */
 } sfdopt_study_surrogate_field;
 
 /* The evaluation of n designs, x row-major n x n_vars (physical values).
@@ -283,6 +303,12 @@ SFDOPT_API int sfdopt_study_surrogate_get(const sfdopt_study *h, size_t k,
                                           sfdopt_study_surrogate_field f, double *value);
 /* The surrogates' values y[n_outputs] at a design x (after step 3). */
 SFDOPT_API int sfdopt_study_predict(const sfdopt_study *h, const double *x, double *y);
+/* The surrogates' predicted standard deviations sd[n_outputs] of the values
+ * at x (after step 3): for a GP output the kriging standard deviation carried
+ * through the output transform to first order (ln value: value x sd; a norm:
+ * that of independent components, the largest component's at a zero norm);
+ * NaN for an RBF output, which has none. Errors as sfdopt_study_predict. */
+SFDOPT_API int sfdopt_study_predict_sd(const sfdopt_study *h, const double *x, double *sd);
 
 /* The optimisation's termination ("converged (KKT tolerance)", "200
  * generations", ...; "" before step 5). */

@@ -35,6 +35,8 @@ static const sfdopt_param_spec study_params[] = {
      "input map: -1 auto, 0 linear, 1 log, 3 layout", -1, 3, 1},
     {SFDOPT_STUDY_SENSITIVITY_POINTS, "SFDOPT_STUDY_SENSITIVITY_POINTS",
      "sensitivity points per variable", 0, 1e6, 1},
+    {SFDOPT_STUDY_SURROGATE_FAMILIES, "SFDOPT_STUDY_SURROGATE_FAMILIES",
+     "surrogate families: a mask, 1 RBF, 2 GP", 1, 3, 1},
 };
 #define N_SPECS (sizeof study_params / sizeof study_params[0])
 
@@ -114,6 +116,7 @@ int sfdopt_study_create(sfdopt_study **out, size_t n_vars, size_t n_outputs) {
   h->opt[SFDOPT_STUDY_OUTPUT_TRANSFORM] = SFDOPT_STUDY_AUTO;
   h->opt[SFDOPT_STUDY_INPUT_MAP] = SFDOPT_STUDY_AUTO;
   h->opt[SFDOPT_STUDY_SENSITIVITY_POINTS] = 41;
+  h->opt[SFDOPT_STUDY_SURROGATE_FAMILIES] = SFDOPT_STUDY_FAMILY_RBF;
   h->seed = 1;
   *out = h;
   return SFDOPT_OK;

@@ -10,13 +10,14 @@
 #include <stdint.h>
 
 #include "common/internal.h"
+#include "rotorsfd/sfdopt/gp.h"
 #include "rotorsfd/sfdopt/rbf.h"
 #include "rotorsfd/sfdopt/study.h"
 
 #define STUDY_MAX_DIM 1000   /* n_vars, n_outputs, an output's components */
 #define STUDY_WHY 256        /* bytes of a failed design's message */
 #define STUDY_MSG 512        /* bytes of the handle's message */
-#define STUDY_N_PARAMS 15    /* options are indexed by sfdopt_study_param, 1 .. 14 */
+#define STUDY_N_PARAMS 16    /* options are indexed by sfdopt_study_param, 1 .. 15 */
 /* A verified design meets a constraint within this fraction of |limit|: an
  * optimum on a constraint lands on either side of it, by SQP's tolerance
  * (SFDOPT_SQP_CTOL, 1e-9 of the scaled constraint) and the surrogate's
@@ -48,14 +49,18 @@ typedef struct study_batch {
   char *why;      /* n x STUDY_WHY */
 } study_batch;
 
-/* Output k's chosen surrogate. */
+/* Output k's chosen surrogate: an RBF or a GP (family), the other NULL. */
 typedef struct study_fit {
-  int kernel, transform, input_map; /* FIT_*: transform LINEAR/LOG/NORM, map LINEAR/LOG/LAYOUT */
+  int family;                       /* SFDOPT_STUDY_FAMILY_RBF or _GP */
+  int kernel, transform, input_map; /* kernel: sfdopt_rbf_kernel, or for a GP
+                                       SFDOPT_STUDY_GP_KERNEL_BASE + sfdopt_gp_kernel;
+                                       FIT_*: transform LINEAR/LOG/NORM, map LINEAR/LOG/LAYOUT */
   double epsilon;
   size_t candidates;
   double loo_mean, loo_max, val_mean, val_max, val_worst;
   double scale;    /* the training values' largest magnitude */
   sfdopt_rbf *rbf; /* owned */
+  sfdopt_gp *gp;   /* owned */
 } study_fit;
 
 typedef struct study_results {
@@ -142,6 +147,8 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
  * the optimisers' (linear) unit coordinates. */
 int study_predict_output(const sfdopt_study *h, size_t k, const double *x, double *value,
                          double *grad_u);
+/* Output k's predicted standard deviation at x (NaN for an RBF). */
+int study_predict_sd_output(const sfdopt_study *h, size_t k, const double *x, double *sd);
 /* Every output's value at x (y[n_outputs]); the first failure's status. */
 int study_predict_all(const sfdopt_study *h, const double *x, double *y);
 void study_fit_free(study_fit *fit);

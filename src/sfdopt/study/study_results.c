@@ -138,6 +138,7 @@ int sfdopt_study_surrogate_get(const sfdopt_study *h, size_t k, sfdopt_study_sur
   case SFDOPT_STUDY_SURROGATE_VALIDATION_MEAN: v = s->val_mean; break;
   case SFDOPT_STUDY_SURROGATE_VALIDATION_MAX: v = s->val_max; break;
   case SFDOPT_STUDY_SURROGATE_VALIDATION_WORST: v = s->val_worst; break;
+  case SFDOPT_STUDY_SURROGATE_FAMILY: v = s->family; break;
   default: return SFDOPT_EINVAL;
   }
   *value = v;
@@ -152,6 +153,19 @@ int sfdopt_study_predict(const sfdopt_study *h, const double *x, double *y) {
   if (!t) return SFDOPT_ENOMEM;
   const int rc = study_predict_all(h, x, t);
   if (rc == SFDOPT_OK) memcpy(y, t, sizeof *y * h->no);
+  free(t);
+  return rc;
+}
+
+int sfdopt_study_predict_sd(const sfdopt_study *h, const double *x, double *sd) {
+  if (!h || !x || !sd || !h->r.fit) return SFDOPT_EINVAL;
+  for (size_t j = 0; j < h->nv; ++j)
+    if (!isfinite(x[j])) return SFDOPT_EINVAL;
+  double *t = malloc(sizeof *t * h->no);
+  if (!t) return SFDOPT_ENOMEM;
+  int rc = SFDOPT_OK;
+  for (size_t k = 0; rc == SFDOPT_OK && k < h->no; ++k) rc = study_predict_sd_output(h, k, x, &t[k]);
+  if (rc == SFDOPT_OK) memcpy(sd, t, sizeof *sd * h->no);
   free(t);
   return rc;
 }

@@ -1,14 +1,16 @@
 /* The study's surrogates (step 3; docs/sfdopt-study.md, "Surrogates"): for
- * each output, RBF candidates over input maps (every variable linear, every
+ * each output, candidates over input maps (every variable linear, every
  * variable log, each as it is laid out), output transforms (the value, its
  * logarithm, or an output's components with the value their norm) and
- * kernels, each with its shape parameter chosen by leave-one-out RMS
- * (sfdopt_rbf_select_epsilon), are fitted on the unit cube to the designs
- * that succeeded, and the one whose leave-one-out predictions (Rippa's
- * formula, no refits) have the least mean relative error in the value is
- * kept; on a tie the candidate tried first stays. The criterion is the
- * validation's own measure taken on the training designs, so the validation
- * designs stay unseen.
+ * kernels are fitted on the unit cube to the designs that succeeded: RBFs,
+ * each with its shape parameter chosen by leave-one-out RMS
+ * (sfdopt_rbf_select_epsilon), and where SFDOPT_STUDY_SURROGATE_FAMILIES
+ * asks for them GPs, each with its hyperparameters by maximum likelihood.
+ * The one whose leave-one-out predictions (Rippa's formula for an RBF,
+ * Dubrule's for a GP: no refits) have the least mean relative error in the
+ * value is kept; on a tie the candidate tried first stays. The criterion is
+ * the validation's own measure taken on the training designs, so the
+ * validation designs stay unseen.
  *
  * Why the components: where a quantity such as a harmonic's phasor passes
  * close to zero as the design changes, its modulus has a sharp, V-shaped
@@ -18,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rotorsfd/sfdopt/gp.h"
 #include "rotorsfd/sfdopt/rbf.h"
 #include "study/study_internal.h"
 
@@ -26,6 +29,10 @@ static const int KERNELS[] = {SFDOPT_RBF_THIN_PLATE_SPLINE,    SFDOPT_RBF_CUBIC,
                               SFDOPT_RBF_LINEAR,               SFDOPT_RBF_MULTIQUADRIC,
                               SFDOPT_RBF_INVERSE_MULTIQUADRIC, SFDOPT_RBF_GAUSSIAN};
 #define N_KERNELS (sizeof KERNELS / sizeof KERNELS[0])
+/* After the RBF kernels, in each map and transform: the GP's. */
+static const int GP_KERNELS[] = {SFDOPT_GP_SQUARED_EXPONENTIAL, SFDOPT_GP_MATERN32,
+                                 SFDOPT_GP_MATERN52};
+#define N_GP_KERNELS (sizeof GP_KERNELS / sizeof GP_KERNELS[0])
 static const int TRANSFORMS[] = {SFDOPT_STUDY_FIT_LOG, SFDOPT_STUDY_FIT_LINEAR,
                                  SFDOPT_STUDY_FIT_NORM};
 static const int MAPS[] = {SFDOPT_STUDY_FIT_LINEAR, SFDOPT_STUDY_FIT_LOG,
@@ -33,7 +40,9 @@ static const int MAPS[] = {SFDOPT_STUDY_FIT_LINEAR, SFDOPT_STUDY_FIT_LOG,
 
 void study_fit_free(study_fit *fit) {
   sfdopt_rbf_destroy(fit->rbf);
+  sfdopt_gp_destroy(fit->gp);
   fit->rbf = NULL;
+  fit->gp = NULL;
 }
 
 /* Values fitted per design: the components for the norm, else 1. */
@@ -115,10 +124,33 @@ static int fit_candidate(size_t nv, size_t m, const double *z, const double *v, 
   return SFDOPT_OK;
 }
 
-/* A fitted candidate's leave-one-out values (m); e is scratch of m x q. */
-static int loo_values(const sfdopt_rbf *rbf, int t, size_t m, size_t q, const double *v,
-                      double *e, double *w, double *loo) {
-  int rc = sfdopt_rbf_loo_errors(rbf, e);
+/* A GP candidate fitted on the unit cube (its inputs taken as they are, so
+ * that its length scales are in the cube's units), constant trend, the
+ * targets standardised, the nugget and the other hyperparameters by maximum
+ * likelihood within sfdopt_gp's default bounds, its random starts seeded
+ * from the study's seed; on success *out owns it. */
+static int fit_gp_candidate(const sfdopt_study *h, size_t m, const double *z, const double *v,
+                            size_t q, int kernel, sfdopt_gp **out) {
+  sfdopt_gp *g;
+  int rc = sfdopt_gp_create(&g, h->nv, q);
+  if (rc != SFDOPT_OK) return rc;
+  if ((rc = sfdopt_gp_set(g, SFDOPT_GP_KERNEL, kernel)) == SFDOPT_OK &&
+      (rc = sfdopt_gp_set(g, SFDOPT_GP_UNIT_SCALING, 0)) == SFDOPT_OK &&
+      (rc = sfdopt_gp_set_seed(g, h->seed)) == SFDOPT_OK)
+    rc = sfdopt_gp_fit(g, m, z, v);
+  if (rc != SFDOPT_OK) {
+    sfdopt_gp_destroy(g);
+    return rc;
+  }
+  *out = g;
+  return SFDOPT_OK;
+}
+
+/* A fitted candidate's (the RBF, else the GP) leave-one-out values (m); e is
+ * scratch of m x q. */
+static int loo_values(const sfdopt_rbf *rbf, const sfdopt_gp *gp, int t, size_t m, size_t q,
+                      const double *v, double *e, double *w, double *loo) {
+  int rc = rbf ? sfdopt_rbf_loo_errors(rbf, e) : sfdopt_gp_loo_errors(gp, e);
   if (rc != SFDOPT_OK) return rc;
   for (size_t i = 0; i < m; ++i) {
     for (size_t c = 0; c < q; ++c) w[c] = v[q * i + c] - e[q * i + c]; /* the fit without i */
@@ -132,6 +164,7 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
   const study_output *o = &h->out[k];
   const size_t qmax = o->comp > 1 ? o->comp : 1, nv = h->nv, mm = m ? m : 1;
   const int kernel_set = study_opt_int(h, SFDOPT_STUDY_KERNEL);
+  const int families = study_opt_int(h, SFDOPT_STUDY_SURROGATE_FAMILIES);
   memset(fit, 0, sizeof *fit);
   fit->loo_mean = INFINITY;
   fit->val_mean = fit->val_max = fit->val_worst = NAN;
@@ -149,16 +182,23 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
       const int t = TRANSFORMS[ti];
       const size_t q = n_fitted(o, t);
       if (!transform_wanted(h, o, t) || !fitted_values(h, k, t, m, y, c, v)) continue;
-      for (size_t kk = 0; rc == SFDOPT_OK && kk < N_KERNELS; ++kk) {
-        if (kernel_set != SFDOPT_STUDY_AUTO && kernel_set != KERNELS[kk]) continue;
+      for (size_t kk = 0; rc == SFDOPT_OK && kk < N_KERNELS + N_GP_KERNELS; ++kk) {
+        const int is_gp = kk >= N_KERNELS;
+        const int kernel = is_gp ? SFDOPT_STUDY_GP_KERNEL_BASE + GP_KERNELS[kk - N_KERNELS]
+                                 : KERNELS[kk];
+        if (!(families & (is_gp ? SFDOPT_STUDY_FAMILY_GP : SFDOPT_STUDY_FAMILY_RBF))) continue;
+        if (!is_gp && kernel_set != SFDOPT_STUDY_AUTO && kernel_set != kernel) continue;
         sfdopt_rbf *r = NULL;
+        sfdopt_gp *g = NULL;
         double eps = 1;
-        int frc = fit_candidate(nv, m, z, v, q, KERNELS[kk], &r, &eps);
-        if (frc == SFDOPT_OK) frc = loo_values(r, t, m, q, v, e, w, pred);
+        int frc = is_gp ? fit_gp_candidate(h, m, z, v, q, GP_KERNELS[kk - N_KERNELS], &g)
+                        : fit_candidate(nv, m, z, v, q, kernel, &r, &eps);
+        if (frc == SFDOPT_OK) frc = loo_values(r, g, t, m, q, v, e, w, pred);
         if (frc == SFDOPT_ENOMEM) rc = frc;
         if (frc != SFDOPT_OK) { /* singular for this kernel: not a candidate */
           last = frc;
           sfdopt_rbf_destroy(r);
+          sfdopt_gp_destroy(g);
           continue;
         }
         ++fit->candidates;
@@ -170,9 +210,11 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
         }
         const double mean = m ? sum / (double)m : NAN;
         if (mean < fit->loo_mean) {
-          sfdopt_rbf_destroy(fit->rbf);
+          study_fit_free(fit);
           fit->rbf = r;
-          fit->kernel = KERNELS[kk];
+          fit->gp = g;
+          fit->family = is_gp ? SFDOPT_STUDY_FAMILY_GP : SFDOPT_STUDY_FAMILY_RBF;
+          fit->kernel = kernel;
           fit->transform = t;
           fit->input_map = MAPS[mi];
           fit->epsilon = eps;
@@ -181,6 +223,7 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
           memcpy(loo, pred, sizeof *loo * m);
         } else {
           sfdopt_rbf_destroy(r);
+          sfdopt_gp_destroy(g);
         }
       }
     }
@@ -191,7 +234,7 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
   free(pred);
   free(w);
   free(flags);
-  if (rc == SFDOPT_OK && !fit->rbf) rc = last != SFDOPT_OK ? last : SFDOPT_EINVAL;
+  if (rc == SFDOPT_OK && !fit->rbf && !fit->gp) rc = last != SFDOPT_OK ? last : SFDOPT_EINVAL;
   if (rc != SFDOPT_OK) {
     study_msg(h, "sfdopt_study_run: surrogates: output %zu (%s): no candidate could be fitted "
                  "to %zu designs (%s)", k, o->name, m, sfdopt_strerror(rc));
@@ -215,9 +258,10 @@ int study_predict_output(const sfdopt_study *h, size_t k, const double *x, doubl
   if (rc == SFDOPT_OK) {
     study_map_flags(h, fit->input_map, flags);
     study_to_unit(h, flags, x, z);
-    rc = sfdopt_rbf_predict(fit->rbf, z, v);
+    rc = fit->rbf ? sfdopt_rbf_predict(fit->rbf, z, v) : sfdopt_gp_predict(fit->gp, z, v, NULL);
   }
-  if (rc == SFDOPT_OK && grad_u) rc = sfdopt_rbf_gradient(fit->rbf, z, g);
+  if (rc == SFDOPT_OK && grad_u) /* both g[j q + c] = d v_c / d z_j */
+    rc = fit->rbf ? sfdopt_rbf_gradient(fit->rbf, z, g) : sfdopt_gp_gradient(fit->gp, z, g, NULL);
   double a = NAN;
   if (rc == SFDOPT_OK) {
     a = value_of(fit->transform, q, v);
@@ -245,6 +289,46 @@ int study_predict_output(const sfdopt_study *h, size_t k, const double *x, doubl
   if (buf != small) free(buf);
   if (flags != small_flags) free(flags);
   if (rc == SFDOPT_OK) *value = a;
+  return rc;
+}
+
+int study_predict_sd_output(const sfdopt_study *h, size_t k, const double *x, double *sd) {
+  const study_fit *fit = &h->r.fit[k];
+  if (!fit->gp) {
+    *sd = NAN;
+    return SFDOPT_OK;
+  }
+  const size_t nv = h->nv, q = n_fitted(&h->out[k], fit->transform), need = nv + 2 * q;
+  double small[SMALL], *buf = need <= SMALL ? small : malloc(sizeof *buf * need);
+  int small_flags[SMALL], *flags = nv <= SMALL ? small_flags : malloc(sizeof *flags * nv);
+  int rc = buf && flags ? SFDOPT_OK : SFDOPT_ENOMEM;
+  double *z = buf, *v = buf + nv, *var = buf + nv + q, s = NAN;
+  if (rc == SFDOPT_OK) {
+    study_map_flags(h, fit->input_map, flags);
+    study_to_unit(h, flags, x, z);
+    rc = sfdopt_gp_predict(fit->gp, z, v, var);
+  }
+  if (rc == SFDOPT_OK) {
+    /* first order through the transform: d exp(v) = exp(v) dv; the norm's
+     * gradient v / |v| with independent components */
+    const double a = value_of(fit->transform, q, v);
+    if (fit->transform == SFDOPT_STUDY_FIT_LOG) {
+      s = a * sqrt(var[0]);
+    } else if (fit->transform == SFDOPT_STUDY_FIT_NORM) {
+      double sum = 0, top = 0;
+      for (size_t c = 0; c < q; ++c) {
+        sum += v[c] * v[c] * var[c];
+        top = fmax(top, var[c]);
+      }
+      s = a > 0 ? sqrt(sum) / a : sqrt(top);
+    } else {
+      s = sqrt(var[0]);
+    }
+    if (!isfinite(s)) rc = SFDOPT_ENONFINITE;
+  }
+  if (buf != small) free(buf);
+  if (flags != small_flags) free(flags);
+  if (rc == SFDOPT_OK) *sd = s;
   return rc;
 }
 
