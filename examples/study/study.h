@@ -141,6 +141,7 @@ typedef struct study_settings {
   int kernel;               /* a sfdopt_rbf_kernel or STUDY_AUTO */
   int output_transform;     /* STUDY_LOG, STUDY_LINEAR, STUDY_PHASOR or STUDY_AUTO */
   int input_map;            /* STUDY_LOG, STUDY_LINEAR or STUDY_AUTO */
+  int kriging;              /* 1: GP candidates beside the RBFs (SFDOPT_STUDY_SURROGATE_FAMILIES) */
   size_t population, generations;
   double crossover_prob, eta_c, eta_m;
   study_choice choice;
@@ -173,7 +174,7 @@ typedef struct study_design {
 
 /* A surrogate of one output, as chosen (sfdopt_study_surrogate_get). */
 typedef struct study_surrogate {
-  int kernel;           /* sfdopt_rbf_kernel */
+  int kernel;           /* sfdopt_rbf_kernel, or SFDOPT_STUDY_GP_KERNEL_BASE + sfdopt_gp_kernel */
   int output;           /* STUDY_LINEAR, STUDY_LOG or STUDY_PHASOR */
   int input_map;        /* STUDY_LINEAR: every input x; STUDY_LOG: every input ln x;
                            SFDOPT_STUDY_FIT_LAYOUT: each as its variable is laid out */
@@ -265,7 +266,8 @@ void study_result_free(study_result *r);
 /* Wall-clock seconds (CLOCK_MONOTONIC), for timings and progress. */
 double study_now(void);
 
-/* Name of a kernel as the command line spells it, and back (-1 unknown). */
+/* Name of a kernel as the command line spells it (a GP's as the report
+ * does: "gp-matern52", ...), and back (-1 unknown; RBF kernels only). */
 const char *study_kernel_name(int kernel);
 int study_kernel_from_name(const char *name);
 const char *study_choice_name(study_choice c);

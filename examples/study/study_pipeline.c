@@ -96,7 +96,10 @@ static int configure(const study_settings *s, size_t st, const double *start, sf
              {SFDOPT_STUDY_KERNEL, (double)s->kernel},
              {SFDOPT_STUDY_OUTPUT_TRANSFORM, (double)s->output_transform},
              {SFDOPT_STUDY_INPUT_MAP, (double)s->input_map},
-             {SFDOPT_STUDY_SENSITIVITY_POINTS, (double)s->sensitivity_points}};
+             {SFDOPT_STUDY_SENSITIVITY_POINTS, (double)s->sensitivity_points},
+             {SFDOPT_STUDY_SURROGATE_FAMILIES,
+              s->kriging ? SFDOPT_STUDY_FAMILY_RBF | SFDOPT_STUDY_FAMILY_GP
+                         : SFDOPT_STUDY_FAMILY_RBF}};
   for (size_t i = 0; rc == SFDOPT_OK && i < sizeof opt / sizeof opt[0]; ++i)
     rc = sfdopt_study_set(h, opt[i].p, opt[i].v);
   if (rc == SFDOPT_OK) rc = sfdopt_study_set_start(h, start);

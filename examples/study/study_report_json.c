@@ -331,6 +331,8 @@ static json_t *settings_obj(const study_settings *s) {
       "choice", choice, "weights", nums(w, s->nout), "sensitivity_points",
       (json_int_t)s->sensitivity_points, "steps_per_rev", (json_int_t)s->steps_per_rev,
       "transient_revs", (json_int_t)s->transient_revs, "record_revs", (json_int_t)s->record_revs);
+  /* only when on, so that a study without kriging keeps its report's bytes */
+  if (s->kriging) json_object_set_new(o, "kriging", json_true());
   /* the model's own study: its variables, outputs and states */
   json_t *vars = json_array(), *outs = json_array(), *defs = json_array();
   for (size_t j = 0; j < s->nv; ++j) {

@@ -217,6 +217,7 @@ static void method_md(FILE *f, const study_result *r) {
     fprintf(f, " in %zu state%s (docs/study.md; the roles of each state below).", s->n_states,
             s->n_states == 1 ? "" : "s");
   }
+  const char *family = s->kriging ? "RBF or kriging (GP)" : "RBF";
   fputs(" For each state: an optimal (maximin) Latin hypercube of designs; one RK4 simulation "
         "per design",
         f);
@@ -224,14 +225,14 @@ static void method_md(FILE *f, const study_result *r) {
     fprintf(f, " (%s, %c, %ld + %ld revolutions, %ld steps per revolution)", rec->station,
             rec->direction ? 'y' : 'x', rec->transient_revs, rec->record_revs, rec->steps_per_rev);
   if (s->reference)
-    fprintf(f, "; an RBF surrogate of each amplitude, its kernel, fitted quantity (ln A, A, or "
+    fprintf(f, "; an %s surrogate of each amplitude, its kernel, fitted quantity (ln A, A, or "
                "the phasor's real and imaginary parts) and input map (ln x or x) chosen by "
-               "leave-one-out error; validation on a second hypercube; ");
+               "leave-one-out error; validation on a second hypercube; ", family);
   else
-    fprintf(f, "; an RBF surrogate of each output, its kernel, fitted quantity (ln y, y, or a "
+    fprintf(f, "; an %s surrogate of each output, its kernel, fitted quantity (ln y, y, or a "
                "harmonic's phasor) and input map (ln x, x, or each variable as laid out) chosen by "
                "leave-one-out error; "
-               "validation on a second hypercube; ");
+               "validation on a second hypercube; ", family);
   if (single) {
     fputs("SQP on the surrogate's ", f);
     names(f, s, first_objectives(s, 0), "?");
@@ -352,11 +353,12 @@ static void settings_md(FILE *f, const study_result *r, const study_report_info 
   for (size_t j = 0; j < s->nv; ++j)
     fprintf(f, "%s %s %s", j ? "," : "", s->var[j].symbol_md, s->var[j].log ? "log" : "linear");
   fputs(" |\n", f);
-  fprintf(f, "| surrogate | kernel %s, output %s, inputs %s |\n",
+  fprintf(f, "| surrogate | kernel %s, output %s, inputs %s%s |\n",
           s->kernel == STUDY_AUTO ? "auto (leave-one-out)" : study_kernel_name(s->kernel),
           s->output_transform == STUDY_AUTO ? "auto (leave-one-out)"
                                             : study_output_name(s->output_transform),
-          input_map_text(s->input_map));
+          input_map_text(s->input_map),
+          s->kriging ? "; kriging (GP) candidates too, their kernels named gp-*" : "");
   fprintf(f, "| NSGA-II | population %zu, %zu generations, pc %g, ηc %g, ηm %g |\n", s->population,
           s->generations, s->crossover_prob, s->eta_c, s->eta_m);
   char rule[STUDY_NAME + 8];

@@ -256,7 +256,9 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
   if (s->validation < 2 || s->validation > 100000)
     BAD("validation = %zu: must be 2 to 100000", s->validation);
   if (s->threads < 1 || s->threads > 256) BAD("threads = %d: must be 1 to 256", s->threads);
-  if (s->kernel != STUDY_AUTO && !study_kernel_name(s->kernel)) BAD("kernel = %d is unknown", s->kernel);
+  if (s->kernel != STUDY_AUTO && (s->kernel >= SFDOPT_STUDY_GP_KERNEL_BASE || !study_kernel_name(s->kernel)))
+    BAD("kernel = %d is not an RBF kernel", s->kernel);
+  if (s->kriging != 0 && s->kriging != 1) BAD("kriging = %d: must be 0 or 1", s->kriging);
   if (s->output_transform < STUDY_AUTO || s->output_transform > STUDY_PHASOR)
     BAD("output transform = %d is unknown", s->output_transform);
   if (s->input_map < STUDY_AUTO || s->input_map > STUDY_LOG)
@@ -296,6 +298,11 @@ static const struct {
 const char *study_kernel_name(int kernel) {
   for (size_t i = 0; i < sizeof KERNELS / sizeof KERNELS[0]; ++i)
     if (KERNELS[i].kernel == kernel) return KERNELS[i].name;
+  switch (kernel - SFDOPT_STUDY_GP_KERNEL_BASE) { /* a GP surrogate's kernel */
+  case SFDOPT_GP_SQUARED_EXPONENTIAL: return "gp-squared-exponential";
+  case SFDOPT_GP_MATERN32: return "gp-matern32";
+  case SFDOPT_GP_MATERN52: return "gp-matern52";
+  }
   return NULL;
 }
 
