@@ -372,5 +372,32 @@ assert r["states"][0]["designs"]["count"] == 8
 EOF
 then pass; else fail "Ctrl-C during NSGA-II: status $RC after $((t1 - t0)) s, stderr: $(cat "$TMP/err")"; fi
 
+# ---- --kriging: GP candidates compared too, the settings say so, every kernel
+# a known name; the same report.json on 1 and 3 simulation threads and on
+# OpenBLAS's 1 and 4 threads; without it the settings have no "kriging"
+run --help
+if grep -q -- '--kriging' "$TMP/out"; then pass; else fail "study --help lists no --kriging"; fi
+env OPENBLAS_NUM_THREADS=1 "$BIN" study $SMALL --kriging --threads 1 --no-plots --quiet --out "$TMP/gp1" 2>"$TMP/err"
+RC1=$?
+env OPENBLAS_NUM_THREADS=4 "$BIN" study $SMALL --kriging --threads 3 --no-plots --quiet --out "$TMP/gp3" 2>>"$TMP/err"
+RC=$?
+if [ $RC1 -eq 0 ] && [ $RC -eq 0 ] && cmp -s "$TMP/gp1/report.json" "$TMP/gp3/report.json"
+then pass; else fail "--kriging: report.json differs between thread counts (status $RC1, $RC): $(cat "$TMP/err")"; fi
+if "$PY" - "$TMP/gp1/report.json" "$TMP/one/report.json" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["settings"]["kriging"] is True and r["complete"] is True
+assert "kriging" not in json.load(open(sys.argv[2]))["settings"]
+names = {"thin-plate", "cubic", "linear", "multiquadric", "inverse-multiquadric", "gaussian",
+         "gp-squared-exponential", "gp-matern32", "gp-matern52"}
+kernels = [u["kernel"] for s in r["states"] for u in s["surrogates"]]
+assert kernels and all(k in names for k in kernels), kernels
+# 2 input maps x 3 output transforms x (6 RBF + 3 GP kernels)
+assert all(u["candidates"] == 54 for s in r["states"] for u in s["surrogates"])
+EOF
+then pass; else fail "--kriging: report.json's settings or surrogates"; fi
+if grep -q 'kriging (GP) candidates too' "$TMP/gp1/report.md"; then pass
+else fail "--kriging: report.md does not say so"; fi
+
 echo "study: $PASSES passed, $FAILS failed"
 [ "$FAILS" -eq 0 ]
