@@ -124,6 +124,50 @@ static void gp_wins_smooth_rbf_keeps_plane(void **state) {
   sfdopt_study_destroy(both);
 }
 
+/* An output of two components (1 + x0, 2 - x1), its value their norm: with
+ * GP candidates only and the norm's transform there are the 3 GP kernels,
+ * the chosen one a GP, the verified optimum the known corner, and the
+ * standard deviation through the norm finite and small (the components are
+ * planes, which the GP fits to a few millionths) at a design and between. */
+static void components(const double *x, double *y, double *c) {
+  c[0] = 1 + x[0];
+  c[1] = 2 - x[1];
+  y[0] = hypot(c[0], c[1]);
+}
+
+static void gp_only_norm(void **state) {
+  (void)state;
+  study_test_sim sim = {components, NULL, 2, 1, 2, 0, 0, 0, 0, 0, NULL, 0};
+  sfdopt_study *h = study_test_make(&sim);
+  assert_int_equal(sfdopt_study_set_output(h, 0, "r", SFDOPT_STUDY_OBJECTIVE, 0, 1, 2), SFDOPT_OK);
+  assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_SAMPLES, 20), SFDOPT_OK);
+  assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_SURROGATE_FAMILIES, SFDOPT_STUDY_FAMILY_GP),
+                   SFDOPT_OK);
+  assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_OUTPUT_TRANSFORM, SFDOPT_STUDY_FIT_NORM),
+                   SFDOPT_OK);
+  assert_int_equal(sfdopt_study_run(h), SFDOPT_OK);
+  assert_int_equal((int)field(h, 0, SFDOPT_STUDY_SURROGATE_CANDIDATES), 3);
+  assert_int_equal((int)field(h, 0, SFDOPT_STUDY_SURROGATE_FAMILY), SFDOPT_STUDY_FAMILY_GP);
+  assert_int_equal((int)field(h, 0, SFDOPT_STUDY_SURROGATE_TRANSFORM), SFDOPT_STUDY_FIT_NORM);
+  /* the minimum of |(1 + x0, 2 - x1)| on the square: |(1, 1)| at the corner (0, 1) */
+  double x[2], y[1];
+  study_test_verified(h, 1, x, y);
+  assert_close(x[0], 0, 1e-3, 1);
+  assert_close(x[1], 1, 1e-3, 1);
+  assert_close(y[0], sqrt(2), 1e-3, 1);
+  const double mid[2] = {0.5, 0.5};
+  double p, sd, sdt, xt[2];
+  assert_int_equal(sfdopt_study_predict(h, mid, &p), SFDOPT_OK);
+  assert_close(p, hypot(1.5, 1.5), 1e-3, 1);
+  assert_int_equal(sfdopt_study_predict_sd(h, mid, &sd), SFDOPT_OK);
+  assert_true(isfinite(sd) && sd > 0 && sd < 1e-2);
+  assert_int_equal(sfdopt_study_design(h, SFDOPT_STUDY_PHASE_DESIGNS, 3, xt, NULL, NULL, NULL),
+                   SFDOPT_OK);
+  assert_int_equal(sfdopt_study_predict_sd(h, xt, &sdt), SFDOPT_OK);
+  assert_true(isfinite(sdt) && sdt >= 0 && sdt < 1e-2);
+  sfdopt_study_destroy(h);
+}
+
 /* Every prediction, standard deviation, front and verified design of two
  * runs with kriging, the second with its rows evaluated backwards. */
 static void same_bytes(void **state) {
@@ -153,6 +197,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(option),
       cmocka_unit_test(gp_wins_smooth_rbf_keeps_plane),
+      cmocka_unit_test(gp_only_norm),
       cmocka_unit_test(same_bytes),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
