@@ -9,6 +9,7 @@
 #include "rotorsfd/sfdopt/lhs.h"    /* random and optimal Latin hypercubes */
 #include "rotorsfd/sfdopt/rbf.h"    /* radial basis function surrogates */
 #include "rotorsfd/sfdopt/gp.h"     /* Gaussian-process regression (kriging) */
+#include "rotorsfd/sfdopt/infill.h" /* adaptive infill: EI, LCB, variance, EHVI, batches */
 #include "rotorsfd/sfdopt/pareto.h" /* non-dominated sorting, hypervolume, IGD */
 #include "rotorsfd/sfdopt/nsga2.h"  /* NSGA-II */
 #include "rotorsfd/sfdopt/sqp.h"    /* sequential quadratic programming */

@@ -69,7 +69,7 @@ static double clip_log(double v, double lo, double hi) {
  * likelihood evaluation). kinv: n^2 scratch. */
 static int fit_output(sfdopt_gp *h, gp_model *mo, const gp_problem *p, size_t j, gp_work *w,
                       double *kinv) {
-  const size_t n = p->n, d = p->d, q = p->q, nt = sfdopt_gp_theta_count(p);
+  const size_t d = p->d, nt = sfdopt_gp_theta_count(p);
   gp_output *o = &mo->out[j];
   double theta[130], lo[130], hi[130];
   double *th = nt <= 130 ? theta : malloc(3 * nt * sizeof(double));
@@ -127,27 +127,30 @@ static int fit_output(sfdopt_gp *h, gp_model *mo, const gp_problem *p, size_t j,
     o->sf2 = exp(th[d]);
     o->sn2 = p->fit_nugget ? exp(th[d + 1]) : p->sn2_fixed;
     o->ll = ll;
-    memcpy(o->L, w->K, n * n * sizeof(double));
-    memcpy(o->alpha, w->v, n * sizeof(double));
-    if (q > 0) {
-      memcpy(o->H, w->v + n, n * q * sizeof(double));
-      memcpy(o->A, w->v + n + n * q, q * q * sizeof(double));
-      memcpy(o->beta, w->v + n + n * q + q * q, q * sizeof(double));
-    }
-    for (size_t c = 0; c < n; ++c) memcpy(kinv + c * n + c, o->L + c * n + c, (n - c) * sizeof(double));
-    if (sfdopt_gp_cholesky_inverse(kinv, n) != 0) {
+    if ((st = sfdopt_gp_output_store(mo, o, w, kinv)) != SFDOPT_OK)
       sfdopt_errmsg_set(h->errmsg, "sfdopt_gp_fit: output %zu: the Cholesky factor is singular",
                         j);
-      st = SFDOPT_ELINALG;
-    } else {
-      sfdopt_gp_loo_diagonal(mo, o, kinv);
-    }
   }
   if (th != theta) free(th);
   return st;
 }
 
-static int alloc_model(gp_model *mo, size_t n, size_t d, size_t m, size_t q) {
+int sfdopt_gp_output_store(const gp_model *mo, gp_output *o, const gp_work *w, double *kinv) {
+  const size_t n = mo->n, q = mo->q;
+  memcpy(o->L, w->K, n * n * sizeof(double));
+  memcpy(o->alpha, w->v, n * sizeof(double));
+  if (q > 0) {
+    memcpy(o->H, w->v + n, n * q * sizeof(double));
+    memcpy(o->A, w->v + n + n * q, q * q * sizeof(double));
+    memcpy(o->beta, w->v + n + n * q + q * q, q * sizeof(double));
+  }
+  for (size_t c = 0; c < n; ++c) memcpy(kinv + c * n + c, o->L + c * n + c, (n - c) * sizeof(double));
+  if (sfdopt_gp_cholesky_inverse(kinv, n) != 0) return SFDOPT_ELINALG;
+  sfdopt_gp_loo_diagonal(mo, o, kinv);
+  return SFDOPT_OK;
+}
+
+int sfdopt_gp_model_alloc(gp_model *mo, size_t n, size_t d, size_t m, size_t q) {
   mo->xlo = malloc(d * sizeof(double));
   mo->xw = malloc(d * sizeof(double));
   mo->pmid = malloc(d * sizeof(double));
@@ -187,7 +190,7 @@ int sfdopt_gp_fit(sfdopt_gp *h, size_t n, const double *x, const double *y) {
   gp_work w = {0};
   double *F = malloc((n * q + n + 1) * sizeof(double)), *yj = F ? F + n * q : NULL;
   double *kinv = malloc(n * n * sizeof(double));
-  if (!F || !kinv || alloc_model(&mo, n, d, m, q) != SFDOPT_OK ||
+  if (!F || !kinv || sfdopt_gp_model_alloc(&mo, n, d, m, q) != SFDOPT_OK ||
       sfdopt_gp_work_alloc(&w, n, q) != SFDOPT_OK) {
     sfdopt_errmsg_set(h->errmsg, "sfdopt_gp_fit: out of memory for %zu points (%zu bytes each "
                       "of %zu outputs' factors)", n, n * n * sizeof(double), m);

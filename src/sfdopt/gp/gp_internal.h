@@ -218,5 +218,19 @@ int sfdopt_gp_search(const gp_problem *p, const double *lo, const double *hi,
 /* Diagonal of Q = K^-1 - H A^-1 H^T for output o of a model being built;
  * uses K^-1 in Kinv (n x n, lower). */
 void sfdopt_gp_loo_diagonal(const gp_model *mo, gp_output *o, const double *Kinv);
+/* The arrays of a model of n points (every pointer of mo and of its m
+ * outputs; q trend terms); SFDOPT_ENOMEM leaves what was allocated for
+ * sfdopt_gp_model_free (with mo->n set non-zero). */
+int sfdopt_gp_model_alloc(gp_model *mo, size_t n, size_t d, size_t m, size_t q);
+/* Output o's factors from w, the likelihood evaluation at its
+ * hyperparameters, and its LOO diagonal (kinv: n^2 scratch); SFDOPT_ELINALG
+ * when the factor is singular. */
+int sfdopt_gp_output_store(const gp_model *mo, gp_output *o, const gp_work *w, double *kinv);
+/* A new handle (default options: it is only for predictions) with a model of the n points (x, y) at h's
+ * fitted hyperparameters, input map, trend coordinates and standardisation,
+ * none re-estimated (the refit of kriging believer and constant liar,
+ * gp_refit.c). SFDOPT_EINVAL: h not fitted; SFDOPT_ELINALG, SFDOPT_ENOMEM. */
+int sfdopt_gp_refit_fixed(const sfdopt_gp *h, size_t n, const double *x, const double *y,
+                          sfdopt_gp **out);
 
 #endif /* SFDOPT_GP_INTERNAL_H */

@@ -1,0 +1,86 @@
+/* A GP refitted to new data at a fitted model's hyperparameters: the same
+ * length scales, signal variances and nuggets, the same input map, trend
+ * coordinates and target standardisation, so that a point added with a
+ * believed or lied value (docs/sfdopt-infill.md) changes the data and
+ * nothing else. Re-estimating the standardisation or the map from the new
+ * data would change the hyperparameters' meaning. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "gp_internal.h"
+
+int sfdopt_gp_refit_fixed(const sfdopt_gp *h, size_t n, const double *x, const double *y,
+                          sfdopt_gp **out) {
+  if (!h || !x || !y || !out || h->model.n == 0 || n == 0) return SFDOPT_EINVAL;
+  const gp_model *src = &h->model;
+  const size_t d = h->d, m = h->m, q = src->q;
+  sfdopt_gp *c = NULL;
+  int st = sfdopt_gp_create(&c, d, m);
+  if (st != SFDOPT_OK) return st;
+  gp_model mo;
+  sfdopt_gp_model_init(&mo);
+  mo.n = n;
+  mo.q = q;
+  mo.kernel = src->kernel;
+  mo.jitter = src->jitter;
+  gp_work w = {0};
+  double *F = malloc((n * q + n + 1) * sizeof(double)), *yj = F ? F + n * q : NULL;
+  double *kinv = malloc(n * n * sizeof(double));
+  double f[130], *fi = q <= 130 ? f : malloc(q * sizeof(double));
+  double theta[129], *th = theta;
+  if (!F || !kinv || !fi || sfdopt_gp_model_alloc(&mo, n, d, m, q) != SFDOPT_OK ||
+      sfdopt_gp_work_alloc(&w, n, q) != SFDOPT_OK) {
+    st = SFDOPT_ENOMEM;
+    goto done;
+  }
+  memcpy(mo.xlo, src->xlo, d * sizeof(double));
+  memcpy(mo.xw, src->xw, d * sizeof(double));
+  memcpy(mo.pmid, src->pmid, d * sizeof(double));
+  memcpy(mo.pscale, src->pscale, d * sizeof(double));
+  for (size_t i = 0; i < n; ++i)
+    for (size_t k = 0; k < d; ++k) mo.centres[i * d + k] = (x[i * d + k] - mo.xlo[k]) / mo.xw[k];
+  for (size_t i = 0; i < n; ++i) {
+    sfdopt_gp_basis(&mo, mo.centres + i * d, d, fi);
+    for (size_t l = 0; l < q; ++l) F[l * n + i] = fi[l];
+  }
+  th = d + 1 <= 129 ? theta : malloc((d + 1) * sizeof(double));
+  if (!th) {
+    st = SFDOPT_ENOMEM;
+    goto done;
+  }
+  for (size_t j = 0; j < m && st == SFDOPT_OK; ++j) {
+    const gp_output *so = &src->out[j];
+    gp_output *o = &mo.out[j];
+    gp_problem p = {src->kernel, n, d, q, mo.centres, F, yj, 0, so->sn2, src->jitter};
+    o->ymean = so->ymean;
+    o->ystd = so->ystd;
+    o->sf2 = so->sf2;
+    o->sn2 = so->sn2;
+    memcpy(o->ell, so->ell, d * sizeof(double));
+    for (size_t i = 0; i < n; ++i) yj[i] = (y[i * m + j] - o->ymean) / o->ystd;
+    for (size_t k = 0; k < d; ++k) th[k] = log(so->ell[k]);
+    th[d] = log(so->sf2);
+    st = sfdopt_gp_likelihood(&p, th, &w, &o->ll, NULL);
+    if (st == SFDOPT_OK) st = sfdopt_gp_output_store(&mo, o, &w, kinv);
+  }
+  if (st == SFDOPT_OK) {
+    c->model = mo;
+    sfdopt_gp_model_init(&mo);
+  }
+done:
+  if (mo.out || mo.xlo) {
+    mo.n = 1; /* free whatever was allocated */
+    sfdopt_gp_model_free(&mo, m);
+  }
+  sfdopt_gp_work_free(&w);
+  if (fi != f) free(fi);
+  if (th && th != theta) free(th);
+  free(F);
+  free(kinv);
+  if (st != SFDOPT_OK) {
+    sfdopt_gp_destroy(c);
+    c = NULL;
+  }
+  *out = c;
+  return st;
+}
