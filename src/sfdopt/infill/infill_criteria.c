@@ -21,12 +21,23 @@ static double ncdf(double z) { return 0.5 * erfc(-z / sqrt(2.0)); }
  * writing M = 1 / (t + 1 / C), C = t + 2 / (t + 3 / ...), the sum is
  * phi(z) (1 - t M) = phi(z) / (1 + t C), free of cancellation. 60 terms
  * reach full precision for t >= 5. */
-static double ei_unit(double z) {
-  if (z >= -5.0) return npdf(z) + z * ncdf(z);
-  const double t = -z;
+static double tail_fraction(double t) {
   double c = t;
   for (int k = 60; k >= 2; --k) c = t + k / c;
-  return npdf(z) / (1.0 + t * c);
+  return c;
+}
+
+static double ei_unit(double z) {
+  if (z >= -5.0) return npdf(z) + z * ncdf(z);
+  return npdf(z) / (1.0 - z * tail_fraction(-z));
+}
+
+/* Phi(z), by the same continued fraction below -5 (more accurate there than
+ * erfc's last digits). */
+static double ncdf_tail(double z) {
+  if (z >= -5.0) return ncdf(z);
+  const double t = -z;
+  return npdf(z) / (t + 1.0 / tail_fraction(t));
 }
 
 int sfdopt_infill_expected_improvement(double mu, double sigma, double f_min, double *ei,
@@ -46,8 +57,10 @@ int sfdopt_infill_expected_improvement(double mu, double sigma, double f_min, do
       dmu = g > 0.0 ? -1.0 : 0.0;
       dsig = 0.0;
     } else {
-      v = sigma * ei_unit(z);
-      dmu = -ncdf(z);
+      /* z >= 0: phi(z) + z Phi(z) = z + (phi(-z) - z Phi(-z)), so EI = g plus a
+       * non-negative term, never below g by rounding */
+      v = z >= 0.0 ? g + sigma * ei_unit(-z) : sigma * ei_unit(z);
+      dmu = -ncdf_tail(z);
       dsig = npdf(z);
     }
   }
