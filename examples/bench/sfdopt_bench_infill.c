@@ -12,7 +12,9 @@
  * mean minimised over the box, one more evaluation: N + 1) does ("lhs
  * surrogate"); its count is the smallest N of a ladder that does. Every GP:
  * the defaults (Matérn 5/2, constant trend, fitted nugget) with 3 starts.
- * Prints JSON on stdout.
+ * "score_median": the median over seeds of the best value (the hypervolume
+ * fraction for ZDT1) where the method stopped: at the target or the budget
+ * (the LHS: at the last N of its ladder). Prints JSON on stdout.
  *
  *   sfdopt_bench_infill [--quick]
  *
@@ -88,16 +90,20 @@ static double target_of(const problem *p) {
   return p->m == 1 ? p->fstar + 0.01 * fabs(p->fstar) : FRAC * p->fstar;
 }
 
-/* 1 when the n points (y) reach the target */
-static int reached(const problem *p, size_t n, const double *y) {
+/* The n points' score: their best value, or their hypervolume / the front's */
+static double score(const problem *p, size_t n, const double *y) {
   if (p->m == 1) {
-    for (size_t i = 0; i < n; ++i)
-      if (y[i] <= target_of(p)) return 1;
-    return 0;
+    double b = INFINITY;
+    for (size_t i = 0; i < n; ++i) b = fmin(b, y[i]);
+    return b;
   }
   double hv = 0;
-  if (sfdopt_pareto_hypervolume(y, n, 2, REF, &hv) != SFDOPT_OK) return 0;
-  return hv >= target_of(p);
+  if (sfdopt_pareto_hypervolume(y, n, 2, REF, &hv) != SFDOPT_OK) exit(1);
+  return hv / p->fstar;
+}
+
+static int good(const problem *p, double sc) {
+  return p->m == 1 ? sc <= target_of(p) : sc >= FRAC;
 }
 
 static sfdopt_gp *make_gp(const problem *p, uint64_t seed) {
@@ -111,7 +117,8 @@ static sfdopt_gp *make_gp(const problem *p, uint64_t seed) {
 
 /* Evaluations of the infill loop to reach the target (0: not within the
  * budget), and its batches. */
-static size_t infill_count(const problem *p, uint64_t seed, size_t q, size_t *batches) {
+static size_t infill_count(const problem *p, uint64_t seed, size_t q, size_t *batches,
+                           double *sc) {
   static double x[MAXN * 6], y[MAXN * 2];
   sfdopt_infill *h;
   sfdopt_gp *g = make_gp(p, seed);
@@ -138,12 +145,14 @@ static size_t infill_count(const problem *p, uint64_t seed, size_t q, size_t *ba
   *batches = n > p->n0 ? (n - p->n0 + q - 1) / q : 0;
   sfdopt_infill_destroy(h);
   sfdopt_gp_destroy(g);
-  return reached(p, n, y) ? n : 0;
+  *sc = score(p, n, y);
+  return good(p, *sc) ? n : 0;
 }
 
 /* The maximin LHS of N points, evaluated; *sur_ok: its GP's minimiser
  * reaches the target (single objective). */
-static int lhs_reaches(const problem *p, uint64_t seed, size_t N, int *sur_ok) {
+static int lhs_reaches(const problem *p, uint64_t seed, size_t N, int *sur_ok, double *sc,
+                       double *sc_sur) {
   static double x[MAXN * 6], y[MAXN * 2];
   sfdopt_lhs *l;
   if (sfdopt_lhs_create(&l, N, p->d) != SFDOPT_OK) exit(1);
@@ -152,7 +161,8 @@ static int lhs_reaches(const problem *p, uint64_t seed, size_t N, int *sur_ok) {
   if (sfdopt_lhs_generate(l, x) != SFDOPT_OK || sfdopt_lhs_scale(l, N, x, x) != SFDOPT_OK) exit(1);
   sfdopt_lhs_destroy(l);
   batch_fn((void *)p, N, x, y);
-  const int best = reached(p, N, y);
+  *sc = *sc_sur = score(p, N, y);
+  const int best = good(p, *sc);
   *sur_ok = 0;
   if (p->m == 1) {
     sfdopt_gp *g = make_gp(p, seed);
@@ -166,7 +176,8 @@ static int lhs_reaches(const problem *p, uint64_t seed, size_t N, int *sur_ok) {
     sfdopt_infill_set(h, SFDOPT_INFILL_KAPPA, 0); /* the mean's minimiser */
     if (sfdopt_infill_select(h, g, N, x, y, 1, xs) != SFDOPT_OK) exit(1);
     p->f(xs, &ys);
-    *sur_ok = best || ys <= target_of(p);
+    *sc_sur = fmin(*sc, ys);
+    *sur_ok = good(p, *sc_sur);
     sfdopt_infill_destroy(h);
     sfdopt_gp_destroy(g);
   }
@@ -174,7 +185,7 @@ static int lhs_reaches(const problem *p, uint64_t seed, size_t N, int *sur_ok) {
 }
 
 /* median, min and max of the counts (0: not reached, sorted as infinite) */
-static void summary(const char *key, size_t *c, int ns) {
+static void summary(const char *key, size_t *c, double *sc, int ns) {
   double v[SEEDS];
   int hit = 0;
   for (int s = 0; s < ns; ++s) {
@@ -188,6 +199,7 @@ static void summary(const char *key, size_t *c, int ns) {
   if (isfinite(v[0])) printf("%g", v[0]); else printf("null");
   printf(", \"max\": ");
   if (isfinite(v[ns - 1])) printf("%g", v[ns - 1]); else printf("null");
+  if (sc) printf(", \"score_median\": %.6g", bench_median(sc, (size_t)ns));
   printf("},\n");
 }
 
@@ -211,16 +223,17 @@ int main(int argc, char **argv) {
     if (quick && p->d == 6) continue;
     const double t0 = bench_now();
     size_t q1[SEEDS], q4[SEEDS], b1[SEEDS], b4[SEEDS], lb[SEEDS], ls[SEEDS];
+    double s1[SEEDS], s4[SEEDS], sb[SEEDS], ss[SEEDS];
     for (int s = 0; s < ns; ++s) {
       const uint64_t seed = 1000 + (uint64_t)s;
-      q1[s] = infill_count(p, seed, 1, &b1[s]);
-      q4[s] = infill_count(p, seed, 4, &b4[s]);
+      q1[s] = infill_count(p, seed, 1, &b1[s], &s1[s]);
+      q4[s] = infill_count(p, seed, 4, &b4[s], &s4[s]);
       if (!q1[s]) b1[s] = 0;
       if (!q4[s]) b4[s] = 0;
       lb[s] = ls[s] = 0;
       for (size_t N = p->n0; N <= p->budget && (!lb[s] || (p->m == 1 && !ls[s])); N += p->step) {
         int sur;
-        const int best = lhs_reaches(p, seed, N, &sur);
+        const int best = lhs_reaches(p, seed, N, &sur, &sb[s], &ss[s]);
         if (best && !lb[s]) lb[s] = N;
         if (sur && !ls[s]) ls[s] = N + 1;
       }
@@ -229,12 +242,12 @@ int main(int argc, char **argv) {
            "\"budget\": %zu, \"target\": %.10g,\n",
            first ? "" : ",\n", p->name, p->d, p->m, p->n0, p->budget, target_of(p));
     first = 0;
-    summary(p->m == 1 ? "ei_q1" : "ehvi_q1", q1, ns);
-    summary(p->m == 1 ? "ei_q4" : "ehvi_q4", q4, ns);
-    summary("batches_q1", b1, ns);
-    summary("batches_q4", b4, ns);
-    summary("lhs_best", lb, ns);
-    if (p->m == 1) summary("lhs_surrogate", ls, ns);
+    summary(p->m == 1 ? "ei_q1" : "ehvi_q1", q1, s1, ns);
+    summary(p->m == 1 ? "ei_q4" : "ehvi_q4", q4, s4, ns);
+    summary("batches_q1", b1, NULL, ns);
+    summary("batches_q4", b4, NULL, ns);
+    summary("lhs_best", lb, sb, ns);
+    if (p->m == 1) summary("lhs_surrogate", ls, ss, ns);
     printf("      \"seconds\": %.3g\n    }", bench_now() - t0);
   }
   printf("\n  ]\n}\n");
