@@ -99,7 +99,8 @@ SFDOPT_API int sfdopt_infill_lower_confidence_bound(double mu, double sigma, dou
  * strips of E[(b - Y1)^+]-differences times E[(u - Y2)^+]
  * (docs/sfdopt-infill.md). sigma_k = 0 allowed (then the improvement
  * itself). SFDOPT_EINVAL: NULLs, a negative sigma, NaN or infinity;
- * SFDOPT_ENOMEM. */
+ * SFDOPT_ENONFINITE: the sum overflows (coordinates near DBL_MAX);
+ * SFDOPT_ENOMEM. *ehvi untouched on failure. */
 SFDOPT_API int sfdopt_infill_ehvi_2d(const double mu[2], const double sigma[2], const double *F,
                                      size_t n, const double ref[2], double *ehvi);
 
@@ -142,7 +143,8 @@ SFDOPT_API int sfdopt_infill_evaluate(sfdopt_infill *h, const sfdopt_gp *gp, siz
  * standardisation, never re-estimated. SFDOPT_EINVAL: NULLs, q = 0, n not
  * the GP's point count, the GP's dimension not n_dims, too few outputs for
  * the criterion, NaN in x or y; SFDOPT_ELINALG: a refit's matrix is not
- * positive definite; SFDOPT_ENOMEM. xnew untouched on failure. */
+ * positive definite; SFDOPT_ENOCONVERGE: no candidate has a finite
+ * criterion away from the data; SFDOPT_ENOMEM. xnew untouched on failure. */
 SFDOPT_API int sfdopt_infill_select(sfdopt_infill *h, const sfdopt_gp *gp, size_t n,
                                     const double *x, const double *y, size_t q, double *xnew);
 
