@@ -2,8 +2,8 @@
  * seeded random Latin hypercube of candidates and a compass search from the
  * best few (Kolda, Lewis & Torczon 2003, SIAM Rev. 45, 385-482: poll +-e_k,
  * take the best improvement, halve the step on failure), and the batch by
- * kriging believer or constant liar (Ginsbourger, Le Riche & Carraro 2010,
- * sect. 3): each chosen point joins the data with its believed or lied value
+ * kriging believer or constant liar (Ginsbourger, Le Riche & Carraro
+ * 2010): each chosen point joins the data with its believed or lied value
  * and the GP is refitted at the same hyperparameters. docs/sfdopt-infill.md. */
 #include <float.h>
 #include <math.h>
