@@ -16,6 +16,7 @@
 
 #include "rotorsfd/reference.h"
 #include "rotorsfd/sfdopt/gp.h"
+#include "rotorsfd/sfdopt/infill.h"
 #include "rotorsfd/sfdopt/lhs.h"
 #include "rotorsfd/sfdopt/nsga2.h"
 #include "rotorsfd/sfdopt/rbf.h"
@@ -31,14 +32,15 @@
 #define NSGA_VARS 2
 
 /* What one thread computes; compared with memcmp against the serial run. */
-typedef struct result { /* six ints last: no padding bytes for memcmp */
+typedef struct result { /* eight ints last: no padding bytes for memcmp */
   double response[SAMPLES];
   double lhs[LHS_N * LHS_D];
   double rbf[LHS_N];
   double gp[2 * LHS_N]; /* means, then variances */
+  double infill[2 * LHS_D]; /* a believer batch of 2 on that GP */
   double front[8 * 2];
   int sim_status;
-  int status[5];
+  int status[7]; /* the last unused */
 } result;
 
 typedef struct job {
@@ -105,6 +107,13 @@ static int optimise(result *r)
   r->status[3] = sfdopt_gp_fit(k, LHS_N, r->lhs, y);
   if (r->status[3] == SFDOPT_OK)
     r->status[4] = sfdopt_gp_predict_many(k, LHS_N, r->lhs, r->gp, r->gp + LHS_N, NULL);
+  sfdopt_infill *in = NULL;
+  if (sfdopt_infill_create(&in, LHS_D) != SFDOPT_OK) return -1;
+  sfdopt_infill_set_seed(in, 3);
+  sfdopt_infill_set(in, SFDOPT_INFILL_CANDIDATES, 50);
+  if (r->status[3] == SFDOPT_OK)
+    r->status[5] = sfdopt_infill_select(in, k, LHS_N, r->lhs, y, 2, r->infill);
+  sfdopt_infill_destroy(in);
   sfdopt_gp_destroy(k);
 
   sfdopt_nsga2 *g = NULL;
@@ -146,7 +155,8 @@ int main(void)
   static job jobs[THREADS];
   int fails = 0;
   for (int i = 0; i < THREADS; i++)
-    if (work(m, i, &expect[i]) != 0 || expect[i].sim_status != RSFD_OK) {
+    if (work(m, i, &expect[i]) != 0 || expect[i].sim_status != RSFD_OK ||
+        expect[i].status[5] != SFDOPT_OK) {
       fprintf(stderr, "test_concurrent_handles: serial run %d failed (status %d)\n", i,
               expect[i].sim_status);
       fails++;
