@@ -18,7 +18,8 @@
  *
  *   sfdopt_bench_infill [--quick]
  *
- * --quick: 3 seeds and no Hartmann-6 (a few seconds). */
+ * --quick: 3 seeds, no Hartmann-6, and the LHS ladder in steps 3 times as
+ * long (a few seconds). */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime */
 #include <float.h>
 #include <math.h>
@@ -231,7 +232,8 @@ int main(int argc, char **argv) {
       if (!q1[s]) b1[s] = 0;
       if (!q4[s]) b4[s] = 0;
       lb[s] = ls[s] = 0;
-      for (size_t N = p->n0; N <= p->budget && (!lb[s] || (p->m == 1 && !ls[s])); N += p->step) {
+      const size_t step = quick ? 3 * p->step : p->step;
+      for (size_t N = p->n0; N <= p->budget && (!lb[s] || (p->m == 1 && !ls[s])); N += step) {
         int sur;
         const int best = lhs_reaches(p, seed, N, &sur, &sb[s], &ss[s]);
         if (best && !lb[s]) lb[s] = N;
