@@ -407,6 +407,46 @@ static void run_loop(void **state) {
   sfdopt_infill_destroy(h);
 }
 
+/* x^2 and (x - 1)^2 on [0, 1]: every x is Pareto-optimal, f2 = (1 - sqrt f1)^2,
+ * and the front's hypervolume to (1, 1) is int_0^1 (2 sqrt t - t) dt = 5/6. */
+static int two_bowls(void *ud, size_t n, const double *x, double *y) {
+  (void)ud;
+  for (size_t i = 0; i < n; ++i) {
+    y[2 * i] = x[i] * x[i];
+    y[2 * i + 1] = (x[i] - 1) * (x[i] - 1);
+  }
+  return 0;
+}
+
+static void run_ehvi(void **state) {
+  (void)state;
+  sfdopt_infill *h;
+  sfdopt_gp *g;
+  assert_int_equal(sfdopt_infill_create(&h, 1), SFDOPT_OK);
+  assert_int_equal(sfdopt_gp_create(&g, 1, 2), SFDOPT_OK);
+  assert_int_equal(sfdopt_gp_set(g, SFDOPT_GP_STARTS, 2), SFDOPT_OK);
+  assert_int_equal(sfdopt_infill_set_objective(h, two_bowls, NULL), SFDOPT_OK);
+  assert_int_equal(sfdopt_infill_set(h, SFDOPT_INFILL_CRITERION, SFDOPT_INFILL_EHVI), SFDOPT_OK);
+  assert_int_equal(sfdopt_infill_set(h, SFDOPT_INFILL_INITIAL_POINTS, 4), SFDOPT_OK);
+  assert_int_equal(sfdopt_infill_set(h, SFDOPT_INFILL_BATCH_SIZE, 2), SFDOPT_OK);
+  const double target = 0.95 * 5.0 / 6.0, ref[2] = {1, 1};
+  assert_int_equal(sfdopt_infill_set(h, SFDOPT_INFILL_TARGET_HYPERVOLUME, target), SFDOPT_OK);
+  double x[40], y[80], hv;
+  size_t n = 0;
+  assert_int_equal(sfdopt_infill_run(h, g, 40, x, y, &n), SFDOPT_EINVAL);
+  assert_contains(sfdopt_infill_errmsg(h), "needs a reference point");
+  assert_int_equal(sfdopt_infill_set_reference(h, ref), SFDOPT_OK);
+  assert_int_equal(sfdopt_infill_run(h, g, 40, x, y, &n), SFDOPT_OK);
+  assert_true(n > 4 && n < 40);
+  assert_int_equal(sfdopt_pareto_hypervolume(y, n, 2, ref, &hv), SFDOPT_OK);
+  assert_true(hv >= target);
+  /* it stopped after the batch that reached the target */
+  assert_int_equal(sfdopt_pareto_hypervolume(y, n - 2, 2, ref, &hv), SFDOPT_OK);
+  assert_true(hv < target);
+  sfdopt_gp_destroy(g);
+  sfdopt_infill_destroy(h);
+}
+
 static void rejections(void **state) {
   (void)state;
   sfdopt_infill *h = NULL;
@@ -490,6 +530,7 @@ int main(void) {
       cmocka_unit_test(select_maximises_criterion),
       cmocka_unit_test(batches_refit_at_fixed_hyperparameters),
       cmocka_unit_test(run_loop),
+      cmocka_unit_test(run_ehvi),
       cmocka_unit_test(rejections),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
