@@ -15,7 +15,8 @@
 #   4. the benchmarks, as JSON: the study and its parts, force evaluation and
 #      the reference simulation, then libsfdopt's optimal Latin hypercube, RBF
 #      surrogate (up to 2,000 points), NSGA-II and SQP (their peers:
-#      examples/peers/*-compare.sh).
+#      examples/peers/*-compare.sh), kriging (up to 200 points) and the
+#      adaptive infill's quick comparison with a fixed hypercube.
 #   sh examples/run-main.sh          build dir: ./build (or $RSFD_BUILD_DIR),
 #                                    outputs: ./out (or $RSFD_OUT_DIR)
 set -eu
@@ -54,7 +55,8 @@ echo
 "$build/examples/bench_forces"
 echo
 "$build/examples/bench_simulate"
-for bench in sfdopt_bench_lhs "sfdopt_bench_rbf --quick" sfdopt_bench_nsga2 sfdopt_bench_sqp; do
+for bench in sfdopt_bench_lhs "sfdopt_bench_rbf --quick" sfdopt_bench_nsga2 sfdopt_bench_sqp \
+  "sfdopt_bench_gp --quick" "sfdopt_bench_infill --quick"; do
   echo
   # shellcheck disable=SC2086
   "$build/examples/"$bench
