@@ -24,6 +24,8 @@ typedef struct run_work {
   int restarts;                /* BFGS resets after a stopping test failed the KKT check */
   int fresh_weights;           /* the next merit weights are |lambda| (a start or restart) */
   size_t last_hit;             /* 1 + the last iteration with a false hit, 0 before one */
+  double last_step;            /* the last accepted step, |dx|_inf / (1 + |x|_inf); INFINITY
+                                  before one and after a restart */
   sfdopt_sqp_eval ev;          /* with the counts and the reason */
   sfdopt_sqp_sub sub;
 } run_work;
@@ -42,6 +44,7 @@ static int work_alloc(run_work *r, sfdopt_sqp *s) {
   memset(r, 0, sizeof *r);
   r->block = calloc(total, sizeof *r->block); /* zero multipliers until a QP is solved */
   if (!r->block) return SFDOPT_ENOMEM;
+  r->last_step = INFINITY;
   double *p = r->block;
   for (int k = 0; k < 2; ++k) {
     r->pt[k].x = p, p += n;
@@ -271,25 +274,33 @@ static int kkt_holds(const sfdopt_sqp *s, run_work *r, const sfdopt_sqp_point *p
  * hold) leads to. */
 enum { HIT_PROCEED, HIT_RESTARTED, HIT_STALLED };
 
+/* A step this small relative to x is no progress: the iteration has
+ * stopped moving (sqrt of the double epsilon). */
+#define STALL_STEP 1.5e-8
+
 /* A stopping test (what) was met at iteration k where the KKT conditions do
- * not hold. Once, the iteration goes on: near a solution with curvature
- * above 1, |g'd| ~ |grad L|^2 / curvature passes KKT_TOL an iteration
- * before |grad L| passes tau, and the next step closes the gap. At the
- * second such iteration in a row, B has grown huge along a direction
- * grad L still points in, so the QP's step and its predicted change vanish
- * there: B is reset to I, and the merit weights to the next QP's |lambda|
- * (weights left from the huge multipliers that made B so would hold every
- * step to a crawl on the constraints), at most MAX_RESTARTS times; then
- * SFDOPT_SQP_STALLED. */
+ * not hold. While the iteration still moves, that is no stall and it goes
+ * on: near a solution with curvature above 1, |g'd| ~ |grad L|^2 /
+ * curvature passes KKT_TOL an iteration before |grad L| passes tau, and
+ * where |f| is large beside |grad f|^2 the QP's test (scaled by 1 + |f|)
+ * passes on every iteration long before the check does. A stall is a second
+ * false hit in a row after a step of no progress (below STALL_STEP): B has
+ * grown huge along a direction grad L still points in, so the QP's step and
+ * its predicted change vanish there. Then B is reset to I, and the merit
+ * weights to the next QP's |lambda| (weights left from the huge multipliers
+ * that made B so would hold every step to a crawl on the constraints), at
+ * most MAX_RESTARTS times, each counted only once a step after it has
+ * stalled again; then SFDOPT_SQP_STALLED. */
 static int false_hit(sfdopt_sqp *s, run_work *r, const sfdopt_sqp_kkt *kk, size_t k,
                      const char *what) {
   const int again = r->last_hit == k; /* the previous iteration was one too */
   r->last_hit = k + 1;
-  if (!again) return HIT_PROCEED;
+  if (!again || !(r->last_step <= STALL_STEP)) return HIT_PROCEED;
   if (r->restarts < MAX_RESTARTS) {
     ++r->restarts;
     sfdopt_sqp_bfgs_reset(s->n, r->B, 1);
     r->fresh_weights = 1;
+    r->last_step = INFINITY; /* the next stall needs a step of its own */
     return HIT_RESTARTED;
   }
   sfdopt_errmsg_set(s->errmsg,
@@ -367,6 +378,7 @@ static void iterate(sfdopt_sqp *s, run_work *r, sfdopt_sqp_point **cur_io) {
     sfdopt_sqp_point *t = cur;
     cur = trial;
     trial = t;
+    r->last_step = dx / (1 + norm_inf(n, cur->x));
     if (sfdopt_sqp_violation_of(s, cur->c) <= ctol) {
       const int ftol = df < s->opt[SFDOPT_SQP_FTOL] * (1 + fabs(cur->f));
       const int xtol = !ftol && dx < s->opt[SFDOPT_SQP_XTOL] * (1 + norm_inf(n, cur->x));

@@ -210,27 +210,53 @@ static void reason_ftol_xtol(void **state) {
 }
 
 /* FTOL = 0.9 on Rosenbrock from (-2, 1) (HS001) is met far from (1, 1):
- * the KKT check at the point refuses it, the iteration goes on, and at the
- * second such iteration in a row B is reset; after two resets the run
- * ends SFDOPT_SQP_STALLED with the last accepted iterate, not a success. */
-static void reason_stalled(void **state) {
+ * the KKT check at the point refuses it, and since the iteration still
+ * moves, that is no stall: it goes on to the optimum and ends at a KKT
+ * point, never a success where the gradient is not small. */
+static void loose_ftol_goes_on(void **state) {
   (void)state;
   const hs_problem *p = hs("HS001");
   double x[HS_NMAX], f;
   sfdopt_sqp *s = make(p, 0, NULL);
   assert_int_equal(sfdopt_sqp_set(s, SFDOPT_SQP_FTOL, 0.9), SFDOPT_OK);
-  assert_int_equal(run_hs(s, p, x, &f), SFDOPT_ENOCONVERGE);
-  assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_STALLED);
-  assert_int_equal((int)SFDOPT_SQP_STALLED, 12);
-  assert_contains(sfdopt_sqp_errmsg(s), "FTOL");
-  assert_contains(sfdopt_sqp_errmsg(s), "after 2 resets");
-  assert_contains(sfdopt_sqp_reason_to_string(SFDOPT_SQP_STALLED), "stalled");
+  assert_int_equal(run_hs(s, p, x, &f), SFDOPT_OK);
+  assert_true(fabs(f - p->fstar) < 1e-6);
   double fx, g[2];
   p->obj(NULL, x, &fx, g);
-  assert_true(fx == f);
-  /* not a stationary point: |grad f| well above the tolerance */
-  assert_true(fmax(fabs(g[0]), fabs(g[1])) > 1e-3);
+  assert_true(fmax(fabs(g[0]), fabs(g[1])) <= 1e-5 * (1 + fmax(fabs(g[0]), fabs(g[1]))));
+  assert_int_equal((int)SFDOPT_SQP_STALLED, 12);
+  assert_contains(sfdopt_sqp_reason_to_string(SFDOPT_SQP_STALLED), "stalled");
   sfdopt_sqp_destroy(s);
+}
+
+/* f = OFF + (x0 - 1)^4 + (x1 + 2)^4 from (0, 0): the QP's test, scaled by
+ * 1 + |f|, passes on every iteration once OFF is large beside |grad f|^2,
+ * long before the KKT check at the point does. The iteration still moves,
+ * so those are no stall: every offset ends converged at the KKT tolerance,
+ * near (1, -2) (|grad f| = 4 |x - x*|^3 <= sqrt(KKT_TOL) puts x within
+ * 0.014 of it per coordinate). */
+static int offset_quartic(void *ud, const double *x, double *f, double *g) {
+  const double off = *(const double *)ud, a = x[0] - 1, b = x[1] + 2;
+  *f = off + a * a * a * a + b * b * b * b;
+  if (g) g[0] = 4 * a * a * a, g[1] = 4 * b * b * b;
+  return 0;
+}
+
+static void large_f_offset_converges(void **state) {
+  (void)state;
+  static const double OFF[] = {0, 1e4, 1e6, 1e8, 1e10};
+  for (size_t i = 0; i < sizeof OFF / sizeof OFF[0]; ++i) {
+    sfdopt_sqp *s;
+    const double lo[2] = {-10, -10}, hi[2] = {10, 10};
+    assert_int_equal(sfdopt_sqp_create(&s, 2, 0, 0), SFDOPT_OK);
+    assert_int_equal(sfdopt_sqp_set_bounds(s, lo, hi), SFDOPT_OK);
+    assert_int_equal(sfdopt_sqp_set_objective(s, offset_quartic, 1, (void *)&OFF[i]), SFDOPT_OK);
+    double x[2] = {0, 0}, f;
+    assert_int_equal(sfdopt_sqp_run(s, x, &f), SFDOPT_OK);
+    assert_int_equal(sfdopt_sqp_termination(s), SFDOPT_SQP_CONVERGED_KKT);
+    assert_true(fabs(x[0] - 1) < 0.02 && fabs(x[1] + 2) < 0.02);
+    sfdopt_sqp_destroy(s);
+  }
 }
 
 /* A gradient of the wrong sign makes every QP step an ascent direction of
@@ -714,7 +740,7 @@ int main(void) {
       cmocka_unit_test(finite_differences),
       cmocka_unit_test(reason_limits),
       cmocka_unit_test(reason_ftol_xtol),
-      cmocka_unit_test(reason_stalled),
+      cmocka_unit_test(loose_ftol_goes_on), cmocka_unit_test(large_f_offset_converges),
       cmocka_unit_test(reason_linesearch),
       cmocka_unit_test(reason_infeasible),
       cmocka_unit_test(reason_callbacks),
