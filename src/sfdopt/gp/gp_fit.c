@@ -128,7 +128,11 @@ static int fit_output(sfdopt_gp *h, gp_model *mo, const gp_problem *p, size_t j,
     o->sn2 = p->fit_nugget ? exp(th[d + 1]) : p->sn2_fixed;
     o->ll = ll;
     if ((st = sfdopt_gp_output_store(mo, o, w, kinv)) != SFDOPT_OK)
-      sfdopt_errmsg_set(h->errmsg, "sfdopt_gp_fit: output %zu: the Cholesky factor is singular",
+      sfdopt_errmsg_set(h->errmsg,
+                        st == SFDOPT_ENOMEM
+                            ? "sfdopt_gp_fit: output %zu: out of memory for the leave-one-out "
+                              "diagonal"
+                            : "sfdopt_gp_fit: output %zu: the Cholesky factor is singular",
                         j);
   }
   if (th != theta) free(th);
@@ -146,8 +150,7 @@ int sfdopt_gp_output_store(const gp_model *mo, gp_output *o, const gp_work *w, d
   }
   for (size_t c = 0; c < n; ++c) memcpy(kinv + c * n + c, o->L + c * n + c, (n - c) * sizeof(double));
   if (sfdopt_gp_cholesky_inverse(kinv, n) != 0) return SFDOPT_ELINALG;
-  sfdopt_gp_loo_diagonal(mo, o, kinv);
-  return SFDOPT_OK;
+  return sfdopt_gp_loo_diagonal(mo, o, kinv);
 }
 
 int sfdopt_gp_model_alloc(gp_model *mo, size_t n, size_t d, size_t m, size_t q) {

@@ -217,7 +217,7 @@ int sfdopt_gp_search(const gp_problem *p, const double *lo, const double *hi,
 
 /* Diagonal of Q = K^-1 - H A^-1 H^T for output o of a model being built;
  * uses K^-1 in Kinv (n x n, lower). */
-void sfdopt_gp_loo_diagonal(const gp_model *mo, gp_output *o, const double *Kinv);
+int sfdopt_gp_loo_diagonal(const gp_model *mo, gp_output *o, const double *Kinv);
 /* The arrays of a model of n points (every pointer of mo and of its m
  * outputs; q trend terms); SFDOPT_ENOMEM leaves what was allocated for
  * sfdopt_gp_model_free (with mo->n set non-zero). */

@@ -14,22 +14,22 @@
 
 #include "gp_internal.h"
 
-void sfdopt_gp_loo_diagonal(const gp_model *mo, gp_output *o, const double *Kinv) {
+int sfdopt_gp_loo_diagonal(const gp_model *mo, gp_output *o, const double *Kinv) {
   const size_t n = mo->n, q = mo->q;
   double z[130], *zp = q <= 130 ? z : malloc(q * sizeof(double));
+  if (!zp) return SFDOPT_ENOMEM; /* without it the trend's share would be left out */
   for (size_t i = 0; i < n; ++i) {
     double s = 0.0;
-    if (zp) {
-      for (size_t l = 0; l < q; ++l) { /* z = L_A^-1 h_i */
-        double t = o->H[l * n + i];
-        for (size_t c = 0; c < l; ++c) t -= o->A[c * q + l] * zp[c];
-        zp[l] = t / o->A[l * q + l];
-        s += zp[l] * zp[l];
-      }
+    for (size_t l = 0; l < q; ++l) { /* z = L_A^-1 h_i */
+      double t = o->H[l * n + i];
+      for (size_t c = 0; c < l; ++c) t -= o->A[c * q + l] * zp[c];
+      zp[l] = t / o->A[l * q + l];
+      s += zp[l] * zp[l];
     }
     o->kinv_diag[i] = Kinv[i * n + i] - s;
   }
   if (zp != z) free(zp);
+  return SFDOPT_OK;
 }
 
 int sfdopt_gp_loo_errors(const sfdopt_gp *h, double *e) {
