@@ -20,7 +20,8 @@
  * be evaluated together.
  *
  * A handle is used by one thread at a time; the same options, seed and data
- * give the same points on any thread count. */
+ * give the same points on any thread count (within the GP's own limits,
+ * docs/sfdopt-gp.md). */
 #ifndef SFDOPT_INFILL_H
 #define SFDOPT_INFILL_H
 
