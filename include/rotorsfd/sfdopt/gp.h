@@ -96,7 +96,7 @@ SFDOPT_API int sfdopt_gp_set_bounds(sfdopt_gp *h, const double *lo, const double
 SFDOPT_API int sfdopt_gp_set_length_scales(sfdopt_gp *h, const double *length_scales);
 /* Seed of the random starts after the first (default 0): the same seed and
  * options give the same bytes on any thread count, up to 512 points (and, with
- * a linear trend, 14 inputs; docs/sfdopt-gp.md, "Threads"). */
+ * a linear trend, 14 inputs; docs/sfdopt-gp.md, "Threads and reproducibility"). */
 SFDOPT_API int sfdopt_gp_set_seed(sfdopt_gp *h, uint64_t seed);
 SFDOPT_API int sfdopt_gp_get_seed(const sfdopt_gp *h, uint64_t *seed);
 
