@@ -17,4 +17,12 @@ void sfdopt_input_map(int unit_scaling, const double *lo, const double *hi, size
  * same). */
 void sfdopt_centre_map(size_t n, size_t d, const double *u, double *mid, double *scale);
 
+/* The box a surrogate's inputs are mapped over, set by its set_bounds call
+ * fn (the name the messages give): lo and hi both NULL clear it (*box_lo,
+ * *box_hi freed and NULL); else d finite values each with lo < hi, copied.
+ * A rejection or SFDOPT_ENOMEM leaves the box as it was, with the message in
+ * errmsg (SFDOPT_ERRMSG_LEN bytes). */
+int sfdopt_input_box_set(const char *fn, char *errmsg, size_t d, const double *lo,
+                         const double *hi, double **box_lo, double **box_hi);
+
 #endif /* SFDOPT_INPUT_MAP_H */

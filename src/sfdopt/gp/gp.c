@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "gp_internal.h"
+#include "common/input_map.h"
 
 static const sfdopt_param_spec gp_params[] = {
     {SFDOPT_GP_KERNEL, "SFDOPT_GP_KERNEL", "kernel, 1..3 (sfdopt_gp_kernel)", 1, 3, 1},
@@ -259,40 +260,7 @@ const char *sfdopt_gp_errmsg(const sfdopt_gp *h) { return h ? h->errmsg : ""; }
 
 int sfdopt_gp_set_bounds(sfdopt_gp *h, const double *lo, const double *hi) {
   if (!h) return SFDOPT_EINVAL;
-  if (!lo && !hi) {
-    free(h->lo);
-    free(h->hi);
-    h->lo = h->hi = NULL;
-    return SFDOPT_OK;
-  }
-  if (!lo || !hi) {
-    sfdopt_errmsg_set(h->errmsg, "sfdopt_gp_set_bounds: lo and hi must both be given or "
-                                 "both be NULL");
-    return SFDOPT_EINVAL;
-  }
-  for (size_t k = 0; k < h->d; ++k) {
-    if (!(isfinite(lo[k]) && isfinite(hi[k]) && lo[k] < hi[k])) {
-      sfdopt_errmsg_set(h->errmsg,
-                        "sfdopt_gp_set_bounds: bounds of input %zu, [%g, %g], are not a "
-                        "finite range with lo < hi",
-                        k, lo[k], hi[k]);
-      return SFDOPT_EINVAL;
-    }
-  }
-  double *nlo = sfdopt_memdup(lo, h->d * sizeof(double));
-  double *nhi = sfdopt_memdup(hi, h->d * sizeof(double));
-  if (!nlo || !nhi) {
-    free(nlo);
-    free(nhi);
-    sfdopt_errmsg_set(h->errmsg, "sfdopt_gp_set_bounds: out of memory (2 x %zu bytes)",
-                      h->d * sizeof(double));
-    return SFDOPT_ENOMEM;
-  }
-  free(h->lo);
-  free(h->hi);
-  h->lo = nlo;
-  h->hi = nhi;
-  return SFDOPT_OK;
+  return sfdopt_input_box_set("sfdopt_gp_set_bounds", h->errmsg, h->d, lo, hi, &h->lo, &h->hi);
 }
 
 int sfdopt_gp_set_length_scales(sfdopt_gp *h, const double *length_scales) {
