@@ -139,6 +139,18 @@ static int fit_output(sfdopt_gp *h, gp_model *mo, const gp_problem *p, size_t j,
   return st;
 }
 
+int sfdopt_gp_trend_matrix(const gp_model *mo, size_t n, size_t d, double *F) {
+  const size_t q = mo->q;
+  double f[130], *fi = q <= 130 ? f : malloc(q * sizeof(double));
+  if (!fi) return SFDOPT_ENOMEM;
+  for (size_t i = 0; i < n; ++i) {
+    sfdopt_gp_basis(mo, mo->centres + i * d, d, fi);
+    for (size_t l = 0; l < q; ++l) F[l * n + i] = fi[l];
+  }
+  if (fi != f) free(fi);
+  return SFDOPT_OK;
+}
+
 int sfdopt_gp_output_store(const gp_model *mo, gp_output *o, const gp_work *w, double *kinv) {
   const size_t n = mo->n, q = mo->q;
   memcpy(o->L, w->K, n * n * sizeof(double));
@@ -204,17 +216,10 @@ int sfdopt_gp_fit(sfdopt_gp *h, size_t n, const double *x, const double *y) {
   for (size_t i = 0; i < n; ++i)
     for (size_t k = 0; k < d; ++k) mo.centres[i * d + k] = (x[i * d + k] - mo.xlo[k]) / mo.xw[k];
   sfdopt_centre_map(n, d, mo.centres, mo.pmid, mo.pscale);
-  double f[130], *fi = q <= 130 ? f : malloc(q * sizeof(double));
-  if (!fi) {
-    st = SFDOPT_ENOMEM;
+  if ((st = sfdopt_gp_trend_matrix(&mo, n, d, F)) != SFDOPT_OK) {
     sfdopt_errmsg_set(h->errmsg, "sfdopt_gp_fit: out of memory for the trend basis");
     goto done;
   }
-  for (size_t i = 0; i < n; ++i) {
-    sfdopt_gp_basis(&mo, mo.centres + i * d, d, fi);
-    for (size_t l = 0; l < q; ++l) F[l * n + i] = fi[l];
-  }
-  if (fi != f) free(fi);
   gp_problem p = {h->kernel, n, d, q, mo.centres, F, yj, h->fit_nugget && h->optimize,
                   h->sn2, h->jitter};
   for (size_t j = 0; j < m && st == SFDOPT_OK; ++j) {

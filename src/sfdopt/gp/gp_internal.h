@@ -218,6 +218,10 @@ int sfdopt_gp_search(const gp_problem *p, const double *lo, const double *hi,
 /* Diagonal of Q = K^-1 - H A^-1 H^T for output o of a model being built;
  * uses K^-1 in Kinv (n x n, lower). */
 int sfdopt_gp_loo_diagonal(const gp_model *mo, gp_output *o, const double *Kinv);
+/* The trend basis at mo's n mapped points (mo->centres, n x d) into F
+ * (n x mo->q, column-major by term); mo's centring must be set. SFDOPT_OK or
+ * SFDOPT_ENOMEM (more than 130 terms). */
+int sfdopt_gp_trend_matrix(const gp_model *mo, size_t n, size_t d, double *F);
 /* The arrays of a model of n points (every pointer of mo and of its m
  * outputs; q trend terms); SFDOPT_ENOMEM leaves what was allocated for
  * sfdopt_gp_model_free (with mo->n set non-zero). */

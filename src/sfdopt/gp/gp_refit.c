@@ -26,9 +26,8 @@ int sfdopt_gp_refit_fixed(const sfdopt_gp *h, size_t n, const double *x, const d
   gp_work w = {0};
   double *F = malloc((n * q + n + 1) * sizeof(double)), *yj = F ? F + n * q : NULL;
   double *kinv = malloc(n * n * sizeof(double));
-  double f[130], *fi = q <= 130 ? f : malloc(q * sizeof(double));
   double theta[129], *th = theta;
-  if (!F || !kinv || !fi || sfdopt_gp_model_alloc(&mo, n, d, m, q) != SFDOPT_OK ||
+  if (!F || !kinv || sfdopt_gp_model_alloc(&mo, n, d, m, q) != SFDOPT_OK ||
       sfdopt_gp_work_alloc(&w, n, q) != SFDOPT_OK) {
     st = SFDOPT_ENOMEM;
     goto done;
@@ -39,10 +38,7 @@ int sfdopt_gp_refit_fixed(const sfdopt_gp *h, size_t n, const double *x, const d
   memcpy(mo.pscale, src->pscale, d * sizeof(double));
   for (size_t i = 0; i < n; ++i)
     for (size_t k = 0; k < d; ++k) mo.centres[i * d + k] = (x[i * d + k] - mo.xlo[k]) / mo.xw[k];
-  for (size_t i = 0; i < n; ++i) {
-    sfdopt_gp_basis(&mo, mo.centres + i * d, d, fi);
-    for (size_t l = 0; l < q; ++l) F[l * n + i] = fi[l];
-  }
+  if ((st = sfdopt_gp_trend_matrix(&mo, n, d, F)) != SFDOPT_OK) goto done;
   th = d + 1 <= 129 ? theta : malloc((d + 1) * sizeof(double));
   if (!th) {
     st = SFDOPT_ENOMEM;
@@ -73,7 +69,6 @@ done:
     sfdopt_gp_model_free(&mo, m);
   }
   sfdopt_gp_work_free(&w);
-  if (fi != f) free(fi);
   if (th && th != theta) free(th);
   free(F);
   free(kinv);
