@@ -89,9 +89,17 @@ static void usage(FILE *f) {
         "  --output-transform T   auto | log | linear | phasor: fit ln A, A, or the\n"
         "                         harmonic's phasor (Re, Im; A = |phasor|) (default auto)\n"
         "  --input-map T          auto | log | linear: inputs x or ln x (default auto)\n"
-        "  --kriging              add kriging (GP) candidates: squared-exponential and\n"
-        "                         Matern 3/2, 5/2 kernels, hyperparameters by maximum\n"
-        "                         likelihood (default: RBF candidates only)\n"
+        "  --no-kriging           RBF candidates only (default: kriging (GP) candidates\n"
+        "                         too, squared-exponential and Matern 3/2, 5/2 kernels,\n"
+        "                         hyperparameters by maximum likelihood; --kriging\n"
+        "                         says so)\n"
+        "\n"
+        "Infill (rounds of designs added where the objectives' surrogates are least\n"
+        "certain, while an objective's largest validation error is above the target):\n"
+        "  --infill-budget N      infill designs per state at most, 0: none (default 80)\n"
+        "  --infill-target E      the largest relative validation error wanted of every\n"
+        "                         objective (default 0.1)\n"
+        "  --infill-batch N       designs per round, simulated in parallel (default 10)\n"
         "\n"
         "Optimisation:\n"
         "  --population N         NSGA-II population, even (default 40)\n"
@@ -129,7 +137,8 @@ enum {
   S_KA_RANGE, S_MU_RANGE, S_LOG, S_SEED, S_KERNEL, S_OUTPUT, S_INPUT, S_POPULATION,
   S_GENERATIONS, S_PC, S_ETA_C, S_ETA_M, S_CHOICE, S_WEIGHTS, S_SENS, S_STEPS, S_TRANSIENT,
   S_RECORD, S_THREADS, S_OUT, S_NO_PLOTS, S_QUIET, S_COUPLING, S_VAR, S_OBJECTIVE,
-  S_CONSTRAINT, S_MONITOR, S_STATE_OBJECTIVES, S_KRIGING
+  S_CONSTRAINT, S_MONITOR, S_STATE_OBJECTIVES, S_KRIGING, S_NO_KRIGING, S_INFILL_BUDGET,
+  S_INFILL_TARGET, S_INFILL_BATCH
 };
 
 static const cli_option OPTIONS[] = {
@@ -141,7 +150,9 @@ static const cli_option OPTIONS[] = {
     {"--mu-range", S_MU_RANGE, 1},  {"--log", S_LOG, 1},
     {"--seed", S_SEED, 1},          {"--kernel", S_KERNEL, 1},
     {"--output-transform", S_OUTPUT, 1}, {"--input-map", S_INPUT, 1},
-    {"--kriging", S_KRIGING, 0},
+    {"--kriging", S_KRIGING, 0},    {"--no-kriging", S_NO_KRIGING, 0},
+    {"--infill-budget", S_INFILL_BUDGET, 1}, {"--infill-target", S_INFILL_TARGET, 1},
+    {"--infill-batch", S_INFILL_BATCH, 1},
     {"--population", S_POPULATION, 1}, {"--generations", S_GENERATIONS, 1},
     {"--crossover-prob", S_PC, 1},  {"--eta-c", S_ETA_C, 1},
     {"--eta-m", S_ETA_M, 1},        {"--choice", S_CHOICE, 1},
@@ -234,6 +245,14 @@ static int parse(int argc, char **argv, study_cli *c) {
       case S_OUTPUT: rc = parse_map(opt, val, 1, &s->output_transform); break;
       case S_INPUT: rc = parse_map(opt, val, 0, &s->input_map); break;
       case S_KRIGING: s->kriging = 1; break;
+      case S_NO_KRIGING: s->kriging = 0; break;
+      case S_INFILL_BUDGET: rc = parse_size(opt, val, 0, 100000, &s->infill_budget); break;
+      case S_INFILL_BATCH: rc = parse_size(opt, val, 1, 100000, &s->infill_batch); break;
+      case S_INFILL_TARGET:
+        rc = cli_parse_double(CMD, opt, val, &s->infill_target);
+        if (rc == 0 && !(s->infill_target >= 0 && s->infill_target <= 1e6))
+          rc = cli_usage_error(CMD, "%s: %s is not in [0, 1e6]", opt, val);
+        break;
       case S_POPULATION:
         rc = parse_size(opt, val, 4, 100000, &s->population);
         if (rc == 0 && s->population % 2) rc = cli_usage_error(CMD, "%s: %s is odd", opt, val);

@@ -142,6 +142,9 @@ typedef struct study_settings {
   int output_transform;     /* STUDY_LOG, STUDY_LINEAR, STUDY_PHASOR or STUDY_AUTO */
   int input_map;            /* STUDY_LOG, STUDY_LINEAR or STUDY_AUTO */
   int kriging;              /* 1: GP candidates beside the RBFs (SFDOPT_STUDY_SURROGATE_FAMILIES) */
+  size_t infill_budget;     /* infill designs per state at most, 0 none (SFDOPT_STUDY_INFILL_*) */
+  double infill_target;     /* the objectives' largest validation error that ends the infill */
+  size_t infill_batch;      /* infill designs per round */
   size_t population, generations;
   double crossover_prob, eta_c, eta_m;
   study_choice choice;
@@ -217,6 +220,13 @@ typedef struct study_state_result {
   study_design *validation;
   double val_mean[STUDY_MAX_OUTPUTS], val_max[STUDY_MAX_OUTPUTS]; /* relative errors */
   double val_worst[STUDY_MAX_OUTPUTS]; /* the simulated value where the error is largest */
+  /* infill: designs[n_designs - n_infill ..] are its designs; round r of
+   * n_rounds (0: before any infill) had round_designs[r] training designs
+   * and the outputs' largest validation errors round_max[r * nout + k] */
+  size_t n_infill, n_rounds;
+  int target_met;
+  size_t *round_designs; /* owned */
+  double *round_max;     /* owned */
   study_surrogate sur[STUDY_MAX_OUTPUTS];
   /* optimisation */
   char optimiser[64];   /* "SQP" or "NSGA-II" */

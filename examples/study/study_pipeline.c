@@ -20,19 +20,36 @@ typedef struct run_clock {
   const study_settings *s;
   study_state_result *R;
   double t0;
+  study_eval_ctx *ctx; /* the evaluator's */
+  double t_eval;       /* seconds in the evaluator since the step began */
 } run_clock;
+
+/* study_evaluate, timed: the validation step holds the infill rounds'
+ * refits beside its simulations, which the report's timings tell apart. */
+static int timed_evaluate(void *ud, int phase, size_t n, const double *x, double *y, double *c,
+                          int *status, char *why, size_t why_size) {
+  run_clock *clk = ud;
+  const double t = study_now();
+  const int rc = study_evaluate(clk->ctx, phase, n, x, y, c, status, why, why_size);
+  clk->t_eval += study_now() - t;
+  return rc;
+}
 
 static int on_step(void *ud, int step, int done) {
   run_clock *c = ud;
   const double now = study_now();
   if (!done) {
     c->t0 = now;
+    c->t_eval = 0;
   } else {
     const double dt = now - c->t0;
     switch (step) {
       case SFDOPT_STUDY_STEP_LHS: c->R->t_design += dt; break;
+      case SFDOPT_STUDY_STEP_VALIDATION: /* the simulations, then the infill's refits */
+        c->R->t_simulation += c->t_eval;
+        c->R->t_surrogate += dt - c->t_eval;
+        break;
       case SFDOPT_STUDY_STEP_EVALUATION:
-      case SFDOPT_STUDY_STEP_VALIDATION:
       case SFDOPT_STUDY_STEP_VERIFICATION: c->R->t_simulation += dt; break;
       case SFDOPT_STUDY_STEP_SURROGATES: c->R->t_surrogate += dt; break;
       default: c->R->t_optimisation += dt; break;
@@ -99,12 +116,16 @@ static int configure(const study_settings *s, size_t st, const double *start, sf
              {SFDOPT_STUDY_SENSITIVITY_POINTS, (double)s->sensitivity_points},
              {SFDOPT_STUDY_SURROGATE_FAMILIES,
               s->kriging ? SFDOPT_STUDY_FAMILY_RBF | SFDOPT_STUDY_FAMILY_GP
-                         : SFDOPT_STUDY_FAMILY_RBF}};
+                         : SFDOPT_STUDY_FAMILY_RBF},
+             {SFDOPT_STUDY_INFILL_BUDGET, (double)s->infill_budget},
+             {SFDOPT_STUDY_INFILL_TARGET, s->infill_target},
+             {SFDOPT_STUDY_INFILL_BATCH, (double)s->infill_batch}};
   for (size_t i = 0; rc == SFDOPT_OK && i < sizeof opt / sizeof opt[0]; ++i)
     rc = sfdopt_study_set(h, opt[i].p, opt[i].v);
   if (rc == SFDOPT_OK) rc = sfdopt_study_set_start(h, start);
   if (rc == SFDOPT_OK) rc = sfdopt_study_set_seed(h, s->seed);
-  if (rc == SFDOPT_OK) rc = sfdopt_study_set_evaluator(h, study_evaluate, ctx);
+  clk->ctx = ctx;
+  if (rc == SFDOPT_OK) rc = sfdopt_study_set_evaluator(h, timed_evaluate, clk);
   if (rc == SFDOPT_OK) rc = sfdopt_study_set_progress_callback(h, on_step, clk);
   return rc == SFDOPT_OK ? 0 : FAIL("state %s: %s", sd->name, sfdopt_study_errmsg(h));
 }
@@ -224,6 +245,16 @@ static int copy_results(const study_settings *s, const sfdopt_study *h, study_st
     R->val_max[k] = surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_VALIDATION_MAX, NAN);
     R->val_worst[k] = surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_VALIDATION_WORST, NAN);
   }
+  if (step < SFDOPT_STUDY_STEP_VALIDATION) return 0;
+  const size_t nr = sfdopt_study_round_count(h);
+  R->round_designs = malloc(sizeof *R->round_designs * (nr ? nr : 1));
+  R->round_max = malloc(sizeof *R->round_max * s->nout * (nr ? nr : 1));
+  if (!R->round_designs || !R->round_max) return FAIL("out of memory for the infill rounds");
+  for (size_t r = 0; r < nr; ++r)
+    sfdopt_study_round(h, r, &R->round_designs[r], NULL, &R->round_max[s->nout * r]);
+  R->n_rounds = nr;
+  R->n_infill = (size_t)result_of(h, SFDOPT_STUDY_RESULT_INFILL_DESIGNS);
+  R->target_met = (int)result_of(h, SFDOPT_STUDY_RESULT_INFILL_TARGET_MET);
   if (step < SFDOPT_STUDY_STEP_OPTIMISATION) return 0;
   const int opt = (int)result_of(h, SFDOPT_STUDY_RESULT_OPTIMISER);
   snprintf(R->optimiser, sizeof R->optimiser, "%s", sfdopt_study_optimiser_name(opt));
@@ -310,7 +341,7 @@ static int run_state(const study_settings *s, study_state_result *R, const doubl
     return FAIL("state %s: cannot create the study engine", s->state[R->state].name);
   R->engine = h;
   study_eval_ctx ctx = {s, R->state, {&R->before_rec, &R->after_rec}};
-  run_clock clk = {s, R, 0};
+  run_clock clk = {s, R, 0, &ctx, 0};
   if (configure(s, R->state, start, h, &ctx, &clk, msg, msgn)) return -1;
   const int rc = run_watched(s, h);
   if (copy_results(s, h, R, msg, msgn)) return -1;
@@ -358,6 +389,8 @@ void study_result_free(study_result *r) {
     free(R->designs);
     free(R->validation);
     free(R->front_x);
+    free(R->round_designs);
+    free(R->round_max);
     free(R->front_pred);
     for (size_t j = 0; j < STUDY_MAX_VARS; ++j) free(R->sens[j]);
     study_record_free(&R->before_rec);

@@ -674,16 +674,25 @@ static int sensitivity(const study_plot_info *in) {
   return close_out(&af);
 }
 
+/* The outputs that are the state's objectives, in their order: obj[], their
+ * count. */
+static int objectives_of(const study_plot_info *in, int obj[STUDY_MAX_OUTPUTS]) {
+  const study_settings *st = in->settings;
+  int n = 0;
+  for (size_t k = 0; k < st->nout; ++k)
+    if ((in->state < st->n_states ? st->state[in->state].role[k] : st->out[k].role) ==
+        SFDOPT_STUDY_OBJECTIVE)
+      obj[n++] = (int)k;
+  return n;
+}
+
 /* Pairs of the first four objectives at most (six panels). */
 enum { PARETO_MAX = 4 };
 
 static int pareto(const study_plot_info *in) {
   const study_settings *st = in->settings;
-  int obj[STUDY_MAX_OUTPUTS], nobj = 0;
-  for (size_t k = 0; k < st->nout; ++k)
-    if ((in->state < st->n_states ? st->state[in->state].role[k] : st->out[k].role) ==
-        SFDOPT_STUDY_OBJECTIVE)
-      obj[nobj++] = (int)k;
+  int obj[STUDY_MAX_OUTPUTS];
+  const int nobj = objectives_of(in, obj);
   if (nobj < 2) {
     fprintf(stderr, ERR "%s: a Pareto front needs two objectives\n", in->dir);
     return -1;
@@ -752,6 +761,46 @@ static int pareto(const study_plot_info *in) {
   return close_out(&af);
 }
 
+/* The objectives' largest validation errors against the training designs,
+ * round by round (infill.csv), with the target. */
+static int infill(const study_plot_info *in) {
+  const study_settings *st = in->settings;
+  int obj[STUDY_MAX_OUTPUTS];
+  const int nobj = objectives_of(in, obj);
+  char cols[STUDY_MAX_OUTPUTS][160];
+  const char *names[1 + STUDY_MAX_OUTPUTS] = {"designs"};
+  for (int h = 0; h < nobj; ++h) {
+    study_report_error_column(st, (size_t)obj[h], cols[h], sizeof cols[h]);
+    names[1 + h] = cols[h];
+  }
+  int c[1 + STUDY_MAX_OUTPUTS];
+  if (scan_csv(in->dir, "infill.csv", 1 + nobj, names, c, NULL, NULL) < 0) return -1;
+  atomic_file af;
+  FILE *f = script(in->dir, "infill",
+                   "The objectives' largest relative validation errors against the number of\n"
+                   "# training designs: the first hypercube, then each infill round (infill.csv,\n"
+                   "# max_error_*, fractions), and the target (dashed).",
+                   700, 500, &af);
+  if (!f) return -1;
+  fputs("set title ", f);
+  gp_title(f, in->title, "validation error against the designs");
+  fprintf(f, " noenhanced\nset xlabel \"training designs\"\n"
+             "set ylabel \"largest relative validation error (%%)\"\n"
+             "set logscale y\nset format y \"%%g\"\nset key outside right top samplen 2\n"
+             "plot %.10g with lines dt 2 lw 1.5 lc rgb \"#555555\" title \"target\"",
+          100 * st->infill_target);
+  for (int h = 0; h < nobj; ++h) {
+    /* a zero error has no place on the log axis */
+    fprintf(f, ", \\\n     'infill.csv' skip 1 using %d:($%d > 0 ? 100*$%d : NaN) "
+               "with linespoints pt 7 ps 0.8 lw 2 lc rgb \"%s\" title ",
+            c[0], c[1 + h], c[1 + h], HARM[obj[h] % N_COLOURS]);
+    gp_title(f, st->out[obj[h]].name, NULL);
+    fputs(" noenhanced", f);
+  }
+  fputc('\n', f);
+  return close_out(&af);
+}
+
 int study_plot_state(const study_plot_info *in) {
   typedef int (*figure_fn)(const study_plot_info *);
   static const struct {
@@ -761,7 +810,8 @@ int study_plot_state(const study_plot_info *in) {
              {"phase", phase},
              {"surrogate", surrogate},
              {"sensitivity", sensitivity},
-             {"pareto", pareto}};
+             {"pareto", pareto},
+             {"infill", infill}};
   if (!in || !in->dir || !in->dir[0]) {
     fprintf(stderr, ERR "no directory\n");
     return -1;
@@ -789,6 +839,7 @@ int study_plot_state(const study_plot_info *in) {
   for (size_t i = 0; i < sizeof fig / sizeof fig[0]; ++i) {
     char png[PATH_LEN];
     if (fig[i].write == pareto && !in->has_pareto) continue;
+    if (fig[i].write == infill && !in->has_infill) continue;
     if (in->stop && *in->stop) return STUDY_PLOT_STOPPED; /* between two gnuplot runs */
     if (snprintf(png, sizeof png, "%s/%s.png", in->dir, fig[i].name) >= (int)sizeof png) {
       fprintf(stderr, ERR "path too long: %s/%s.png\n", in->dir, fig[i].name);

@@ -1,6 +1,7 @@
 /* The gnuplot figures of one state of the study report: spectra, orbits and
  * phase portraits, surrogate vs simulation of each output, sensitivity along
- * each variable and (states of two or more objectives) the Pareto front,
+ * each variable, (states of two or more objectives) the Pareto front and
+ * (states with infill rounds) the validation errors against the designs,
  * drawn from the state's CSVs and labelled with the model's own names. Each figure's script stays
  * beside its PNG so `cd DIR && gnuplot spectra.gp` redraws it. */
 #ifndef ROTORSFD_STUDY_PLOT_H
@@ -25,6 +26,7 @@ typedef struct study_plot_info {
    * (the CSVs' columns, study_report.h), and the state's index in it */
   const study_settings *settings;
   size_t state;
+  int has_infill;       /* infill.csv exists with two rounds or more */
 } study_plot_info;
 /* study_plot_state's status when a signal stopped gnuplot (gnuplot_util.h). */
 enum { STUDY_PLOT_STOPPED = -2 };

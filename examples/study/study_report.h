@@ -71,6 +71,9 @@ void study_report_sensitivity_file(const study_settings *s, size_t j, char *buf,
  * "_<k>" after it. prefix "" gives the name's part alone ("1x"). */
 void study_report_output_column(const study_settings *s, size_t k, const char *prefix, char *buf,
                                 size_t n);
+/* Output k's column of relative errors (infill.csv): "max_error_" and the
+ * name's part ("max_error_1x"), unitless as the errors are. */
+void study_report_error_column(const study_settings *s, size_t k, char *buf, size_t n);
 /* A unit as the columns and keys spell it: "m" -> "m", "N" -> "n",
  * "m/s" -> "m_per_s", "Pa s" -> "pa_s"; buf of n bytes. */
 void study_report_unit_token(const char *unit, char *buf, size_t n);

@@ -85,6 +85,12 @@ static void column_of(const study_settings *s, size_t k, const char *prefix, cha
   }
 }
 
+void study_report_error_column(const study_settings *s, size_t k, char *buf, size_t n) {
+  char name[128];
+  study_report_output_column(s, k, "", name, sizeof name);
+  snprintf(buf, n, "max_error_%s", name[0] ? name : "output");
+}
+
 void study_report_output_column(const study_settings *s, size_t k, const char *prefix, char *buf,
                                 size_t n) {
   char other[160];
@@ -212,10 +218,33 @@ static int record_csvs(const char *dir, const char *which, const study_record *r
   return close_csv(&af);
 }
 
+/* The validation rounds: the training designs then and each output's
+ * largest relative validation error (a fraction). */
+static int infill_csv(const char *dir, const study_settings *s, const study_state_result *R) {
+  if (R->n_rounds == 0) return 0;
+  char header[8192];
+  size_t len = (size_t)snprintf(header, sizeof header, "designs");
+  for (size_t k = 0; k < s->nout && len < sizeof header; ++k) {
+    char col[160];
+    study_report_error_column(s, k, col, sizeof col);
+    len += (size_t)snprintf(header + len, sizeof header - len, ",%s", col);
+  }
+  atomic_file af;
+  FILE *f = open_csv(dir, "infill.csv", header, &af);
+  if (!f) return -1;
+  for (size_t r = 0; r < R->n_rounds; ++r) {
+    fprintf(f, "%zu", R->round_designs[r]);
+    for (size_t k = 0; k < s->nout; ++k) num(f, R->round_max[s->nout * r + k]);
+    fputc('\n', f);
+  }
+  return close_csv(&af);
+}
+
 static int state_csvs(const char *dir, const study_settings *s, const study_state_result *R) {
   atomic_file af;
   if (designs_csv(dir, "designs.csv", "loo", s, R, R->n_designs, R->designs) ||
-      designs_csv(dir, "validation.csv", "pred", s, R, R->n_validation, R->validation))
+      designs_csv(dir, "validation.csv", "pred", s, R, R->n_validation, R->validation) ||
+      infill_csv(dir, s, R))
     return -1;
   if (!R->complete) return 0;
   char vars[4096], header[8192], name[STUDY_NAME + 32];

@@ -149,6 +149,19 @@ static json_t *constraints(const study_settings *s, const study_state_result *R)
   return a;
 }
 
+/* The infill rounds: the designs added (the last n_infill of the training
+ * designs) and each round's largest validation errors. */
+static json_t *infill_obj(const study_settings *s, const study_state_result *R) {
+  json_t *h = json_array();
+  for (size_t r = 0; r < R->n_rounds; ++r)
+    json_array_append_new(h, json_pack("{s:I, s:o}", "designs", (json_int_t)R->round_designs[r],
+                                       "max_error", outputs(s, &R->round_max[s->nout * r])));
+  return json_pack("{s:I, s:I, s:b, s:I, s:o}", "designs_added", (json_int_t)R->n_infill,
+                   "rounds", (json_int_t)(R->n_rounds ? R->n_rounds - 1 : 0), "target_met",
+                   R->target_met, "first_design", (json_int_t)(R->n_designs - R->n_infill),
+                   "history", h);
+}
+
 static json_t *state_obj(const study_settings *s, const study_state_result *R) {
   char k1[96], rule[STUDY_NAME + 8];
   json_t *o = json_object();
@@ -190,6 +203,7 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
     json_object_set_new(above, s->out[k].name, a < 0 ? json_null() : json_boolean(a));
   }
   json_object_set_new(json_object_get(o, "validation"), "above_paper_bound", above);
+  json_object_set_new(o, "infill", infill_obj(s, R));
   if (!R->complete) return o;
   json_t *opt = json_pack("{s:s, s:s, s:I, s:I, s:o, s:o}", "method", R->optimiser,
                           "termination", R->termination, "iterations", (json_int_t)R->iterations,
@@ -331,8 +345,10 @@ static json_t *settings_obj(const study_settings *s) {
       "choice", choice, "weights", nums(w, s->nout), "sensitivity_points",
       (json_int_t)s->sensitivity_points, "steps_per_rev", (json_int_t)s->steps_per_rev,
       "transient_revs", (json_int_t)s->transient_revs, "record_revs", (json_int_t)s->record_revs);
-  /* only when on, so that a study without kriging keeps its report's bytes */
-  if (s->kriging) json_object_set_new(o, "kriging", json_true());
+  json_object_set_new(o, "kriging", json_boolean(s->kriging));
+  json_object_set_new(o, "infill_budget", json_integer((json_int_t)s->infill_budget));
+  json_object_set_new(o, "infill_target", num(s->infill_target));
+  json_object_set_new(o, "infill_batch", json_integer((json_int_t)s->infill_batch));
   /* the model's own study: its variables, outputs and states */
   json_t *vars = json_array(), *outs = json_array(), *defs = json_array();
   for (size_t j = 0; j < s->nv; ++j) {

@@ -359,6 +359,12 @@ static void settings_md(FILE *f, const study_result *r, const study_report_info 
                                             : study_output_name(s->output_transform),
           input_map_text(s->input_map),
           s->kriging ? "; kriging (GP) candidates too, their kernels named gp-*" : "");
+  if (s->infill_budget)
+    fprintf(f, "| infill | up to %zu designs per state, in rounds of %zu, while an objective's "
+               "largest validation error is above %g%% |\n",
+            s->infill_budget, s->infill_batch, 100 * s->infill_target);
+  else
+    fputs("| infill | none |\n", f);
   fprintf(f, "| NSGA-II | population %zu, %zu generations, pc %g, ηc %g, ηm %g |\n", s->population,
           s->generations, s->crossover_prob, s->eta_c, s->eta_m);
   char rule[STUDY_NAME + 8];
@@ -463,6 +469,35 @@ static void met_cell(FILE *f, const study_settings *s, size_t k, int role, doubl
   fputs(m == 1 ? " met |" : m == 0 ? " **not met** |" : " – |", f);
 }
 
+/* The infill rounds: what they added and the objectives' largest
+ * validation errors round by round. */
+static void infill_md(FILE *f, const study_settings *s, const study_state_result *R) {
+  if (R->n_rounds == 0 || s->infill_budget == 0) return;
+  const size_t rounds = R->n_rounds - 1;
+  size_t obj[STUDY_MAX_OUTPUTS], nobj = 0;
+  for (size_t k = 0; k < s->nout; ++k)
+    if (s->state[R->state].role[k] == SFDOPT_STUDY_OBJECTIVE) obj[nobj++] = k;
+  if (rounds == 0) {
+    fprintf(f, "\n**Infill**: none needed, every objective's largest validation error is within "
+               "%g%%.\n", 100 * s->infill_target);
+    return;
+  }
+  fprintf(f, "\n**Infill**: %zu designs in %zu rounds (rows %zu to %zu of designs.csv); %s. The "
+             "objectives' largest validation errors, round by round (figure `infill.png`):\n\n"
+             "| training designs |",
+          R->n_infill, rounds, R->n_designs - R->n_infill, R->n_designs - 1,
+          R->target_met ? "the target is met"
+                        : "the budget is spent with an objective still above the target");
+  for (size_t h = 0; h < nobj; ++h) fprintf(f, " %s |", s->out[obj[h]].name);
+  fputs("\n|---|", f);
+  for (size_t h = 0; h < nobj; ++h) fputs("---|", f);
+  for (size_t r = 0; r < R->n_rounds; ++r) {
+    fprintf(f, "\n| %zu |", R->round_designs[r]);
+    for (size_t h = 0; h < nobj; ++h) err_cell(f, R->round_max[s->nout * r + obj[h]]);
+  }
+  fputc('\n', f);
+}
+
 static void state_md(FILE *f, const study_result *r, const study_state_result *R) {
   const study_settings *s = &r->settings;
   const char *name = study_state_name(s, R);
@@ -526,6 +561,7 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
     fputc('\n', f);
   }
   if (study_errors_above_bound(s, R)) fputs(s->reference ? "\n" ABOVE_LEGEND : "\n" ABOVE_LEGEND_OWN, f);
+  infill_md(f, s, R);
   fprintf(f, "\n**Optimisation**: %s on the surrogate (%s; %zu surrogate evaluations)",
           R->optimiser, R->termination, R->evaluations);
   char rule[STUDY_NAME + 8];
@@ -621,15 +657,17 @@ static void state_md(FILE *f, const study_result *r, const study_state_result *R
     fputs("\n", f);
   }
   if (s->n_states && R->before_rec.n) {
-    static const char *const fig[5] = {"spectra", "phase", "surrogate", "sensitivity", "pareto"};
+    static const char *const fig[6] = {"spectra",     "phase",  "surrogate",
+                                       "sensitivity", "pareto", "infill"};
     char link[3 * STUDY_NAME + 1]; /* the folder in a link: a space as %20 */
     size_t len = 0;
     for (const char *c = name; *c && len + 4 < sizeof link; ++c)
       if (*c == ' ') memcpy(link + len, "%20", 3), len += 3;
       else link[len++] = *c;
     link[len] = '\0';
-    for (int i = 0; i < (study_has_front(s, R) ? 5 : 4); ++i)
-      fprintf(f, "![%s](%s/%s.png)\n", fig[i], link, fig[i]);
+    for (int i = 0; i < 6; ++i)
+      if ((i != 4 || study_has_front(s, R)) && (i != 5 || R->n_rounds > 1))
+        fprintf(f, "![%s](%s/%s.png)\n", fig[i], link, fig[i]);
     fputc('\n', f);
   }
 }

@@ -20,9 +20,9 @@
 #define ERR "rotorsfd study: "
 
 /* The files of a state's folder (study_report_csv.c, study_plot.c). */
-enum { N_FIGURES = 5 };
-static const char *const FIGURES[N_FIGURES] = {"spectra", "phase", "surrogate", "sensitivity",
-                                               "pareto"};
+enum { N_FIGURES = 6 };
+static const char *const FIGURES[N_FIGURES] = {"spectra", "phase",  "surrogate", "sensitivity",
+                                               "pareto",  "infill"};
 static const char *const RECORDS[] = {"spectrum_before.csv", "timeseries_before.csv",
                                       "spectrum_after.csv", "timeseries_after.csv"};
 
@@ -75,16 +75,19 @@ static int prune_state(const char *dir, const study_settings *s, const study_sta
   const int done = R && R->complete;
   const int before = done && R->before.status == RSFD_OK, after = done && R->after.status == RSFD_OK;
   const int front = done && study_has_front(s, R);
+  const int infill = R && R->n_rounds > 0, rounds = done && R->n_rounds > 1;
   int rc = 0;
   rc |= drop(dir, "designs.csv", R != NULL);
   rc |= drop(dir, "validation.csv", R != NULL);
   rc |= drop(dir, "optimum.csv", done);
   rc |= drop(dir, "pareto.csv", front);
+  rc |= drop(dir, "infill.csv", infill);
   rc |= drop_sensitivity(dir, s, done);
   for (int k = 0; k < 4; ++k) rc |= drop(dir, RECORDS[k], k < 2 ? before : after);
   for (int k = 0; k < N_FIGURES; ++k) {
     char name[64];
-    const int kept = drawn && (strcmp(FIGURES[k], "pareto") != 0 || front);
+    const int kept = drawn && (strcmp(FIGURES[k], "pareto") != 0 || front) &&
+                     (strcmp(FIGURES[k], "infill") != 0 || rounds);
     snprintf(name, sizeof name, "%s.gp", FIGURES[k]);
     rc |= drop(dir, name, kept);
     snprintf(name, sizeof name, "%s.png", FIGURES[k]);

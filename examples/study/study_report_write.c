@@ -63,7 +63,8 @@ int study_report_write(const char *dir, const study_result *r, const study_repor
                                 R->after_rec.steps_per_rev,
                                 in.signal,
                                 &r->settings,
-                                R->state};
+                                R->state,
+                                R->n_rounds > 1};
     const int pr = study_plot_state(&pi);
     if (pr == STUDY_PLOT_STOPPED) {
       in.figures_stopped = 1;

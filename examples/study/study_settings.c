@@ -53,6 +53,10 @@ void study_settings_default(study_settings *s) {
   s->choice = STUDY_CHOICE_IDEAL;
   s->choice_objective = 0;
   s->sensitivity_points = 41;
+  s->kriging = 1;
+  s->infill_budget = 80; /* the paper's 80 designs at most doubled */
+  s->infill_target = 0.1; /* the paper's 10% */
+  s->infill_batch = 10;
   s->steps_per_rev = s->transient_revs = s->record_revs = -1;
 }
 
@@ -259,6 +263,11 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
   if (s->kernel != STUDY_AUTO && (s->kernel >= SFDOPT_STUDY_GP_KERNEL_BASE || !study_kernel_name(s->kernel)))
     BAD("kernel = %d is not an RBF kernel", s->kernel);
   if (s->kriging != 0 && s->kriging != 1) BAD("kriging = %d: must be 0 or 1", s->kriging);
+  if (s->infill_budget > 100000) BAD("infill budget = %zu: must be 0 to 100000", s->infill_budget);
+  if (!(s->infill_target >= 0 && s->infill_target <= 1e6))
+    BAD("infill target = %g: must be in [0, 1e6]", s->infill_target);
+  if (s->infill_batch < 1 || s->infill_batch > 100000)
+    BAD("infill batch = %zu: must be 1 to 100000", s->infill_batch);
   if (s->output_transform < STUDY_AUTO || s->output_transform > STUDY_PHASOR)
     BAD("output transform = %d is unknown", s->output_transform);
   if (s->input_map < STUDY_AUTO || s->input_map > STUDY_LOG)

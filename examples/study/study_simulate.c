@@ -123,6 +123,7 @@ static const char *phase_name(int phase) {
   case SFDOPT_STUDY_PHASE_DESIGNS: return "designs";
   case SFDOPT_STUDY_PHASE_VALIDATION: return "validation";
   case SFDOPT_STUDY_PHASE_VERIFICATION: return "verification";
+  case SFDOPT_STUDY_PHASE_INFILL: return "infill";
   }
   return "designs";
 }

@@ -20,7 +20,9 @@ run() {
 # shellcheck source=tests/cli/common.sh
 . "$(dirname "$0")/common.sh"
 # 8 designs, 2 validation designs, a short NSGA-II and short simulations
-SMALL="--samples 8 --validation 2 --population 8 --generations 5 --transient-revs 20 --record-revs 20 --sensitivity-points 5 --seed 3"
+# no infill rounds but where a test asks for them (each is a batch of
+# simulations and a refit of the surrogates)
+SMALL="--samples 8 --validation 2 --population 8 --generations 5 --transient-revs 20 --record-revs 20 --sensitivity-points 5 --seed 3 --infill-budget 0"
 
 run --help
 if [ $RC -eq 0 ] && grep -q '^Usage: rotorsfd study' "$TMP/out" && grep -q -- '--choice' "$TMP/out"
@@ -356,7 +358,7 @@ then pass; else fail "Ctrl-C: status $RC, stderr: $(cat "$TMP/err")"; fi
 # ---- Ctrl-C while NSGA-II runs on the surrogates (a million generations):
 # the engine's optimiser sees the stop too, the study ends at once -------------
 "$BIN" study --samples 8 --validation 2 --population 40 --generations 1000000 --transient-revs 5 \
-  --record-revs 5 --states misalignment --no-plots --quiet --out "$TMP/optstop" >"$TMP/out" 2>"$TMP/err" &
+  --record-revs 5 --infill-budget 0 --states misalignment --no-plots --quiet --out "$TMP/optstop" >"$TMP/out" 2>"$TMP/err" &
 pid=$!
 sleep 4
 kill -INT $pid
@@ -372,32 +374,66 @@ assert r["states"][0]["designs"]["count"] == 8
 EOF
 then pass; else fail "Ctrl-C during NSGA-II: status $RC after $((t1 - t0)) s, stderr: $(cat "$TMP/err")"; fi
 
-# ---- --kriging: GP candidates compared too, the settings say so, every kernel
-# a known name; the same report.json on 1 and 3 simulation threads and on
-# OpenBLAS's 1 and 4 threads; without it the settings have no "kriging"
+# ---- kriging (the default) and infill: GP candidates compared too, the
+# settings say so, every kernel a known name; infill rounds of 3 designs up
+# to 6, their errors in report.json, infill.csv and report.md; the same
+# report.json on 1 and 3 simulation threads and on OpenBLAS's 1 and 4
+# threads; --no-kriging: RBF candidates only
 run --help
-if grep -q -- '--kriging' "$TMP/out"; then pass; else fail "study --help lists no --kriging"; fi
-env OPENBLAS_NUM_THREADS=1 "$BIN" study $SMALL --kriging --threads 1 --no-plots --quiet --out "$TMP/gp1" 2>"$TMP/err"
+for o in --no-kriging --infill-budget --infill-target --infill-batch; do
+  if grep -q -- "$o" "$TMP/out"; then pass; else fail "study --help lists no $o"; fi
+done
+INFILL="--infill-budget 6 --infill-batch 3 --infill-target 0.01"
+env OPENBLAS_NUM_THREADS=1 "$BIN" study $SMALL $INFILL --kriging --threads 1 --no-plots --quiet --out "$TMP/gp1" 2>"$TMP/err"
 RC1=$?
-env OPENBLAS_NUM_THREADS=4 "$BIN" study $SMALL --kriging --threads 3 --no-plots --quiet --out "$TMP/gp3" 2>>"$TMP/err"
+env OPENBLAS_NUM_THREADS=4 "$BIN" study $SMALL $INFILL --threads 3 --no-plots --quiet --out "$TMP/gp3" 2>>"$TMP/err"
 RC=$?
 if [ $RC1 -eq 0 ] && [ $RC -eq 0 ] && cmp -s "$TMP/gp1/report.json" "$TMP/gp3/report.json"
-then pass; else fail "--kriging: report.json differs between thread counts (status $RC1, $RC): $(cat "$TMP/err")"; fi
-if "$PY" - "$TMP/gp1/report.json" "$TMP/one/report.json" <<'EOF'
-import json, sys
-r = json.load(open(sys.argv[1]))
-assert r["settings"]["kriging"] is True and r["complete"] is True
-assert "kriging" not in json.load(open(sys.argv[2]))["settings"]
+then pass; else fail "kriging and infill: report.json differs between thread counts (status $RC1, $RC): $(cat "$TMP/err")"; fi
+"$BIN" study $SMALL --no-kriging --threads 2 --no-plots --quiet --out "$TMP/rbf" 2>"$TMP/err" || fail "--no-kriging: $(cat "$TMP/err")"
+if "$PY" - "$TMP/gp1" "$TMP/rbf/report.json" <<'EOF'
+import csv, json, os, sys
+d = sys.argv[1]
+r = json.load(open(os.path.join(d, "report.json")))
+s = r["settings"]
+assert s["kriging"] is True and r["complete"] is True
+assert (s["infill_budget"], s["infill_batch"], s["infill_target"]) == (6, 3, 0.01), s
+rbf = json.load(open(sys.argv[2]))
+assert rbf["settings"]["kriging"] is False
 names = {"thin-plate", "cubic", "linear", "multiquadric", "inverse-multiquadric", "gaussian",
          "gp-squared-exponential", "gp-matern32", "gp-matern52"}
-kernels = [u["kernel"] for s in r["states"] for u in s["surrogates"]]
+kernels = [u["kernel"] for st in r["states"] for u in st["surrogates"]]
 assert kernels and all(k in names for k in kernels), kernels
 # 2 input maps x 3 output transforms x (6 RBF + 3 GP kernels)
-assert all(u["candidates"] == 54 for s in r["states"] for u in s["surrogates"])
+assert all(u["candidates"] == 54 for st in r["states"] for u in st["surrogates"])
+assert all(u["candidates"] == 36 for st in rbf["states"] for u in st["surrogates"])
+assert all(not u["kernel"].startswith("gp-") for st in rbf["states"] for u in st["surrogates"])
+for st in r["states"]:
+    inf, n = st["infill"], st["designs"]["count"]
+    h = inf["history"]
+    assert len(h) == 1 + inf["rounds"] and h[0]["designs"] == 8 and h[-1]["designs"] == n
+    assert inf["designs_added"] == n - 8 == 3 * inf["rounds"] and inf["first_design"] == 8
+    assert h[-1]["max_error"] == st["validation"]["max_error"]
+    obj = [k for k, v in st["roles"].items() if v == "objective"]
+    over = any(h[-1]["max_error"][k] > 0.01 for k in obj)
+    assert inf["target_met"] == (not over) and (not over or inf["designs_added"] == 6), inf
+    rows = list(csv.DictReader(open(os.path.join(d, st["state"], "infill.csv"))))
+    assert [int(x["designs"]) for x in rows] == [e["designs"] for e in h]
+    for x, e in zip(rows, h):
+        for k in obj:
+            assert abs(float(x["max_error_" + k.lower()]) - e["max_error"][k]) <= 1e-9 * e["max_error"][k], (x, k)
+assert any(st["infill"]["rounds"] > 0 for st in r["states"])
 EOF
-then pass; else fail "--kriging: report.json's settings or surrogates"; fi
-if grep -q 'kriging (GP) candidates too' "$TMP/gp1/report.md"; then pass
-else fail "--kriging: report.md does not say so"; fi
+then pass; else fail "kriging and infill: report.json's settings, surrogates or infill"; fi
+if grep -q 'kriging (GP) candidates too' "$TMP/gp1/report.md" && grep -q '^\*\*Infill\*\*' "$TMP/gp1/report.md"
+then pass; else fail "kriging and infill: report.md does not say so"; fi
+# bad values are refused, the option named
+for bad in "--infill-budget -1" "--infill-batch 0" "--infill-target -0.5" "--infill-target x"; do
+  # shellcheck disable=SC2086
+  "$BIN" study $bad --out "$TMP/bad" >/dev/null 2>"$TMP/err"
+  RC=$?
+  if [ $RC -eq 2 ] && grep -q -- "${bad%% *}" "$TMP/err"; then pass; else fail "study $bad: status $RC, $(cat "$TMP/err")"; fi
+done
 
 echo "study: $PASSES passed, $FAILS failed"
 [ "$FAILS" -eq 0 ]

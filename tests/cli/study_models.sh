@@ -15,7 +15,7 @@ FAILS=0
 PASSES=0
 pass() { PASSES=$((PASSES + 1)); }
 fail() { echo "FAIL: $*" >&2; FAILS=$((FAILS + 1)); }
-SMALL="--samples 10 --validation 2 --population 8 --generations 5 --transient-revs 20 --record-revs 20 --sensitivity-points 5 --seed 3 --threads 2"
+SMALL="--samples 10 --validation 2 --population 8 --generations 5 --transient-revs 20 --record-revs 20 --sensitivity-points 5 --seed 3 --threads 2 --infill-budget 0"
 if command -v gnuplot >/dev/null 2>&1; then PLOTS=""; else PLOTS="--no-plots"; fi
 
 # Each shipped model: the report names the model, its variables, outputs and

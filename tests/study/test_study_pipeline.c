@@ -27,6 +27,8 @@ static void small(study_settings *s) {
   s->transient_revs = 10;
   s->record_revs = 10;
   s->threads = 2;
+  s->infill_budget = 4; /* two rounds at most */
+  s->infill_batch = 2;
 }
 
 static int same_design(const double *a, const double *b, size_t n) {
@@ -48,7 +50,21 @@ static void reference_study(void **state) {
   for (size_t i = 0; i < 3; ++i) {
     const study_state_result *R = &r.st[i];
     assert_true(R->complete);
-    assert_int_equal(R->n_designs, 10);
+    /* the infill rounds' designs join the training designs, each round's
+     * errors copied */
+    assert_true(R->n_infill <= 4 && R->n_infill % 2 == 0);
+    assert_int_equal(R->n_designs, 10 + R->n_infill);
+    assert_int_equal(R->n_rounds, 1 + R->n_infill / 2);
+    assert_int_equal(R->round_designs[0], 10);
+    assert_int_equal(R->round_designs[R->n_rounds - 1], R->n_designs);
+    for (size_t k = 0; k < s.nout; ++k)
+      assert_true(R->round_max[s.nout * (R->n_rounds - 1) + k] == R->val_max[k]);
+    /* the rule: stopped on the target, or with the budget spent */
+    int over = 0;
+    for (size_t k = 0; k < s.nout; ++k)
+      over |= s.state[i].role[k] == SFDOPT_STUDY_OBJECTIVE && R->val_max[k] > 0.1;
+    assert_int_equal(R->target_met, !over);
+    if (over) assert_int_equal(R->n_infill, 4);
     assert_int_equal(R->n_validation, 2);
     /* chained: each state starts where the previous one ended */
     assert_true(same_design(R->start, i ? r.st[i - 1].optimum : s.start, s.nv));

@@ -25,11 +25,11 @@ set title "1X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [10.612:25.8193]
+set xrange [10.6183:25.8193]
 set format x "%g"
 set xtics (20)
 set logscale y
-set yrange [10.612:25.8193]
+set yrange [10.6183:25.8193]
 set format y "%g"
 set ytics (20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -55,11 +55,11 @@ set title "eps" noenhanced
 set xlabel "simulated value" noenhanced
 set ylabel "surrogate prediction" noenhanced
 set logscale x
-set xrange [0.0150248:0.136808]
+set xrange [0.0150139:0.136808]
 set format x "%g"
 set xtics (0.02, 0.05, 0.1)
 set logscale y
-set yrange [0.0150248:0.136808]
+set yrange [0.0150139:0.136808]
 set format y "%g"
 set ytics (0.02, 0.05, 0.1)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -85,11 +85,11 @@ set title "orbit1X@Md" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [10.6082:25.8196]
+set xrange [10.6173:25.8196]
 set format x "%g"
 set xtics (20)
 set logscale y
-set yrange [10.6082:25.8196]
+set yrange [10.6173:25.8196]
 set format y "%g"
 set ytics (20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \

@@ -25,11 +25,11 @@ set title "1X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [10.483:25.8206]
+set xrange [10.4957:25.8219]
 set format x "%g"
 set xtics (20)
 set logscale y
-set yrange [10.483:25.8206]
+set yrange [10.4957:25.8219]
 set format y "%g"
 set ytics (20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -40,11 +40,11 @@ set title "ground" noenhanced
 set xlabel "simulated value (N)" noenhanced
 set ylabel "surrogate prediction (N)" noenhanced
 set logscale x
-set xrange [209.805:497.097]
+set xrange [209.964:497.003]
 set format x "%g"
 set xtics (300, 400)
 set logscale y
-set yrange [209.805:497.097]
+set yrange [209.964:497.003]
 set format y "%g"
 set ytics (300, 400)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -55,11 +55,11 @@ set title "eps" noenhanced
 set xlabel "simulated value" noenhanced
 set ylabel "surrogate prediction" noenhanced
 set logscale x
-set xrange [0.00956092:0.109195]
+set xrange [0.00958069:0.109034]
 set format x "%g"
 set xtics (0.01, 0.02, 0.05, 0.1)
 set logscale y
-set yrange [0.00956092:0.109195]
+set yrange [0.00958069:0.109034]
 set format y "%g"
 set ytics (0.01, 0.02, 0.05, 0.1)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -70,13 +70,13 @@ set title "2X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [0.000211088:0.114042]
+set xrange [0.000346575:0.0955449]
 set format x "%g"
-set xtics autofreq
+set xtics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
 set logscale y
-set yrange [0.000211088:0.114042]
+set yrange [0.000346575:0.0955449]
 set format y "%g"
-set ytics autofreq
+set ytics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
      'designs.csv' skip 1 using (strcol(4) eq "ok" ? $8*1e+06 : NaN):($14*1e+06) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
      'validation.csv' skip 1 using (strcol(4) eq "ok" ? $8*1e+06 : NaN):($14*1e+06) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"
@@ -85,11 +85,11 @@ set title "orbit1X@Md" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [10.8199:25.8291]
+set xrange [10.8214:25.8291]
 set format x "%g"
 set xtics (20)
 set logscale y
-set yrange [10.8199:25.8291]
+set yrange [10.8214:25.8291]
 set format y "%g"
 set ytics (20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -100,11 +100,11 @@ set title "force@bearing1" noenhanced
 set xlabel "simulated value (N)" noenhanced
 set ylabel "surrogate prediction (N)" noenhanced
 set logscale x
-set xrange [10.0806:57.5887]
+set xrange [10.0806:57.6876]
 set format x "%g"
 set xtics (20, 30, 40, 50)
 set logscale y
-set yrange [10.0806:57.5887]
+set yrange [10.0806:57.6876]
 set format y "%g"
 set ytics (20, 30, 40, 50)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \

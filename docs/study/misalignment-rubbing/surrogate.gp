@@ -25,13 +25,13 @@ set title "1X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [7.17841:20.4279]
+set xrange [6.91156:20.6354]
 set format x "%g"
-set xtics (8, 9, 10, 20)
+set xtics (7, 8, 9, 10, 20)
 set logscale y
-set yrange [7.17841:20.4279]
+set yrange [6.91156:20.6354]
 set format y "%g"
-set ytics (8, 9, 10, 20)
+set ytics (7, 8, 9, 10, 20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
      'designs.csv' skip 1 using (strcol(5) eq "ok" ? $6*1e+06 : NaN):($9*1e+06) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
      'validation.csv' skip 1 using (strcol(5) eq "ok" ? $6*1e+06 : NaN):($9*1e+06) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"
@@ -40,11 +40,11 @@ set title "2X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [0.342628:1.81881]
+set xrange [0.33936:1.92008]
 set format x "%g"
 set xtics (0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1)
 set logscale y
-set yrange [0.342628:1.81881]
+set yrange [0.33936:1.92008]
 set format y "%g"
 set ytics (0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -55,13 +55,13 @@ set title "3X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [0.000560382:0.0693191]
+set xrange [0.000440253:0.0910984]
 set format x "%g"
-set xtics (0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
+set xtics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
 set logscale y
-set yrange [0.000560382:0.0693191]
+set yrange [0.000440253:0.0910984]
 set format y "%g"
-set ytics (0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
+set ytics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
      'designs.csv' skip 1 using (strcol(5) eq "ok" ? $8*1e+06 : NaN):($11*1e+06) with points pt 7 ps 0.6 lc rgb "#999999" title "training (leave-one-out)", \
      'validation.csv' skip 1 using (strcol(5) eq "ok" ? $8*1e+06 : NaN):($11*1e+06) with points pt 7 ps 1.2 lc rgb "#c03020" title "validation"

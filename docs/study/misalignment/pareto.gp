@@ -22,39 +22,39 @@ set title "Pareto front: 1X and 2X" noenhanced
 set xlabel "predicted 1X (µm)" noenhanced
 set ylabel "predicted 2X (µm)" noenhanced
 set logscale x
-set xrange [7.79965:13.9654]
+set xrange [7.71498:14.4011]
 set format x "%g"
 set xtics (8, 9, 10)
 set logscale y
-set yrange [0.278519:0.500226]
+set yrange [0.305812:0.677997]
 set format y "%g"
-set ytics (0.3, 0.4, 0.5)
+set ytics (0.4, 0.5, 0.6)
 plot 'pareto.csv' skip 1 using ($4*1e+06):($5*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
      'pareto.csv' skip 1 using ($7 == 1 ? $4*1e+06 : NaN):($5*1e+06) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
 set title "Pareto front: 1X and 3X" noenhanced
 set xlabel "predicted 1X (µm)" noenhanced
 set ylabel "predicted 3X (µm)" noenhanced
 set logscale x
-set xrange [7.79965:13.9654]
+set xrange [7.71498:14.4011]
 set format x "%g"
 set xtics (8, 9, 10)
 set logscale y
-set yrange [6.45815e-05:0.00015172]
+set yrange [5.23534e-05:0.00362683]
 set format y "%g"
-set ytics (7e-05, 8e-05, 9e-05, 0.0001)
+set ytics (0.0001, 0.0002, 0.0005, 0.001, 0.002)
 plot 'pareto.csv' skip 1 using ($4*1e+06):($6*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
      'pareto.csv' skip 1 using ($7 == 1 ? $4*1e+06 : NaN):($6*1e+06) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
 set title "Pareto front: 2X and 3X" noenhanced
 set xlabel "predicted 2X (µm)" noenhanced
 set ylabel "predicted 3X (µm)" noenhanced
 set logscale x
-set xrange [0.278519:0.500226]
+set xrange [0.305812:0.677997]
 set format x "%g"
-set xtics (0.3, 0.4, 0.5)
+set xtics (0.4, 0.5, 0.6)
 set logscale y
-set yrange [6.45815e-05:0.00015172]
+set yrange [5.23534e-05:0.00362683]
 set format y "%g"
-set ytics (7e-05, 8e-05, 9e-05, 0.0001)
+set ytics (0.0001, 0.0002, 0.0005, 0.001, 0.002)
 plot 'pareto.csv' skip 1 using ($5*1e+06):($6*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
      'pareto.csv' skip 1 using ($7 == 1 ? $5*1e+06 : NaN):($6*1e+06) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
 unset multiplot

@@ -25,11 +25,11 @@ set title "1X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [6.85124:22.2411]
+set xrange [6.85783:22.1092]
 set format x "%g"
 set xtics (7, 8, 9, 10, 20)
 set logscale y
-set yrange [6.85124:22.2411]
+set yrange [6.85783:22.1092]
 set format y "%g"
 set ytics (7, 8, 9, 10, 20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -40,11 +40,11 @@ set title "2X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [0.260133:0.976528]
+set xrange [0.270047:0.98263]
 set format x "%g"
 set xtics (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
 set logscale y
-set yrange [0.260133:0.976528]
+set yrange [0.270047:0.98263]
 set format y "%g"
 set ytics (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -55,11 +55,11 @@ set title "3X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [7.6651e-05:0.0570414]
+set xrange [7.99614e-05:0.0662954]
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [7.6651e-05:0.0570414]
+set yrange [7.99614e-05:0.0662954]
 set format y "%g"
 set ytics autofreq
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \

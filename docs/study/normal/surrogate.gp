@@ -25,11 +25,11 @@ set title "1X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [6.85421:22.4881]
+set xrange [6.86482:22.3858]
 set format x "%g"
 set xtics (7, 8, 9, 10, 20)
 set logscale y
-set yrange [6.85421:22.4881]
+set yrange [6.86482:22.3858]
 set format y "%g"
 set ytics (7, 8, 9, 10, 20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -40,11 +40,11 @@ set title "2X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [1.16089e-05:0.21294]
+set xrange [1.16089e-05:0.270777]
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [1.16089e-05:0.21294]
+set yrange [1.16089e-05:0.270777]
 set format y "%g"
 set ytics autofreq
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -55,11 +55,11 @@ set title "3X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [3.705e-05:0.0548901]
+set xrange [3.705e-05:0.0509589]
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [3.705e-05:0.0548901]
+set yrange [3.705e-05:0.0509589]
 set format y "%g"
 set ytics autofreq
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \

@@ -16,6 +16,13 @@
  *      variable's own layout, or all linear / all log);
  *   4. validation: a second Latin hypercube of SFDOPT_STUDY_VALIDATION
  *      designs, evaluated, its mean and largest relative errors per output;
+ *      then, while an objective's largest validation error is above
+ *      SFDOPT_STUDY_INFILL_TARGET and the budget SFDOPT_STUDY_INFILL_BUDGET
+ *      is not spent, infill rounds: a batch of SFDOPT_STUDY_INFILL_BATCH
+ *      training designs where those objectives' kriging models are least
+ *      certain (largest predicted variance of ln value, sfdopt_infill),
+ *      evaluated, each surrogate refitted in the form step 3 chose, and the
+ *      validation errors measured again (docs/sfdopt-study.md, "Infill");
  *   5. optimisation on the surrogates: SQP for one objective (from the start
  *      design and from the best training design; the better end kept),
  *      NSGA-II for several; constraints on the predicted outputs in both;
@@ -72,8 +79,11 @@ enum {
 typedef enum sfdopt_study_phase {
   SFDOPT_STUDY_PHASE_DESIGNS = 1,      /* the training designs (step 2) */
   SFDOPT_STUDY_PHASE_VALIDATION = 2,   /* step 4 */
-  SFDOPT_STUDY_PHASE_VERIFICATION = 3  /* step 7: row 0 the start, row 1 the optimum,
+  SFDOPT_STUDY_PHASE_VERIFICATION = 3, /* step 7: row 0 the start, row 1 the optimum,
                                           then the other rules' distinct picks */
+  SFDOPT_STUDY_PHASE_INFILL = 4        /* an infill round of step 4: the callback's
+                                          phase only, its designs are training designs
+                                          (phase DESIGNS, rows SAMPLES on) */
 } sfdopt_study_phase;
 
 /* The steps, for progress and for how far a run got. */
@@ -149,9 +159,13 @@ typedef enum sfdopt_study_param {
                                           components, else its LOO choice) or AUTO [AUTO] */
   SFDOPT_STUDY_INPUT_MAP = 13,         /* FIT_LINEAR, FIT_LOG, FIT_LAYOUT or AUTO [AUTO] */
   SFDOPT_STUDY_SENSITIVITY_POINTS = 14, /* per variable, 0 none, [0, 1e6] [41] */
-  SFDOPT_STUDY_SURROGATE_FAMILIES = 15  /* the candidates' families, a mask of
-                                           SFDOPT_STUDY_FAMILY_*, [1, 3] [RBF];
+  SFDOPT_STUDY_SURROGATE_FAMILIES = 15, /* the candidates' families, a mask of
+                                           SFDOPT_STUDY_FAMILY_*, [1, 3] [RBF | GP];
                                            SFDOPT_STUDY_KERNEL restricts the RBF ones only */
+  SFDOPT_STUDY_INFILL_BUDGET = 16,      /* infill designs at most, 0 none, [0, 1e6] [80] */
+  SFDOPT_STUDY_INFILL_TARGET = 17,      /* the objectives' largest relative validation
+                                           error that ends the infill, [0, 1e6] [0.1] */
+  SFDOPT_STUDY_INFILL_BATCH = 18        /* infill designs per round, [1, 1e6] [10] */
 } sfdopt_study_param;
 
 /* What sfdopt_study_result reports (a run must have reached the step). */
@@ -164,7 +178,13 @@ typedef enum sfdopt_study_result_id {
   SFDOPT_STUDY_RESULT_ITERATIONS = 6,             /* SQP iterations (both starts) or generations */
   SFDOPT_STUDY_RESULT_SURROGATE_EVALUATIONS = 7,  /* of the optimiser */
   SFDOPT_STUDY_RESULT_OPTIMISER = 8,              /* SFDOPT_STUDY_OPTIMISER_SQP or _NSGA2 as run */
-  SFDOPT_STUDY_RESULT_EVALUATIONS = 9             /* rows given to the callback */
+  SFDOPT_STUDY_RESULT_EVALUATIONS = 9,            /* rows given to the callback */
+  SFDOPT_STUDY_RESULT_INFILL_DESIGNS = 10,        /* training designs added by infill */
+  SFDOPT_STUDY_RESULT_INFILL_ROUNDS = 11,         /* infill rounds run */
+  SFDOPT_STUDY_RESULT_INFILL_TARGET_MET = 12      /* 1: every objective's largest
+                                                     validation error <= the target at the
+                                                     end of step 4; 0: not (budget spent,
+                                                     infill off, nothing validated) */
 } sfdopt_study_result_id;
 
 /* What sfdopt_study_surrogate_get reports about output k's surrogate. */
@@ -309,6 +329,15 @@ SFDOPT_API int sfdopt_study_predict(const sfdopt_study *h, const double *x, doub
  * that of independent components, the largest component's at a zero norm);
  * NaN for an RBF output, which has none. Errors as sfdopt_study_predict. */
 SFDOPT_API int sfdopt_study_predict_sd(const sfdopt_study *h, const double *x, double *sd);
+
+/* The validation rounds of step 4: round 0 the surrogates of step 3, round
+ * r > 0 after the r-th infill round. Count (0 before step 4 is done), and
+ * round r's training designs (rows of phase DESIGNS then, failed ones
+ * included) and each output's mean and largest relative validation errors
+ * (n_outputs each; NaN where nothing was validated). Any output may be NULL. */
+SFDOPT_API size_t sfdopt_study_round_count(const sfdopt_study *h);
+SFDOPT_API int sfdopt_study_round(const sfdopt_study *h, size_t r, size_t *designs,
+                                  double *val_mean, double *val_max);
 
 /* The optimisation's termination ("converged (KKT tolerance)", "200
  * generations", ...; "" before step 5). */

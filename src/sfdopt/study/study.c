@@ -37,6 +37,12 @@ static const sfdopt_param_spec study_params[] = {
      "sensitivity points per variable", 0, 1e6, 1},
     {SFDOPT_STUDY_SURROGATE_FAMILIES, "SFDOPT_STUDY_SURROGATE_FAMILIES",
      "surrogate families: a mask, 1 RBF, 2 GP", 1, 3, 1},
+    {SFDOPT_STUDY_INFILL_BUDGET, "SFDOPT_STUDY_INFILL_BUDGET", "infill designs at most", 0, 1e6,
+     1},
+    {SFDOPT_STUDY_INFILL_TARGET, "SFDOPT_STUDY_INFILL_TARGET",
+     "largest relative validation error that ends the infill", 0, 1e6, 0},
+    {SFDOPT_STUDY_INFILL_BATCH, "SFDOPT_STUDY_INFILL_BATCH", "infill designs per round", 1, 1e6,
+     1},
 };
 #define N_SPECS (sizeof study_params / sizeof study_params[0])
 
@@ -116,7 +122,10 @@ int sfdopt_study_create(sfdopt_study **out, size_t n_vars, size_t n_outputs) {
   h->opt[SFDOPT_STUDY_OUTPUT_TRANSFORM] = SFDOPT_STUDY_AUTO;
   h->opt[SFDOPT_STUDY_INPUT_MAP] = SFDOPT_STUDY_AUTO;
   h->opt[SFDOPT_STUDY_SENSITIVITY_POINTS] = 41;
-  h->opt[SFDOPT_STUDY_SURROGATE_FAMILIES] = SFDOPT_STUDY_FAMILY_RBF;
+  h->opt[SFDOPT_STUDY_SURROGATE_FAMILIES] = SFDOPT_STUDY_FAMILY_RBF | SFDOPT_STUDY_FAMILY_GP;
+  h->opt[SFDOPT_STUDY_INFILL_BUDGET] = 80;
+  h->opt[SFDOPT_STUDY_INFILL_TARGET] = 0.1;
+  h->opt[SFDOPT_STUDY_INFILL_BATCH] = 10;
   h->seed = 1;
   *out = h;
   return SFDOPT_OK;

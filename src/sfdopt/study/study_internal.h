@@ -17,7 +17,7 @@
 #define STUDY_MAX_DIM 1000   /* n_vars, n_outputs, an output's components */
 #define STUDY_WHY 256        /* bytes of a failed design's message */
 #define STUDY_MSG 512        /* bytes of the handle's message */
-#define STUDY_N_PARAMS 16    /* options are indexed by sfdopt_study_param, 1 .. 15 */
+#define STUDY_N_PARAMS 19    /* options are indexed by sfdopt_study_param, 1 .. 18 */
 /* A verified design meets a constraint within this fraction of |limit|: an
  * optimum on a constraint lands on either side of it, by SQP's tolerance
  * (SFDOPT_SQP_CTOL, 1e-9 of the scaled constraint) and the surrogate's
@@ -68,7 +68,13 @@ typedef struct study_results {
   double lhs_dmin, val_dmin;
   size_t evaluations; /* rows given to the callback */
   size_t failed[4];   /* per phase */
-  study_batch b[4];   /* indexed by sfdopt_study_phase */
+  study_batch b[4];   /* indexed by sfdopt_study_phase; b[DESIGNS] has room for
+                         SAMPLES + INFILL_BUDGET rows, n of them used */
+  size_t infill_designs, infill_rounds;
+  int target_met;
+  size_t n_rounds;        /* validation rounds: 1 + infill_rounds, after step 4 */
+  size_t *round_designs;  /* n_rounds */
+  double *round_err;      /* n_rounds x 2 n_outputs: the means, then the maxima */
   study_fit *fit;     /* n_outputs, after step 3 */
   int optimiser;      /* as run */
   size_t iterations, sur_evaluations;
@@ -143,6 +149,24 @@ void study_map_flags(const sfdopt_study *h, int input_map, int *log_);
  * SFDOPT_OK, or a status with the handle's message. */
 int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const double *y,
                      const double *c, study_fit *fit, double *loo);
+/* Output k's surrogate refitted in the form fit has (family, kernel,
+ * transform, input map; an RBF's shape parameter and a GP's hyperparameters
+ * estimated again) to new data, as study_fit_output; fit is replaced only on
+ * success. */
+int study_refit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const double *y,
+                       const double *c, study_fit *fit, double *loo);
+/* A GP of q outputs fitted on the unit cube to m designs z (m x n_vars,
+ * coordinates as they are) with values v (m x q): sfdopt_gp_kernel kernel,
+ * constant trend, the targets standardised, the nugget and the other
+ * hyperparameters by maximum likelihood within sfdopt_gp's default bounds,
+ * its random starts from the study's seed. On success *out owns it. */
+int study_fit_gp(const sfdopt_study *h, size_t m, const double *z, const double *v, size_t q,
+                 int kernel, sfdopt_gp **out);
+/* The fitted values (m x q) of output k under transform t, q its
+ * components for FIT_NORM, else 1; 0 when t does not apply (a logarithm of
+ * a value <= 0). */
+int study_fitted_values(const sfdopt_study *h, size_t k, int t, size_t m, const double *y,
+                        const double *c, double *v);
 /* Output k's value at design x, and where grad_u is not NULL its gradient in
  * the optimisers' (linear) unit coordinates. */
 int study_predict_output(const sfdopt_study *h, size_t k, const double *x, double *value,
@@ -183,6 +207,17 @@ int study_choose(const sfdopt_study *h, size_t rule, size_t n, const double *pre
 size_t study_objective_count(const sfdopt_study *h);
 size_t study_objective_output(const sfdopt_study *h, size_t i);
 size_t study_constraint_count(const sfdopt_study *h);
+
+/* ---- infill (study_infill.c) --------------------------------------------- */
+
+/* Round `round`'s q infill designs (xnew: q x n_vars, physical, inside the
+ * bounds) for the objectives whose largest validation error is above the
+ * target (over: their output indices, the worst first, n_over >= 1), from
+ * the m successful training designs x, y, c. SFDOPT_OK, or a status with
+ * the handle's message. */
+int study_infill_select(sfdopt_study *h, size_t round, const size_t *over, size_t n_over,
+                        size_t m, const double *x, const double *y, const double *c, size_t q,
+                        double *xnew);
 
 /* ---- results (study_results.c) --------------------------------------------- */
 

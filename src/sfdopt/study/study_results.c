@@ -38,6 +38,7 @@ int study_batch_alloc(study_batch *b, size_t n, size_t nv, size_t no, size_t nco
 void study_results_free(study_results *r, size_t n_outputs) {
   for (int p = 0; p < 4; ++p) batch_free(&r->b[p]);
   for (size_t k = 0; r->fit && k < n_outputs; ++k) study_fit_free(&r->fit[k]);
+  free(r->round_designs), free(r->round_err);
   free(r->fit), free(r->front_x), free(r->front_pred), free(r->pick), free(r->row), free(r->sens);
   memset(r, 0, sizeof *r);
 }
@@ -67,6 +68,15 @@ int sfdopt_study_result(const sfdopt_study *h, sfdopt_study_result_id what, doub
     break;
   case SFDOPT_STUDY_RESULT_OPTIMISER: need = SFDOPT_STUDY_STEP_OPTIMISATION, v = R->optimiser; break;
   case SFDOPT_STUDY_RESULT_EVALUATIONS: need = 0, v = (double)R->evaluations; break;
+  case SFDOPT_STUDY_RESULT_INFILL_DESIGNS:
+    need = SFDOPT_STUDY_STEP_VALIDATION, v = (double)R->infill_designs;
+    break;
+  case SFDOPT_STUDY_RESULT_INFILL_ROUNDS:
+    need = SFDOPT_STUDY_STEP_VALIDATION, v = (double)R->infill_rounds;
+    break;
+  case SFDOPT_STUDY_RESULT_INFILL_TARGET_MET:
+    need = SFDOPT_STUDY_STEP_VALIDATION, v = R->target_met;
+    break;
   default: return SFDOPT_EINVAL;
   }
   if (R->step < need) return SFDOPT_EINVAL;
@@ -168,6 +178,20 @@ int sfdopt_study_predict_sd(const sfdopt_study *h, const double *x, double *sd) 
   if (rc == SFDOPT_OK) memcpy(sd, t, sizeof *sd * h->no);
   free(t);
   return rc;
+}
+
+size_t sfdopt_study_round_count(const sfdopt_study *h) {
+  return h && h->r.step >= SFDOPT_STUDY_STEP_VALIDATION ? h->r.n_rounds : 0;
+}
+
+int sfdopt_study_round(const sfdopt_study *h, size_t r, size_t *designs, double *val_mean,
+                       double *val_max) {
+  if (!h || r >= sfdopt_study_round_count(h)) return SFDOPT_EINVAL;
+  const double *e = &h->r.round_err[2 * h->no * r];
+  if (designs) *designs = h->r.round_designs[r];
+  if (val_mean) memcpy(val_mean, e, sizeof *val_mean * h->no);
+  if (val_max) memcpy(val_max, e + h->no, sizeof *val_max * h->no);
+  return SFDOPT_OK;
 }
 
 const char *sfdopt_study_termination(const sfdopt_study *h) {

@@ -60,9 +60,12 @@ static int step_lhs(sfdopt_study *h) {
   study_results *R = &h->r;
   const size_t n = study_opt_size(h, SFDOPT_STUDY_SAMPLES);
   const size_t nval = study_opt_size(h, SFDOPT_STUDY_VALIDATION);
-  if (study_batch_alloc(&R->b[SFDOPT_STUDY_PHASE_DESIGNS], n, h->nv, h->no, h->ncomp) ||
+  /* room for the infill designs, which join the training designs */
+  const size_t room = nval ? study_opt_size(h, SFDOPT_STUDY_INFILL_BUDGET) : 0;
+  if (study_batch_alloc(&R->b[SFDOPT_STUDY_PHASE_DESIGNS], n + room, h->nv, h->no, h->ncomp) ||
       study_batch_alloc(&R->b[SFDOPT_STUDY_PHASE_VALIDATION], nval, h->nv, h->no, h->ncomp))
     return no_memory(h, "the designs", n + nval);
+  R->b[SFDOPT_STUDY_PHASE_DESIGNS].n = n;
   /* the validation designs come from an independent hypercube (seed + 1000) */
   int rc = latin_hypercube(h, &R->b[SFDOPT_STUDY_PHASE_DESIGNS], h->seed, &R->lhs_dmin);
   R->val_dmin = NAN;
@@ -83,12 +86,12 @@ static double norm_of(const double *c, size_t q) {
 /* A successful design's values: an output with components gets their norm;
  * a non-finite value fails the design. */
 static void accept_row(sfdopt_study *h, study_batch *b, size_t i, const double *y,
-                       const double *c) {
+                       const double *c) { /* y, c: the callback's row */
   double *yi = &b->y[h->no * i], *ci = h->ncomp ? &b->c[h->ncomp * i] : NULL;
-  if (ci) memcpy(ci, &c[h->ncomp * i], sizeof *ci * h->ncomp);
+  if (ci) memcpy(ci, c, sizeof *ci * h->ncomp);
   for (size_t k = 0; k < h->no; ++k) {
     const study_output *o = &h->out[k];
-    yi[k] = o->comp ? norm_of(&ci[o->offset], o->comp) : y[h->no * i + k];
+    yi[k] = o->comp ? norm_of(&ci[o->offset], o->comp) : y[k];
     if (!isfinite(yi[k])) {
       b->status[i] = SFDOPT_STUDY_NOT_FINITE;
       snprintf(&b->why[STUDY_WHY * i], STUDY_WHY, "output %zu (%s) is %g", k, o->name, yi[k]);
@@ -100,12 +103,11 @@ static void accept_row(sfdopt_study *h, study_batch *b, size_t i, const double *
   for (size_t k = 0; ci && k < h->ncomp; ++k) ci[k] = NAN;
 }
 
-/* Batch b of phase through the callback; its designs receive values,
- * statuses and messages. A stop asked for during the batch is seen after it:
- * SFDOPT_ECANCELLED with the batch kept. */
-static int evaluate(sfdopt_study *h, int phase, int step) {
-  study_batch *b = &h->r.b[phase];
-  const size_t n = b->n;
+/* Rows first .. first + n of batch b through the callback as phase; they
+ * receive values, statuses and messages. A stop asked for during the batch
+ * is seen after it: SFDOPT_ECANCELLED with the batch kept. */
+static int evaluate_rows(sfdopt_study *h, study_batch *b, size_t first, size_t n, int phase,
+                         int step) {
   if (n == 0) return SFDOPT_OK;
   double *y = malloc(sizeof *y * h->no * n);
   double *c = h->ncomp ? malloc(sizeof *c * h->ncomp * n) : NULL;
@@ -118,7 +120,8 @@ static int evaluate(sfdopt_study *h, int phase, int step) {
   for (size_t i = 0; i < h->no * n; ++i) y[i] = NAN;
   for (size_t i = 0; c && i < h->ncomp * n; ++i) c[i] = NAN;
   h->r.evaluations += n;
-  const int urc = h->eval(h->eval_data, phase, n, b->x, y, c, status, why, STUDY_WHY);
+  const int urc = h->eval(h->eval_data, phase, n, &b->x[h->nv * first], y, c, status, why,
+                          STUDY_WHY);
   if (urc != 0) {
     free(y), free(c), free(status), free(why);
     study_msg(h, "sfdopt_study_run: %s: the evaluator returned %d", sfdopt_study_step_name(step),
@@ -126,24 +129,26 @@ static int evaluate(sfdopt_study *h, int phase, int step) {
     return SFDOPT_ECALLBACK;
   }
   size_t failed = 0;
-  for (size_t i = 0; i < n; ++i) {
-    if (status[i] > 0) { /* positive statuses are the engine's own: never the caller's */
-      snprintf(&why[STUDY_WHY * i], STUDY_WHY, "the evaluator gave status %d, which is not 0 or "
-               "negative", status[i]);
-      status[i] = SFDOPT_ECALLBACK;
+  for (size_t r = 0; r < n; ++r) {
+    const size_t i = first + r; /* the batch's row; the callback's is r */
+    if (status[r] > 0) { /* positive statuses are the engine's own: never the caller's */
+      snprintf(&why[STUDY_WHY * r], STUDY_WHY, "the evaluator gave status %d, which is not 0 or "
+               "negative", status[r]);
+      status[r] = SFDOPT_ECALLBACK;
     }
-    b->status[i] = status[i];
-    memcpy(&b->why[STUDY_WHY * i], &why[STUDY_WHY * i], STUDY_WHY);
+    b->status[i] = status[r];
+    memcpy(&b->why[STUDY_WHY * i], &why[STUDY_WHY * r], STUDY_WHY);
     b->why[STUDY_WHY * i + STUDY_WHY - 1] = '\0';
-    if (status[i] == 0) {
+    if (status[r] == 0) {
       b->why[STUDY_WHY * i] = '\0';
-      accept_row(h, b, i, y, c);
+      accept_row(h, b, i, &y[h->no * r], c ? &c[h->ncomp * r] : NULL);
     } else if (!b->why[STUDY_WHY * i]) {
-      snprintf(&b->why[STUDY_WHY * i], STUDY_WHY, "failed (status %d)", status[i]);
+      snprintf(&b->why[STUDY_WHY * i], STUDY_WHY, "failed (status %d)", status[r]);
     }
     failed += b->status[i] != 0;
   }
-  h->r.failed[phase] = failed;
+  /* an infill round's failures are the training designs' */
+  h->r.failed[phase == SFDOPT_STUDY_PHASE_INFILL ? SFDOPT_STUDY_PHASE_DESIGNS : phase] += failed;
   free(y), free(c), free(status), free(why);
   if (study_stop_requested(h)) {
     study_msg(h, "sfdopt_study_run: stopped during the %s step (its batch was kept)",
@@ -153,35 +158,64 @@ static int evaluate(sfdopt_study *h, int phase, int step) {
   return SFDOPT_OK;
 }
 
+/* Batch phase whole through the callback (steps 2, 4, 7). */
+static int evaluate(sfdopt_study *h, int phase, int step) {
+  return evaluate_rows(h, &h->r.b[phase], 0, h->r.b[phase].n, phase, step);
+}
+
 /* ---- step 3: the surrogates ------------------------------------------------- */
 
-static int step_surrogates(sfdopt_study *h) {
-  study_results *R = &h->r;
-  study_batch *b = &R->b[SFDOPT_STUDY_PHASE_DESIGNS];
-  const size_t n = b->n, nv = h->nv, no = h->no, nc = h->ncomp, need = 2 * (nv + 1);
-  size_t m = 0;
-  for (size_t i = 0; i < n; ++i) m += b->status[i] == 0;
-  if (m < need) {
-    size_t i = 0;
-    while (i < n && b->status[i] == 0) ++i;
-    study_msg(h, "sfdopt_study_run: surrogates: only %zu of %zu designs succeeded, too few "
-                 "for a surrogate (at least 2 (n_vars + 1) = %zu; design %zu: %s)",
-              m, n, need, i, i < n ? &b->why[STUDY_WHY * i] : "?");
-    return SFDOPT_EINFEASIBLE;
+/* The successful training designs, copied: *m of them in x (m x n_vars),
+ * y (m x n_outputs), c (m x n_components, NULL if none). */
+static int training_set(sfdopt_study *h, size_t *m, double **x, double **y, double **c) {
+  const study_batch *b = &h->r.b[SFDOPT_STUDY_PHASE_DESIGNS];
+  const size_t nv = h->nv, no = h->no, nc = h->ncomp;
+  size_t n = 0;
+  for (size_t i = 0; i < b->n; ++i) n += b->status[i] == 0;
+  const size_t nn = n ? n : 1;
+  *x = malloc(sizeof **x * nv * nn), *y = malloc(sizeof **y * no * nn);
+  *c = nc ? malloc(sizeof **c * nc * nn) : NULL;
+  if (!*x || !*y || (nc && !*c)) {
+    free(*x), free(*y), free(*c);
+    *x = *y = *c = NULL;
+    return no_memory(h, "the surrogates", n);
   }
-  R->fit = calloc(no, sizeof *R->fit);
-  double *x = malloc(sizeof *x * nv * m), *y = malloc(sizeof *y * no * m);
-  double *c = nc ? malloc(sizeof *c * nc * m) : NULL, *loo = malloc(sizeof *loo * m);
-  int rc = R->fit && x && y && (!nc || c) && loo ? SFDOPT_OK : no_memory(h, "the surrogates", m);
-  for (size_t i = 0, j = 0; rc == SFDOPT_OK && i < n; ++i)
+  for (size_t i = 0, j = 0; i < b->n; ++i)
     if (b->status[i] == 0) {
-      memcpy(&x[nv * j], &b->x[nv * i], sizeof *x * nv);
-      memcpy(&y[no * j], &b->y[no * i], sizeof *y * no);
-      if (nc) memcpy(&c[nc * j], &b->c[nc * i], sizeof *c * nc);
+      memcpy(&(*x)[nv * j], &b->x[nv * i], sizeof **x * nv);
+      memcpy(&(*y)[no * j], &b->y[no * i], sizeof **y * no);
+      if (nc) memcpy(&(*c)[nc * j], &b->c[nc * i], sizeof **c * nc);
       ++j;
     }
+  *m = n;
+  return SFDOPT_OK;
+}
+
+/* Every output's surrogate fitted to the successful training designs, their
+ * leave-one-out values the designs' pred: chosen among the candidates
+ * (refit 0, step 3), or refitted in the form chosen (refit 1, after an
+ * infill round; where that fails, chosen again). */
+static int fit_surrogates(sfdopt_study *h, int refit) {
+  study_results *R = &h->r;
+  study_batch *b = &R->b[SFDOPT_STUDY_PHASE_DESIGNS];
+  const size_t n = b->n, no = h->no;
+  size_t m;
+  double *x, *y, *c;
+  int rc = training_set(h, &m, &x, &y, &c);
+  if (rc != SFDOPT_OK) return rc;
+  if (!refit) R->fit = calloc(no, sizeof *R->fit);
+  double *loo = malloc(sizeof *loo * (m ? m : 1));
+  if (!R->fit || !loo) rc = no_memory(h, "the surrogates", m);
   for (size_t k = 0; rc == SFDOPT_OK && k < no; ++k) {
-    rc = study_fit_output(h, k, m, x, y, c, &R->fit[k], loo);
+    if (refit) {
+      rc = study_refit_output(h, k, m, x, y, c, &R->fit[k], loo);
+      if (rc != SFDOPT_OK && rc != SFDOPT_ENOMEM) {
+        study_fit_free(&R->fit[k]);
+        rc = study_fit_output(h, k, m, x, y, c, &R->fit[k], loo);
+      }
+    } else {
+      rc = study_fit_output(h, k, m, x, y, c, &R->fit[k], loo);
+    }
     for (size_t i = 0, j = 0; rc == SFDOPT_OK && i < n; ++i)
       if (b->status[i] == 0) b->pred[no * i + k] = loo[j++];
   }
@@ -194,7 +228,24 @@ static int step_surrogates(sfdopt_study *h) {
   return rc;
 }
 
-/* ---- step 4: validation ---------------------------------------------------- */
+static int step_surrogates(sfdopt_study *h) {
+  study_results *R = &h->r;
+  study_batch *b = &R->b[SFDOPT_STUDY_PHASE_DESIGNS];
+  const size_t n = b->n, need = 2 * (h->nv + 1);
+  size_t m = 0;
+  for (size_t i = 0; i < n; ++i) m += b->status[i] == 0;
+  if (m < need) {
+    size_t i = 0;
+    while (i < n && b->status[i] == 0) ++i;
+    study_msg(h, "sfdopt_study_run: surrogates: only %zu of %zu designs succeeded, too few "
+                 "for a surrogate (at least 2 (n_vars + 1) = %zu; design %zu: %s)",
+              m, n, need, i, i < n ? &b->why[STUDY_WHY * i] : "?");
+    return SFDOPT_EINFEASIBLE;
+  }
+  return fit_surrogates(h, 0);
+}
+
+/* ---- step 4: validation and infill ------------------------------------------ */
 
 /* Predictions of every design of batch b (NaN where they fail). */
 static void predict_batch(const sfdopt_study *h, study_batch *b) {
@@ -203,41 +254,112 @@ static void predict_batch(const sfdopt_study *h, study_batch *b) {
       for (size_t k = 0; k < h->no; ++k) b->pred[h->no * i + k] = NAN;
 }
 
-static int step_validation(sfdopt_study *h) {
+/* The validation designs' predictions and each output's errors by the
+ * current surrogates, kept as the next round. */
+static void validate(sfdopt_study *h) {
   study_results *R = &h->r;
   study_batch *b = &R->b[SFDOPT_STUDY_PHASE_VALIDATION];
-  int rc = evaluate(h, SFDOPT_STUDY_PHASE_VALIDATION, SFDOPT_STUDY_STEP_VALIDATION);
-  if (rc != SFDOPT_OK) return rc;
   predict_batch(h, b);
   /* per output, the designs validated: a design the surrogate cannot be
    * evaluated at (its prediction NaN) is left out of that output's errors */
-  size_t *m = calloc(h->no, sizeof *m);
-  if (!m) {
-    study_msg(h, "sfdopt_study_run: validation: out of memory");
-    return SFDOPT_ENOMEM;
-  }
-  for (size_t k = 0; k < h->no; ++k) R->fit[k].val_mean = R->fit[k].val_max = 0;
-  for (size_t i = 0; i < b->n; ++i) {
-    if (b->status[i] != 0) continue;
-    for (size_t k = 0; k < h->no; ++k) {
-      study_fit *f = &R->fit[k];
+  for (size_t k = 0; k < h->no; ++k) {
+    study_fit *f = &R->fit[k];
+    size_t m = 0;
+    f->val_mean = f->val_max = 0;
+    f->val_worst = NAN;
+    for (size_t i = 0; i < b->n; ++i) {
       const double a = b->y[h->no * i + k], p = b->pred[h->no * i + k];
-      if (isnan(p)) continue;
+      if (b->status[i] != 0 || isnan(p)) continue;
       const double e = study_rel_error(p, a, f->scale);
       f->val_mean += e;
       if (e >= f->val_max) {
         f->val_max = e;
         f->val_worst = a;
       }
-      ++m[k];
+      ++m;
     }
+    f->val_mean = m ? f->val_mean / (double)m : NAN; /* NaN: nothing validated */
+    if (!m) f->val_max = NAN;
+    double *e = &R->round_err[2 * h->no * R->n_rounds];
+    e[k] = f->val_mean;
+    e[h->no + k] = f->val_max;
   }
-  for (size_t k = 0; k < h->no; ++k) { /* NaN: nothing validated */
-    R->fit[k].val_mean = m[k] ? R->fit[k].val_mean / (double)m[k] : NAN;
-    if (!m[k]) R->fit[k].val_max = NAN;
+  R->round_designs[R->n_rounds++] = R->b[SFDOPT_STUDY_PHASE_DESIGNS].n;
+}
+
+/* The objectives whose largest validation error is above the target, the
+ * worst first (ties: the earlier output): over[], their count; *unmeasured
+ * the objectives without a validation error (every validation design
+ * failed for them), which no infill can give one. */
+static size_t objectives_over(const sfdopt_study *h, size_t *over, size_t *unmeasured) {
+  const double target = h->opt[SFDOPT_STUDY_INFILL_TARGET];
+  size_t n = 0;
+  *unmeasured = 0;
+  for (size_t k = 0; k < h->no; ++k) {
+    if (h->out[k].role != SFDOPT_STUDY_OBJECTIVE) continue;
+    const double e = h->r.fit[k].val_max;
+    *unmeasured += isnan(e);
+    if (!(e > target)) continue;
+    size_t pos = n++;
+    for (; pos > 0 && e > h->r.fit[over[pos - 1]].val_max; --pos) over[pos] = over[pos - 1];
+    over[pos] = k;
   }
-  free(m);
-  return SFDOPT_OK;
+  return n;
+}
+
+/* One infill round: its designs chosen, evaluated and the surrogates
+ * refitted. */
+static int infill_round(sfdopt_study *h, const size_t *over, size_t n_over, size_t q) {
+  study_results *R = &h->r;
+  study_batch *b = &R->b[SFDOPT_STUDY_PHASE_DESIGNS];
+  size_t m;
+  double *x, *y, *c;
+  int rc = training_set(h, &m, &x, &y, &c);
+  if (rc != SFDOPT_OK) return rc;
+  rc = study_infill_select(h, R->infill_rounds, over, n_over, m, x, y, c, q, &b->x[h->nv * b->n]);
+  free(x), free(y), free(c);
+  if (rc != SFDOPT_OK) return rc;
+  const size_t first = b->n;
+  b->n += q; /* the rows stay as designs not evaluated if the batch does not run */
+  R->infill_designs += q;
+  ++R->infill_rounds;
+  rc = evaluate_rows(h, b, first, q, SFDOPT_STUDY_PHASE_INFILL, SFDOPT_STUDY_STEP_VALIDATION);
+  if (rc == SFDOPT_OK) rc = fit_surrogates(h, 1);
+  return rc;
+}
+
+static int step_validation(sfdopt_study *h) {
+  study_results *R = &h->r;
+  const size_t nval = R->b[SFDOPT_STUDY_PHASE_VALIDATION].n, no = h->no;
+  const size_t budget = nval ? study_opt_size(h, SFDOPT_STUDY_INFILL_BUDGET) : 0;
+  const size_t batch = study_opt_size(h, SFDOPT_STUDY_INFILL_BATCH);
+  const size_t max_rounds = 1 + (budget + batch - 1) / batch;
+  R->round_designs = malloc(sizeof *R->round_designs * max_rounds);
+  R->round_err = malloc(sizeof *R->round_err * 2 * no * max_rounds);
+  size_t *over = malloc(sizeof *over * no);
+  if (!R->round_designs || !R->round_err || !over) {
+    free(over);
+    return no_memory(h, "the validation", nval);
+  }
+  int rc = evaluate(h, SFDOPT_STUDY_PHASE_VALIDATION, SFDOPT_STUDY_STEP_VALIDATION);
+  if (rc == SFDOPT_OK) validate(h);
+  while (rc == SFDOPT_OK) {
+    size_t unmeasured;
+    const size_t n_over = objectives_over(h, over, &unmeasured);
+    const size_t left = budget - R->infill_designs;
+    R->target_met = n_over == 0 && unmeasured == 0;
+    if (n_over == 0 || left == 0) break;
+    if (study_stop_requested(h)) {
+      study_msg(h, "sfdopt_study_run: stopped during the validation step, after %zu infill "
+                   "rounds", R->infill_rounds);
+      rc = SFDOPT_ECANCELLED;
+      break;
+    }
+    rc = infill_round(h, over, n_over, left < batch ? left : batch);
+    if (rc == SFDOPT_OK) validate(h);
+  }
+  free(over);
+  return rc;
 }
 
 /* ---- step 6: the choice ----------------------------------------------------- */

@@ -82,10 +82,8 @@ static int transform_wanted(const sfdopt_study *h, const study_output *o, int t)
   return set == SFDOPT_STUDY_AUTO || set == t;
 }
 
-/* The fitted values (m x q) of output k for a transform; 0 when the
- * transform does not apply (a logarithm of a value <= 0). */
-static int fitted_values(const sfdopt_study *h, size_t k, int t, size_t m, const double *y,
-                         const double *c, double *v) {
+int study_fitted_values(const sfdopt_study *h, size_t k, int t, size_t m, const double *y,
+                        const double *c, double *v) {
   const study_output *o = &h->out[k];
   for (size_t i = 0; i < m; ++i) {
     const double a = y[h->no * i + k];
@@ -124,13 +122,10 @@ static int fit_candidate(size_t nv, size_t m, const double *z, const double *v, 
   return SFDOPT_OK;
 }
 
-/* A GP candidate fitted on the unit cube (its inputs taken as they are, so
- * that its length scales are in the cube's units), constant trend, the
- * targets standardised, the nugget and the other hyperparameters by maximum
- * likelihood within sfdopt_gp's default bounds, its random starts seeded
- * from the study's seed; on success *out owns it. */
-static int fit_gp_candidate(const sfdopt_study *h, size_t m, const double *z, const double *v,
-                            size_t q, int kernel, sfdopt_gp **out) {
+/* A GP candidate (study_internal.h): its inputs on the unit cube taken as
+ * they are, so that its length scales are in the cube's units. */
+int study_fit_gp(const sfdopt_study *h, size_t m, const double *z, const double *v, size_t q,
+                 int kernel, sfdopt_gp **out) {
   sfdopt_gp *g;
   int rc = sfdopt_gp_create(&g, h->nv, q);
   if (rc != SFDOPT_OK) return rc;
@@ -159,6 +154,26 @@ static int loo_values(const sfdopt_rbf *rbf, const sfdopt_gp *gp, int t, size_t 
   return SFDOPT_OK;
 }
 
+/* The mean and largest relative errors of the leave-one-out values
+ * pred[m] of output k. */
+static void loo_stats(const sfdopt_study *h, size_t k, size_t m, const double *y,
+                      const double *pred, double scale, double *mean, double *top) {
+  double sum = 0, t = 0;
+  for (size_t i = 0; i < m; ++i) {
+    const double err = study_rel_error(pred[i], y[h->no * i + k], scale);
+    sum += err;
+    t = err > t ? err : t;
+  }
+  *mean = m ? sum / (double)m : NAN;
+  *top = t;
+}
+
+static double largest_magnitude(const sfdopt_study *h, size_t k, size_t m, const double *y) {
+  double s = 0;
+  for (size_t i = 0; i < m; ++i) s = fmax(s, fabs(y[h->no * i + k]));
+  return s;
+}
+
 int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const double *y,
                      const double *c, study_fit *fit, double *loo) {
   const study_output *o = &h->out[k];
@@ -168,7 +183,7 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
   memset(fit, 0, sizeof *fit);
   fit->loo_mean = INFINITY;
   fit->val_mean = fit->val_max = fit->val_worst = NAN;
-  for (size_t i = 0; i < m; ++i) fit->scale = fmax(fit->scale, fabs(y[h->no * i + k]));
+  fit->scale = largest_magnitude(h, k, m, y);
   double *z = malloc(sizeof *z * nv * mm), *v = malloc(sizeof *v * qmax * mm);
   double *e = malloc(sizeof *e * qmax * mm), *pred = malloc(sizeof *pred * mm);
   double *w = malloc(sizeof *w * qmax);
@@ -181,7 +196,7 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
     for (size_t ti = 0; rc == SFDOPT_OK && ti < sizeof TRANSFORMS / sizeof TRANSFORMS[0]; ++ti) {
       const int t = TRANSFORMS[ti];
       const size_t q = n_fitted(o, t);
-      if (!transform_wanted(h, o, t) || !fitted_values(h, k, t, m, y, c, v)) continue;
+      if (!transform_wanted(h, o, t) || !study_fitted_values(h, k, t, m, y, c, v)) continue;
       for (size_t kk = 0; rc == SFDOPT_OK && kk < N_KERNELS + N_GP_KERNELS; ++kk) {
         const int is_gp = kk >= N_KERNELS;
         const int kernel = is_gp ? SFDOPT_STUDY_GP_KERNEL_BASE + GP_KERNELS[kk - N_KERNELS]
@@ -191,7 +206,7 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
         sfdopt_rbf *r = NULL;
         sfdopt_gp *g = NULL;
         double eps = 1;
-        int frc = is_gp ? fit_gp_candidate(h, m, z, v, q, GP_KERNELS[kk - N_KERNELS], &g)
+        int frc = is_gp ? study_fit_gp(h, m, z, v, q, GP_KERNELS[kk - N_KERNELS], &g)
                         : fit_candidate(nv, m, z, v, q, kernel, &r, &eps);
         if (frc == SFDOPT_OK) frc = loo_values(r, g, t, m, q, v, e, w, pred);
         if (frc == SFDOPT_ENOMEM) rc = frc;
@@ -202,13 +217,8 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
           continue;
         }
         ++fit->candidates;
-        double sum = 0, top = 0;
-        for (size_t i = 0; i < m; ++i) {
-          const double err = study_rel_error(pred[i], y[h->no * i + k], fit->scale);
-          sum += err;
-          top = err > top ? err : top;
-        }
-        const double mean = m ? sum / (double)m : NAN;
+        double mean, top;
+        loo_stats(h, k, m, y, pred, fit->scale, &mean, &top);
         if (mean < fit->loo_mean) {
           study_fit_free(fit);
           fit->rbf = r;
@@ -240,6 +250,45 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
                  "to %zu designs (%s)", k, o->name, m, sfdopt_strerror(rc));
     study_fit_free(fit);
   }
+  return rc;
+}
+
+int study_refit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const double *y,
+                       const double *c, study_fit *fit, double *loo) {
+  const size_t nv = h->nv, q = n_fitted(&h->out[k], fit->transform), mm = m ? m : 1;
+  double *z = malloc(sizeof *z * nv * mm), *v = malloc(sizeof *v * q * mm);
+  double *e = malloc(sizeof *e * q * mm), *pred = malloc(sizeof *pred * mm);
+  double *w = malloc(sizeof *w * q);
+  int *flags = malloc(sizeof *flags * nv);
+  int rc = (z && v && e && pred && w && flags) ? SFDOPT_OK : SFDOPT_ENOMEM;
+  sfdopt_rbf *r = NULL;
+  sfdopt_gp *g = NULL;
+  double eps = 1;
+  if (rc == SFDOPT_OK) {
+    study_map_flags(h, fit->input_map, flags);
+    for (size_t i = 0; i < m; ++i) study_to_unit(h, flags, &x[nv * i], &z[nv * i]);
+    if (!study_fitted_values(h, k, fit->transform, m, y, c, v)) rc = SFDOPT_EINVAL; /* ln of a value <= 0 */
+  }
+  if (rc == SFDOPT_OK)
+    rc = fit->family == SFDOPT_STUDY_FAMILY_GP
+             ? study_fit_gp(h, m, z, v, q, fit->kernel - SFDOPT_STUDY_GP_KERNEL_BASE, &g)
+             : fit_candidate(nv, m, z, v, q, fit->kernel, &r, &eps);
+  if (rc == SFDOPT_OK) rc = loo_values(r, g, fit->transform, m, q, v, e, w, pred);
+  if (rc == SFDOPT_OK) {
+    study_fit_free(fit);
+    fit->rbf = r;
+    fit->gp = g;
+    fit->epsilon = eps;
+    fit->scale = largest_magnitude(h, k, m, y);
+    loo_stats(h, k, m, y, pred, fit->scale, &fit->loo_mean, &fit->loo_max);
+    memcpy(loo, pred, sizeof *loo * m);
+  } else {
+    sfdopt_rbf_destroy(r);
+    sfdopt_gp_destroy(g);
+    study_msg(h, "sfdopt_study_run: infill: output %zu (%s): its surrogate could not be refitted "
+                 "to %zu designs (%s)", k, h->out[k].name, m, sfdopt_strerror(rc));
+  }
+  free(z), free(v), free(e), free(pred), free(w), free(flags);
   return rc;
 }
 

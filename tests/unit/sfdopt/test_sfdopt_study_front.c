@@ -50,6 +50,12 @@ static void pareto_front(void **state) {
     assert_int_equal(sfdopt_study_set_output(h, k, NULL, SFDOPT_STUDY_OBJECTIVE, 0, W[k], 0),
                      SFDOPT_OK);
   assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_SAMPLES, 40), SFDOPT_OK);
+  /* NSGA-II and the rules are under test, on the RBFs (with their linear
+   * tail, within 1e-5 of these quadratics on the validation designs): the
+   * GP of constant trend that leave-one-out prefers leaves x1 = -0.11 on its
+   * predicted front */
+  assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_SURROGATE_FAMILIES, SFDOPT_STUDY_FAMILY_RBF),
+                   SFDOPT_OK);
   const double start[2] = {0.9, 0.9};
   assert_int_equal(sfdopt_study_set_start(h, start), SFDOPT_OK);
   assert_int_equal(sfdopt_study_run(h), SFDOPT_OK);

@@ -28,7 +28,7 @@ static void option(void **state) {
   assert_int_equal(sfdopt_study_create(&h, 2, 1), SFDOPT_OK);
   double v, lo, hi;
   assert_int_equal(sfdopt_study_get(h, SFDOPT_STUDY_SURROGATE_FAMILIES, &v), SFDOPT_OK);
-  assert_true(v == SFDOPT_STUDY_FAMILY_RBF);
+  assert_true(v == (SFDOPT_STUDY_FAMILY_RBF | SFDOPT_STUDY_FAMILY_GP)); /* the default */
   assert_int_equal(sfdopt_study_param_bounds(SFDOPT_STUDY_SURROGATE_FAMILIES, &lo, &hi),
                    SFDOPT_OK);
   assert_true(lo == 1 && hi == 3);
@@ -39,7 +39,7 @@ static void option(void **state) {
     assert_contains(sfdopt_study_errmsg(h), "SFDOPT_STUDY_SURROGATE_FAMILIES");
   }
   assert_int_equal(sfdopt_study_get(h, SFDOPT_STUDY_SURROGATE_FAMILIES, &v), SFDOPT_OK);
-  assert_true(v == SFDOPT_STUDY_FAMILY_RBF);
+  assert_true(v == (SFDOPT_STUDY_FAMILY_RBF | SFDOPT_STUDY_FAMILY_GP)); /* the default */
   for (int f = 1; f <= 3; ++f)
     assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_SURROGATE_FAMILIES, f), SFDOPT_OK);
   double x[2] = {0.5, 0.5}, sd[1];
@@ -54,6 +54,8 @@ static sfdopt_study *bump_study(study_test_sim *sim, int families) {
                    SFDOPT_OK);
   assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_SAMPLES, 30), SFDOPT_OK);
   assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_SURROGATE_FAMILIES, families), SFDOPT_OK);
+  /* the families compared on the same designs */
+  assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_INFILL_BUDGET, 0), SFDOPT_OK);
   const double start[2] = {0.9, 0.1};
   assert_int_equal(sfdopt_study_set_start(h, start), SFDOPT_OK);
   assert_int_equal(sfdopt_study_run(h), SFDOPT_OK);

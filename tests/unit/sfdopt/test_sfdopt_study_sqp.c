@@ -101,7 +101,8 @@ static void log_layout(void **state) {
   double v;
   assert_int_equal(sfdopt_study_surrogate_get(h, 0, SFDOPT_STUDY_SURROGATE_CANDIDATES, &v),
                    SFDOPT_OK);
-  assert_int_equal((int)v, 2 * 2 * 6); /* maps x transforms (log, linear) x kernels */
+  assert_int_equal((int)v, 2 * 2 * (6 + 3)); /* maps x transforms (log, linear) x kernels
+                                              (6 RBF, 3 GP) */
   assert_int_equal(sfdopt_study_surrogate_get(h, 0, SFDOPT_STUDY_SURROGATE_INPUT_MAP, &v),
                    SFDOPT_OK);
   assert_true((int)v == SFDOPT_STUDY_FIT_LINEAR || (int)v == SFDOPT_STUDY_FIT_LAYOUT);
