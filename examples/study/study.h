@@ -225,6 +225,7 @@ typedef struct study_state_result {
    * and the outputs' largest validation errors round_max[r * nout + k] */
   size_t n_infill, n_rounds;
   int target_met;
+  char infill_end[256];  /* why the infill ended (sfdopt_study_infill_end) */
   size_t *round_designs; /* owned */
   double *round_max;     /* owned */
   study_surrogate sur[STUDY_MAX_OUTPUTS];

@@ -245,6 +245,8 @@ static int copy_results(const study_settings *s, const sfdopt_study *h, study_st
     R->val_max[k] = surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_VALIDATION_MAX, NAN);
     R->val_worst[k] = surrogate_field(h, k, SFDOPT_STUDY_SURROGATE_VALIDATION_WORST, NAN);
   }
+  /* the infill designs follow the hypercube's, also in a round that stopped */
+  R->n_infill = R->n_designs > s->samples ? R->n_designs - s->samples : 0;
   if (step < SFDOPT_STUDY_STEP_VALIDATION) return 0;
   const size_t nr = sfdopt_study_round_count(h);
   R->round_designs = malloc(sizeof *R->round_designs * (nr ? nr : 1));
@@ -253,8 +255,8 @@ static int copy_results(const study_settings *s, const sfdopt_study *h, study_st
   for (size_t r = 0; r < nr; ++r)
     sfdopt_study_round(h, r, &R->round_designs[r], NULL, &R->round_max[s->nout * r]);
   R->n_rounds = nr;
-  R->n_infill = (size_t)result_of(h, SFDOPT_STUDY_RESULT_INFILL_DESIGNS);
   R->target_met = (int)result_of(h, SFDOPT_STUDY_RESULT_INFILL_TARGET_MET);
+  snprintf(R->infill_end, sizeof R->infill_end, "%s", sfdopt_study_infill_end(h));
   if (step < SFDOPT_STUDY_STEP_OPTIMISATION) return 0;
   const int opt = (int)result_of(h, SFDOPT_STUDY_RESULT_OPTIMISER);
   snprintf(R->optimiser, sizeof R->optimiser, "%s", sfdopt_study_optimiser_name(opt));

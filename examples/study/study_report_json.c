@@ -156,10 +156,10 @@ static json_t *infill_obj(const study_settings *s, const study_state_result *R) 
   for (size_t r = 0; r < R->n_rounds; ++r)
     json_array_append_new(h, json_pack("{s:I, s:o}", "designs", (json_int_t)R->round_designs[r],
                                        "max_error", outputs(s, &R->round_max[s->nout * r])));
-  return json_pack("{s:I, s:I, s:b, s:I, s:o}", "designs_added", (json_int_t)R->n_infill,
+  return json_pack("{s:I, s:I, s:b, s:s, s:I, s:o}", "designs_added", (json_int_t)R->n_infill,
                    "rounds", (json_int_t)(R->n_rounds ? R->n_rounds - 1 : 0), "target_met",
-                   R->target_met, "first_design", (json_int_t)(R->n_designs - R->n_infill),
-                   "history", h);
+                   R->target_met, "end", R->infill_end, "first_design",
+                   (json_int_t)(R->n_designs - R->n_infill), "history", h);
 }
 
 static json_t *state_obj(const study_settings *s, const study_state_result *R) {

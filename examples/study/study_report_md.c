@@ -478,16 +478,18 @@ static void infill_md(FILE *f, const study_settings *s, const study_state_result
   for (size_t k = 0; k < s->nout; ++k)
     if (s->state[R->state].role[k] == SFDOPT_STUDY_OBJECTIVE) obj[nobj++] = k;
   if (rounds == 0) {
-    fprintf(f, "\n**Infill**: none needed, every objective's largest validation error is within "
-               "%g%%.\n", 100 * s->infill_target);
+    if (R->target_met)
+      fprintf(f, "\n**Infill**: none needed, every objective's largest validation error is "
+                 "within %g%%.\n", 100 * s->infill_target);
+    else
+      fprintf(f, "\n**Infill**: none: %s.\n", R->infill_end);
     return;
   }
-  fprintf(f, "\n**Infill**: %zu designs in %zu rounds (rows %zu to %zu of designs.csv); %s. The "
-             "objectives' largest validation errors, round by round (figure `infill.png`):\n\n"
-             "| training designs |",
-          R->n_infill, rounds, R->n_designs - R->n_infill, R->n_designs - 1,
-          R->target_met ? "the target is met"
-                        : "the budget is spent with an objective still above the target");
+  fprintf(f, "\n**Infill**: %zu designs in %zu rounds (rows %zu to %zu of designs.csv); %s%s. "
+             "The objectives' largest validation errors, round by round (figure "
+             "`infill.png`):\n\n| training designs |",
+          R->n_infill, rounds, R->n_designs - R->n_infill, R->n_designs - 1, R->infill_end,
+          R->target_met ? "" : ", an objective still above the target");
   for (size_t h = 0; h < nobj; ++h) fprintf(f, " %s |", s->out[obj[h]].name);
   fputs("\n|---|", f);
   for (size_t h = 0; h < nobj; ++h) fputs("---|", f);

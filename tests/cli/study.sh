@@ -417,6 +417,7 @@ for st in r["states"]:
     obj = [k for k, v in st["roles"].items() if v == "objective"]
     over = any(h[-1]["max_error"][k] > 0.01 for k in obj)
     assert inf["target_met"] == (not over) and (not over or inf["designs_added"] == 6), inf
+    assert inf["end"] == ("the budget is spent" if over else "the target is met"), inf
     rows = list(csv.DictReader(open(os.path.join(d, st["state"], "infill.csv"))))
     assert [int(x["designs"]) for x in rows] == [e["designs"] for e in h]
     for x, e in zip(rows, h):

@@ -285,8 +285,10 @@ SFDOPT_API int sfdopt_study_force_stop(sfdopt_study *h);
  * objective zero on every training design),
  * SFDOPT_ECALLBACK (the callback returned non-zero), SFDOPT_EINFEASIBLE
  * (too few training designs succeeded to fit a surrogate: fewer than
- * 2 (n_vars + 1)), SFDOPT_ENOMEM, or an optimiser's failure; the message says
- * which step. A new run discards the previous run's results. A progress
+ * 2 (n_vars + 1)), SFDOPT_ENOMEM, an optimiser's failure, or no surrogate
+ * that fits an output after an infill round (the surrogates before the round
+ * kept); the message says which step. An infill round whose designs cannot
+ * be chosen ends the infill only (sfdopt_study_infill_end says why). A new run discards the previous run's results. A progress
  * callback that asks to stop as the last step ends stops nothing: the run is
  * complete (SFDOPT_OK). */
 SFDOPT_API int sfdopt_study_run(sfdopt_study *h);
@@ -302,8 +304,9 @@ SFDOPT_API int sfdopt_study_result(const sfdopt_study *h, sfdopt_study_result_id
  * (may be NULL), status and message ("" if it succeeded). Any of x, y,
  * pred, status may be NULL. pred receives the surrogates' values at the
  * design: for training designs their leave-one-out prediction (NaN for a
- * failed one), else the prediction (NaN before the surrogates are fitted or
- * where they fail). A successful design whose value is NaN or infinite is
+ * failed one, and for those of an infill round stopped before its refit),
+ * else the prediction (NaN before the surrogates are fitted or where they
+ * fail). A successful design whose value is NaN or infinite is
  * failed by the engine (status SFDOPT_STUDY_NOT_FINITE, the message names the
  * output). */
 SFDOPT_API size_t sfdopt_study_design_count(const sfdopt_study *h, sfdopt_study_phase phase);
@@ -338,6 +341,11 @@ SFDOPT_API int sfdopt_study_predict_sd(const sfdopt_study *h, const double *x, d
 SFDOPT_API size_t sfdopt_study_round_count(const sfdopt_study *h);
 SFDOPT_API int sfdopt_study_round(const sfdopt_study *h, size_t r, size_t *designs,
                                   double *val_mean, double *val_max);
+/* Why the infill ended ("the target is met", "the budget is spent", "infill
+ * is off (SFDOPT_STUDY_INFILL_BUDGET 0)", "no validation designs", or that a
+ * round's designs could not be chosen, with the reason: the infill then
+ * ends and the run goes on); "" before step 4 is done. */
+SFDOPT_API const char *sfdopt_study_infill_end(const sfdopt_study *h);
 
 /* The optimisation's termination ("converged (KKT tolerance)", "200
  * generations", ...; "" before step 5). */

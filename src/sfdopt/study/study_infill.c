@@ -54,12 +54,12 @@ static int select_for(sfdopt_study *h, size_t round, size_t rank, size_t k, size
                       double *xnew) {
   const size_t nv = h->nv, n = m + p;
   double *z = malloc(sizeof *z * nv * (n + q_k)), *v = malloc(sizeof *v * (n ? n : 1));
-  double *u = malloc(sizeof *u * nv);
   int *flags = malloc(sizeof *flags * nv);
   const sfdopt_gp *gp = NULL;
   sfdopt_gp *own = NULL, *believed = NULL;
   sfdopt_infill *inf = NULL;
-  int rc = z && v && u && flags ? SFDOPT_OK : SFDOPT_ENOMEM;
+  int rc = z && v && flags ? SFDOPT_OK : SFDOPT_ENOMEM;
+  const char *what = "its kriging model could not be fitted";
   if (rc == SFDOPT_OK) {
     study_map_flags(h, h->r.fit[k].input_map, flags);
     to_cube(h, flags, m, x, z);
@@ -67,10 +67,12 @@ static int select_for(sfdopt_study *h, size_t round, size_t rank, size_t k, size
     rc = criterion_model(h, k, m, z, y, c, v, &gp, &own);
   }
   /* the round's earlier designs at the model's believed values */
+  if (rc == SFDOPT_OK) what = "its kriging model could not take the round's earlier designs";
   for (size_t i = 0; rc == SFDOPT_OK && i < p; ++i)
     rc = sfdopt_gp_predict(gp, &z[nv * (m + i)], &v[m + i], NULL);
   if (rc == SFDOPT_OK && p > 0 && (rc = sfdopt_gp_refit_fixed(gp, n, z, v, &believed)) == SFDOPT_OK)
     gp = believed;
+  if (rc == SFDOPT_OK) what = "the infill handle could not be set up";
   if (rc == SFDOPT_OK) rc = sfdopt_infill_create(&inf, nv);
   if (rc == SFDOPT_OK) rc = sfdopt_infill_set(inf, SFDOPT_INFILL_CRITERION, SFDOPT_INFILL_VARIANCE);
   /* a stream of its own per round and rank, from the study's seed */
@@ -81,8 +83,8 @@ static int select_for(sfdopt_study *h, size_t round, size_t rank, size_t k, size
       study_msg(h, "sfdopt_study_run: infill: output %zu (%s): %s", k, h->out[k].name,
                 sfdopt_infill_errmsg(inf));
   } else if (rc != SFDOPT_ENOMEM) {
-    study_msg(h, "sfdopt_study_run: infill: output %zu (%s): its kriging model could not be "
-                 "fitted (%s)", k, h->out[k].name, sfdopt_strerror(rc));
+    study_msg(h, "sfdopt_study_run: infill: output %zu (%s): %s (%s)", k, h->out[k].name, what,
+              sfdopt_strerror(rc));
   }
   for (size_t i = 0; rc == SFDOPT_OK && i < q_k; ++i) {
     double *xi = &xnew[nv * (p + i)];
@@ -94,7 +96,7 @@ static int select_for(sfdopt_study *h, size_t round, size_t rank, size_t k, size
   sfdopt_infill_destroy(inf);
   sfdopt_gp_destroy(believed);
   sfdopt_gp_destroy(own);
-  free(z), free(v), free(u), free(flags);
+  free(z), free(v), free(flags);
   return rc;
 }
 

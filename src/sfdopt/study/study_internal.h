@@ -72,6 +72,7 @@ typedef struct study_results {
                          SAMPLES + INFILL_BUDGET rows, n of them used */
   size_t infill_designs, infill_rounds;
   int target_met;
+  char infill_end[STUDY_MSG]; /* why the infill ended (sfdopt_study_infill_end) */
   size_t n_rounds;        /* validation rounds: 1 + infill_rounds, after step 4 */
   size_t *round_designs;  /* n_rounds */
   double *round_err;      /* n_rounds x 2 n_outputs: the means, then the maxima */
@@ -152,7 +153,8 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
 /* Output k's surrogate refitted in the form fit has (family, kernel,
  * transform, input map; an RBF's shape parameter and a GP's hyperparameters
  * estimated again) to new data, as study_fit_output; fit is replaced only on
- * success. */
+ * success. No message: the caller chooses again where the form fails (e.g.
+ * SFDOPT_EINVAL, a logarithm of a new value <= 0). */
 int study_refit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const double *y,
                        const double *c, study_fit *fit, double *loo);
 /* A GP of q outputs fitted on the unit cube to m designs z (m x n_vars,

@@ -194,6 +194,10 @@ int sfdopt_study_round(const sfdopt_study *h, size_t r, size_t *designs, double 
   return SFDOPT_OK;
 }
 
+const char *sfdopt_study_infill_end(const sfdopt_study *h) {
+  return h && h->r.step >= SFDOPT_STUDY_STEP_VALIDATION ? h->r.infill_end : "";
+}
+
 const char *sfdopt_study_termination(const sfdopt_study *h) {
   return h ? h->r.termination : "";
 }

@@ -194,7 +194,8 @@ static int training_set(sfdopt_study *h, size_t *m, double **x, double **y, doub
 /* Every output's surrogate fitted to the successful training designs, their
  * leave-one-out values the designs' pred: chosen among the candidates
  * (refit 0, step 3), or refitted in the form chosen (refit 1, after an
- * infill round; where that fails, chosen again). */
+ * infill round; where that fails, chosen again). The set is replaced whole
+ * or not at all: on a failure the surrogates and preds stay as they were. */
 static int fit_surrogates(sfdopt_study *h, int refit) {
   study_results *R = &h->r;
   study_batch *b = &R->b[SFDOPT_STUDY_PHASE_DESIGNS];
@@ -203,28 +204,34 @@ static int fit_surrogates(sfdopt_study *h, int refit) {
   double *x, *y, *c;
   int rc = training_set(h, &m, &x, &y, &c);
   if (rc != SFDOPT_OK) return rc;
-  if (!refit) R->fit = calloc(no, sizeof *R->fit);
-  double *loo = malloc(sizeof *loo * (m ? m : 1));
-  if (!R->fit || !loo) rc = no_memory(h, "the surrogates", m);
+  study_fit *fit = calloc(no, sizeof *fit);
+  double *loo = malloc(sizeof *loo * (m ? m : 1)), *pred = malloc(sizeof *pred * no * n);
+  if (!fit || !loo || !pred) rc = no_memory(h, "the surrogates", m);
+  if (rc == SFDOPT_OK) memcpy(pred, b->pred, sizeof *pred * no * n);
   for (size_t k = 0; rc == SFDOPT_OK && k < no; ++k) {
     if (refit) {
-      rc = study_refit_output(h, k, m, x, y, c, &R->fit[k], loo);
-      if (rc != SFDOPT_OK && rc != SFDOPT_ENOMEM) {
-        study_fit_free(&R->fit[k]);
-        rc = study_fit_output(h, k, m, x, y, c, &R->fit[k], loo);
-      }
+      fit[k] = R->fit[k]; /* its form; the models are the new ones' */
+      fit[k].rbf = NULL;
+      fit[k].gp = NULL;
+      rc = study_refit_output(h, k, m, x, y, c, &fit[k], loo);
+      if (rc == SFDOPT_ENOMEM) no_memory(h, "the surrogates", m);
+      else if (rc != SFDOPT_OK) /* the form no longer fits: chosen again */
+        rc = study_fit_output(h, k, m, x, y, c, &fit[k], loo);
     } else {
-      rc = study_fit_output(h, k, m, x, y, c, &R->fit[k], loo);
+      rc = study_fit_output(h, k, m, x, y, c, &fit[k], loo);
     }
     for (size_t i = 0, j = 0; rc == SFDOPT_OK && i < n; ++i)
-      if (b->status[i] == 0) b->pred[no * i + k] = loo[j++];
+      if (b->status[i] == 0) pred[no * i + k] = loo[j++];
   }
   free(x), free(y), free(c), free(loo);
-  if (rc != SFDOPT_OK) { /* no half-fitted set of surrogates */
-    for (size_t k = 0; R->fit && k < no; ++k) study_fit_free(&R->fit[k]);
-    free(R->fit);
-    R->fit = NULL;
+  study_fit *drop = rc == SFDOPT_OK ? R->fit : fit;
+  for (size_t k = 0; drop && k < no; ++k) study_fit_free(&drop[k]);
+  free(drop);
+  if (rc == SFDOPT_OK) {
+    R->fit = fit;
+    memcpy(b->pred, pred, sizeof *pred * no * n);
   }
+  free(pred);
   return rc;
 }
 
@@ -307,6 +314,10 @@ static size_t objectives_over(const sfdopt_study *h, size_t *over, size_t *unmea
   return n;
 }
 
+/* infill_round's status when no designs could be chosen: the infill ends
+ * there, the run goes on (R->infill_end says why). */
+enum { INFILL_ENDED = 1 };
+
 /* One infill round: its designs chosen, evaluated and the surrogates
  * refitted. */
 static int infill_round(sfdopt_study *h, const size_t *over, size_t n_over, size_t q) {
@@ -318,6 +329,12 @@ static int infill_round(sfdopt_study *h, const size_t *over, size_t n_over, size
   if (rc != SFDOPT_OK) return rc;
   rc = study_infill_select(h, R->infill_rounds, over, n_over, m, x, y, c, q, &b->x[h->nv * b->n]);
   free(x), free(y), free(c);
+  if (rc != SFDOPT_OK && rc != SFDOPT_ENOMEM) { /* the infill ends, the study goes on */
+    snprintf(R->infill_end, sizeof R->infill_end, "round %zu's designs could not be chosen (%.400s)",
+             R->infill_rounds + 1, h->errmsg);
+    h->errmsg[0] = '\0';
+    return INFILL_ENDED;
+  }
   if (rc != SFDOPT_OK) return rc;
   const size_t first = b->n;
   b->n += q; /* the rows stay as designs not evaluated if the batch does not run */
@@ -348,7 +365,17 @@ static int step_validation(sfdopt_study *h) {
     const size_t n_over = objectives_over(h, over, &unmeasured);
     const size_t left = budget - R->infill_designs;
     R->target_met = n_over == 0 && unmeasured == 0;
-    if (n_over == 0 || left == 0) break;
+    const char *end = R->target_met ? "the target is met"
+                      : nval == 0   ? "no validation designs"
+                      : n_over == 0 ? "an objective has no validation error (every validation "
+                                      "design failed for it)"
+                      : budget == 0 ? "infill is off (SFDOPT_STUDY_INFILL_BUDGET 0)"
+                      : left == 0   ? "the budget is spent"
+                                    : NULL;
+    if (end) {
+      snprintf(R->infill_end, sizeof R->infill_end, "%s", end);
+      break;
+    }
     if (study_stop_requested(h)) {
       study_msg(h, "sfdopt_study_run: stopped during the validation step, after %zu infill "
                    "rounds", R->infill_rounds);
@@ -358,6 +385,7 @@ static int step_validation(sfdopt_study *h) {
     rc = infill_round(h, over, n_over, left < batch ? left : batch);
     if (rc == SFDOPT_OK) validate(h);
   }
+  if (rc == INFILL_ENDED) rc = SFDOPT_OK;
   free(over);
   return rc;
 }

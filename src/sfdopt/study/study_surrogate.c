@@ -285,8 +285,6 @@ int study_refit_output(sfdopt_study *h, size_t k, size_t m, const double *x, con
   } else {
     sfdopt_rbf_destroy(r);
     sfdopt_gp_destroy(g);
-    study_msg(h, "sfdopt_study_run: infill: output %zu (%s): its surrogate could not be refitted "
-                 "to %zu designs (%s)", k, h->out[k].name, m, sfdopt_strerror(rc));
   }
   free(z), free(v), free(e), free(pred), free(w), free(flags);
   return rc;

@@ -77,6 +77,8 @@ static void defaults(void **state) {
   }
   assert_int_equal(sfdopt_study_round_count(h), 0);
   assert_int_equal(sfdopt_study_round(h, 0, NULL, NULL, NULL), SFDOPT_EINVAL);
+  assert_string_equal(sfdopt_study_infill_end(h), "");
+  assert_string_equal(sfdopt_study_infill_end(NULL), "");
   assert_int_equal(sfdopt_study_result(h, SFDOPT_STUDY_RESULT_INFILL_DESIGNS, &v), SFDOPT_EINVAL);
   sfdopt_study_destroy(h);
 }
@@ -121,10 +123,13 @@ static void rounds_until_target_or_budget(void **state) {
   /* the stop rule: met with the last error <= target, else the budget spent */
   if (met) {
     assert_true(last[0] <= 0.02);
+    assert_string_equal(sfdopt_study_infill_end(h), "the target is met");
   } else {
     assert_true(last[0] > 0.02);
     assert_int_equal(added, 60);
+    assert_string_equal(sfdopt_study_infill_end(h), "the budget is spent");
   }
+  assert_string_equal(sfdopt_study_errmsg(h), ""); /* nothing failed */
   /* the rounds before the last were all over the target */
   for (size_t r = 0; r < rounds; ++r) {
     double e[2];
@@ -161,6 +166,7 @@ static void no_round_when_met(void **state) {
   assert_true(result(h, SFDOPT_STUDY_RESULT_INFILL_ROUNDS) == 0);
   assert_int_equal(sfdopt_study_round_count(h), 1);
   assert_int_equal(sfdopt_study_design_count(h, SFDOPT_STUDY_PHASE_DESIGNS), 12);
+  assert_string_equal(sfdopt_study_infill_end(h), "the target is met");
   /* the peak, a monitor, may miss by far: it is not the stop rule's */
   double e[2];
   assert_int_equal(sfdopt_study_round(h, 0, NULL, NULL, e), SFDOPT_OK);
@@ -183,6 +189,9 @@ static void off(void **state) {
     double e[2];
     assert_int_equal(sfdopt_study_round(h, 0, NULL, NULL, e), SFDOPT_OK);
     assert_true(t == 0 ? e[0] > 0.02 : isnan(e[0])); /* nothing validated without designs */
+    assert_string_equal(sfdopt_study_infill_end(h), t == 0
+                                                        ? "infill is off (SFDOPT_STUDY_INFILL_BUDGET 0)"
+                                                        : "no validation designs");
     sfdopt_study_destroy(h);
   }
 }
@@ -246,6 +255,50 @@ static void stop_in_a_round(void **state) {
   sfdopt_study_destroy(h);
 }
 
+/* Positive on every hypercube design (x0 >= 1/24), not near x0 = 0. */
+static void ramp(const double *x, double *y, double *c) {
+  (void)c;
+  y[0] = x[0] - 0.04 + 0.01 * x[1];
+  y[1] = 1 + x[1];
+}
+
+/* A round whose designs no surrogate form fits (ln of a value <= 0, the
+ * logarithm forced): the run fails, naming it, and the surrogates, their
+ * leave-one-out values and the rounds before stay as they were. */
+static void failed_refit_keeps_surrogates(void **state) {
+  (void)state;
+  phase_log l;
+  sfdopt_study *h = peak_study(&l, 12, 6, 0);
+  l.sim.f = ramp;
+  assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_OUTPUT_TRANSFORM, SFDOPT_STUDY_FIT_LOG),
+                   SFDOPT_OK);
+  const int rc = sfdopt_study_run(h);
+  size_t below = 0, n = sfdopt_study_design_count(h, SFDOPT_STUDY_PHASE_DESIGNS);
+  for (size_t i = 12; i < n; ++i) {
+    double y[2];
+    assert_int_equal(sfdopt_study_design(h, SFDOPT_STUDY_PHASE_DESIGNS, i, NULL, y, NULL, NULL),
+                     SFDOPT_OK);
+    below += y[0] <= 0;
+  }
+  assert_true(below > 0); /* the variance is largest at the edge x0 = 0 */
+  assert_int_equal(rc, SFDOPT_EINVAL);
+  assert_contains(sfdopt_study_errmsg(h), "no candidate could be fitted");
+  assert_true(result(h, SFDOPT_STUDY_RESULT_STEP) == SFDOPT_STUDY_STEP_SURROGATES);
+  double v, x[2] = {0.5, 0.5}, p[2];
+  assert_int_equal(sfdopt_study_surrogate_get(h, 0, SFDOPT_STUDY_SURROGATE_TRANSFORM, &v),
+                   SFDOPT_OK);
+  assert_true(v == SFDOPT_STUDY_FIT_LOG);
+  assert_int_equal(sfdopt_study_predict(h, x, p), SFDOPT_OK);
+  assert_true(fabs(p[0] - 0.465) < 0.05);
+  for (size_t i = 0; i < 12; ++i) { /* the first designs' leave-one-out values kept */
+    double pred[2];
+    assert_int_equal(sfdopt_study_design(h, SFDOPT_STUDY_PHASE_DESIGNS, i, NULL, NULL, pred, NULL),
+                     SFDOPT_OK);
+    assert_true(isfinite(pred[0]));
+  }
+  sfdopt_study_destroy(h);
+}
+
 /* The same settings and seed give the same designs. */
 static void deterministic(void **state) {
   (void)state;
@@ -271,6 +324,7 @@ int main(void) {
       cmocka_unit_test(no_round_when_met), cmocka_unit_test(off),
       cmocka_unit_test(short_last_round),  cmocka_unit_test(failed_infill_designs),
       cmocka_unit_test(stop_in_a_round),   cmocka_unit_test(deterministic),
+      cmocka_unit_test(failed_refit_keeps_surrogates),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
