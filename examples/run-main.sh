@@ -2,9 +2,11 @@
 # The main job: install what is missing, build rotorsfd, and run it.
 #   1. the paper's optimisation study (docs/study.md) on the reference model:
 #      `rotorsfd study` with the paper's settings, for the three chained fault
-#      states (optimal LHS of 80 designs, simulations on all cores, RBF
-#      surrogates, 10 validation designs, SQP / NSGA-II, verification), its
-#      report in out/study/ (report.md, report.json, CSVs, figures);
+#      states (optimal LHS of 80 designs, simulations on all cores, RBF and
+#      kriging surrogates, 10 validation designs, infill rounds of 10 designs
+#      up to 80 while an objective's validation error is above 10%, SQP /
+#      NSGA-II, verification), its report in out/study/ (report.md,
+#      report.json, CSVs, figures);
 #   2. one simulation of the reference model in each fault state (200 + 200
 #      revolutions, RK4, 256 steps per revolution) with `rotorsfd simulate`,
 #      its JSON result on stdout and the spectrum and phase-diagram figures
@@ -15,8 +17,9 @@
 #   4. the benchmarks, as JSON: the study and its parts, force evaluation and
 #      the reference simulation, then libsfdopt's optimal Latin hypercube, RBF
 #      surrogate (up to 2,000 points), NSGA-II and SQP (their peers:
-#      examples/peers/*-compare.sh), kriging (up to 200 points) and the
-#      adaptive infill's quick comparison with a fixed hypercube.
+#      examples/peers/*-compare.sh), kriging (up to 200 points), the
+#      adaptive infill's and the study's infill rounds' quick comparisons with
+#      fixed hypercubes.
 #   sh examples/run-main.sh          build dir: ./build (or $RSFD_BUILD_DIR),
 #                                    outputs: ./out (or $RSFD_OUT_DIR)
 set -eu
@@ -56,7 +59,7 @@ echo
 echo
 "$build/examples/bench_simulate"
 for bench in sfdopt_bench_lhs "sfdopt_bench_rbf --quick" sfdopt_bench_nsga2 sfdopt_bench_sqp \
-  "sfdopt_bench_gp --quick" "sfdopt_bench_infill --quick"; do
+  "sfdopt_bench_gp --quick" "sfdopt_bench_infill --quick" "sfdopt_bench_study_infill --quick"; do
   echo
   # shellcheck disable=SC2086
   "$build/examples/"$bench

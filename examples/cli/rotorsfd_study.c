@@ -100,6 +100,9 @@ static void usage(FILE *f) {
         "  --infill-target E      the largest relative validation error wanted of every\n"
         "                         objective (default 0.1)\n"
         "  --infill-batch N       designs per round, simulated in parallel (default 10)\n"
+        "  --infill-criterion C   epe (the largest expected prediction error: variance\n"
+        "                         plus the nearest design's leave-one-out error) |\n"
+        "                         variance (the largest variance) (default epe)\n"
         "\n"
         "Optimisation:\n"
         "  --population N         NSGA-II population, even (default 40)\n"
@@ -138,7 +141,7 @@ enum {
   S_GENERATIONS, S_PC, S_ETA_C, S_ETA_M, S_CHOICE, S_WEIGHTS, S_SENS, S_STEPS, S_TRANSIENT,
   S_RECORD, S_THREADS, S_OUT, S_NO_PLOTS, S_QUIET, S_COUPLING, S_VAR, S_OBJECTIVE,
   S_CONSTRAINT, S_MONITOR, S_STATE_OBJECTIVES, S_KRIGING, S_NO_KRIGING, S_INFILL_BUDGET,
-  S_INFILL_TARGET, S_INFILL_BATCH
+  S_INFILL_TARGET, S_INFILL_BATCH, S_INFILL_CRITERION
 };
 
 static const cli_option OPTIONS[] = {
@@ -152,7 +155,7 @@ static const cli_option OPTIONS[] = {
     {"--output-transform", S_OUTPUT, 1}, {"--input-map", S_INPUT, 1},
     {"--kriging", S_KRIGING, 0},    {"--no-kriging", S_NO_KRIGING, 0},
     {"--infill-budget", S_INFILL_BUDGET, 1}, {"--infill-target", S_INFILL_TARGET, 1},
-    {"--infill-batch", S_INFILL_BATCH, 1},
+    {"--infill-batch", S_INFILL_BATCH, 1}, {"--infill-criterion", S_INFILL_CRITERION, 1},
     {"--population", S_POPULATION, 1}, {"--generations", S_GENERATIONS, 1},
     {"--crossover-prob", S_PC, 1},  {"--eta-c", S_ETA_C, 1},
     {"--eta-m", S_ETA_M, 1},        {"--choice", S_CHOICE, 1},
@@ -248,6 +251,12 @@ static int parse(int argc, char **argv, study_cli *c) {
       case S_NO_KRIGING: s->kriging = 0; break;
       case S_INFILL_BUDGET: rc = parse_size(opt, val, 0, 100000, &s->infill_budget); break;
       case S_INFILL_BATCH: rc = parse_size(opt, val, 1, 100000, &s->infill_batch); break;
+      case S_INFILL_CRITERION: {
+        static const char *const CRIT[] = {"epe", "variance"};
+        rc = cli_parse_choice(CMD, opt, val, CRIT, 2, &v);
+        s->infill_criterion = v == 0 ? SFDOPT_STUDY_INFILL_EPE : SFDOPT_STUDY_INFILL_VARIANCE;
+        break;
+      }
       case S_INFILL_TARGET:
         rc = cli_parse_double(CMD, opt, val, &s->infill_target);
         if (rc == 0 && !(s->infill_target >= 0 && s->infill_target <= 1e6))

@@ -145,6 +145,7 @@ typedef struct study_settings {
   size_t infill_budget;     /* infill designs per state at most, 0 none (SFDOPT_STUDY_INFILL_*) */
   double infill_target;     /* the objectives' largest validation error that ends the infill */
   size_t infill_batch;      /* infill designs per round */
+  int infill_criterion;     /* an sfdopt_study_infill_criterion */
   size_t population, generations;
   double crossover_prob, eta_c, eta_m;
   study_choice choice;

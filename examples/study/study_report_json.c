@@ -349,6 +349,10 @@ static json_t *settings_obj(const study_settings *s) {
   json_object_set_new(o, "infill_budget", json_integer((json_int_t)s->infill_budget));
   json_object_set_new(o, "infill_target", num(s->infill_target));
   json_object_set_new(o, "infill_batch", json_integer((json_int_t)s->infill_batch));
+  json_object_set_new(o, "infill_criterion", json_string(s->infill_criterion ==
+                                                                 SFDOPT_STUDY_INFILL_VARIANCE
+                                                             ? "variance"
+                                                             : "epe"));
   /* the model's own study: its variables, outputs and states */
   json_t *vars = json_array(), *outs = json_array(), *defs = json_array();
   for (size_t j = 0; j < s->nv; ++j) {

@@ -361,8 +361,11 @@ static void settings_md(FILE *f, const study_result *r, const study_report_info 
           s->kriging ? "; kriging (GP) candidates too, their kernels named gp-*" : "");
   if (s->infill_budget)
     fprintf(f, "| infill | up to %zu designs per state, in rounds of %zu, while an objective's "
-               "largest validation error is above %g%% |\n",
-            s->infill_budget, s->infill_batch, 100 * s->infill_target);
+               "largest validation error is above %g%%; where %s |\n",
+            s->infill_budget, s->infill_batch, 100 * s->infill_target,
+            s->infill_criterion == SFDOPT_STUDY_INFILL_VARIANCE
+                ? "the objectives' kriging variance is largest"
+                : "the objectives' expected prediction error is largest");
   else
     fputs("| infill | none |\n", f);
   fprintf(f, "| NSGA-II | population %zu, %zu generations, pc %g, ηc %g, ηm %g |\n", s->population,

@@ -57,6 +57,7 @@ void study_settings_default(study_settings *s) {
   s->infill_budget = 80; /* the paper's 80 designs at most doubled */
   s->infill_target = 0.1; /* the paper's 10% */
   s->infill_batch = 10;
+  s->infill_criterion = SFDOPT_STUDY_INFILL_EPE;
   s->steps_per_rev = s->transient_revs = s->record_revs = -1;
 }
 
@@ -268,6 +269,9 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
     BAD("infill target = %g: must be in [0, 1e6]", s->infill_target);
   if (s->infill_batch < 1 || s->infill_batch > 100000)
     BAD("infill batch = %zu: must be 1 to 100000", s->infill_batch);
+  if (s->infill_criterion != SFDOPT_STUDY_INFILL_EPE &&
+      s->infill_criterion != SFDOPT_STUDY_INFILL_VARIANCE)
+    BAD("infill criterion = %d is unknown", s->infill_criterion);
   if (s->output_transform < STUDY_AUTO || s->output_transform > STUDY_PHASOR)
     BAD("output transform = %d is unknown", s->output_transform);
   if (s->input_map < STUDY_AUTO || s->input_map > STUDY_LOG)

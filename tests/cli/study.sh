@@ -380,7 +380,7 @@ then pass; else fail "Ctrl-C during NSGA-II: status $RC after $((t1 - t0)) s, st
 # report.json on 1 and 3 simulation threads and on OpenBLAS's 1 and 4
 # threads; --no-kriging: RBF candidates only
 run --help
-for o in --no-kriging --infill-budget --infill-target --infill-batch; do
+for o in --no-kriging --infill-budget --infill-target --infill-batch --infill-criterion; do
   if grep -q -- "$o" "$TMP/out"; then pass; else fail "study --help lists no $o"; fi
 done
 INFILL="--infill-budget 6 --infill-batch 3 --infill-target 0.01"
@@ -398,6 +398,7 @@ r = json.load(open(os.path.join(d, "report.json")))
 s = r["settings"]
 assert s["kriging"] is True and r["complete"] is True
 assert (s["infill_budget"], s["infill_batch"], s["infill_target"]) == (6, 3, 0.01), s
+assert s["infill_criterion"] == "epe", s
 rbf = json.load(open(sys.argv[2]))
 assert rbf["settings"]["kriging"] is False
 names = {"thin-plate", "cubic", "linear", "multiquadric", "inverse-multiquadric", "gaussian",
@@ -429,7 +430,8 @@ then pass; else fail "kriging and infill: report.json's settings, surrogates or 
 if grep -q 'kriging (GP) candidates too' "$TMP/gp1/report.md" && grep -q '^\*\*Infill\*\*' "$TMP/gp1/report.md"
 then pass; else fail "kriging and infill: report.md does not say so"; fi
 # bad values are refused, the option named
-for bad in "--infill-budget -1" "--infill-batch 0" "--infill-target -0.5" "--infill-target x"; do
+for bad in "--infill-budget -1" "--infill-batch 0" "--infill-target -0.5" "--infill-target x" \
+  "--infill-criterion best"; do
   # shellcheck disable=SC2086
   "$BIN" study $bad --out "$TMP/bad" >/dev/null 2>"$TMP/err"
   RC=$?

@@ -22,11 +22,11 @@ set title "Pareto front: 1X and 2X" noenhanced
 set xlabel "predicted 1X (µm)" noenhanced
 set ylabel "predicted 2X (µm)" noenhanced
 set logscale x
-set xrange [8.1274:17.8259]
+set xrange [8.10054:17.81]
 set format x "%g"
 set xtics (9, 10)
 set logscale y
-set yrange [0.391911:1.20442]
+set yrange [0.392021:1.07973]
 set format y "%g"
 set ytics (0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1)
 plot 'pareto.csv' skip 1 using ($4*1e+06):($5*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
@@ -35,26 +35,26 @@ set title "Pareto front: 1X and 3X" noenhanced
 set xlabel "predicted 1X (µm)" noenhanced
 set ylabel "predicted 3X (µm)" noenhanced
 set logscale x
-set xrange [8.1274:17.8259]
+set xrange [8.10054:17.81]
 set format x "%g"
 set xtics (9, 10)
 set logscale y
-set yrange [0.00051336:0.0332715]
+set yrange [0.000473022:0.0306538]
 set format y "%g"
-set ytics (0.001, 0.002, 0.005, 0.01, 0.02)
+set ytics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02)
 plot 'pareto.csv' skip 1 using ($4*1e+06):($6*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
      'pareto.csv' skip 1 using ($7 == 1 ? $4*1e+06 : NaN):($6*1e+06) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
 set title "Pareto front: 2X and 3X" noenhanced
 set xlabel "predicted 2X (µm)" noenhanced
 set ylabel "predicted 3X (µm)" noenhanced
 set logscale x
-set xrange [0.391911:1.20442]
+set xrange [0.392021:1.07973]
 set format x "%g"
 set xtics (0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1)
 set logscale y
-set yrange [0.00051336:0.0332715]
+set yrange [0.000473022:0.0306538]
 set format y "%g"
-set ytics (0.001, 0.002, 0.005, 0.01, 0.02)
+set ytics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02)
 plot 'pareto.csv' skip 1 using ($5*1e+06):($6*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
      'pareto.csv' skip 1 using ($7 == 1 ? $5*1e+06 : NaN):($6*1e+06) with points pt 6 ps 2.5 lw 2 lc rgb "#c03020" title "chosen design"
 unset multiplot

@@ -19,8 +19,8 @@
  *      then, while an objective's largest validation error is above
  *      SFDOPT_STUDY_INFILL_TARGET and the budget SFDOPT_STUDY_INFILL_BUDGET
  *      is not spent, infill rounds: a batch of SFDOPT_STUDY_INFILL_BATCH
- *      training designs where those objectives' kriging models are least
- *      certain (largest predicted variance of ln value, sfdopt_infill),
+ *      training designs where those objectives' kriging models of ln value
+ *      expect the largest errors (SFDOPT_STUDY_INFILL_CRITERION),
  *      evaluated, each surrogate refitted in the form step 3 chose, and the
  *      validation errors measured again (docs/sfdopt-study.md, "Infill");
  *   5. optimisation on the surrogates: SQP for one objective (from the start
@@ -165,8 +165,18 @@ typedef enum sfdopt_study_param {
   SFDOPT_STUDY_INFILL_BUDGET = 16,      /* infill designs at most, 0 none, [0, 1e6] [80] */
   SFDOPT_STUDY_INFILL_TARGET = 17,      /* the objectives' largest relative validation
                                            error that ends the infill, [0, 1e6] [0.1] */
-  SFDOPT_STUDY_INFILL_BATCH = 18        /* infill designs per round, [1, 1e6] [10] */
+  SFDOPT_STUDY_INFILL_BATCH = 18,       /* infill designs per round, [1, 1e6] [10] */
+  SFDOPT_STUDY_INFILL_CRITERION = 19    /* sfdopt_study_infill_criterion [EPE] */
 } sfdopt_study_param;
+
+/* Where the infill designs go (SFDOPT_STUDY_INFILL_CRITERION), on each
+ * objective's kriging model of ln value (docs/sfdopt-study.md, "Infill"). */
+typedef enum sfdopt_study_infill_criterion {
+  SFDOPT_STUDY_INFILL_EPE = 0,     /* largest expected squared prediction error: the
+                                      variance plus the nearest design's squared
+                                      leave-one-out error (Liu, Cai & Ong 2017) */
+  SFDOPT_STUDY_INFILL_VARIANCE = 1 /* largest variance (sfdopt_infill) */
+} sfdopt_study_infill_criterion;
 
 /* What sfdopt_study_result reports (a run must have reached the step). */
 typedef enum sfdopt_study_result_id {

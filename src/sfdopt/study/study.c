@@ -43,6 +43,8 @@ static const sfdopt_param_spec study_params[] = {
      "largest relative validation error that ends the infill", 0, 1e6, 0},
     {SFDOPT_STUDY_INFILL_BATCH, "SFDOPT_STUDY_INFILL_BATCH", "infill designs per round", 1, 1e6,
      1},
+    {SFDOPT_STUDY_INFILL_CRITERION, "SFDOPT_STUDY_INFILL_CRITERION",
+     "infill criterion: 0 expected prediction error, 1 variance", 0, 1, 1},
 };
 #define N_SPECS (sizeof study_params / sizeof study_params[0])
 
@@ -126,6 +128,7 @@ int sfdopt_study_create(sfdopt_study **out, size_t n_vars, size_t n_outputs) {
   h->opt[SFDOPT_STUDY_INFILL_BUDGET] = 80;
   h->opt[SFDOPT_STUDY_INFILL_TARGET] = 0.1;
   h->opt[SFDOPT_STUDY_INFILL_BATCH] = 10;
+  h->opt[SFDOPT_STUDY_INFILL_CRITERION] = SFDOPT_STUDY_INFILL_EPE;
   h->seed = 1;
   *out = h;
   return SFDOPT_OK;

@@ -17,7 +17,7 @@
 #define STUDY_MAX_DIM 1000   /* n_vars, n_outputs, an output's components */
 #define STUDY_WHY 256        /* bytes of a failed design's message */
 #define STUDY_MSG 512        /* bytes of the handle's message */
-#define STUDY_N_PARAMS 19    /* options are indexed by sfdopt_study_param, 1 .. 18 */
+#define STUDY_N_PARAMS 20    /* options are indexed by sfdopt_study_param, 1 .. 19 */
 /* A verified design meets a constraint within this fraction of |limit|: an
  * optimum on a constraint lands on either side of it, by SQP's tolerance
  * (SFDOPT_SQP_CTOL, 1e-9 of the scaled constraint) and the surrogate's
@@ -71,6 +71,7 @@ typedef struct study_results {
   study_batch b[4];   /* indexed by sfdopt_study_phase; b[DESIGNS] has room for
                          SAMPLES + INFILL_BUDGET rows, n of them used */
   size_t infill_designs, infill_rounds;
+  size_t chosen_at;           /* successful training designs at the last full choice */
   int target_met;
   char infill_end[STUDY_MSG]; /* why the infill ended (sfdopt_study_infill_end) */
   size_t n_rounds;        /* validation rounds: 1 + infill_rounds, after step 4 */

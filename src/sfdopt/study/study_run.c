@@ -191,11 +191,20 @@ static int training_set(sfdopt_study *h, size_t *m, double **x, double **y, doub
   return SFDOPT_OK;
 }
 
+/* An infill round's refit chooses the surrogates again among all the
+ * candidates once the designs that succeeded have grown by this factor
+ * since the last choice (a form chosen on a few designs need not suit many:
+ * ln y can win on 12 designs of a function that y fits far better on 40);
+ * between such rounds it refits the chosen forms, which costs a fraction. */
+#define STUDY_RECHOOSE_GROWTH 1.5
+
 /* Every output's surrogate fitted to the successful training designs, their
  * leave-one-out values the designs' pred: chosen among the candidates
- * (refit 0, step 3), or refitted in the form chosen (refit 1, after an
- * infill round; where that fails, chosen again). The set is replaced whole
- * or not at all: on a failure the surrogates and preds stay as they were. */
+ * (refit 0, step 3, and after an infill round that brought the designs to
+ * STUDY_RECHOOSE_GROWTH times those of the last choice), or refitted in the
+ * form chosen (refit 1; where that fails, chosen again). The set is replaced
+ * whole or not at all: on a failure the surrogates and preds stay as they
+ * were. */
 static int fit_surrogates(sfdopt_study *h, int refit) {
   study_results *R = &h->r;
   study_batch *b = &R->b[SFDOPT_STUDY_PHASE_DESIGNS];
@@ -204,6 +213,7 @@ static int fit_surrogates(sfdopt_study *h, int refit) {
   double *x, *y, *c;
   int rc = training_set(h, &m, &x, &y, &c);
   if (rc != SFDOPT_OK) return rc;
+  if (refit && (double)m >= STUDY_RECHOOSE_GROWTH * (double)R->chosen_at) refit = 0;
   study_fit *fit = calloc(no, sizeof *fit);
   double *loo = malloc(sizeof *loo * (m ? m : 1)), *pred = malloc(sizeof *pred * no * n);
   if (!fit || !loo || !pred) rc = no_memory(h, "the surrogates", m);
@@ -230,6 +240,7 @@ static int fit_surrogates(sfdopt_study *h, int refit) {
   if (rc == SFDOPT_OK) {
     R->fit = fit;
     memcpy(b->pred, pred, sizeof *pred * no * n);
+    if (!refit) R->chosen_at = m;
   }
   free(pred);
   return rc;

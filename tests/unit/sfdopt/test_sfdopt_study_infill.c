@@ -65,12 +65,15 @@ static void defaults(void **state) {
   assert_true(v == 0.1);
   assert_int_equal(sfdopt_study_get(h, SFDOPT_STUDY_INFILL_BATCH, &v), SFDOPT_OK);
   assert_true(v == 10);
+  assert_int_equal(sfdopt_study_get(h, SFDOPT_STUDY_INFILL_CRITERION, &v), SFDOPT_OK);
+  assert_true(v == SFDOPT_STUDY_INFILL_EPE);
   assert_int_equal(sfdopt_study_param_bounds(SFDOPT_STUDY_INFILL_BATCH, &lo, &hi), SFDOPT_OK);
   assert_true(lo == 1 && hi == 1e6);
   static const struct { sfdopt_study_param p; double v; } BAD[] = {
       {SFDOPT_STUDY_INFILL_BUDGET, -1}, {SFDOPT_STUDY_INFILL_BUDGET, 2.5},
       {SFDOPT_STUDY_INFILL_TARGET, -0.1}, {SFDOPT_STUDY_INFILL_TARGET, NAN},
-      {SFDOPT_STUDY_INFILL_BATCH, 0}};
+      {SFDOPT_STUDY_INFILL_BATCH, 0},    {SFDOPT_STUDY_INFILL_CRITERION, 2},
+      {SFDOPT_STUDY_INFILL_CRITERION, -1}};
   for (size_t i = 0; i < sizeof BAD / sizeof BAD[0]; ++i) {
     assert_int_equal(sfdopt_study_set(h, BAD[i].p, BAD[i].v), SFDOPT_EINVAL);
     assert_contains(sfdopt_study_errmsg(h), "SFDOPT_STUDY_INFILL_");
@@ -83,10 +86,12 @@ static void defaults(void **state) {
   sfdopt_study_destroy(h);
 }
 
+/* The rounds with each criterion (the state: an sfdopt_study_infill_criterion). */
 static void rounds_until_target_or_budget(void **state) {
-  (void)state;
+  const int criterion = *(const int *)*state;
   phase_log l;
   sfdopt_study *h = peak_study(&l, 60, 6, 0.02);
+  assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_INFILL_CRITERION, criterion), SFDOPT_OK);
   assert_int_equal(sfdopt_study_run(h), SFDOPT_OK);
   const size_t added = (size_t)result(h, SFDOPT_STUDY_RESULT_INFILL_DESIGNS);
   const size_t rounds = (size_t)result(h, SFDOPT_STUDY_RESULT_INFILL_ROUNDS);
@@ -136,8 +141,11 @@ static void rounds_until_target_or_budget(void **state) {
     assert_int_equal(sfdopt_study_round(h, r, NULL, NULL, e), SFDOPT_OK);
     assert_true(e[0] > 0.02);
   }
-  /* infill worked: the peak's largest error fell by at least half */
+  /* infill worked: the peak's largest error (41% on the 12 designs) fell by
+   * at least half; with the expected prediction error the target is met
+   * (after 36 designs: the variance alone spends the 60 to 2.7%) */
   assert_true(last[0] < 0.5 * first[0]);
+  if (criterion == SFDOPT_STUDY_INFILL_EPE) assert_true(met);
   /* the designs: inside the bounds, each at least 1e-6 from every other */
   double x[2 * 72];
   for (size_t i = 0; i < 12 + added; ++i) {
@@ -319,8 +327,11 @@ static void deterministic(void **state) {
 }
 
 int main(void) {
+  static int EPE = SFDOPT_STUDY_INFILL_EPE, VARIANCE = SFDOPT_STUDY_INFILL_VARIANCE;
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(defaults),          cmocka_unit_test(rounds_until_target_or_budget),
+      cmocka_unit_test(defaults),
+      cmocka_unit_test_prestate(rounds_until_target_or_budget, &EPE),
+      cmocka_unit_test_prestate(rounds_until_target_or_budget, &VARIANCE),
       cmocka_unit_test(no_round_when_met), cmocka_unit_test(off),
       cmocka_unit_test(short_last_round),  cmocka_unit_test(failed_infill_designs),
       cmocka_unit_test(stop_in_a_round),   cmocka_unit_test(deterministic),
