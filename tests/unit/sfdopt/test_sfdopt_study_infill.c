@@ -307,6 +307,53 @@ static void failed_refit_keeps_surrogates(void **state) {
   sfdopt_study_destroy(h);
 }
 
+/* Branin's function (Jones et al. 1998), 0.398 to 308 on [-5, 10] x [0, 15]. */
+static void branin(const double *x, double *y, double *c) {
+  (void)c;
+  const double pi = 3.14159265358979323846, b = 5.1 / (4 * pi * pi), cc = 5 / pi;
+  const double u = x[1] - b * x[0] * x[0] + cc * x[0] - 6;
+  y[0] = u * u + 10 * (1 - 1 / (8 * pi)) * cos(x[0]) + 10;
+  y[1] = 1;
+}
+
+/* On 12 designs leave-one-out takes a GP of ln y for Branin's function,
+ * whose refits stay far off (above 40% on the validation designs up to 72
+ * designs); chosen again as the designs grow (at 18, then 30) it becomes a
+ * GP of y, within the 2% target on 36. With 5 infill designs (17 < 1.5 x 12)
+ * the form stays. */
+static void chosen_again_as_designs_grow(void **state) {
+  (void)state;
+  for (int t = 0; t < 2; ++t) {
+    phase_log l;
+    sfdopt_study *h = peak_study(&l, t == 0 ? 60 : 5, t == 0 ? 6 : 5, 0.02);
+    l.sim.f = branin;
+    assert_int_equal(sfdopt_study_set_variable(h, 0, NULL, -5, 10, SFDOPT_STUDY_LINEAR),
+                     SFDOPT_OK);
+    assert_int_equal(sfdopt_study_set_variable(h, 1, NULL, 0, 15, SFDOPT_STUDY_LINEAR),
+                     SFDOPT_OK);
+    assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_VALIDATION, 20), SFDOPT_OK);
+    assert_int_equal(sfdopt_study_set_seed(h, 1000), SFDOPT_OK);
+    assert_int_equal(sfdopt_study_run(h), SFDOPT_OK);
+    double tr, e0[2], e[2];
+    assert_int_equal(sfdopt_study_surrogate_get(h, 0, SFDOPT_STUDY_SURROGATE_TRANSFORM, &tr),
+                     SFDOPT_OK);
+    assert_int_equal(sfdopt_study_round(h, 0, NULL, NULL, e0), SFDOPT_OK);
+    assert_int_equal(sfdopt_study_round(h, sfdopt_study_round_count(h) - 1, NULL, NULL, e),
+                     SFDOPT_OK);
+    assert_true(e0[0] > 1); /* the first fit misses by over 100% */
+    if (t == 0) {
+      assert_true(tr == SFDOPT_STUDY_FIT_LINEAR);
+      assert_true(result(h, SFDOPT_STUDY_RESULT_INFILL_TARGET_MET) == 1);
+      assert_true(e[0] <= 0.02);
+      assert_true(result(h, SFDOPT_STUDY_RESULT_INFILL_DESIGNS) <= 36);
+    } else {
+      assert_true(tr == SFDOPT_STUDY_FIT_LOG); /* refitted in the form of 12 designs */
+      assert_int_equal(sfdopt_study_design_count(h, SFDOPT_STUDY_PHASE_DESIGNS), 17);
+    }
+    sfdopt_study_destroy(h);
+  }
+}
+
 /* The same settings and seed give the same designs. */
 static void deterministic(void **state) {
   (void)state;
@@ -335,7 +382,7 @@ int main(void) {
       cmocka_unit_test(no_round_when_met), cmocka_unit_test(off),
       cmocka_unit_test(short_last_round),  cmocka_unit_test(failed_infill_designs),
       cmocka_unit_test(stop_in_a_round),   cmocka_unit_test(deterministic),
-      cmocka_unit_test(failed_refit_keeps_surrogates),
+      cmocka_unit_test(failed_refit_keeps_surrogates), cmocka_unit_test(chosen_again_as_designs_grow),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
