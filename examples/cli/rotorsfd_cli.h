@@ -37,6 +37,10 @@ typedef struct cli_options {
   int gravity, gravity_set; /* --gravity: 1 on, 0 off */
   long steps_per_rev, transient_revs, record_revs;
   int steps_per_rev_set, transient_revs_set, record_revs_set;
+  int transient_auto;     /* --transient auto: RSFD_SIM_TRANSIENT_AUTO */
+  double steady_tol;      /* --steady-tol, RSFD_SIM_STEADY_TOL */
+  long steady_window;     /* --steady-window, RSFD_SIM_STEADY_WINDOW */
+  int steady_tol_set, steady_window_set;
   int integrator, integrator_set; /* an rsfd_integrator */
   double rtol, atol;
   int rtol_set, atol_set;
@@ -63,7 +67,12 @@ typedef struct cli_report {
   rsfd_reference_design design;
   double gravity, speed;
   int integrator;
-  long steps_per_rev, transient_revs, record_revs;
+  long steps_per_rev, transient_revs, record_revs; /* transient_revs: as run */
+  int transient_auto;   /* RSFD_SIM_TRANSIENT_AUTO */
+  long transient_max;   /* with it, RSFD_SIM_TRANSIENT_REVS: the most */
+  int settled;          /* RSFD_SIM_STAT_SETTLED: 1, 0, -1 (not asked or no record) */
+  double steady_tol;
+  long steady_window;
   double rtol, atol;
   int station;     /* response station */
   char station_name[CLI_NAME_LEN]; /* its name, or "station<i>" */

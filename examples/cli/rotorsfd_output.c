@@ -60,6 +60,13 @@ int cli_write_json(const cli_report *r) {
   PUT(root, "integrator", json_string(cli_integrator_name(r->integrator)));
   PUT(root, "steps_per_rev", json_integer(r->steps_per_rev));
   PUT(root, "transient_revs", json_integer(r->transient_revs));
+  PUT(root, "transient", json_string(r->transient_auto ? "auto" : "fixed"));
+  if (r->transient_auto) {
+    PUT(root, "transient_max_revs", json_integer(r->transient_max));
+    PUT(root, "settled", r->settled < 0 ? json_null() : json_boolean(r->settled));
+    PUT(root, "steady_tol", num(r->steady_tol));
+    PUT(root, "steady_window", json_integer(r->steady_window));
+  }
   PUT(root, "record_revs", json_integer(r->record_revs));
   PUT(root, "suggested_steps_per_rev",
       r->suggested_steps_per_rev > 0 ? json_integer(r->suggested_steps_per_rev) : json_null());

@@ -54,7 +54,15 @@ static void usage_simulate(FILE *f) {
         "Integration:\n"
         "  --integrator NAME      rk4 | rkf45 | rk8pd (default rk4, fixed step)\n"
         "  --steps-per-rev N      grid points per revolution, 4..65536 (default 256)\n"
-        "  --transient-revs N     revolutions discarded, >= 0 (default 200)\n"
+        "  --transient-revs N     revolutions discarded, >= 0 (default 200); with\n"
+        "                         --transient auto the most\n"
+        "  --transient auto|N     auto: end the transient when the motion has settled\n"
+        "                         (the once-per-revolution samples' statistics over\n"
+        "                         --steady-window revolutions stop changing to\n"
+        "                         --steady-tol of their scale; docs/simulation.md);\n"
+        "                         N: as --transient-revs N (default 200)\n"
+        "  --steady-tol X         relative, 1e-12..0.1 (default 1e-5)\n"
+        "  --steady-window N      revolutions per window, >= 1 (default 10)\n"
         "  --record-revs N        revolutions recorded, >= 1 (default 200)\n"
         "  --rtol X               relative tolerance of rkf45/rk8pd (default 1e-9)\n"
         "  --atol X               absolute tolerance of rkf45/rk8pd (default 1e-14)\n"
@@ -153,7 +161,7 @@ static int parse_choice(const char *opt, const char *s, const char *const *names
 enum {
   O_HELP, O_MODEL, O_STATE, O_CS, O_KA, O_MU, O_GRAVITY, O_STEPS, O_TRANSIENT, O_RECORD,
   O_INTEGRATOR, O_RTOL, O_ATOL, O_MAX_STEPS, O_TIME_LIMIT, O_STATION, O_DIRECTION, O_COUPLING, O_WINDOW, O_JSON, O_CSV,
-  O_PLOT, O_QUIET
+  O_PLOT, O_QUIET, O_TRANSIENT_MODE, O_STEADY_TOL, O_STEADY_WINDOW
 };
 
 static const cli_option OPTIONS[] = {
@@ -170,6 +178,8 @@ static const cli_option OPTIONS[] = {
     {"--window", O_WINDOW, 1},      {"--json", O_JSON, 0},
     {"--csv", O_CSV, 1},            {"--plot", O_PLOT, 1},
     {"--quiet", O_QUIET, 0},
+    {"--transient", O_TRANSIENT_MODE, 1}, {"--steady-tol", O_STEADY_TOL, 1},
+    {"--steady-window", O_STEADY_WINDOW, 1},
 };
 #define NOPTIONS ((int)(sizeof OPTIONS / sizeof OPTIONS[0]))
 
@@ -207,6 +217,26 @@ static int parse_simulate(int argc, char **argv, cli_options *o) {
       case O_TRANSIENT:
         rc = parse_count(opt, val, RSFD_SIM_TRANSIENT_REVS, &o->transient_revs);
         o->transient_revs_set = 1;
+        break;
+      case O_TRANSIENT_MODE:
+        o->transient_auto = strcmp(val, "auto") == 0;
+        if (!o->transient_auto) {
+          char *end;
+          strtol(val, &end, 10);
+          if (end == val) /* neither auto nor a count */
+            rc = usage_error("%s: '%s' is not auto or a number of revolutions", opt, val);
+          else
+            rc = parse_count(opt, val, RSFD_SIM_TRANSIENT_REVS, &o->transient_revs);
+          o->transient_revs_set = 1;
+        }
+        break;
+      case O_STEADY_TOL:
+        rc = parse_tolerance(opt, val, RSFD_SIM_STEADY_TOL, &o->steady_tol);
+        o->steady_tol_set = 1;
+        break;
+      case O_STEADY_WINDOW:
+        rc = parse_count(opt, val, RSFD_SIM_STEADY_WINDOW, &o->steady_window);
+        o->steady_window_set = 1;
         break;
       case O_RECORD:
         rc = parse_count(opt, val, RSFD_SIM_RECORD_REVS, &o->record_revs);
@@ -428,6 +458,10 @@ static void print_summary(const cli_report *r) {
   printf("  run        %s, %ld steps/rev, %ld + %ld revolutions, omega = %g rad/s, g = %g m/s^2\n",
          cli_integrator_name(r->integrator), r->steps_per_rev, r->transient_revs, r->record_revs,
          r->speed, r->gravity);
+  if (r->transient_auto)
+    printf("  transient  auto: %s %ld revolutions (at most %ld; tolerance %g, window %ld)\n",
+           r->settled == 1 ? "settled after" : "not settled within", r->transient_revs,
+           r->transient_max, r->steady_tol, r->steady_window);
   if (r->coupling >= 0) printf("  coupling   %s kinematics%s\n", model_coupling_kind_name(r->coupling),
                                r->coupling_enabled ? "" : " (switched off)");
   printf("  response   %s %s (station %d), %s window\n", r->station_name,
@@ -488,6 +522,10 @@ int cli_simulate(int argc, char **argv) {
        set_param(sim, RSFD_SIM_TRANSIENT_REVS, (double)o.transient_revs, "--transient-revs")) ||
       (o.record_revs_set &&
        set_param(sim, RSFD_SIM_RECORD_REVS, (double)o.record_revs, "--record-revs")) ||
+      (o.transient_auto && set_param(sim, RSFD_SIM_TRANSIENT_AUTO, 1, "--transient")) ||
+      (o.steady_tol_set && set_param(sim, RSFD_SIM_STEADY_TOL, o.steady_tol, "--steady-tol")) ||
+      (o.steady_window_set &&
+       set_param(sim, RSFD_SIM_STEADY_WINDOW, (double)o.steady_window, "--steady-window")) ||
       (o.rtol_set && set_param(sim, RSFD_SIM_RTOL, o.rtol, "--rtol")) ||
       (o.atol_set && set_param(sim, RSFD_SIM_ATOL, o.atol, "--atol")) ||
       (o.max_steps_set &&
@@ -527,8 +565,11 @@ int cli_simulate(int argc, char **argv) {
   }
   r.integrator = (int)sim_get(sim, RSFD_SIM_INTEGRATOR);
   r.steps_per_rev = (long)sim_get(sim, RSFD_SIM_STEPS_PER_REV);
-  r.transient_revs = (long)sim_get(sim, RSFD_SIM_TRANSIENT_REVS);
+  r.transient_revs = r.transient_max = (long)sim_get(sim, RSFD_SIM_TRANSIENT_REVS);
   r.record_revs = (long)sim_get(sim, RSFD_SIM_RECORD_REVS);
+  r.transient_auto = sim_get(sim, RSFD_SIM_TRANSIENT_AUTO) != 0;
+  r.steady_tol = sim_get(sim, RSFD_SIM_STEADY_TOL);
+  r.steady_window = (long)sim_get(sim, RSFD_SIM_STEADY_WINDOW);
   r.rtol = sim_get(sim, RSFD_SIM_RTOL);
   r.atol = sim_get(sim, RSFD_SIM_ATOL);
   r.bearing = -1;
@@ -546,9 +587,17 @@ int cli_simulate(int argc, char **argv) {
   rsfd_sim_get_stat(sim, RSFD_SIM_STAT_END_TIME, &r.end_time);
   rsfd_sim_get_stat(sim, RSFD_SIM_STAT_FAILED_ELEMENT, &fe);
   r.failed_element = (int)fe;
-  double sug = 0;
+  double sug = 0, settled = -1, ran = 0;
   rsfd_sim_get_stat(sim, RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV, &sug);
   r.suggested_steps_per_rev = (long)sug;
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_SETTLED, &settled);
+  r.settled = (int)settled;
+  if (r.status == RSFD_OK && rsfd_sim_get_stat(sim, RSFD_SIM_STAT_TRANSIENT_REVS, &ran) == RSFD_OK)
+    r.transient_revs = (long)ran;
+  if (r.status == RSFD_OK && r.transient_auto && r.settled == 0 && !o.quiet)
+    fprintf(stderr, "rotorsfd simulate: warning: the motion did not settle within %ld transient "
+                    "revolutions (--steady-tol %g, --steady-window %ld); recorded after them\n",
+            r.transient_max, r.steady_tol, r.steady_window);
   const double *data;
   if (rsfd_sim_record_data(sim, 0, RSFD_CHANNEL_X, &data, &r.samples) != RSFD_OK) r.samples = 0;
 

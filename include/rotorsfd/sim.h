@@ -84,7 +84,21 @@ typedef enum rsfd_sim_param {
    * keeps their peak magnitudes (rsfd_sim_peak_element_force,
    * rsfd_sim_peak_ground_force; docs/simulation.md); 0 (default): it does
    * not, and a run is the same, bit for bit, either way. */
-  RSFD_SIM_TRACK_FORCES = 11
+  RSFD_SIM_TRACK_FORCES = 11,
+  /* 1: the transient ends when the motion has settled (docs/simulation.md,
+   * "Steady state detected"): once per revolution the state is sampled (the
+   * Poincaré section), and the run starts recording at the first revolution
+   * boundary where the statistics of every degree of freedom over the last
+   * RSFD_SIM_STEADY_WINDOW revolutions have stopped changing, to
+   * RSFD_SIM_STEADY_TOL of their scale, and no geometric decay is left above
+   * it; RSFD_SIM_TRANSIENT_REVS is then the most transient revolutions run,
+   * after which the run records anyway and RSFD_SIM_STAT_SETTLED says it did
+   * not settle. 0 (default): exactly RSFD_SIM_TRANSIENT_REVS revolutions,
+   * and a run is the same, bit for bit, as without these options. */
+  RSFD_SIM_TRANSIENT_AUTO = 12,
+  RSFD_SIM_STEADY_TOL = 13,    /* relative, [1e-12, 0.1], default 1e-5 */
+  RSFD_SIM_STEADY_WINDOW = 14  /* revolutions per window, integer [1, 100000], default 10:
+                                  the first check comes after 3 windows */
 } rsfd_sim_param;
 
 /* Counters and results of the last run. */
@@ -104,7 +118,14 @@ typedef enum rsfd_sim_stat {
    * for this model"; otherwise, and for the adaptive integrators, 0. The
    * check changes no other result, and its right-hand-side evaluations are
    * not counted in RSFD_SIM_STAT_RHS_EVALUATIONS. */
-  RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV = 7
+  RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV = 7,
+  /* The transient revolutions the last run made before it recorded (the
+   * setting, or with RSFD_SIM_TRANSIENT_AUTO where it settled), and
+   * whether it settled: 1 by the criterion, 0 not within
+   * RSFD_SIM_TRANSIENT_REVS, -1 without RSFD_SIM_TRANSIENT_AUTO (or a run
+   * that ended before its record window). */
+  RSFD_SIM_STAT_TRANSIENT_REVS = 8,
+  RSFD_SIM_STAT_SETTLED = 9
 } rsfd_sim_stat;
 
 /* Channels of a record. */

@@ -234,6 +234,29 @@ bad 2 --time-limit simulate --time-limit -1
 bad 3 "RSFD_SIM_MAX_STEPS" simulate --max-steps 100 --transient-revs 1 --record-revs 1
 run simulate --max-steps 512 --transient-revs 1 --record-revs 1 --quiet
 [ $RC -eq 0 ] && pass || fail "--max-steps 512 (just the run's steps): status $RC: $(cat "$TMP/err")"
+# --transient auto: settled well before the 200 revolutions, the harmonics of the
+# fixed run to 1e-6; with at most 20 transient revolutions (fewer than the three
+# windows of the first check) not settled, said on stderr, status 0; bad values
+bad 2 --transient simulate --transient sometime
+bad 2 --steady-tol simulate --transient auto --steady-tol 0.5
+bad 2 --steady-window simulate --transient auto --steady-window 0
+"$BIN" simulate --state misalignment --record-revs 20 --json >"$TMP/fixed.json" 2>"$TMP/err" || fail "simulate (fixed): $(cat "$TMP/err")"
+"$BIN" simulate --state misalignment --record-revs 20 --transient auto --json >"$TMP/auto.json" 2>"$TMP/err" || fail "simulate --transient auto: $(cat "$TMP/err")"
+if "$PY" - "$TMP/fixed.json" "$TMP/auto.json" <<'EOF'
+import json, sys
+f, a = (json.load(open(p)) for p in sys.argv[1:])
+assert f["transient"] == "fixed" and "settled" not in f and f["transient_revs"] == 200
+assert a["transient"] == "auto" and a["settled"] is True and a["transient_max_revs"] == 200
+assert 29 <= a["transient_revs"] < 60, a["transient_revs"]
+assert (a["steady_tol"], a["steady_window"]) == (1e-5, 10)
+for h in ("1X", "2X", "3X"):
+    x, y = f["harmonics"][h], a["harmonics"][h]
+    assert abs(x - y) <= 1e-6 * abs(x), (h, x, y)
+EOF
+then pass; else fail "--transient auto against the fixed run"; fi
+run simulate --transient auto --transient-revs 20 --record-revs 5
+if [ $RC -eq 0 ] && grep -q "did not settle within 20" "$TMP/err" && grep -q "not settled within 20" "$TMP/out"
+then pass; else fail "--transient auto --transient-revs 20: status $RC, $(cat "$TMP/err")"; fi
 # a stiff model (damper 1 5.011 m long) under rkf45: its automatic budget stops it at once
 "$PY" - "$SRC/examples/models/reference.json" "$TMP/stiff.json" <<'EOF'
 import json, sys

@@ -14,6 +14,7 @@
 #include "model/model_internal.h"
 #include "core/param_table.h"
 #include "model/system.h"
+#include "steady_state.h"
 #include "step_check.h"
 #include "rotorsfd/status.h"
 
@@ -36,6 +37,12 @@ static const rsfd_param_spec SPEC[NPARAM] = {
     {RSFD_SIM_TIME_LIMIT, "RSFD_SIM_TIME_LIMIT", "wall-clock limit of a run (s; 0: none)", 0, 1e9,
      0},
     {RSFD_SIM_TRACK_FORCES, "RSFD_SIM_TRACK_FORCES", "track the peak forces (0 or 1)", 0, 1, 1},
+    {RSFD_SIM_TRANSIENT_AUTO, "RSFD_SIM_TRANSIENT_AUTO",
+     "end the transient when the motion has settled (0 or 1)", 0, 1, 1},
+    {RSFD_SIM_STEADY_TOL, "RSFD_SIM_STEADY_TOL", "steady-state tolerance (relative)", 1e-12, 0.1,
+     0},
+    {RSFD_SIM_STEADY_WINDOW, "RSFD_SIM_STEADY_WINDOW", "steady-state window (revolutions)", 1,
+     100000, 1},
 };
 
 static void records_free(rsfd_sim *s) {
@@ -86,6 +93,9 @@ int rsfd_sim_create(rsfd_sim **out, const rsfd_model *m) {
   s->v[RSFD_SIM_MAX_STEPS] = 0;
   s->v[RSFD_SIM_TIME_LIMIT] = 0;
   s->v[RSFD_SIM_TRACK_FORCES] = 0;
+  s->v[RSFD_SIM_TRANSIENT_AUTO] = 0;
+  s->v[RSFD_SIM_STEADY_TOL] = 1e-5;
+  s->v[RSFD_SIM_STEADY_WINDOW] = 10;
   s->peakg = NAN;
   s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
   *out = s;
@@ -200,6 +210,7 @@ typedef struct run {
                         between uses; NULL when not tracking */
   double preload[2]; /* and the sum of the centred stations' preloads */
   long long kend;    /* grid point whose step the run ended in (or reached) */
+  rsfd_steady *steady; /* RSFD_SIM_TRANSIENT_AUTO: the detector; NULL when off or settled */
   int fail_dof;      /* divergence: the displacement beyond the bound, -1 if none */
   double fail_value; /* and its value */
 } run;
@@ -390,6 +401,23 @@ static void budget_message(run *r, const rsfd_budget *b, int rc, double t) {
                     t, b->span);
 }
 
+/* RSFD_SIM_TRANSIENT_AUTO at revolution boundary k of the transient: the
+ * Poincaré sample; once settled, the record window starts here (and the run
+ * is that much shorter). At the most transient revolutions the window starts
+ * anyway, not settled. */
+static void settle_check(run *r, long long k) {
+  rsfd_sim *s = r->s;
+  const int settled = k < r->ktrans && rsfd_steady_add(r->steady, r->y);
+  if (!settled && k < r->ktrans) return;
+  s->stat[RSFD_SIM_STAT_SETTLED] = settled;
+  if (settled) {
+    r->ktotal = k + (r->ktotal - r->ktrans);
+    r->ktrans = k;
+    for (int i = 0; i < s->nrec; ++i) s->rec[i].t0 = (double)k * r->dt;
+  }
+  r->steady = NULL; /* the run owns it; freed by rsfd_sim_run */
+}
+
 static int integrate(run *r) {
   rsfd_sim *s = r->s;
   const int kind = (int)s->v[RSFD_SIM_INTEGRATOR];
@@ -417,6 +445,7 @@ static int integrate(run *r) {
   const size_t ny = (size_t)(2 * r->nd);
   if (ck) memcpy(ck + 2 * ny, r->y, ny * sizeof *ck);
   for (; k < r->ktotal; ++k) {
+    if (r->steady && k % r->spr == 0) settle_check(r, k);
     if ((rc = grid_point(r, k)) != RSFD_OK) break;
     if (ck && k == knext) { /* a revolution boundary: once per revolution */
       memcpy(ck + ny * (size_t)((k / r->spr) & 1), r->y, ny * sizeof *ck);
@@ -598,6 +627,18 @@ int rsfd_sim_run(rsfd_sim *s) {
   r.spr = (long long)s->v[RSFD_SIM_STEPS_PER_REV];
   r.ktrans = (long long)s->v[RSFD_SIM_TRANSIENT_REVS] * r.spr;
   r.ktotal = r.ktrans + (long long)s->v[RSFD_SIM_RECORD_REVS] * r.spr;
+  s->stat[RSFD_SIM_STAT_SETTLED] = -1;
+  rsfd_steady steady;
+  int steady_on = 0;
+  if (s->v[RSFD_SIM_TRANSIENT_AUTO] != 0) {
+    if (rsfd_steady_init(&steady, (size_t)r.nd, (size_t)s->v[RSFD_SIM_STEADY_WINDOW],
+                         s->v[RSFD_SIM_STEADY_TOL]) != RSFD_OK) {
+      rsfd_errmsg_set(s->msg, "rsfd_sim_run: out of memory");
+      return (int)(s->stat[RSFD_SIM_STAT_STATUS] = RSFD_ENOMEM);
+    }
+    steady_on = 1;
+    r.steady = &steady;
+  }
   r.dt = RSFD_TWO_PI / (m->v[RSFD_MODEL_SPEED] * (double)r.spr);
   r.maxdisp = s->v[RSFD_SIM_MAX_DISPLACEMENT];
   s->nmaxeps = m->nel;
@@ -630,6 +671,8 @@ int rsfd_sim_run(rsfd_sim *s) {
     for (int i = 0; i < m->nel; ++i) s->maxeps[i] = NAN;
     if ((rc = rsfd_sim_start_state(s, r.y, "rsfd_sim_run")) == RSFD_OK) rc = integrate(&r);
     s->stat[RSFD_SIM_STAT_RHS_EVALUATIONS] = (double)r.sys.nrhs;
+    if (r.kend >= r.ktrans) s->stat[RSFD_SIM_STAT_TRANSIENT_REVS] = (double)(r.ktrans / r.spr);
+    else s->stat[RSFD_SIM_STAT_SETTLED] = -1; /* ended before a record window */
     if ((rc == RSFD_ETOUCH || rc == RSFD_EDIVERGED) && r.ck) diagnose(&r, rc);
     for (int i = 0; i < r.sys.nel; ++i) {
       const rsfd_sys_element *e = &r.sys.el[i];
@@ -641,6 +684,7 @@ int rsfd_sim_run(rsfd_sim *s) {
   free(r.y);
   free(r.ck);
   free(r.fbuf);
+  if (steady_on) rsfd_steady_free(&steady);
   rsfd_system_free(&r.sys);
   return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
 }

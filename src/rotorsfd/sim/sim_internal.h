@@ -9,8 +9,8 @@
 #include "model/system.h"
 #include "rotorsfd/sim.h"
 
-#define RSFD_SIM_NPARAM 11
-#define RSFD_SIM_NSTAT 7
+#define RSFD_SIM_NPARAM 14
+#define RSFD_SIM_NSTAT 9
 
 typedef struct record {
   int station; /* -1 for record 0 until a run resolves the response station */
