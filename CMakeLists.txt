@@ -72,13 +72,16 @@ find_library(RSFD_LIBM m)
 
 # Each library's own list (also in its .pc file and, for the static archive,
 # in the CMake package): librotorsfd needs GSL, LAPACKE, OpenBLAS, jansson
-# and libm; libsfdopt only LAPACKE, OpenBLAS (CBLAS) and libm.
+# and libm; libsfdopt only LAPACKE, OpenBLAS (CBLAS), POSIX threads and libm.
 add_library(rsfd_deps INTERFACE)
 target_include_directories(rsfd_deps INTERFACE ${GSL_INCLUDE_DIRS})
 target_link_libraries(rsfd_deps INTERFACE ${GSL_LIBRARY} PkgConfig::LAPACKE PkgConfig::OPENBLAS
   PkgConfig::JANSSON)
+# libsfdopt's study engine fits its surrogate candidates on POSIX threads
+# (SFDOPT_STUDY_THREADS); in glibc 2.34 and later they are libc's own.
+find_package(Threads REQUIRED)
 add_library(sfdopt_deps INTERFACE)
-target_link_libraries(sfdopt_deps INTERFACE PkgConfig::LAPACKE PkgConfig::OPENBLAS)
+target_link_libraries(sfdopt_deps INTERFACE PkgConfig::LAPACKE PkgConfig::OPENBLAS Threads::Threads)
 if(RSFD_LIBM)
   target_link_libraries(rsfd_deps INTERFACE ${RSFD_LIBM})
   target_link_libraries(sfdopt_deps INTERFACE ${RSFD_LIBM})
@@ -151,7 +154,7 @@ target_include_directories(rotorsfd_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/ro
 
 file(GLOB_RECURSE SFDOPT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/sfdopt/*.c)
 rsfd_add_library(sfdopt DEFINE SFDOPT_BUILDING MAP ${PROJECT_SOURCE_DIR}/src/sfdopt/sfdopt.map
-  VERSION ${SFDOPT_VERSION} DEPS sfdopt_deps STATIC_LIBS lapacke openblas m
+  VERSION ${SFDOPT_VERSION} DEPS sfdopt_deps STATIC_LIBS lapacke openblas pthread m
   SOURCES ${SFDOPT_SOURCES})
 target_include_directories(sfdopt_objects PRIVATE ${PROJECT_SOURCE_DIR}/src/sfdopt
   ${PROJECT_SOURCE_DIR}/src)

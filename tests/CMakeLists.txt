@@ -186,10 +186,12 @@ add_test(NAME tsan_concurrent_handles COMMAND test_concurrent_handles)
 # hand-made synchronisation): one thread
 set_tests_properties(tsan_concurrent_handles PROPERTIES ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 # `rotorsfd study --threads 2` on a small study (tests/cli/study.sh's sizes),
-# in ThreadSanitizer builds only: cli_study runs the study on threads elsewhere
+# its surrogates' candidates fitted on the two threads too (SFDOPT_STUDY_THREADS)
+# and two infill rounds, in ThreadSanitizer builds only: cli_study runs the study
+# on threads elsewhere
 if(TARGET rotorsfd_cli AND RSFD_SANITIZE MATCHES "thread")
   add_test(NAME tsan_study_threads
-    COMMAND sh -c "rm -rf \"$1\" && \"$0\" study --samples 8 --validation 2 --population 8 --generations 5 --transient-revs 20 --record-revs 20 --sensitivity-points 5 --seed 3 --states normal,misalignment --threads 2 --no-plots --quiet --out \"$1\" && test -s \"$1/report.json\""
+    COMMAND sh -c "rm -rf \"$1\" && \"$0\" study --samples 8 --validation 2 --population 8 --generations 5 --transient-revs 20 --record-revs 20 --sensitivity-points 5 --seed 3 --states normal,misalignment --threads 2 --infill-budget 6 --infill-batch 3 --infill-target 0.001 --no-plots --quiet --out \"$1\" && test -s \"$1/report.json\""
             $<TARGET_FILE:rotorsfd_cli> ${CMAKE_CURRENT_BINARY_DIR}/tsan-study)
   set_tests_properties(tsan_study_threads PROPERTIES ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 endif()

@@ -120,7 +120,9 @@ static int configure(const study_settings *s, size_t st, const double *start, sf
              {SFDOPT_STUDY_INFILL_BUDGET, (double)s->infill_budget},
              {SFDOPT_STUDY_INFILL_TARGET, s->infill_target},
              {SFDOPT_STUDY_INFILL_BATCH, (double)s->infill_batch},
-             {SFDOPT_STUDY_INFILL_CRITERION, (double)s->infill_criterion}};
+             {SFDOPT_STUDY_INFILL_CRITERION, (double)s->infill_criterion},
+             /* the surrogates' fits on the simulations' threads (the same bytes) */
+             {SFDOPT_STUDY_THREADS, (double)s->threads}};
   for (size_t i = 0; rc == SFDOPT_OK && i < sizeof opt / sizeof opt[0]; ++i)
     rc = sfdopt_study_set(h, opt[i].p, opt[i].v);
   if (rc == SFDOPT_OK) rc = sfdopt_study_set_start(h, start);

@@ -36,8 +36,9 @@
  * also when the run stopped early (up to the last step done).
  *
  * Same settings, seed and callback results give the same bytes on every run
- * and thread count: the engine is serial and the callback's rows are
- * independent. */
+ * and thread count: the engine is serial but for the surrogate candidates'
+ * fits (SFDOPT_STUDY_THREADS), each of which is independent, and the
+ * callback's rows are independent. */
 #ifndef SFDOPT_STUDY_H
 #define SFDOPT_STUDY_H
 
@@ -166,7 +167,10 @@ typedef enum sfdopt_study_param {
   SFDOPT_STUDY_INFILL_TARGET = 17,      /* the objectives' largest relative validation
                                            error that ends the infill, [0, 1e6] [0.1] */
   SFDOPT_STUDY_INFILL_BATCH = 18,       /* infill designs per round, [1, 1e6] [10] */
-  SFDOPT_STUDY_INFILL_CRITERION = 19    /* sfdopt_study_infill_criterion [EPE] */
+  SFDOPT_STUDY_INFILL_CRITERION = 19,   /* sfdopt_study_infill_criterion [EPE] */
+  SFDOPT_STUDY_THREADS = 20             /* threads the surrogate candidates of an output
+                                           are fitted on (the engine's only threads; the
+                                           same bytes for any value), [1, 256] [1] */
 } sfdopt_study_param;
 
 /* Where the infill designs go (SFDOPT_STUDY_INFILL_CRITERION), on each

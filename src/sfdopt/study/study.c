@@ -45,6 +45,7 @@ static const sfdopt_param_spec study_params[] = {
      1},
     {SFDOPT_STUDY_INFILL_CRITERION, "SFDOPT_STUDY_INFILL_CRITERION",
      "infill criterion: 0 expected prediction error, 1 variance", 0, 1, 1},
+    {SFDOPT_STUDY_THREADS, "SFDOPT_STUDY_THREADS", "threads of the surrogate fits", 1, 256, 1},
 };
 #define N_SPECS (sizeof study_params / sizeof study_params[0])
 
@@ -129,6 +130,7 @@ int sfdopt_study_create(sfdopt_study **out, size_t n_vars, size_t n_outputs) {
   h->opt[SFDOPT_STUDY_INFILL_TARGET] = 0.1;
   h->opt[SFDOPT_STUDY_INFILL_BATCH] = 10;
   h->opt[SFDOPT_STUDY_INFILL_CRITERION] = SFDOPT_STUDY_INFILL_EPE;
+  h->opt[SFDOPT_STUDY_THREADS] = 1;
   h->seed = 1;
   *out = h;
   return SFDOPT_OK;

@@ -17,7 +17,7 @@
 #define STUDY_MAX_DIM 1000   /* n_vars, n_outputs, an output's components */
 #define STUDY_WHY 256        /* bytes of a failed design's message */
 #define STUDY_MSG 512        /* bytes of the handle's message */
-#define STUDY_N_PARAMS 20    /* options are indexed by sfdopt_study_param, 1 .. 19 */
+#define STUDY_N_PARAMS 21    /* options are indexed by sfdopt_study_param, 1 .. 20 */
 /* A verified design meets a constraint within this fraction of |limit|: an
  * optimum on a constraint lands on either side of it, by SQP's tolerance
  * (SFDOPT_SQP_CTOL, 1e-9 of the scaled constraint) and the surrogate's
@@ -210,6 +210,13 @@ int study_choose(const sfdopt_study *h, size_t rule, size_t n, const double *pre
 size_t study_objective_count(const sfdopt_study *h);
 size_t study_objective_output(const sfdopt_study *h, size_t i);
 size_t study_constraint_count(const sfdopt_study *h);
+
+/* ---- threads (study_pool.c) ---------------------------------------------- */
+
+/* task(ctx, i) for i in [0, n), on up to `threads` threads (the caller's
+ * one of them); returns when all are done. Each task must write only its
+ * own results. */
+void study_pool_run(size_t n, int threads, void (*task)(void *ctx, size_t i), void *ctx);
 
 /* ---- infill (study_infill.c) --------------------------------------------- */
 

@@ -174,76 +174,138 @@ static double largest_magnitude(const sfdopt_study *h, size_t k, size_t m, const
   return s;
 }
 
-int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const double *y,
-                     const double *c, study_fit *fit, double *loo) {
+/* One candidate of an output: its form, and once fitted its model, its
+ * leave-one-out values and errors, or the status that kept it out. */
+typedef struct candidate {
+  int mi, t, kernel, is_gp; /* MAPS[mi], transform, kernel as reported */
+  size_t q;
+  const double *z, *v;      /* the designs in its map's cube, its fitted values */
+  int rc;
+  sfdopt_rbf *r;
+  sfdopt_gp *g;
+  double eps, mean, top;
+  double *pred;             /* m leave-one-out values */
+} candidate;
+
+typedef struct candidates {
+  const sfdopt_study *h;
+  size_t k, m;
+  const double *y;
+  double scale;
+  candidate *c;
+} candidates;
+
+/* Fit candidate i (a task of study_pool_run: it writes only c[i]). */
+static void fit_one(void *ctx, size_t i) {
+  candidates *cs = ctx;
+  candidate *c = &cs->c[i];
+  const size_t m = cs->m, mm = m ? m : 1;
+  double *e = malloc(sizeof *e * c->q * mm), *w = malloc(sizeof *w * c->q);
+  c->pred = malloc(sizeof *c->pred * mm);
+  c->eps = 1;
+  c->rc = e && w && c->pred ? SFDOPT_OK : SFDOPT_ENOMEM;
+  if (c->rc == SFDOPT_OK)
+    c->rc = c->is_gp ? study_fit_gp(cs->h, m, c->z, c->v, c->q,
+                                    c->kernel - SFDOPT_STUDY_GP_KERNEL_BASE, &c->g)
+                     : fit_candidate(cs->h->nv, m, c->z, c->v, c->q, c->kernel, &c->r, &c->eps);
+  if (c->rc == SFDOPT_OK) c->rc = loo_values(c->r, c->g, c->t, m, c->q, c->v, e, w, c->pred);
+  if (c->rc == SFDOPT_OK) loo_stats(cs->h, cs->k, m, cs->y, c->pred, cs->scale, &c->mean, &c->top);
+  free(e), free(w);
+}
+
+/* The candidates' list in the order they are compared: maps, then output
+ * transforms, then kernels (the RBFs', then the GPs'); z[mi] and v[ti] hold
+ * each map's cube coordinates and each transform's fitted values. */
+static size_t list_candidates(const sfdopt_study *h, size_t k, size_t m, const double *x,
+                              const double *y, const double *c, double **z, double **v,
+                              candidate *out) {
   const study_output *o = &h->out[k];
-  const size_t qmax = o->comp > 1 ? o->comp : 1, nv = h->nv, mm = m ? m : 1;
+  const size_t nv = h->nv;
   const int kernel_set = study_opt_int(h, SFDOPT_STUDY_KERNEL);
   const int families = study_opt_int(h, SFDOPT_STUDY_SURROGATE_FAMILIES);
-  memset(fit, 0, sizeof *fit);
-  fit->loo_mean = INFINITY;
-  fit->val_mean = fit->val_max = fit->val_worst = NAN;
-  fit->scale = largest_magnitude(h, k, m, y);
-  double *z = malloc(sizeof *z * nv * mm), *v = malloc(sizeof *v * qmax * mm);
-  double *e = malloc(sizeof *e * qmax * mm), *pred = malloc(sizeof *pred * mm);
-  double *w = malloc(sizeof *w * qmax);
-  int *flags = malloc(sizeof *flags * nv);
-  int rc = (z && v && e && pred && w && flags) ? SFDOPT_OK : SFDOPT_ENOMEM, last = SFDOPT_OK;
-  for (size_t mi = 0; rc == SFDOPT_OK && mi < sizeof MAPS / sizeof MAPS[0]; ++mi) {
+  int flags[STUDY_MAX_DIM];
+  int tok[sizeof TRANSFORMS / sizeof TRANSFORMS[0]];
+  for (size_t ti = 0; ti < sizeof TRANSFORMS / sizeof TRANSFORMS[0]; ++ti)
+    tok[ti] = transform_wanted(h, o, TRANSFORMS[ti]) &&
+              study_fitted_values(h, k, TRANSFORMS[ti], m, y, c, v[ti]);
+  size_t n = 0;
+  for (size_t mi = 0; mi < sizeof MAPS / sizeof MAPS[0]; ++mi) {
     if (!map_wanted(h, MAPS[mi])) continue;
     study_map_flags(h, MAPS[mi], flags);
-    for (size_t i = 0; i < m; ++i) study_to_unit(h, flags, &x[nv * i], &z[nv * i]);
-    for (size_t ti = 0; rc == SFDOPT_OK && ti < sizeof TRANSFORMS / sizeof TRANSFORMS[0]; ++ti) {
-      const int t = TRANSFORMS[ti];
-      const size_t q = n_fitted(o, t);
-      if (!transform_wanted(h, o, t) || !study_fitted_values(h, k, t, m, y, c, v)) continue;
-      for (size_t kk = 0; rc == SFDOPT_OK && kk < N_KERNELS + N_GP_KERNELS; ++kk) {
+    for (size_t i = 0; i < m; ++i) study_to_unit(h, flags, &x[nv * i], &z[mi][nv * i]);
+    for (size_t ti = 0; ti < sizeof TRANSFORMS / sizeof TRANSFORMS[0]; ++ti) {
+      if (!tok[ti]) continue;
+      for (size_t kk = 0; kk < N_KERNELS + N_GP_KERNELS; ++kk) {
         const int is_gp = kk >= N_KERNELS;
         const int kernel = is_gp ? SFDOPT_STUDY_GP_KERNEL_BASE + GP_KERNELS[kk - N_KERNELS]
                                  : KERNELS[kk];
         if (!(families & (is_gp ? SFDOPT_STUDY_FAMILY_GP : SFDOPT_STUDY_FAMILY_RBF))) continue;
         if (!is_gp && kernel_set != SFDOPT_STUDY_AUTO && kernel_set != kernel) continue;
-        sfdopt_rbf *r = NULL;
-        sfdopt_gp *g = NULL;
-        double eps = 1;
-        int frc = is_gp ? study_fit_gp(h, m, z, v, q, GP_KERNELS[kk - N_KERNELS], &g)
-                        : fit_candidate(nv, m, z, v, q, kernel, &r, &eps);
-        if (frc == SFDOPT_OK) frc = loo_values(r, g, t, m, q, v, e, w, pred);
-        if (frc == SFDOPT_ENOMEM) rc = frc;
-        if (frc != SFDOPT_OK) { /* singular for this kernel: not a candidate */
-          last = frc;
-          sfdopt_rbf_destroy(r);
-          sfdopt_gp_destroy(g);
-          continue;
-        }
-        ++fit->candidates;
-        double mean, top;
-        loo_stats(h, k, m, y, pred, fit->scale, &mean, &top);
-        if (mean < fit->loo_mean) {
-          study_fit_free(fit);
-          fit->rbf = r;
-          fit->gp = g;
-          fit->family = is_gp ? SFDOPT_STUDY_FAMILY_GP : SFDOPT_STUDY_FAMILY_RBF;
-          fit->kernel = kernel;
-          fit->transform = t;
-          fit->input_map = MAPS[mi];
-          fit->epsilon = eps;
-          fit->loo_mean = mean;
-          fit->loo_max = top;
-          memcpy(loo, pred, sizeof *loo * m);
-        } else {
-          sfdopt_rbf_destroy(r);
-          sfdopt_gp_destroy(g);
-        }
+        candidate *cd = &out[n++];
+        memset(cd, 0, sizeof *cd);
+        cd->mi = (int)mi, cd->t = TRANSFORMS[ti], cd->kernel = kernel, cd->is_gp = is_gp;
+        cd->q = n_fitted(o, TRANSFORMS[ti]);
+        cd->z = z[mi], cd->v = v[ti];
       }
     }
   }
-  free(z);
-  free(v);
-  free(e);
-  free(pred);
-  free(w);
-  free(flags);
+  return n;
+}
+
+enum { N_MAPS = sizeof MAPS / sizeof MAPS[0], N_TRANSFORMS = sizeof TRANSFORMS / sizeof TRANSFORMS[0] };
+
+int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const double *y,
+                     const double *c, study_fit *fit, double *loo) {
+  const study_output *o = &h->out[k];
+  const size_t qmax = o->comp > 1 ? o->comp : 1, nv = h->nv, mm = m ? m : 1;
+  memset(fit, 0, sizeof *fit);
+  fit->loo_mean = INFINITY;
+  fit->val_mean = fit->val_max = fit->val_worst = NAN;
+  fit->scale = largest_magnitude(h, k, m, y);
+  double *z[N_MAPS], *v[N_TRANSFORMS];
+  int rc = SFDOPT_OK, last = SFDOPT_OK;
+  for (size_t i = 0; i < N_MAPS; ++i)
+    if (!(z[i] = malloc(sizeof **z * nv * mm))) rc = SFDOPT_ENOMEM;
+  for (size_t i = 0; i < N_TRANSFORMS; ++i)
+    if (!(v[i] = malloc(sizeof **v * qmax * mm))) rc = SFDOPT_ENOMEM;
+  candidate *cand = calloc(N_MAPS * N_TRANSFORMS * (N_KERNELS + N_GP_KERNELS), sizeof *cand);
+  if (!cand) rc = SFDOPT_ENOMEM;
+  size_t n = 0;
+  if (rc == SFDOPT_OK) {
+    n = list_candidates(h, k, m, x, y, c, z, v, cand);
+    candidates cs = {h, k, m, y, fit->scale, cand};
+    study_pool_run(n, study_opt_int(h, SFDOPT_STUDY_THREADS), fit_one, &cs);
+  }
+  /* compared in their order, as one after another: the least mean error
+   * wins, a tie keeps the earlier; the first out of memory ends it */
+  for (size_t i = 0; i < n; ++i) {
+    candidate *cd = &cand[i];
+    if (rc == SFDOPT_OK && cd->rc == SFDOPT_ENOMEM) rc = last = SFDOPT_ENOMEM;
+    if (rc == SFDOPT_OK && cd->rc != SFDOPT_OK) last = cd->rc; /* singular: not a candidate */
+    if (rc == SFDOPT_OK && cd->rc == SFDOPT_OK) {
+      ++fit->candidates;
+      if (cd->mean < fit->loo_mean) {
+        study_fit_free(fit);
+        fit->rbf = cd->r;
+        fit->gp = cd->g;
+        cd->r = NULL, cd->g = NULL;
+        fit->family = cd->is_gp ? SFDOPT_STUDY_FAMILY_GP : SFDOPT_STUDY_FAMILY_RBF;
+        fit->kernel = cd->kernel;
+        fit->transform = cd->t;
+        fit->input_map = MAPS[cd->mi];
+        fit->epsilon = cd->eps;
+        fit->loo_mean = cd->mean;
+        fit->loo_max = cd->top;
+        memcpy(loo, cd->pred, sizeof *loo * m);
+      }
+    }
+    sfdopt_rbf_destroy(cd->r);
+    sfdopt_gp_destroy(cd->g);
+    free(cd->pred);
+  }
+  free(cand);
+  for (size_t i = 0; i < N_MAPS; ++i) free(z[i]);
+  for (size_t i = 0; i < N_TRANSFORMS; ++i) free(v[i]);
   if (rc == SFDOPT_OK && !fit->rbf && !fit->gp) rc = last != SFDOPT_OK ? last : SFDOPT_EINVAL;
   if (rc != SFDOPT_OK) {
     study_msg(h, "sfdopt_study_run: surrogates: output %zu (%s): no candidate could be fitted "

@@ -1,6 +1,6 @@
 /* The study engine's determinism: the same settings give the same bytes of
- * every result, run after run, on a new handle, and whatever order the
- * callback evaluates its rows in. */
+ * every result, run after run, on a new handle, whatever order the callback
+ * evaluates its rows in, and on any number of threads (SFDOPT_STUDY_THREADS). */
 #include <stdlib.h>
 
 #include "test_sfdopt_study_util.h"
@@ -33,7 +33,7 @@ static void put(dump *d, const void *v, size_t n) {
 /* Every result of h, as bytes. */
 static dump dump_of(const sfdopt_study *h) {
   dump d = {NULL, 0, 0};
-  for (int id = SFDOPT_STUDY_RESULT_STEP; id <= SFDOPT_STUDY_RESULT_EVALUATIONS; ++id) {
+  for (int id = SFDOPT_STUDY_RESULT_STEP; id <= SFDOPT_STUDY_RESULT_INFILL_TARGET_MET; ++id) {
     double v;
     assert_int_equal(sfdopt_study_result(h, (sfdopt_study_result_id)id, &v), SFDOPT_OK);
     put(&d, &v, sizeof v);
@@ -50,12 +50,18 @@ static dump dump_of(const sfdopt_study *h) {
       put(&d, &st, sizeof st), put(&d, &met, sizeof met), put(&d, m, strlen(m) + 1);
     }
   for (size_t k = 0; k < 4; ++k)
-    for (int f = SFDOPT_STUDY_SURROGATE_KERNEL; f <= SFDOPT_STUDY_SURROGATE_VALIDATION_WORST; ++f) {
+    for (int f = SFDOPT_STUDY_SURROGATE_KERNEL; f <= SFDOPT_STUDY_SURROGATE_FAMILY; ++f) {
       double v;
       assert_int_equal(sfdopt_study_surrogate_get(h, k, (sfdopt_study_surrogate_field)f, &v),
                        SFDOPT_OK);
       put(&d, &v, sizeof v);
     }
+  for (size_t r = 0; r < sfdopt_study_round_count(h); ++r) {
+    size_t n;
+    double mean[4], max[4];
+    assert_int_equal(sfdopt_study_round(h, r, &n, mean, max), SFDOPT_OK);
+    put(&d, &n, sizeof n), put(&d, mean, sizeof mean), put(&d, max, sizeof max);
+  }
   const char *t = sfdopt_study_termination(h);
   put(&d, t, strlen(t) + 1);
   for (size_t i = 0; i < sfdopt_study_front_count(h); ++i) {
@@ -123,7 +129,41 @@ static void same_bytes(void **state) {
   sfdopt_study_destroy(g);
 }
 
+/* 1, 2 and 5 threads for the surrogates' candidates: the same bytes (the
+ * infill rounds, whose refits choose again, included). */
+static void same_bytes_on_threads(void **state) {
+  (void)state;
+  study_test_sim sim = {problem, NULL, 3, 4, 2, 0, 0, 0, 0, 0, NULL, 0};
+  dump ref = {NULL, 0, 0};
+  static const int THREADS[] = {1, 2, 5};
+  for (size_t i = 0; i < sizeof THREADS / sizeof THREADS[0]; ++i) {
+    sfdopt_study *h = make(&sim);
+    assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_INFILL_TARGET, 0), SFDOPT_OK);
+    assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_INFILL_BUDGET, 12), SFDOPT_OK);
+    assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_INFILL_BATCH, 6), SFDOPT_OK);
+    assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_THREADS, THREADS[i]), SFDOPT_OK);
+    assert_int_equal(sfdopt_study_run(h), SFDOPT_OK);
+    double rounds;
+    assert_int_equal(sfdopt_study_result(h, SFDOPT_STUDY_RESULT_INFILL_ROUNDS, &rounds), SFDOPT_OK);
+    assert_true(rounds == 2);
+    dump d = dump_of(h);
+    if (i == 0) {
+      ref = d;
+    } else {
+      assert_int_equal(ref.n, d.n);
+      assert_memory_equal(ref.p, d.p, ref.n);
+      free(d.p);
+    }
+    sfdopt_study_destroy(h);
+  }
+  free(ref.p);
+  double lo, hi;
+  assert_int_equal(sfdopt_study_param_bounds(SFDOPT_STUDY_THREADS, &lo, &hi), SFDOPT_OK);
+  assert_true(lo == 1 && hi == 256);
+}
+
 int main(void) {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(same_bytes)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(same_bytes),
+                                     cmocka_unit_test(same_bytes_on_threads)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
