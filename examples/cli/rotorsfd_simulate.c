@@ -62,7 +62,7 @@ static void usage_simulate(FILE *f) {
         "                         --steady-tol of their scale; docs/simulation.md);\n"
         "                         N: as --transient-revs N (default 200)\n"
         "  --steady-tol X         relative, 1e-12..0.1 (default 1e-5)\n"
-        "  --steady-window N      revolutions per window, >= 1 (default 10)\n"
+        "  --steady-window N      revolutions per window, 1..100000 (default 10)\n"
         "  --record-revs N        revolutions recorded, >= 1 (default 200)\n"
         "  --rtol X               relative tolerance of rkf45/rk8pd (default 1e-9)\n"
         "  --atol X               absolute tolerance of rkf45/rk8pd (default 1e-14)\n"

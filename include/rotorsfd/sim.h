@@ -98,7 +98,8 @@ typedef enum rsfd_sim_param {
   RSFD_SIM_TRANSIENT_AUTO = 12,
   RSFD_SIM_STEADY_TOL = 13,    /* relative, [1e-12, 0.1], default 1e-5 */
   RSFD_SIM_STEADY_WINDOW = 14  /* revolutions per window, integer [1, 100000], default 10:
-                                  the first check comes after 3 windows */
+                                  the first check at revolution 3 w - 1 (the start state
+                                  the first sample), 29 by default */
 } rsfd_sim_param;
 
 /* Counters and results of the last run. */

@@ -403,12 +403,12 @@ static void budget_message(run *r, const rsfd_budget *b, int rc, double t) {
 
 /* RSFD_SIM_TRANSIENT_AUTO at revolution boundary k of the transient: the
  * Poincaré sample; once settled, the record window starts here (and the run
- * is that much shorter). At the most transient revolutions the window starts
- * anyway, not settled. */
-static void settle_check(run *r, long long k) {
+ * is that much shorter: returns 1). At the most transient revolutions the
+ * window starts anyway, not settled. */
+static int settle_check(run *r, long long k) {
   rsfd_sim *s = r->s;
   const int settled = k < r->ktrans && rsfd_steady_add(r->steady, r->y);
-  if (!settled && k < r->ktrans) return;
+  if (!settled && k < r->ktrans) return 0;
   s->stat[RSFD_SIM_STAT_SETTLED] = settled;
   if (settled) {
     r->ktotal = k + (r->ktotal - r->ktrans);
@@ -416,6 +416,7 @@ static void settle_check(run *r, long long k) {
     for (int i = 0; i < s->nrec; ++i) s->rec[i].t0 = (double)k * r->dt;
   }
   r->steady = NULL; /* the run owns it; freed by rsfd_sim_run */
+  return settled;
 }
 
 static int integrate(run *r) {
@@ -445,7 +446,13 @@ static int integrate(run *r) {
   const size_t ny = (size_t)(2 * r->nd);
   if (ck) memcpy(ck + 2 * ny, r->y, ny * sizeof *ck);
   for (; k < r->ktotal; ++k) {
-    if (r->steady && k % r->spr == 0) settle_check(r, k);
+    if (r->steady && k % r->spr == 0 && settle_check(r, k)) {
+      /* a shorter run: the budget's span and automatic step count with it, so
+       * that the progress fraction and the limits are a fixed run's */
+      b.span = (double)r->ktotal * r->dt;
+      if (!(s->v[RSFD_SIM_MAX_STEPS] > 0))
+        b.max_steps = RSFD_BUDGET_STEPS_PER_POINT * (double)r->ktotal;
+    }
     if ((rc = grid_point(r, k)) != RSFD_OK) break;
     if (ck && k == knext) { /* a revolution boundary: once per revolution */
       memcpy(ck + ny * (size_t)((k / r->spr) & 1), r->y, ny * sizeof *ck);
@@ -592,6 +599,7 @@ int rsfd_sim_run(rsfd_sim *s) {
   for (int i = 0; i < s->nrec; ++i) s->rec[i].n = 0; /* buffers kept for reuse */
   for (int i = 1; i <= NSTAT; ++i) s->stat[i] = 0;
   s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
+  s->stat[RSFD_SIM_STAT_SETTLED] = -1; /* until a record window starts */
   free(s->maxeps);
   s->maxeps = NULL;
   free(s->peakf);
@@ -627,7 +635,6 @@ int rsfd_sim_run(rsfd_sim *s) {
   r.spr = (long long)s->v[RSFD_SIM_STEPS_PER_REV];
   r.ktrans = (long long)s->v[RSFD_SIM_TRANSIENT_REVS] * r.spr;
   r.ktotal = r.ktrans + (long long)s->v[RSFD_SIM_RECORD_REVS] * r.spr;
-  s->stat[RSFD_SIM_STAT_SETTLED] = -1;
   rsfd_steady steady;
   int steady_on = 0;
   if (s->v[RSFD_SIM_TRANSIENT_AUTO] != 0) {

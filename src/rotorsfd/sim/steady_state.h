@@ -6,9 +6,9 @@
  * revolutions are held (C, A, B, the last w), the statistics of each degree
  * of freedom over a window, its mean and its RMS spread about the mean, are
  * compared between consecutive windows: the drift d1 from A to B and d0 from
- * C to A, each the largest change of any statistic over its kind's scale
- * (displacements: the largest |mean| + spread of a displacement in B;
- * velocities likewise). A period-1 motion's samples converge to a point
+ * C to A, each the largest change of any statistic over its kind's scale in
+ * the later window (displacements: the largest |mean| + spread of a
+ * displacement; velocities likewise). A period-1 motion's samples converge to a point
  * (spread to 0), a period-n one's and a quasi-periodic one's to a fixed
  * cloud or closed curve (their statistics to constants, up to the scatter of
  * w samples of an incommensurate motion), so the drift goes to 0 or to that

@@ -192,10 +192,11 @@ typedef struct candidates {
   size_t k, m;
   const double *y;
   double scale;
-  candidate *c;
+  candidate *c; /* the batch being fitted */
 } candidates;
 
-/* Fit candidate i (a task of study_pool_run: it writes only c[i]). */
+/* Fit candidate i of the batch (a task of study_pool_run: it writes only
+ * c[i]). */
 static void fit_one(void *ctx, size_t i) {
   candidates *cs = ctx;
   candidate *c = &cs->c[i];
@@ -270,38 +271,43 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
     if (!(v[i] = malloc(sizeof **v * qmax * mm))) rc = SFDOPT_ENOMEM;
   candidate *cand = calloc(N_MAPS * N_TRANSFORMS * (N_KERNELS + N_GP_KERNELS), sizeof *cand);
   if (!cand) rc = SFDOPT_ENOMEM;
-  size_t n = 0;
-  if (rc == SFDOPT_OK) {
-    n = list_candidates(h, k, m, x, y, c, z, v, cand);
-    candidates cs = {h, k, m, y, fit->scale, cand};
-    study_pool_run(n, study_opt_int(h, SFDOPT_STUDY_THREADS), fit_one, &cs);
-  }
-  /* compared in their order, as one after another: the least mean error
-   * wins, a tie keeps the earlier; the first out of memory ends it */
-  for (size_t i = 0; i < n; ++i) {
-    candidate *cd = &cand[i];
-    if (rc == SFDOPT_OK && cd->rc == SFDOPT_ENOMEM) rc = last = SFDOPT_ENOMEM;
-    if (rc == SFDOPT_OK && cd->rc != SFDOPT_OK) last = cd->rc; /* singular: not a candidate */
-    if (rc == SFDOPT_OK && cd->rc == SFDOPT_OK) {
-      ++fit->candidates;
-      if (cd->mean < fit->loo_mean) {
-        study_fit_free(fit);
-        fit->rbf = cd->r;
-        fit->gp = cd->g;
-        cd->r = NULL, cd->g = NULL;
-        fit->family = cd->is_gp ? SFDOPT_STUDY_FAMILY_GP : SFDOPT_STUDY_FAMILY_RBF;
-        fit->kernel = cd->kernel;
-        fit->transform = cd->t;
-        fit->input_map = MAPS[cd->mi];
-        fit->epsilon = cd->eps;
-        fit->loo_mean = cd->mean;
-        fit->loo_max = cd->top;
-        memcpy(loo, cd->pred, sizeof *loo * m);
+  const size_t n = rc == SFDOPT_OK ? list_candidates(h, k, m, x, y, c, z, v, cand) : 0;
+  /* in batches of four per thread (a GP's fit takes many RBFs' time: the
+   * threads share the work of a batch), each compared before the next is
+   * fitted, so that only a batch's models are held at a time */
+  const int threads = study_opt_int(h, SFDOPT_STUDY_THREADS);
+  const size_t batch = threads > 1 ? 4 * (size_t)threads : 1;
+  for (size_t b0 = 0; rc == SFDOPT_OK && b0 < n; b0 += batch) {
+    const size_t nb = n - b0 < batch ? n - b0 : batch;
+    candidates cs = {h, k, m, y, fit->scale, &cand[b0]};
+    study_pool_run(nb, threads, fit_one, &cs);
+    /* compared in their order, as one after another: the least mean error
+     * wins, a tie keeps the earlier; the first out of memory ends it */
+    for (size_t i = b0; i < b0 + nb; ++i) {
+      candidate *cd = &cand[i];
+      if (rc == SFDOPT_OK && cd->rc == SFDOPT_ENOMEM) rc = last = SFDOPT_ENOMEM;
+      if (rc == SFDOPT_OK && cd->rc != SFDOPT_OK) last = cd->rc; /* singular: not a candidate */
+      if (rc == SFDOPT_OK && cd->rc == SFDOPT_OK) {
+        ++fit->candidates;
+        if (cd->mean < fit->loo_mean) {
+          study_fit_free(fit);
+          fit->rbf = cd->r;
+          fit->gp = cd->g;
+          cd->r = NULL, cd->g = NULL;
+          fit->family = cd->is_gp ? SFDOPT_STUDY_FAMILY_GP : SFDOPT_STUDY_FAMILY_RBF;
+          fit->kernel = cd->kernel;
+          fit->transform = cd->t;
+          fit->input_map = MAPS[cd->mi];
+          fit->epsilon = cd->eps;
+          fit->loo_mean = cd->mean;
+          fit->loo_max = cd->top;
+          memcpy(loo, cd->pred, sizeof *loo * m);
+        }
       }
+      sfdopt_rbf_destroy(cd->r);
+      sfdopt_gp_destroy(cd->g);
+      free(cd->pred);
     }
-    sfdopt_rbf_destroy(cd->r);
-    sfdopt_gp_destroy(cd->g);
-    free(cd->pred);
   }
   free(cand);
   for (size_t i = 0; i < N_MAPS; ++i) free(z[i]);
