@@ -155,6 +155,42 @@ static void damped_settles_when_decayed(void **state) {
   rsfd_sim_destroy(s);
 }
 
+/* The progress fraction never goes back when a run settles and ends sooner
+ * than its most transient revolutions, with the adaptive integrator whose
+ * progress is also reported between grid points (by the step budget's span),
+ * and it ends at 1; RKF45 settles where the free motion has decayed too. */
+typedef struct fractions {
+  double last;
+  int back, calls;
+} fractions;
+
+static int on_progress(void *ud, double f) {
+  fractions *p = ud;
+  p->back += f < p->last;
+  p->last = f;
+  ++p->calls;
+  return 0;
+}
+
+static void progress_with_adaptive(void **state) {
+  (void)state;
+  jeffcott j;
+  rsfd_sim *s = jeffcott_sim(&j, 600, 0.05);
+  fractions p = {0, 0, 0};
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_START, RSFD_START_REST), RSFD_OK);
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_INTEGRATOR, RSFD_INTEGRATOR_RKF45), RSFD_OK);
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_TRANSIENT_AUTO, 1), RSFD_OK);
+  assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 10), RSFD_OK);
+  assert_int_equal(rsfd_sim_set_progress_callback(s, on_progress, &p), RSFD_OK);
+  assert_int_equal(rsfd_sim_run(s), RSFD_OK);
+  assert_true(stat(s, RSFD_SIM_STAT_SETTLED) == 1);
+  assert_true(stat(s, RSFD_SIM_STAT_TRANSIENT_REVS) < 200);
+  assert_true(p.calls > 10);
+  assert_int_equal(p.back, 0);
+  assert_true(p.last == 1.0);
+  rsfd_sim_destroy(s);
+}
+
 /* The exact steady state at t = 0 plus a free motion of size delta |Z|
  * along x: z0 = Z + delta |Z|, z'(0) = i W Z. */
 static void start_near_steady(rsfd_sim *s, jeffcott *j, double delta) {
@@ -262,7 +298,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(options),        cmocka_unit_test(damped_settles_when_decayed),
       cmocka_unit_test(slow_decay_is_not_steady), cmocka_unit_test(quasi_periodic),
-      cmocka_unit_test(reference_model),
+      cmocka_unit_test(reference_model),  cmocka_unit_test(progress_with_adaptive),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
