@@ -123,6 +123,15 @@ void sfdopt_rng_shuffle(sfdopt_rng *r, size_t *p, size_t n) {
   }
 }
 
+void sfdopt_rng_lhs(sfdopt_rng *r, size_t n, size_t d, size_t *perm, double *u) {
+  for (size_t k = 0; k < d; ++k) {
+    for (size_t i = 0; i < n; ++i) perm[i] = i;
+    sfdopt_rng_shuffle(r, perm, n);
+    for (size_t i = 0; i < n; ++i)
+      u[i * d + k] = ((double)perm[i] + sfdopt_rng_uniform(r)) / (double)n;
+  }
+}
+
 void *sfdopt_memdup(const void *p, size_t n) {
   if (n == 0) return NULL;
   void *d = malloc(n);

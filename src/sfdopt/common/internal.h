@@ -53,6 +53,11 @@ uint64_t sfdopt_rng_below(sfdopt_rng *r, uint64_t n);
 double sfdopt_rng_normal(sfdopt_rng *r);
 /* In-place uniformly random permutation of p[0..n) (Fisher–Yates). */
 void sfdopt_rng_shuffle(sfdopt_rng *r, size_t *p, size_t n);
+/* A random Latin hypercube of n points in [0, 1)^d, row-major into u
+ * (n x d): column k a random permutation of the strata, each point at a
+ * uniform place inside its stratum; perm is scratch of n. The candidates
+ * of the infill searches (infill_select.c, study_infill.c). */
+void sfdopt_rng_lhs(sfdopt_rng *r, size_t n, size_t d, size_t *perm, double *u);
 /* An independent generator for sub-stream k of seed (e.g. one per
  * individual or per design), so results never depend on scheduling. */
 void sfdopt_rng_substream(sfdopt_rng *r, uint64_t seed, uint64_t k);

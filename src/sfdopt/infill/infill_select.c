@@ -166,16 +166,10 @@ static int select_one(const sel_ctx *c, uint64_t stream, double *xp, char *errms
     st = SFDOPT_ENOMEM;
     goto done;
   }
-  /* a random Latin hypercube: column k a permutation of the strata, a
-   * uniform offset inside each */
+  /* a random Latin hypercube of candidates */
   sfdopt_rng rng;
   sfdopt_rng_substream(&rng, h->seed, stream);
-  for (size_t k = 0; k < d; ++k) {
-    for (size_t i = 0; i < nc; ++i) perm[i] = i;
-    sfdopt_rng_shuffle(&rng, perm, nc);
-    for (size_t i = 0; i < nc; ++i)
-      U[i * d + k] = ((double)perm[i] + sfdopt_rng_uniform(&rng)) / (double)nc;
-  }
+  sfdopt_rng_lhs(&rng, nc, d, perm, U);
   for (size_t i = 0; i < nc; ++i) to_box(h, U + i * d, X + i * d);
   if ((st = sfdopt_gp_predict_many(c->gp, nc, X, M, V, NULL)) != SFDOPT_OK) {
     sfdopt_errmsg_set(errmsg, "sfdopt_infill_select: the GP's prediction at the candidates "

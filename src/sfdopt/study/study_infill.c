@@ -77,12 +77,7 @@ static int select_epe(const sfdopt_study *h, uint64_t stream, const sfdopt_gp *g
     /* a random Latin hypercube of candidates of its own stream */
     sfdopt_rng rng;
     sfdopt_rng_substream(&rng, h->seed + 2000, stream + i);
-    for (size_t j = 0; j < nv; ++j) {
-      for (size_t r = 0; r < nc; ++r) perm[r] = r;
-      sfdopt_rng_shuffle(&rng, perm, nc);
-      for (size_t r = 0; r < nc; ++r)
-        u[nv * r + j] = ((double)perm[r] + sfdopt_rng_uniform(&rng)) / (double)nc;
-    }
+    sfdopt_rng_lhs(&rng, nc, nv, perm, u);
     if ((rc = sfdopt_gp_predict_many(g, nc, u, NULL, var, NULL)) != SFDOPT_OK) break;
     size_t best = nc;
     double top = -1;
