@@ -3,7 +3,8 @@
  *   spectrum.png  amplitude spectrum of the response up to 6X, with the 1X,
  *                 2X, 3X and VC lines marked (spectrum.gp, spectrum.dat);
  *   phase.png     the orbit x-y of the response station and the phase
- *                 portrait of the response direction (phase.gp, phase.dat).
+ *                 portrait of the response direction over the record's last
+ *                 20 revolutions (phase.gp, phase.dat).
  * The scripts and data files stay in DIR and are self-contained: edit a
  * script and rerun `cd DIR && gnuplot spectrum.gp` to restyle a figure. */
 #define _POSIX_C_SOURCE 200809L
@@ -22,6 +23,10 @@
 
 /* Highest order in the spectrum figure. */
 #define PLOT_MAX_ORDER 6.25
+/* Revolutions the phase figure shows, the record's last: a steady orbit
+ * repeats, and gnuplot over a long record's millions of points takes minutes
+ * (20,000 revolutions: over 10 minutes at 2.8 GB) for the same picture. */
+#define PLOT_PHASE_REVS 20
 
 int cli_have_gnuplot(void) { return gnuplot_available(); }
 
@@ -143,8 +148,15 @@ static int phase_files(const cli_report *r, const char *dir, const double *const
   atomic_file af;
   FILE *f = open_out(dir, "phase.dat", &af);
   if (!f) return -1;
-  fputs("# t (s), x (m), y (m), vx (m/s), vy (m/s) of the response station\n", f);
-  for (size_t i = 0; i < n; ++i)
+  /* the last PLOT_PHASE_REVS revolutions, from a revolution boundary of the
+   * record (which starts on one), so that `every rev` marks the section */
+  const size_t spr = r->steps_per_rev > 0 ? (size_t)r->steps_per_rev : 1;
+  const size_t keep = (size_t)PLOT_PHASE_REVS * spr;
+  const size_t first = n > keep ? (n - keep) / spr * spr : 0;
+  fprintf(f, "# t (s), x (m), y (m), vx (m/s), vy (m/s) of the response station: the last %zu "
+             "of %zu recorded revolutions\n",
+          (n - first) / spr, n / spr);
+  for (size_t i = first; i < n; ++i)
     fprintf(f, "%.12g %.10g %.10g %.10g %.10g\n", t0 + (double)i * dt, ch[0][i], ch[1][i],
             ch[2][i], ch[3][i]);
   if (close_out(&af)) return -1;

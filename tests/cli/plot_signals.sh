@@ -1,15 +1,15 @@
 #!/bin/sh
 # `rotorsfd simulate --plot` stopped by a signal while gnuplot draws: no
 # gnuplot left running, no empty or half-written PNG, no temporary file;
-# the program ends by the signal (docs/cli.md, "Signals").
+# the program ends by the signal (docs/cli.md, "Signals"). The gnuplot is a
+# stand-in on PATH that starts the PNG and then takes a minute, so that the
+# signal always finds it drawing (the real one draws these figures in well
+# under a second since they plot at most 20 revolutions; tests/cli/run.sh
+# draws with it); so it runs without gnuplot installed too.
 #   sh tests/cli/plot_signals.sh BUILD/examples/rotorsfd
 set -u
 BIN=${1:?usage: plot_signals.sh PATH_TO_rotorsfd}
 if [ -x /usr/bin/python3 ]; then PY=/usr/bin/python3; else PY=python3; fi
-if ! command -v gnuplot >/dev/null 2>&1; then
-  echo "SKIP: gnuplot is not installed"
-  exit 0
-fi
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/rotorsfd-plotsig.XXXXXX") || exit 1
 trap 'rm -rf "$TMP"' EXIT HUP INT TERM
 FAILS=0
@@ -19,6 +19,24 @@ fail() { echo "FAIL: $*" >&2; FAILS=$((FAILS + 1)); }
 
 # shellcheck source=tests/cli/common.sh
 . "$(dirname "$0")/common.sh"
+
+# the stand-in: its commands on stdin (cd 'DIR', rsfd_png = 'NAME', load ...)
+mkdir "$TMP/bin"
+cat >"$TMP/bin/gnuplot" <<'EOF'
+#!/bin/sh
+if [ "${1:-}" = "--version" ]; then echo "gnuplot 5.4 patchlevel 4 (stand-in)"; exit 0; fi
+while IFS= read -r line; do
+  case $line in
+    "cd '"*) dir=${line#cd \'}; dir=${dir%\'} ;;
+    "rsfd_png = '"*) png=${line#rsfd_png = \'}; png=${png%\'} ;;
+  esac
+done
+printf '\211PNG half' >"$dir/$png"
+sleep 60
+EOF
+chmod +x "$TMP/bin/gnuplot"
+PATH="$TMP/bin:$PATH"
+export PATH
 
 # stop SIGNAL: start a long --plot, send SIGNAL once gnuplot runs, check
 for sig in TERM INT HUP; do

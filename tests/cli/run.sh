@@ -370,7 +370,16 @@ if command -v gnuplot >/dev/null 2>&1; then
     for f in spectrum.gp phase.gp spectrum.dat phase.dat; do
       [ -s "$TMP/plots/$f" ] && pass || fail "--plot: $f missing"
     done
+    # a short record whole: 5 revolutions of 64 points, and the header
+    [ "$(wc -l <"$TMP/plots/phase.dat")" -eq 321 ] && pass || fail "--plot: phase.dat of 5 revolutions"
   fi
+  # a long record: the phase figure's data are its last 20 revolutions, from a
+  # revolution boundary (t = (2 + 30) revolutions of 2 pi / 1000 s)
+  run simulate --plot "$TMP/plots30" --transient-revs 2 --record-revs 50 --steps-per-rev 64 --quiet
+  if [ $RC -eq 0 ] && [ "$(wc -l <"$TMP/plots30/phase.dat")" -eq 1281 ] &&
+     head -1 "$TMP/plots30/phase.dat" | grep -q 'the last 20 of 50 recorded revolutions' &&
+     [ "$(sed -n 2p "$TMP/plots30/phase.dat" | cut -d' ' -f1)" = "0.20106192983" ]
+  then pass; else fail "--plot: phase.dat of a 50-revolution record: status $RC, $(sed -n 1,2p "$TMP/plots30/phase.dat" 2>/dev/null)"; fi
 else
   skip "gnuplot is not installed: --plot not tested"
 fi
