@@ -191,57 +191,75 @@ int sfdopt_gp_model_alloc(gp_model *mo, size_t n, size_t d, size_t m, size_t q) 
   return SFDOPT_OK;
 }
 
+int sfdopt_gp_build_alloc(gp_build *b, size_t n, size_t d, size_t m, size_t q, int kernel,
+                          double jitter) {
+  memset(b, 0, sizeof *b);
+  sfdopt_gp_model_init(&b->mo);
+  b->mo.n = n;
+  b->mo.q = q;
+  b->mo.kernel = kernel;
+  b->mo.jitter = jitter;
+  b->F = malloc((n * q + n + 1) * sizeof(double));
+  b->yj = b->F ? b->F + n * q : NULL;
+  b->kinv = malloc(n * n * sizeof(double));
+  if (!b->F || !b->kinv || sfdopt_gp_model_alloc(&b->mo, n, d, m, q) != SFDOPT_OK ||
+      sfdopt_gp_work_alloc(&b->w, n, q) != SFDOPT_OK)
+    return SFDOPT_ENOMEM;
+  return SFDOPT_OK;
+}
+
+void sfdopt_gp_build_centres(gp_build *b, size_t n, size_t d, const double *x) {
+  gp_model *mo = &b->mo;
+  for (size_t i = 0; i < n; ++i)
+    for (size_t k = 0; k < d; ++k) mo->centres[i * d + k] = (x[i * d + k] - mo->xlo[k]) / mo->xw[k];
+}
+
+void sfdopt_gp_build_free(gp_build *b, size_t m) {
+  if (b->mo.out || b->mo.xlo) {
+    b->mo.n = 1; /* free whatever was allocated */
+    sfdopt_gp_model_free(&b->mo, m);
+  }
+  sfdopt_gp_work_free(&b->w);
+  free(b->F);
+  free(b->kinv);
+  memset(b, 0, sizeof *b);
+}
+
 int sfdopt_gp_fit(sfdopt_gp *h, size_t n, const double *x, const double *y) {
   if (!h) return SFDOPT_EINVAL;
   int st = check_data(h, n, x, y);
   if (st != SFDOPT_OK) return st;
   const size_t d = h->d, m = h->m, q = sfdopt_gp_trend_terms(h->trend, d);
-  gp_model mo;
-  sfdopt_gp_model_init(&mo);
-  mo.n = n;
-  mo.q = q;
-  mo.kernel = h->kernel;
-  mo.jitter = h->jitter;
-  gp_work w = {0};
-  double *F = malloc((n * q + n + 1) * sizeof(double)), *yj = F ? F + n * q : NULL;
-  double *kinv = malloc(n * n * sizeof(double));
-  if (!F || !kinv || sfdopt_gp_model_alloc(&mo, n, d, m, q) != SFDOPT_OK ||
-      sfdopt_gp_work_alloc(&w, n, q) != SFDOPT_OK) {
+  gp_build b;
+  gp_model *const mo = &b.mo;
+  if ((st = sfdopt_gp_build_alloc(&b, n, d, m, q, h->kernel, h->jitter)) != SFDOPT_OK) {
     sfdopt_errmsg_set(h->errmsg, "sfdopt_gp_fit: out of memory for %zu points (%zu bytes each "
                       "of %zu outputs' factors)", n, n * n * sizeof(double), m);
-    st = SFDOPT_ENOMEM;
     goto done;
   }
-  sfdopt_input_map(h->unit_scaling, h->lo, h->hi, n, d, x, mo.xlo, mo.xw);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t k = 0; k < d; ++k) mo.centres[i * d + k] = (x[i * d + k] - mo.xlo[k]) / mo.xw[k];
-  sfdopt_centre_map(n, d, mo.centres, mo.pmid, mo.pscale);
-  if ((st = sfdopt_gp_trend_matrix(&mo, n, d, F)) != SFDOPT_OK) {
+  sfdopt_input_map(h->unit_scaling, h->lo, h->hi, n, d, x, mo->xlo, mo->xw);
+  sfdopt_gp_build_centres(&b, n, d, x);
+  sfdopt_centre_map(n, d, mo->centres, mo->pmid, mo->pscale);
+  if ((st = sfdopt_gp_trend_matrix(mo, n, d, b.F)) != SFDOPT_OK) {
     sfdopt_errmsg_set(h->errmsg, "sfdopt_gp_fit: out of memory for the trend basis");
     goto done;
   }
-  gp_problem p = {h->kernel, n, d, q, mo.centres, F, yj, h->fit_nugget && h->optimize,
+  gp_problem p = {h->kernel, n, d, q, mo->centres, b.F, b.yj, h->fit_nugget && h->optimize,
                   h->sn2, h->jitter};
   for (size_t j = 0; j < m && st == SFDOPT_OK; ++j) {
-    gp_output *o = &mo.out[j];
+    gp_output *o = &mo->out[j];
     o->ymean = 0.0;
     o->ystd = 1.0;
     if (h->normalize_y) column_stats(y, n, m, j, &o->ymean, &o->ystd);
-    for (size_t i = 0; i < n; ++i) yj[i] = (y[i * m + j] - o->ymean) / o->ystd;
-    st = fit_output(h, &mo, &p, j, &w, kinv);
+    for (size_t i = 0; i < n; ++i) b.yj[i] = (y[i * m + j] - o->ymean) / o->ystd;
+    st = fit_output(h, mo, &p, j, &b.w, b.kinv);
   }
   if (st == SFDOPT_OK) {
     sfdopt_gp_model_free(&h->model, m);
-    h->model = mo;
-    sfdopt_gp_model_init(&mo);
+    h->model = *mo;
+    sfdopt_gp_model_init(mo);
   }
 done:
-  if (mo.out || mo.xlo) {
-    mo.n = 1; /* free whatever was allocated */
-    sfdopt_gp_model_free(&mo, m);
-  }
-  sfdopt_gp_work_free(&w);
-  free(F);
-  free(kinv);
+  sfdopt_gp_build_free(&b, m);
   return st;
 }

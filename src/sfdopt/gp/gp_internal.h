@@ -226,6 +226,25 @@ int sfdopt_gp_trend_matrix(const gp_model *mo, size_t n, size_t d, double *F);
  * outputs; q trend terms); SFDOPT_ENOMEM leaves what was allocated for
  * sfdopt_gp_model_free (with mo->n set non-zero). */
 int sfdopt_gp_model_alloc(gp_model *mo, size_t n, size_t d, size_t m, size_t q);
+
+/* What building a model of n points needs, for the fit (gp_fit.c) and the
+ * fixed-hyperparameter refit (gp_refit.c): the model (n, q, kernel and
+ * jitter set), the likelihood's work, the trend basis F (n x q), one
+ * output's targets yj (n) and K^-1 scratch (n^2). */
+typedef struct gp_build {
+  gp_model mo;
+  gp_work w;
+  double *F, *yj, *kinv;
+} gp_build;
+/* SFDOPT_ENOMEM leaves b for sfdopt_gp_build_free. */
+int sfdopt_gp_build_alloc(gp_build *b, size_t n, size_t d, size_t m, size_t q, int kernel,
+                          double jitter);
+/* The points x (n x d) into the model's unit cube, its centres (xlo, xw
+ * set); the trend basis b->F follows by sfdopt_gp_trend_matrix once the
+ * centre map (pmid, pscale) is set too. */
+void sfdopt_gp_build_centres(gp_build *b, size_t n, size_t d, const double *x);
+/* Frees what b still holds (a model handed on is reset with model_init). */
+void sfdopt_gp_build_free(gp_build *b, size_t m);
 /* Output o's factors from w, the likelihood evaluation at its
  * hyperparameters, and its LOO diagonal (kinv: n^2 scratch); SFDOPT_ELINALG
  * when the factor is singular. */

@@ -17,28 +17,17 @@ int sfdopt_gp_refit_fixed(const sfdopt_gp *h, size_t n, const double *x, const d
   sfdopt_gp *c = NULL;
   int st = sfdopt_gp_create(&c, d, m);
   if (st != SFDOPT_OK) return st;
-  gp_model mo;
-  sfdopt_gp_model_init(&mo);
-  mo.n = n;
-  mo.q = q;
-  mo.kernel = src->kernel;
-  mo.jitter = src->jitter;
-  gp_work w = {0};
-  double *F = malloc((n * q + n + 1) * sizeof(double)), *yj = F ? F + n * q : NULL;
-  double *kinv = malloc(n * n * sizeof(double));
+  gp_build b;
+  gp_model *const mo = &b.mo;
   double theta[129], *th = theta;
-  if (!F || !kinv || sfdopt_gp_model_alloc(&mo, n, d, m, q) != SFDOPT_OK ||
-      sfdopt_gp_work_alloc(&w, n, q) != SFDOPT_OK) {
-    st = SFDOPT_ENOMEM;
+  if ((st = sfdopt_gp_build_alloc(&b, n, d, m, q, src->kernel, src->jitter)) != SFDOPT_OK)
     goto done;
-  }
-  memcpy(mo.xlo, src->xlo, d * sizeof(double));
-  memcpy(mo.xw, src->xw, d * sizeof(double));
-  memcpy(mo.pmid, src->pmid, d * sizeof(double));
-  memcpy(mo.pscale, src->pscale, d * sizeof(double));
-  for (size_t i = 0; i < n; ++i)
-    for (size_t k = 0; k < d; ++k) mo.centres[i * d + k] = (x[i * d + k] - mo.xlo[k]) / mo.xw[k];
-  if ((st = sfdopt_gp_trend_matrix(&mo, n, d, F)) != SFDOPT_OK) goto done;
+  memcpy(mo->xlo, src->xlo, d * sizeof(double));
+  memcpy(mo->xw, src->xw, d * sizeof(double));
+  memcpy(mo->pmid, src->pmid, d * sizeof(double));
+  memcpy(mo->pscale, src->pscale, d * sizeof(double));
+  sfdopt_gp_build_centres(&b, n, d, x);
+  if ((st = sfdopt_gp_trend_matrix(mo, n, d, b.F)) != SFDOPT_OK) goto done;
   th = d + 1 <= 129 ? theta : malloc((d + 1) * sizeof(double));
   if (!th) {
     st = SFDOPT_ENOMEM;
@@ -46,32 +35,26 @@ int sfdopt_gp_refit_fixed(const sfdopt_gp *h, size_t n, const double *x, const d
   }
   for (size_t j = 0; j < m && st == SFDOPT_OK; ++j) {
     const gp_output *so = &src->out[j];
-    gp_output *o = &mo.out[j];
-    gp_problem p = {src->kernel, n, d, q, mo.centres, F, yj, 0, so->sn2, src->jitter};
+    gp_output *o = &mo->out[j];
+    gp_problem p = {src->kernel, n, d, q, mo->centres, b.F, b.yj, 0, so->sn2, src->jitter};
     o->ymean = so->ymean;
     o->ystd = so->ystd;
     o->sf2 = so->sf2;
     o->sn2 = so->sn2;
     memcpy(o->ell, so->ell, d * sizeof(double));
-    for (size_t i = 0; i < n; ++i) yj[i] = (y[i * m + j] - o->ymean) / o->ystd;
+    for (size_t i = 0; i < n; ++i) b.yj[i] = (y[i * m + j] - o->ymean) / o->ystd;
     for (size_t k = 0; k < d; ++k) th[k] = log(so->ell[k]);
     th[d] = log(so->sf2);
-    st = sfdopt_gp_likelihood(&p, th, &w, &o->ll, NULL);
-    if (st == SFDOPT_OK) st = sfdopt_gp_output_store(&mo, o, &w, kinv);
+    st = sfdopt_gp_likelihood(&p, th, &b.w, &o->ll, NULL);
+    if (st == SFDOPT_OK) st = sfdopt_gp_output_store(mo, o, &b.w, b.kinv);
   }
   if (st == SFDOPT_OK) {
-    c->model = mo;
-    sfdopt_gp_model_init(&mo);
+    c->model = *mo;
+    sfdopt_gp_model_init(mo);
   }
 done:
-  if (mo.out || mo.xlo) {
-    mo.n = 1; /* free whatever was allocated */
-    sfdopt_gp_model_free(&mo, m);
-  }
-  sfdopt_gp_work_free(&w);
+  sfdopt_gp_build_free(&b, m);
   if (th && th != theta) free(th);
-  free(F);
-  free(kinv);
   if (st != SFDOPT_OK) {
     sfdopt_gp_destroy(c);
     c = NULL;
