@@ -97,9 +97,37 @@ typedef enum rsfd_sim_param {
    * and a run is the same, bit for bit, as without these options. */
   RSFD_SIM_TRANSIENT_AUTO = 12,
   RSFD_SIM_STEADY_TOL = 13,    /* relative, [1e-12, 0.1], default 1e-5 */
-  RSFD_SIM_STEADY_WINDOW = 14  /* revolutions per window, integer [1, 100000], default 10:
+  RSFD_SIM_STEADY_WINDOW = 14, /* revolutions per window, integer [1, 100000], default 10:
                                   the first check at revolution 3 w - 1 (the start state
                                   the first sample), 29 by default */
+  /* > 0: the step and the record length are chosen for this relative
+   * tolerance on the harmonics (docs/simulation.md, "Step and record from
+   * the accuracy wanted"). The lines are 1X, 2X, 3X and the VC order of
+   * every enabled ball bearing, in both directions of record 0 (the response
+   * station); a line's allowed error is max(tol * its amplitude,
+   * RSFD_SIM_HARMONIC_FLOOR). The run is made in stages that each end the
+   * transient when the motion has settled (as RSFD_SIM_TRANSIENT_AUTO = 1,
+   * which this implies, RSFD_SIM_TRANSIENT_REVS the most per stage):
+   *   - the record is R revolutions, R even, with every VC line within 1e-3
+   *     of a bin of R / 2 revolutions (2.8X: R a multiple of 10), at least
+   *     RSFD_SIM_RECORD_REVS, at most RSFD_SIM_HARMONIC_MAX_REVS (or that
+   *     first length, where it is longer); where the
+   *     lines of its two halves differ by more than the allowed error
+   *     (non-periodic motion, leakage), R doubles;
+   *   - the step starts at RSFD_SIM_STEPS_PER_REV and doubles, each stage
+   *     going on from the last one's end state, until the lines of two
+   *     successive step counts differ by at most 15 times the allowed error
+   *     (RK4's error falls 16-fold when the step halves, so the finer one's
+   *     is then within it); a stage that touches or diverges restarts from
+   *     the start state with twice the steps.
+   * The records and results are the last stage's (RSFD_SIM_STAT_STEPS_PER_
+   * REV_USED, _RECORD_REVS_USED); the counters add up every stage's.
+   * RK4 only (RSFD_EINVAL with an adaptive integrator). 0 (default): the
+   * fixed step and record of RSFD_SIM_STEPS_PER_REV and RSFD_SIM_RECORD_REVS,
+   * and a run is the same, bit for bit, as without these options. [0, 0.1]. */
+  RSFD_SIM_HARMONIC_TOL = 15,
+  RSFD_SIM_HARMONIC_FLOOR = 16,   /* m, [0, 1], default 1e-11 */
+  RSFD_SIM_HARMONIC_MAX_REVS = 17 /* integer [2, 1e6], default 200 */
 } rsfd_sim_param;
 
 /* Counters and results of the last run. */
@@ -126,7 +154,18 @@ typedef enum rsfd_sim_stat {
    * RSFD_SIM_TRANSIENT_REVS, -1 without RSFD_SIM_TRANSIENT_AUTO (or a run
    * that ended before its record window). */
   RSFD_SIM_STAT_TRANSIENT_REVS = 8,
-  RSFD_SIM_STAT_SETTLED = 9
+  RSFD_SIM_STAT_SETTLED = 9,
+  /* The steps per revolution and revolutions recorded of the records held
+   * (the settings, or the last stage's with RSFD_SIM_HARMONIC_TOL). */
+  RSFD_SIM_STAT_STEPS_PER_REV_USED = 10,
+  RSFD_SIM_STAT_RECORD_REVS_USED = 11,
+  /* With RSFD_SIM_HARMONIC_TOL: the largest estimated error of a line over
+   * its allowed error (<= 1: the tolerance is met; > 1: the step or the
+   * record reached its bound first, and the run's status is still
+   * RSFD_OK), the larger of the step's and the record's estimates; -1
+   * without. */
+  RSFD_SIM_STAT_HARMONIC_ERROR = 12,
+  RSFD_SIM_STAT_STAGES = 13 /* runs made (1 without RSFD_SIM_HARMONIC_TOL) */
 } rsfd_sim_stat;
 
 /* Channels of a record. */

@@ -43,6 +43,12 @@ static const rsfd_param_spec SPEC[NPARAM] = {
      0},
     {RSFD_SIM_STEADY_WINDOW, "RSFD_SIM_STEADY_WINDOW", "steady-state window (revolutions)", 1,
      100000, 1},
+    {RSFD_SIM_HARMONIC_TOL, "RSFD_SIM_HARMONIC_TOL",
+     "harmonic tolerance (relative; 0: fixed step and record)", 0, 0.1, 0},
+    {RSFD_SIM_HARMONIC_FLOOR, "RSFD_SIM_HARMONIC_FLOOR", "harmonic tolerance's floor (m)", 0, 1,
+     0},
+    {RSFD_SIM_HARMONIC_MAX_REVS, "RSFD_SIM_HARMONIC_MAX_REVS",
+     "most revolutions recorded under the harmonic tolerance", 2, 1e6, 1},
 };
 
 static void records_free(rsfd_sim *s) {
@@ -96,6 +102,9 @@ int rsfd_sim_create(rsfd_sim **out, const rsfd_model *m) {
   s->v[RSFD_SIM_TRANSIENT_AUTO] = 0;
   s->v[RSFD_SIM_STEADY_TOL] = 1e-5;
   s->v[RSFD_SIM_STEADY_WINDOW] = 10;
+  s->v[RSFD_SIM_HARMONIC_TOL] = 0;
+  s->v[RSFD_SIM_HARMONIC_FLOOR] = 1e-11;
+  s->v[RSFD_SIM_HARMONIC_MAX_REVS] = 200;
   s->peakg = NAN;
   s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
   *out = s;
@@ -200,8 +209,11 @@ typedef struct run {
   rsfd_system sys;
   int nd;       /* dofs */
   double *y;    /* (q, v) */
-  long long spr, ktrans, ktotal;
+  long long spr, kstart, ktrans, ktotal; /* grid points: the stage's first, its record
+                                            window's first, its end */
   double dt, maxdisp;
+  double pf0, pf1;    /* the progress fraction reported over the stage runs from pf0 to pf1 */
+  double steps0;      /* steps (accepted + rejected) of the run's earlier stages */
   double wall0; /* rsfd_budget_clock() when rsfd_sim_run was called */
   /* RK4: the state at the last two revolution boundaries (slot rev & 1) and
    * at the start (slot 2), for the step check of a failed run; NULL: none */
@@ -338,8 +350,10 @@ static int grid_point(run *r, long long k) {
     }
     if (r->fbuf) track_forces(r, t, q, v);
   }
-  if (s->progress && k > 0 && k % r->spr == 0 &&
-      s->progress(s->progress_ud, (double)k / (double)r->ktotal) != 0) {
+  if (s->progress && k > r->kstart && k % r->spr == 0 &&
+      s->progress(s->progress_ud,
+                  r->pf0 + (r->pf1 - r->pf0) * (double)(k - r->kstart) /
+                               (double)(r->ktotal - r->kstart)) != 0) {
     rsfd_errmsg_set(s->msg, "rsfd_sim_run: cancelled by the progress callback at t = %.9g s", t);
     return RSFD_ECANCELLED;
   }
@@ -430,18 +444,20 @@ static int integrate(run *r) {
                                       s->v[RSFD_SIM_ATOL], r->dt);
   if (rc != RSFD_OK) return rc;
   rsfd_budget b = {0};
-  b.max_steps = s->v[RSFD_SIM_MAX_STEPS] > 0 ? s->v[RSFD_SIM_MAX_STEPS]
-                                              : RSFD_BUDGET_STEPS_PER_POINT * (double)r->ktotal;
+  const double kspan = (double)(r->ktotal - r->kstart);
+  b.max_steps = s->v[RSFD_SIM_MAX_STEPS] > 0
+                    ? s->v[RSFD_SIM_MAX_STEPS]
+                    : r->steps0 + RSFD_BUDGET_STEPS_PER_POINT * kspan;
   b.time_limit = s->v[RSFD_SIM_TIME_LIMIT];
   b.wall0 = r->wall0;
-  b.next = RSFD_BUDGET_CHECK_EVERY;
+  b.next = r->steps0 + RSFD_BUDGET_CHECK_EVERY;
   b.span = (double)r->ktotal * r->dt;
   if (kind != RSFD_INTEGRATOR_RK4) { /* RK4 reaches a revolution in at most 65536 steps */
     b.progress = s->progress;
     b.progress_ud = s->progress_ud;
   }
   double tend = 0;
-  long long k = 0, knext = 0; /* the next checkpoint's grid point */
+  long long k = r->kstart, knext = r->kstart; /* the next checkpoint's grid point */
   double *const ck = r->ck;
   const size_t ny = (size_t)(2 * r->nd);
   if (ck) memcpy(ck + 2 * ny, r->y, ny * sizeof *ck);
@@ -451,7 +467,7 @@ static int integrate(run *r) {
        * that the progress fraction and the limits are a fixed run's */
       b.span = (double)r->ktotal * r->dt;
       if (!(s->v[RSFD_SIM_MAX_STEPS] > 0))
-        b.max_steps = RSFD_BUDGET_STEPS_PER_POINT * (double)r->ktotal;
+        b.max_steps = r->steps0 + RSFD_BUDGET_STEPS_PER_POINT * (double)(r->ktotal - r->kstart);
     }
     if ((rc = grid_point(r, k)) != RSFD_OK) break;
     if (ck && k == knext) { /* a revolution boundary: once per revolution */
@@ -461,7 +477,7 @@ static int integrate(run *r) {
     const double t = (double)k * r->dt, t1 = (double)(k + 1) * r->dt;
     if (kind == RSFD_INTEGRATOR_RK4) {
       double tf = t;
-      if ((rc = rsfd_budget_check(&b, (double)k, t)) != RSFD_OK) {
+      if ((rc = rsfd_budget_check(&b, r->steps0 + (double)(k - r->kstart), t)) != RSFD_OK) {
         tend = t;
         budget_message(r, &b, rc, t);
         break;
@@ -592,56 +608,70 @@ int rsfd_sim_solve_static(rsfd_sim *s, const char *func) {
   return rc;
 }
 
-int rsfd_sim_run(rsfd_sim *s) {
-  if (!s) return RSFD_EINVAL;
-  const double wall0 = rsfd_budget_clock();
+/* Checks made once per rsfd_sim_run, before its first stage. */
+static int run_checks(rsfd_sim *s) {
+  rsfd_model *m = s->m;
+  const int resp = (int)m->v[RSFD_MODEL_RESPONSE_STATION];
+  if (m->nst < 1) {
+    rsfd_errmsg_set(s->msg, "rsfd_sim_run: the model has no stations");
+    return RSFD_EINVAL;
+  }
+  if (resp >= m->nst) {
+    rsfd_errmsg_set(s->msg,
+                    "rsfd_sim_run: RSFD_MODEL_RESPONSE_STATION = %d is not a station (0..%d)",
+                    resp, m->nst - 1);
+    return RSFD_EINVAL;
+  }
+  for (int i = 1; i < s->nrec; ++i)
+    if (s->rec[i].station >= m->nst) {
+      rsfd_errmsg_set(s->msg, "rsfd_sim_run: record %d follows station %d, not in the model", i,
+                      s->rec[i].station);
+      return RSFD_EINVAL;
+    }
+  if (s->v[RSFD_SIM_HARMONIC_TOL] > 0 && (int)s->v[RSFD_SIM_INTEGRATOR] != RSFD_INTEGRATOR_RK4) {
+    rsfd_errmsg_set(s->msg,
+                    "rsfd_sim_run: RSFD_SIM_HARMONIC_TOL = %g chooses the fixed step of "
+                    "RSFD_INTEGRATOR_RK4; an adaptive integrator controls its error by "
+                    "RSFD_SIM_RTOL and RSFD_SIM_ATOL",
+                    s->v[RSFD_SIM_HARMONIC_TOL]);
+    return RSFD_EINVAL;
+  }
+  s->rec[0].station = resp;
+  return rsfd_sim_solve_static(s, "rsfd_sim_run");
+}
+
+int rsfd_sim_stage_run(rsfd_sim *s, const rsfd_sim_stage *st, double *y) {
   rsfd_model *m = s->m;
   for (int i = 0; i < s->nrec; ++i) s->rec[i].n = 0; /* buffers kept for reuse */
-  for (int i = 1; i <= NSTAT; ++i) s->stat[i] = 0;
   s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
   s->stat[RSFD_SIM_STAT_SETTLED] = -1; /* until a record window starts */
+  s->stat[RSFD_SIM_STAT_TRANSIENT_REVS] = 0;
   free(s->maxeps);
   s->maxeps = NULL;
   free(s->peakf);
   s->peakf = NULL;
   s->peakg = NAN;
   int rc = RSFD_OK;
-  const int resp = (int)m->v[RSFD_MODEL_RESPONSE_STATION];
-  if (m->nst < 1) {
-    rsfd_errmsg_set(s->msg, "rsfd_sim_run: the model has no stations");
-    rc = RSFD_EINVAL;
-  } else if (resp >= m->nst) {
-    rsfd_errmsg_set(s->msg,
-                    "rsfd_sim_run: RSFD_MODEL_RESPONSE_STATION = %d is not a station (0..%d)",
-                    resp, m->nst - 1);
-    rc = RSFD_EINVAL;
-  }
-  for (int i = 1; rc == RSFD_OK && i < s->nrec; ++i)
-    if (s->rec[i].station >= m->nst) {
-      rsfd_errmsg_set(s->msg, "rsfd_sim_run: record %d follows station %d, not in the model", i,
-                      s->rec[i].station);
-      rc = RSFD_EINVAL;
-    }
-  if (rc != RSFD_OK) return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
-  s->rec[0].station = resp;
-  if ((rc = rsfd_sim_solve_static(s, "rsfd_sim_run")) != RSFD_OK)
-    return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
   run r;
   memset(&r, 0, sizeof r);
   r.s = s;
-  r.wall0 = wall0;
+  r.wall0 = st->wall0;
   r.fail_dof = -1;
   r.nd = 2 * m->nst;
-  r.spr = (long long)s->v[RSFD_SIM_STEPS_PER_REV];
-  r.ktrans = (long long)s->v[RSFD_SIM_TRANSIENT_REVS] * r.spr;
-  r.ktotal = r.ktrans + (long long)s->v[RSFD_SIM_RECORD_REVS] * r.spr;
+  r.spr = st->steps_per_rev;
+  r.kstart = st->start_rev * r.spr;
+  r.ktrans = r.kstart + st->transient_revs * r.spr;
+  r.ktotal = r.ktrans + st->record_revs * r.spr;
+  r.pf0 = st->progress0;
+  r.pf1 = st->progress1;
+  r.steps0 = s->stat[RSFD_SIM_STAT_STEPS] + s->stat[RSFD_SIM_STAT_REJECTED_STEPS];
   rsfd_steady steady;
   int steady_on = 0;
   if (s->v[RSFD_SIM_TRANSIENT_AUTO] != 0) {
     if (rsfd_steady_init(&steady, (size_t)r.nd, (size_t)s->v[RSFD_SIM_STEADY_WINDOW],
                          s->v[RSFD_SIM_STEADY_TOL]) != RSFD_OK) {
       rsfd_errmsg_set(s->msg, "rsfd_sim_run: out of memory");
-      return (int)(s->stat[RSFD_SIM_STAT_STATUS] = RSFD_ENOMEM);
+      return RSFD_ENOMEM;
     }
     steady_on = 1;
     r.steady = &steady;
@@ -652,8 +682,9 @@ int rsfd_sim_run(rsfd_sim *s) {
   s->maxeps = malloc((size_t)(m->nel > 0 ? m->nel : 1) * sizeof *s->maxeps);
   r.y = malloc((size_t)(2 * r.nd) * sizeof *r.y);
   /* the step check's checkpoints: without them (out of memory) the run is
-   * the same, and a failure is not diagnosed */
-  if ((int)s->v[RSFD_SIM_INTEGRATOR] == RSFD_INTEGRATOR_RK4)
+   * the same, and a failure is not diagnosed; a stage that goes on from an
+   * earlier one's state has no start state at t = 0 to rerun from */
+  if ((int)s->v[RSFD_SIM_INTEGRATOR] == RSFD_INTEGRATOR_RK4 && r.kstart == 0)
     r.ck = malloc(3 * (size_t)(2 * r.nd) * sizeof *r.ck);
   const int track = s->v[RSFD_SIM_TRACK_FORCES] != 0;
   if (track) {
@@ -676,9 +707,14 @@ int rsfd_sim_run(rsfd_sim *s) {
   if (rc == RSFD_OK) {
     /* NaN until the record window measures it (enabled dampers only) */
     for (int i = 0; i < m->nel; ++i) s->maxeps[i] = NAN;
-    if ((rc = rsfd_sim_start_state(s, r.y, "rsfd_sim_run")) == RSFD_OK) rc = integrate(&r);
-    s->stat[RSFD_SIM_STAT_RHS_EVALUATIONS] = (double)r.sys.nrhs;
-    if (r.kend >= r.ktrans) s->stat[RSFD_SIM_STAT_TRANSIENT_REVS] = (double)(r.ktrans / r.spr);
+    if (r.kstart > 0)
+      memcpy(r.y, y, (size_t)(2 * r.nd) * sizeof *r.y);
+    else
+      rc = rsfd_sim_start_state(s, r.y, "rsfd_sim_run");
+    if (rc == RSFD_OK) rc = integrate(&r);
+    s->stat[RSFD_SIM_STAT_RHS_EVALUATIONS] += (double)r.sys.nrhs;
+    if (r.kend >= r.ktrans) s->stat[RSFD_SIM_STAT_TRANSIENT_REVS] =
+        (double)((r.ktrans - r.kstart) / r.spr);
     else s->stat[RSFD_SIM_STAT_SETTLED] = -1; /* ended before a record window */
     if ((rc == RSFD_ETOUCH || rc == RSFD_EDIVERGED) && r.ck) diagnose(&r, rc);
     for (int i = 0; i < r.sys.nel; ++i) {
@@ -686,13 +722,43 @@ int rsfd_sim_run(rsfd_sim *s) {
       if (e->kind == RSFD_ELEMENT_SFD && !isnan(s->maxeps[e->index]))
         s->maxeps[e->index] = sqrt(s->maxeps[e->index]) / e->clearance;
     }
+    if (rc == RSFD_OK && y) memcpy(y, r.y, (size_t)(2 * r.nd) * sizeof *y);
   }
   if (rc == RSFD_ENOMEM) rsfd_errmsg_set(s->msg, "rsfd_sim_run: out of memory");
+  s->stat[RSFD_SIM_STAT_STEPS_PER_REV_USED] = (double)r.spr;
+  s->stat[RSFD_SIM_STAT_RECORD_REVS_USED] = (double)st->record_revs;
+  s->stat[RSFD_SIM_STAT_STAGES] += 1;
   free(r.y);
   free(r.ck);
   free(r.fbuf);
   if (steady_on) rsfd_steady_free(&steady);
   rsfd_system_free(&r.sys);
+  return rc;
+}
+
+int rsfd_sim_run(rsfd_sim *s) {
+  if (!s) return RSFD_EINVAL;
+  const double wall0 = rsfd_budget_clock();
+  for (int i = 0; i < s->nrec; ++i) s->rec[i].n = 0; /* buffers kept for reuse */
+  for (int i = 1; i <= NSTAT; ++i) s->stat[i] = 0;
+  s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
+  s->stat[RSFD_SIM_STAT_SETTLED] = -1;
+  s->stat[RSFD_SIM_STAT_HARMONIC_ERROR] = -1;
+  free(s->maxeps);
+  s->maxeps = NULL;
+  free(s->peakf);
+  s->peakf = NULL;
+  s->peakg = NAN;
+  int rc = run_checks(s);
+  if (rc != RSFD_OK) return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
+  if (s->v[RSFD_SIM_HARMONIC_TOL] > 0) {
+    rc = rsfd_sim_run_accurate(s, wall0);
+  } else {
+    const rsfd_sim_stage st = {(long long)s->v[RSFD_SIM_STEPS_PER_REV], 0,
+                               (long long)s->v[RSFD_SIM_TRANSIENT_REVS],
+                               (long long)s->v[RSFD_SIM_RECORD_REVS], 0.0, 1.0, wall0};
+    rc = rsfd_sim_stage_run(s, &st, NULL);
+  }
   return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
 }
 

@@ -9,8 +9,8 @@
 #include "model/system.h"
 #include "rotorsfd/sim.h"
 
-#define RSFD_SIM_NPARAM 14
-#define RSFD_SIM_NSTAT 9
+#define RSFD_SIM_NPARAM 17
+#define RSFD_SIM_NSTAT 13
 
 typedef struct record {
   int station; /* -1 for record 0 until a run resolves the response station */
@@ -61,6 +61,23 @@ int rsfd_sim_solve_static(rsfd_sim *s, const char *func);
 /* The state y = (q, v) of 4 * stations values a run starts from, by
  * RSFD_SIM_START (after rsfd_sim_solve_static). */
 int rsfd_sim_start_state(rsfd_sim *s, double *y, const char *func);
+/* One stage of a run (sim.c): from revolution start_rev (0: the start state;
+ * otherwise the state y given, reached at that revolution), at most
+ * transient_revs revolutions of transient (exactly that many without
+ * RSFD_SIM_TRANSIENT_AUTO), then record_revs recorded, steps_per_rev grid
+ * points each. The progress fraction runs from progress0 to progress1 over
+ * the stage; wall0 is the clock at the call of rsfd_sim_run. The stage
+ * empties the records and the record window's results, adds to the
+ * counters and, on success, writes its end state to y (when not NULL). */
+typedef struct rsfd_sim_stage {
+  long long steps_per_rev, start_rev, transient_revs, record_revs;
+  double progress0, progress1, wall0;
+} rsfd_sim_stage;
+int rsfd_sim_stage_run(rsfd_sim *s, const rsfd_sim_stage *st, double *y);
+/* rsfd_sim_run with RSFD_SIM_HARMONIC_TOL > 0 (harmonic_accuracy.c), after
+ * the run's checks and static solve. */
+int rsfd_sim_run_accurate(rsfd_sim *s, double wall0);
+
 /* Free the right-hand side's system and buffers (sim_rhs.c). */
 void rsfd_sim_rhs_free(rsfd_sim *s);
 

@@ -23,7 +23,7 @@
 #include "rotorsfd/reference.h"
 #include "rotorsfd/sim.h"
 #include "rotorsfd/status.h"
-#include "test_util.h"
+#include "test_sim_util.h"
 
 #define W 1000.0 /* the model's default speed, rad/s */
 #define FORCE 10.0 /* 1 kg x 1e-5 m x W^2 */
@@ -36,20 +36,11 @@ typedef struct jeffcott {
 static rsfd_sim *jeffcott_sim(jeffcott *j, double wn, double zeta) {
   j->wn = wn;
   j->zeta = zeta;
-  const double k = wn * wn, c = 2 * zeta * wn;
-  rsfd_model *m;
-  assert_int_equal(rsfd_model_create(&m), RSFD_OK);
-  assert_int_equal(rsfd_model_add_station(m, 1.0, c, NULL), RSFD_OK);
-  assert_int_equal(rsfd_model_add_spring(m, 0, RSFD_GROUND, k, 0, NULL), RSFD_OK);
-  assert_int_equal(rsfd_model_add_unbalance(m, 0, 1.0, 1e-5, 0.0, NULL), RSFD_OK);
-  rsfd_sim *s;
-  assert_int_equal(rsfd_sim_create(&s, m), RSFD_OK);
-  rsfd_model_destroy(m);
-  j->Z = FORCE / (k - W * W + I * c * W);
+  j->Z = FORCE / (wn * wn - W * W + I * 2 * zeta * wn * W);
   const double wd = wn * sqrt(1 - zeta * zeta);
   j->s1 = -zeta * wn + I * wd;
   j->s2 = -zeta * wn - I * wd;
-  return s;
+  return sim_jeffcott(wn, zeta);
 }
 
 /* The free motion of the start z(0) = z0, z'(0) = v0. */
@@ -61,18 +52,6 @@ static void free_motion(jeffcott *j, double complex z0, double complex v0) {
 
 static double free_size(const jeffcott *j, double t) {
   return (cabs(j->A) + cabs(j->B)) * exp(-j->zeta * j->wn * t);
-}
-
-static double stat(const rsfd_sim *s, rsfd_sim_stat what) {
-  double v = NAN;
-  assert_int_equal(rsfd_sim_get_stat(s, what, &v), RSFD_OK);
-  return v;
-}
-
-static double harmonic(const rsfd_sim *s, double order) {
-  double a = NAN;
-  assert_int_equal(rsfd_sim_harmonic(s, order, RSFD_WINDOW_RECTANGULAR, &a), RSFD_OK);
-  return a;
 }
 
 static void options(void **state) {
@@ -102,8 +81,8 @@ static void options(void **state) {
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_TRANSIENT_REVS, 7), RSFD_OK);
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 3), RSFD_OK);
   assert_int_equal(rsfd_sim_run(s), RSFD_OK);
-  assert_true(stat(s, RSFD_SIM_STAT_TRANSIENT_REVS) == 7);
-  assert_true(stat(s, RSFD_SIM_STAT_SETTLED) == -1);
+  assert_true(sim_stat(s, RSFD_SIM_STAT_TRANSIENT_REVS) == 7);
+  assert_true(sim_stat(s, RSFD_SIM_STAT_SETTLED) == -1);
   rsfd_sim_destroy(s);
 }
 
@@ -123,8 +102,8 @@ static void damped_settles_when_decayed(void **state) {
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_STEADY_TOL, tol), RSFD_OK);
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 50), RSFD_OK);
   assert_int_equal(rsfd_sim_run(s), RSFD_OK);
-  assert_true(stat(s, RSFD_SIM_STAT_SETTLED) == 1);
-  const double kt = stat(s, RSFD_SIM_STAT_TRANSIENT_REVS);
+  assert_true(sim_stat(s, RSFD_SIM_STAT_SETTLED) == 1);
+  const double kt = sim_stat(s, RSFD_SIM_STAT_TRANSIENT_REVS);
   const double zs = cabs(j.Z);
   long need = 0;
   while (free_size(&j, (double)need * T) > tol * zs) ++need;
@@ -136,7 +115,7 @@ static void damped_settles_when_decayed(void **state) {
   double t0;
   assert_int_equal(rsfd_sim_record_timing(s, 0, &t0, NULL), RSFD_OK);
   assert_close(t0, kt * T, 1e-12, 0);
-  assert_close(harmonic(s, 1), zs, 1e-5, 0);
+  assert_close(sim_harmonic(s, 1), zs, 1e-5, 0);
   /* the same record as a fixed run of kt transient revolutions */
   const double *xa, *xb;
   size_t na, nb;
@@ -183,8 +162,8 @@ static void progress_with_adaptive(void **state) {
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 10), RSFD_OK);
   assert_int_equal(rsfd_sim_set_progress_callback(s, on_progress, &p), RSFD_OK);
   assert_int_equal(rsfd_sim_run(s), RSFD_OK);
-  assert_true(stat(s, RSFD_SIM_STAT_SETTLED) == 1);
-  assert_true(stat(s, RSFD_SIM_STAT_TRANSIENT_REVS) < 200);
+  assert_true(sim_stat(s, RSFD_SIM_STAT_SETTLED) == 1);
+  assert_true(sim_stat(s, RSFD_SIM_STAT_TRANSIENT_REVS) < 200);
   assert_true(p.calls > 10);
   assert_int_equal(p.back, 0);
   assert_true(p.last == 1.0);
@@ -217,8 +196,8 @@ static void slow_decay_is_not_steady(void **state) {
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 5), RSFD_OK);
   assert_int_equal(rsfd_sim_run(s), RSFD_OK);
   assert_true(free_size(&j, 200 * T) > 1e-4 * cabs(j.Z));
-  assert_true(stat(s, RSFD_SIM_STAT_SETTLED) == 0);
-  assert_true(stat(s, RSFD_SIM_STAT_TRANSIENT_REVS) == 200);
+  assert_true(sim_stat(s, RSFD_SIM_STAT_SETTLED) == 0);
+  assert_true(sim_stat(s, RSFD_SIM_STAT_TRANSIENT_REVS) == 200);
   rsfd_sim_destroy(s);
 }
 
@@ -243,8 +222,8 @@ static void quasi_periodic(void **state) {
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_TRANSIENT_REVS, 400), RSFD_OK);
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 200), RSFD_OK);
   assert_int_equal(rsfd_sim_run(s), RSFD_OK);
-  assert_true(stat(s, RSFD_SIM_STAT_SETTLED) == 1);
-  assert_true(stat(s, RSFD_SIM_STAT_TRANSIENT_REVS) == 3 * w - 1); /* the first check */
+  assert_true(sim_stat(s, RSFD_SIM_STAT_SETTLED) == 1);
+  assert_true(sim_stat(s, RSFD_SIM_STAT_TRANSIENT_REVS) == 3 * w - 1); /* the first check */
   /* the recorded once-per-revolution samples do not converge */
   const double *x;
   size_t n;
@@ -253,7 +232,7 @@ static void quasi_periodic(void **state) {
   for (size_t i = 0; i < n; i += 256) lo = fmin(lo, x[i]), hi = fmax(hi, x[i]);
   assert_true(hi - lo > 1e-2 * cabs(j.Z));
   /* 1X is the steady amplitude: the free line at 0.618X leaks little into it */
-  assert_close(harmonic(s, 1), cabs(j.Z), 1e-4, 0);
+  assert_close(sim_harmonic(s, 1), cabs(j.Z), 1e-4, 0);
   rsfd_sim_destroy(s);
 
   s = jeffcott_sim(&j, wn, 0.0);
@@ -262,8 +241,8 @@ static void quasi_periodic(void **state) {
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_TRANSIENT_REVS, 60), RSFD_OK);
   assert_int_equal(rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 5), RSFD_OK);
   assert_int_equal(rsfd_sim_run(s), RSFD_OK);
-  assert_true(stat(s, RSFD_SIM_STAT_SETTLED) == 0);
-  assert_true(stat(s, RSFD_SIM_STAT_TRANSIENT_REVS) == 60);
+  assert_true(sim_stat(s, RSFD_SIM_STAT_SETTLED) == 0);
+  assert_true(sim_stat(s, RSFD_SIM_STAT_TRANSIENT_REVS) == 60);
   rsfd_sim_destroy(s);
 }
 
@@ -283,12 +262,12 @@ static void reference_model(void **state) {
     assert_int_equal(rsfd_sim_set(a, RSFD_SIM_TRANSIENT_AUTO, 1), RSFD_OK);
     assert_int_equal(rsfd_sim_run(a), RSFD_OK);
     assert_int_equal(rsfd_sim_run(f), RSFD_OK);
-    assert_true(stat(a, RSFD_SIM_STAT_SETTLED) == 1);
-    const double kt = stat(a, RSFD_SIM_STAT_TRANSIENT_REVS);
+    assert_true(sim_stat(a, RSFD_SIM_STAT_SETTLED) == 1);
+    const double kt = sim_stat(a, RSFD_SIM_STAT_TRANSIENT_REVS);
     print_message("state %d: settled after %g revolutions\n", st, kt);
     assert_true(kt < 60);
-    for (int h = 1; h <= 3; ++h) assert_close(harmonic(a, h), harmonic(f, h), 1e-6, 0);
-    assert_true(stat(a, RSFD_SIM_STAT_RHS_EVALUATIONS) < 0.7 * stat(f, RSFD_SIM_STAT_RHS_EVALUATIONS));
+    for (int h = 1; h <= 3; ++h) assert_close(sim_harmonic(a, h), sim_harmonic(f, h), 1e-6, 0);
+    assert_true(sim_stat(a, RSFD_SIM_STAT_RHS_EVALUATIONS) < 0.7 * sim_stat(f, RSFD_SIM_STAT_RHS_EVALUATIONS));
     rsfd_sim_destroy(a);
     rsfd_sim_destroy(f);
   }
