@@ -219,13 +219,19 @@ static int fit_surrogates(sfdopt_study *h, int refit) {
   if (!fit || !loo || !pred) rc = no_memory(h, "the surrogates", m);
   if (rc == SFDOPT_OK) memcpy(pred, b->pred, sizeof *pred * no * n);
   for (size_t k = 0; rc == SFDOPT_OK && k < no; ++k) {
+    if (study_stop_requested(h)) {
+      study_msg(h, "sfdopt_study_run: stopped while the surrogates were fitted (output %zu, %s)",
+                k, h->out[k].name);
+      rc = SFDOPT_ECANCELLED;
+      break;
+    }
     if (refit) {
       fit[k] = R->fit[k]; /* its form; the models are the new ones' */
       fit[k].rbf = NULL;
       fit[k].gp = NULL;
       rc = study_refit_output(h, k, m, x, y, c, &fit[k], loo);
       if (rc == SFDOPT_ENOMEM) no_memory(h, "the surrogates", m);
-      else if (rc != SFDOPT_OK) /* the form no longer fits: chosen again */
+      else if (rc != SFDOPT_OK && rc != SFDOPT_ECANCELLED) /* the form no longer fits: chosen again */
         rc = study_fit_output(h, k, m, x, y, c, &fit[k], loo);
     } else {
       rc = study_fit_output(h, k, m, x, y, c, &fit[k], loo);

@@ -200,6 +200,10 @@ typedef struct candidates {
 static void fit_one(void *ctx, size_t i) {
   candidates *cs = ctx;
   candidate *c = &cs->c[i];
+  if (study_stop_requested(cs->h)) { /* a GP's fit can take long: a stop is seen between fits */
+    c->rc = SFDOPT_ECANCELLED;
+    return;
+  }
   const size_t m = cs->m, mm = m ? m : 1;
   double *e = malloc(sizeof *e * c->q * mm), *w = malloc(sizeof *w * c->q);
   c->pred = malloc(sizeof *c->pred * mm);
@@ -285,7 +289,8 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
      * wins, a tie keeps the earlier; the first out of memory ends it */
     for (size_t i = b0; i < b0 + nb; ++i) {
       candidate *cd = &cand[i];
-      if (rc == SFDOPT_OK && cd->rc == SFDOPT_ENOMEM) rc = last = SFDOPT_ENOMEM;
+      if (rc == SFDOPT_OK && (cd->rc == SFDOPT_ENOMEM || cd->rc == SFDOPT_ECANCELLED))
+        rc = last = cd->rc;
       if (rc == SFDOPT_OK && cd->rc != SFDOPT_OK) last = cd->rc; /* singular: not a candidate */
       if (rc == SFDOPT_OK && cd->rc == SFDOPT_OK) {
         ++fit->candidates;
@@ -313,7 +318,11 @@ int study_fit_output(sfdopt_study *h, size_t k, size_t m, const double *x, const
   for (size_t i = 0; i < N_MAPS; ++i) free(z[i]);
   for (size_t i = 0; i < N_TRANSFORMS; ++i) free(v[i]);
   if (rc == SFDOPT_OK && !fit->rbf && !fit->gp) rc = last != SFDOPT_OK ? last : SFDOPT_EINVAL;
-  if (rc != SFDOPT_OK) {
+  if (rc == SFDOPT_ECANCELLED) {
+    study_msg(h, "sfdopt_study_run: stopped while the surrogates were fitted (output %zu, %s)", k,
+              o->name);
+    study_fit_free(fit);
+  } else if (rc != SFDOPT_OK) {
     study_msg(h, "sfdopt_study_run: surrogates: output %zu (%s): no candidate could be fitted "
                  "to %zu designs (%s)", k, o->name, m, sfdopt_strerror(rc));
     study_fit_free(fit);

@@ -1,6 +1,7 @@
 /* The study engine stopped: from the progress callback as each step begins
  * and ends, from inside a callback batch, and from a signal handler while
- * NSGA-II runs; the results of the steps done stay readable. */
+ * NSGA-II runs and while the surrogates are fitted; the results of the
+ * steps done stay readable. */
 #define _POSIX_C_SOURCE 200809L /* setitimer, sigaction */
 #include <signal.h>
 #include <sys/time.h>
@@ -152,6 +153,15 @@ static void on_alarm(int sig) {
   (void)sig;
   sfdopt_study_force_stop(g_study);
 }
+/* SIGALRM force-stops h. */
+static void stop_on_alarm(sfdopt_study *h) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_alarm;
+  sigemptyset(&sa.sa_mask);
+  g_study = h;
+  assert_int_equal(sigaction(SIGALRM, &sa, NULL), 0);
+}
 static int arm_timer(void *ud, int step, int done) {
   (void)ud;
   if (step == SFDOPT_STUDY_STEP_OPTIMISATION && !done) {
@@ -167,21 +177,50 @@ static void stop_inside_nsga2(void **state) {
   sfdopt_study *h = make(&sim, NULL);
   assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_GENERATIONS, 1e9), SFDOPT_OK);
   assert_int_equal(sfdopt_study_set_progress_callback(h, arm_timer, NULL), SFDOPT_OK);
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_alarm;
-  sigemptyset(&sa.sa_mask);
-  g_study = h;
-  assert_int_equal(sigaction(SIGALRM, &sa, NULL), 0);
+  stop_on_alarm(h);
   assert_int_equal(sfdopt_study_run(h), SFDOPT_ECANCELLED);
   assert_contains(sfdopt_study_errmsg(h), "optimisation: stopped (NSGA-II)");
   check_done(h, SFDOPT_STUDY_STEP_VALIDATION);
   sfdopt_study_destroy(h);
 }
 
+/* A signal handler's force stop while the surrogates are fitted (kriging
+ * candidates on 60 designs: each GP's ten-start likelihood search takes far
+ * longer than the 20 ms the timer waits): seen between two candidates' fits,
+ * the step ends there, and no surrogate is kept. */
+static int arm_timer_surrogates(void *ud, int step, int done) {
+  (void)ud;
+  if (step == SFDOPT_STUDY_STEP_SURROGATES && !done) {
+    struct itimerval t = {{0, 0}, {0, 20000}}; /* 20 ms */
+    setitimer(ITIMER_REAL, &t, NULL);
+  }
+  return 0;
+}
+
+static void stop_inside_the_surrogates(void **state) {
+  (void)state;
+  study_test_sim sim = {two, NULL, 2, 2, 0, 0, 0, 0, 0, 0, NULL, 0};
+  sfdopt_study *h = study_test_make(&sim);
+  assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_SAMPLES, 60), SFDOPT_OK);
+  assert_int_equal(sfdopt_study_set(h, SFDOPT_STUDY_SURROGATE_FAMILIES,
+                                    SFDOPT_STUDY_FAMILY_RBF | SFDOPT_STUDY_FAMILY_GP),
+                   SFDOPT_OK);
+  assert_int_equal(sfdopt_study_set_progress_callback(h, arm_timer_surrogates, NULL), SFDOPT_OK);
+  stop_on_alarm(h);
+  assert_int_equal(sfdopt_study_run(h), SFDOPT_ECANCELLED);
+  assert_contains(sfdopt_study_errmsg(h), "stopped while the surrogates were fitted");
+  double v;
+  assert_int_equal(sfdopt_study_result(h, SFDOPT_STUDY_RESULT_STEP, &v), SFDOPT_OK);
+  assert_int_equal((int)v, SFDOPT_STUDY_STEP_EVALUATION);
+  assert_int_equal(sfdopt_study_surrogate_get(h, 0, SFDOPT_STUDY_SURROGATE_LOO_MEAN, &v),
+                   SFDOPT_EINVAL);
+  sfdopt_study_destroy(h);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(stop_as_each_step_begins), cmocka_unit_test(stop_as_each_step_ends),
-      cmocka_unit_test(stop_inside_a_batch), cmocka_unit_test(stop_inside_nsga2)};
+      cmocka_unit_test(stop_inside_a_batch), cmocka_unit_test(stop_inside_nsga2),
+      cmocka_unit_test(stop_inside_the_surrogates)};
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
