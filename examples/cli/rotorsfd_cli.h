@@ -41,6 +41,9 @@ typedef struct cli_options {
   double steady_tol;      /* --steady-tol, RSFD_SIM_STEADY_TOL */
   long steady_window;     /* --steady-window, RSFD_SIM_STEADY_WINDOW */
   int steady_tol_set, steady_window_set;
+  double harmonic_tol, harmonic_floor; /* --harmonic-tol, --harmonic-floor */
+  long harmonic_max_revs;              /* --harmonic-max-revs */
+  int harmonic_tol_set, harmonic_floor_set, harmonic_max_revs_set;
   int integrator, integrator_set; /* an rsfd_integrator */
   double rtol, atol;
   int rtol_set, atol_set;
@@ -73,6 +76,9 @@ typedef struct cli_report {
   int settled;          /* RSFD_SIM_STAT_SETTLED: 1, 0, -1 (not asked or no record) */
   double steady_tol;
   long steady_window;
+  double harmonic_tol;  /* RSFD_SIM_HARMONIC_TOL, 0: fixed step and record */
+  double harmonic_floor, harmonic_error; /* and RSFD_SIM_STAT_HARMONIC_ERROR */
+  long stages;          /* RSFD_SIM_STAT_STAGES */
   double rtol, atol;
   int station;     /* response station */
   char station_name[CLI_NAME_LEN]; /* its name, or "station<i>" */

@@ -68,6 +68,13 @@ int cli_write_json(const cli_report *r) {
     PUT(root, "steady_window", json_integer(r->steady_window));
   }
   PUT(root, "record_revs", json_integer(r->record_revs));
+  PUT(root, "step_and_record", json_string(r->harmonic_tol > 0 ? "accuracy" : "fixed"));
+  if (r->harmonic_tol > 0) {
+    PUT(root, "harmonic_tol", num(r->harmonic_tol));
+    PUT(root, "harmonic_floor", num(r->harmonic_floor));
+    PUT(root, "harmonic_error", num(r->harmonic_error));
+    PUT(root, "stages", json_integer(r->stages));
+  }
   PUT(root, "suggested_steps_per_rev",
       r->suggested_steps_per_rev > 0 ? json_integer(r->suggested_steps_per_rev) : json_null());
   PUT(root, "rtol", num(r->rtol));

@@ -63,7 +63,16 @@ static void usage_simulate(FILE *f) {
         "                         N: as --transient-revs N (default 200)\n"
         "  --steady-tol X         relative, 1e-12..0.1 (default 1e-5)\n"
         "  --steady-window N      revolutions per window, 1..100000 (default 10)\n"
-        "  --record-revs N        revolutions recorded, >= 1 (default 200)\n"
+        "  --record-revs N        revolutions recorded, >= 1 (default 200); with\n"
+        "                         --harmonic-tol the fewest\n"
+        "  --harmonic-tol X       > 0: the step and the record chosen so that the 1X, 2X,\n"
+        "                         3X and VC lines are within X of their amplitude (step\n"
+        "                         doubling from --steps-per-rev, the record doubled while\n"
+        "                         its halves disagree; implies --transient auto;\n"
+        "                         docs/simulation.md), in (0, 0.1]; without it the\n"
+        "                         step and the record are fixed\n"
+        "  --harmonic-floor M     or within M metres (default 1e-11)\n"
+        "  --harmonic-max-revs N  the most revolutions recorded (default 200)\n"
         "  --rtol X               relative tolerance of rkf45/rk8pd (default 1e-9)\n"
         "  --atol X               absolute tolerance of rkf45/rk8pd (default 1e-14)\n"
         "  --max-steps N          step budget, accepted + rejected steps (default 0:\n"
@@ -161,7 +170,8 @@ static int parse_choice(const char *opt, const char *s, const char *const *names
 enum {
   O_HELP, O_MODEL, O_STATE, O_CS, O_KA, O_MU, O_GRAVITY, O_STEPS, O_TRANSIENT, O_RECORD,
   O_INTEGRATOR, O_RTOL, O_ATOL, O_MAX_STEPS, O_TIME_LIMIT, O_STATION, O_DIRECTION, O_COUPLING, O_WINDOW, O_JSON, O_CSV,
-  O_PLOT, O_QUIET, O_TRANSIENT_MODE, O_STEADY_TOL, O_STEADY_WINDOW
+  O_PLOT, O_QUIET, O_TRANSIENT_MODE, O_STEADY_TOL, O_STEADY_WINDOW, O_HARMONIC_TOL,
+  O_HARMONIC_FLOOR, O_HARMONIC_MAX_REVS
 };
 
 static const cli_option OPTIONS[] = {
@@ -179,7 +189,8 @@ static const cli_option OPTIONS[] = {
     {"--csv", O_CSV, 1},            {"--plot", O_PLOT, 1},
     {"--quiet", O_QUIET, 0},
     {"--transient", O_TRANSIENT_MODE, 1}, {"--steady-tol", O_STEADY_TOL, 1},
-    {"--steady-window", O_STEADY_WINDOW, 1},
+    {"--steady-window", O_STEADY_WINDOW, 1}, {"--harmonic-tol", O_HARMONIC_TOL, 1},
+    {"--harmonic-floor", O_HARMONIC_FLOOR, 1}, {"--harmonic-max-revs", O_HARMONIC_MAX_REVS, 1},
 };
 #define NOPTIONS ((int)(sizeof OPTIONS / sizeof OPTIONS[0]))
 
@@ -238,6 +249,18 @@ static int parse_simulate(int argc, char **argv, cli_options *o) {
         rc = parse_count(opt, val, RSFD_SIM_STEADY_WINDOW, &o->steady_window);
         o->steady_window_set = 1;
         break;
+      case O_HARMONIC_TOL:
+        rc = parse_tolerance(opt, val, RSFD_SIM_HARMONIC_TOL, &o->harmonic_tol);
+        o->harmonic_tol_set = 1;
+        break;
+      case O_HARMONIC_FLOOR:
+        rc = parse_tolerance(opt, val, RSFD_SIM_HARMONIC_FLOOR, &o->harmonic_floor);
+        o->harmonic_floor_set = 1;
+        break;
+      case O_HARMONIC_MAX_REVS:
+        rc = parse_count(opt, val, RSFD_SIM_HARMONIC_MAX_REVS, &o->harmonic_max_revs);
+        o->harmonic_max_revs_set = 1;
+        break;
       case O_RECORD:
         rc = parse_count(opt, val, RSFD_SIM_RECORD_REVS, &o->record_revs);
         o->record_revs_set = 1;
@@ -277,6 +300,10 @@ static int parse_simulate(int argc, char **argv, cli_options *o) {
     }
     if (rc) return rc;
   }
+  if (o->harmonic_tol_set && o->integrator_set && o->integrator != RSFD_INTEGRATOR_RK4)
+    return usage_error("--harmonic-tol chooses the step of rk4; --integrator %s controls its own "
+                       "error (--rtol, --atol)",
+                       cli_integrator_name(o->integrator));
   return -1;
 }
 
@@ -462,6 +489,9 @@ static void print_summary(const cli_report *r) {
     printf("  transient  auto: %s %ld revolutions (at most %ld; tolerance %g, window %ld)\n",
            r->settled == 1 ? "settled after" : "not settled within", r->transient_revs,
            r->transient_max, r->steady_tol, r->steady_window);
+  if (r->harmonic_tol > 0)
+    printf("  accuracy   harmonics within %g or %g m: estimated error %.3g of it, %ld stages\n",
+           r->harmonic_tol, r->harmonic_floor, r->harmonic_error, r->stages);
   if (r->coupling >= 0) printf("  coupling   %s kinematics%s\n", model_coupling_kind_name(r->coupling),
                                r->coupling_enabled ? "" : " (switched off)");
   printf("  response   %s %s (station %d), %s window\n", r->station_name,
@@ -526,6 +556,13 @@ int cli_simulate(int argc, char **argv) {
       (o.steady_tol_set && set_param(sim, RSFD_SIM_STEADY_TOL, o.steady_tol, "--steady-tol")) ||
       (o.steady_window_set &&
        set_param(sim, RSFD_SIM_STEADY_WINDOW, (double)o.steady_window, "--steady-window")) ||
+      (o.harmonic_tol_set &&
+       set_param(sim, RSFD_SIM_HARMONIC_TOL, o.harmonic_tol, "--harmonic-tol")) ||
+      (o.harmonic_floor_set &&
+       set_param(sim, RSFD_SIM_HARMONIC_FLOOR, o.harmonic_floor, "--harmonic-floor")) ||
+      (o.harmonic_max_revs_set &&
+       set_param(sim, RSFD_SIM_HARMONIC_MAX_REVS, (double)o.harmonic_max_revs,
+                 "--harmonic-max-revs")) ||
       (o.rtol_set && set_param(sim, RSFD_SIM_RTOL, o.rtol, "--rtol")) ||
       (o.atol_set && set_param(sim, RSFD_SIM_ATOL, o.atol, "--atol")) ||
       (o.max_steps_set &&
@@ -570,6 +607,9 @@ int cli_simulate(int argc, char **argv) {
   r.transient_auto = sim_get(sim, RSFD_SIM_TRANSIENT_AUTO) != 0;
   r.steady_tol = sim_get(sim, RSFD_SIM_STEADY_TOL);
   r.steady_window = (long)sim_get(sim, RSFD_SIM_STEADY_WINDOW);
+  r.harmonic_tol = sim_get(sim, RSFD_SIM_HARMONIC_TOL);
+  r.harmonic_floor = sim_get(sim, RSFD_SIM_HARMONIC_FLOOR);
+  if (r.harmonic_tol > 0) r.transient_auto = 1; /* implied */
   r.rtol = sim_get(sim, RSFD_SIM_RTOL);
   r.atol = sim_get(sim, RSFD_SIM_ATOL);
   r.bearing = -1;
@@ -594,6 +634,21 @@ int cli_simulate(int argc, char **argv) {
   r.settled = (int)settled;
   if (r.status == RSFD_OK && rsfd_sim_get_stat(sim, RSFD_SIM_STAT_TRANSIENT_REVS, &ran) == RSFD_OK)
     r.transient_revs = (long)ran;
+  double used = 0;
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_HARMONIC_ERROR, &r.harmonic_error);
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_STAGES, &used);
+  r.stages = (long)used;
+  if (r.harmonic_tol > 0 && r.status == RSFD_OK) { /* the last stage's, as recorded */
+    rsfd_sim_get_stat(sim, RSFD_SIM_STAT_STEPS_PER_REV_USED, &used);
+    r.steps_per_rev = (long)used;
+    rsfd_sim_get_stat(sim, RSFD_SIM_STAT_RECORD_REVS_USED, &used);
+    r.record_revs = (long)used;
+    if (r.harmonic_error > 1 && !o.quiet)
+      fprintf(stderr, "rotorsfd simulate: warning: the harmonics' estimated error is %.3g times "
+                      "--harmonic-tol %g (or --harmonic-floor %g m): the step or the record "
+                      "reached its bound\n",
+              r.harmonic_error, r.harmonic_tol, r.harmonic_floor);
+  }
   if (r.status == RSFD_OK && r.transient_auto && r.settled == 0 && !o.quiet)
     fprintf(stderr, "rotorsfd simulate: warning: the motion did not settle within %ld transient "
                     "revolutions (--steady-tol %g, --steady-window %ld); recorded after them\n",

@@ -118,15 +118,28 @@ static void usage(FILE *f) {
         "  --weights W1,W2,...    weights of the outputs in the ideal distance, one per\n"
         "                         output (default 1 each)\n"
         "  --sensitivity-points N points of the one-parameter curves (default 41)\n"
-        "\n"
-        "Simulation (default: the simulation's, 256 steps/rev, 200 + 200 revolutions):\n"
-        "  --steps-per-rev N, --transient-revs N, --record-revs N\n"
+        "\n",
+        f);
+  fputs("Simulation (docs/simulation.md, \"Step and record from the accuracy wanted\"):\n"
+        "  --harmonic-tol X       each simulation's step and record chosen so that its\n"
+        "                         1X, 2X, 3X and VC lines are within X of their amplitude\n"
+        "                         (default 1e-4; 0: fixed settings)\n"
+        "  --harmonic-floor M     or within M metres (default 1e-11)\n"
+        "  --steps-per-rev N      the first step count tried (default 32); fixed: the\n"
+        "                         steps per revolution (default 256)\n"
+        "  --transient-revs N     the most transient revolutions (ended when the motion\n"
+        "                         has settled; default 200); fixed: exactly N (200)\n"
+        "  --record-revs N        the fewest revolutions recorded (default 2); fixed:\n"
+        "                         exactly N (200)\n"
+        "  --paper-settings       the paper's fixed 256 steps/rev, 200 + 200 revolutions\n"
         "\n"
         "Running and output:\n"
         "  --threads N            simulations and surrogate fits in parallel (default:\n"
         "                         one per core; the same report on any number)\n"
         "  --out DIR              the report directory (default study-report)\n"
         "  --no-plots             write no figures (no gnuplot needed)\n"
+        "  --timeseries           also write each verification run's whole record\n"
+        "                         (timeseries_before.csv, timeseries_after.csv)\n"
         "  --quiet                no progress line and no summary\n"
         "  -h, --help             show this help and exit\n"
         "\n"
@@ -142,7 +155,8 @@ enum {
   S_GENERATIONS, S_PC, S_ETA_C, S_ETA_M, S_CHOICE, S_WEIGHTS, S_SENS, S_STEPS, S_TRANSIENT,
   S_RECORD, S_THREADS, S_OUT, S_NO_PLOTS, S_QUIET, S_COUPLING, S_VAR, S_OBJECTIVE,
   S_CONSTRAINT, S_MONITOR, S_STATE_OBJECTIVES, S_KRIGING, S_NO_KRIGING, S_INFILL_BUDGET,
-  S_INFILL_TARGET, S_INFILL_BATCH, S_INFILL_CRITERION
+  S_INFILL_TARGET, S_INFILL_BATCH, S_INFILL_CRITERION, S_HARMONIC_TOL, S_HARMONIC_FLOOR,
+  S_PAPER_SETTINGS, S_TIMESERIES
 };
 
 static const cli_option OPTIONS[] = {
@@ -163,6 +177,8 @@ static const cli_option OPTIONS[] = {
     {"--weights", S_WEIGHTS, 1},    {"--sensitivity-points", S_SENS, 1},
     {"--steps-per-rev", S_STEPS, 1}, {"--transient-revs", S_TRANSIENT, 1},
     {"--record-revs", S_RECORD, 1}, {"--threads", S_THREADS, 1},
+    {"--harmonic-tol", S_HARMONIC_TOL, 1}, {"--harmonic-floor", S_HARMONIC_FLOOR, 1},
+    {"--paper-settings", S_PAPER_SETTINGS, 0}, {"--timeseries", S_TIMESERIES, 0},
     {"--out", S_OUT, 1},            {"--no-plots", S_NO_PLOTS, 0},
     {"--quiet", S_QUIET, 0},        {"--coupling", S_COUPLING, 1},
     {"--var", S_VAR, 1},            {"--objective", S_OBJECTIVE, 1},
@@ -178,6 +194,8 @@ typedef struct study_cli {
   study_settings s;
   const char *model_path, *out;
   int plots, quiet;
+  const char *sim_opt; /* the last simulation option given, for --paper-settings' conflict */
+  int paper;           /* --paper-settings */
   int coupling; /* --coupling, an rsfd_coupling_kinematics; -1: the model's */
   const char *vars[MAX_ARGS];
   size_t n_vars;
@@ -284,9 +302,33 @@ static int parse(int argc, char **argv, study_cli *c) {
       case S_CHOICE: c->choice = val; break;
       case S_WEIGHTS: c->weights = val; break;
       case S_SENS: rc = parse_size(opt, val, 2, 10000, &s->sensitivity_points); break;
-      case S_STEPS: rc = cli_parse_long(CMD, opt, val, 4, 65536, &s->steps_per_rev); break;
-      case S_TRANSIENT: rc = cli_parse_long(CMD, opt, val, 0, 1000000, &s->transient_revs); break;
-      case S_RECORD: rc = cli_parse_long(CMD, opt, val, 1, 1000000, &s->record_revs); break;
+      case S_STEPS:
+        c->sim_opt = opt;
+        rc = cli_parse_long(CMD, opt, val, 4, 65536, &s->steps_per_rev);
+        break;
+      case S_TRANSIENT:
+        c->sim_opt = opt;
+        rc = cli_parse_long(CMD, opt, val, 0, 1000000, &s->transient_revs);
+        break;
+      case S_RECORD:
+        c->sim_opt = opt;
+        rc = cli_parse_long(CMD, opt, val, 1, 1000000, &s->record_revs);
+        break;
+      case S_HARMONIC_TOL:
+        c->sim_opt = opt;
+        rc = cli_parse_double(CMD, opt, val, &s->harmonic_tol);
+        if (rc == 0 && !(s->harmonic_tol >= 0 && s->harmonic_tol <= 0.1))
+          rc = cli_usage_error(CMD, "%s: %s is not in [0, 0.1] (0: fixed step and record)", opt,
+                               val);
+        break;
+      case S_HARMONIC_FLOOR:
+        c->sim_opt = opt;
+        rc = cli_parse_double(CMD, opt, val, &s->harmonic_floor);
+        if (rc == 0 && !(s->harmonic_floor >= 0 && s->harmonic_floor <= 1))
+          rc = cli_usage_error(CMD, "%s: %s m is not in [0, 1]", opt, val);
+        break;
+      case S_PAPER_SETTINGS: c->paper = 1; break;
+      case S_TIMESERIES: s->timeseries = 1; break;
       case S_THREADS:
         rc = cli_parse_long(CMD, opt, val, 1, 256, &l);
         s->threads = (int)l;
@@ -317,6 +359,12 @@ static int parse(int argc, char **argv, study_cli *c) {
     }
     if (rc) return rc;
   }
+  if (c->paper && c->sim_opt)
+    return cli_usage_error(CMD,
+                           "--paper-settings fixes the simulations at the paper's 256 steps/rev "
+                           "and 200 + 200 revolutions: drop %s",
+                           c->sim_opt);
+  if (c->paper) s->harmonic_tol = 0;
   return -1;
 }
 

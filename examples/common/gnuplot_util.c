@@ -15,7 +15,13 @@
 #include "atomic_file.h"
 #include "gnuplot_util.h"
 
-int gnuplot_available(void) { return system("gnuplot --version >/dev/null 2>&1") == 0; }
+/* Asked once per process: starting gnuplot costs a tenth of a second, and a
+ * report asks for every state. */
+int gnuplot_available(void) {
+  static int known = -1;
+  if (known < 0) known = system("gnuplot --version >/dev/null 2>&1") == 0;
+  return known;
+}
 
 void gnuplot_terminal(FILE *f, int width, int height) {
   fprintf(f,
@@ -37,15 +43,16 @@ void gnuplot_output(FILE *f, const char *png) {
           png);
 }
 
-/* The running gnuplot (its process group) and the signal that stopped it:
- * what a signal handler may touch. One gnuplot runs at a time. */
-static volatile sig_atomic_t g_child, g_signal;
+/* The running gnuplots (their process groups, 0 for a free slot) and the
+ * signal that stopped them: what a signal handler may touch. */
+static volatile sig_atomic_t g_child[GNUPLOT_MAX_PARALLEL], g_signal;
 static const int STOP_SIGNALS[] = {SIGINT, SIGTERM, SIGHUP};
 #define N_STOP_SIGNALS ((int)(sizeof STOP_SIGNALS / sizeof STOP_SIGNALS[0]))
 
 static void on_stop_signal(int sig) {
   g_signal = sig;
-  if (g_child > 0) kill(-(pid_t)g_child, SIGKILL); /* async-signal-safe */
+  for (int i = 0; i < GNUPLOT_MAX_PARALLEL; ++i) /* async-signal-safe */
+    if (g_child[i] > 0) kill(-(pid_t)g_child[i], SIGKILL);
 }
 
 /* fork gnuplot with its stdin on a pipe; the pid, or -1. */
@@ -100,25 +107,83 @@ static int send_commands(int fd, const char *dir, const char *tmp_name, const ch
   return fclose(p) != 0 || bad ? -1 : 0;
 }
 
-int gnuplot_run(const char *dir, const char *script, const char *png, const char *prefix) {
+/* One job in flight: its slot's child and its PNG's temporary file. */
+typedef struct running {
+  gnuplot_job *job;
   atomic_file out;
-  char old[ATOMIC_FILE_PATH];
-  if (snprintf(old, sizeof old, "%s/%s", dir, png) >= (int)sizeof old ||
-      atomic_file_open(&out, dir, png, prefix) != 0)
-    return -1;
-  remove(old);
-  const char *tmp_name = strrchr(out.tmp, '/') + 1;
+  pid_t pid;
+} running;
 
-  /* the stop signals kill gnuplot while it runs (the mask keeps one from
-   * arriving between the fork and g_child) */
-  struct sigaction sa, saved[N_STOP_SIGNALS];
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
+/* Start job j in slot r: its PNG's temporary file, gnuplot, its commands
+ * (with the stop signals blocked until the child is in g_child, so that a
+ * signal cannot arrive between the fork and the record). 0 or -1 (the job's
+ * rc set, nothing left running). */
+static int start_job(running *r, int slot, gnuplot_job *j, const char *prefix) {
+  char old[ATOMIC_FILE_PATH];
+  r->job = j;
+  r->pid = -1;
+  if (snprintf(old, sizeof old, "%s/%s", j->dir, j->png) >= (int)sizeof old ||
+      atomic_file_open(&r->out, j->dir, j->png, prefix) != 0)
+    return j->rc = -1;
+  remove(old); /* a figure left from an earlier run must not pass for this one */
   sigset_t stops, prev;
   sigemptyset(&stops);
   for (int i = 0; i < N_STOP_SIGNALS; ++i) sigaddset(&stops, STOP_SIGNALS[i]);
   sigprocmask(SIG_BLOCK, &stops, &prev);
+  int to_child = -1;
+  const pid_t pid = g_signal ? -1 : spawn(&to_child);
+  const int spawn_errno = errno;
+  if (pid > 0) g_child[slot] = pid;
+  sigprocmask(SIG_SETMASK, &prev, NULL);
+  if (pid < 0) {
+    if (!g_signal) fprintf(stderr, "%scannot run gnuplot: %s\n", prefix, strerror(spawn_errno));
+    atomic_file_abort(&r->out);
+    return j->rc = -1;
+  }
+  r->pid = pid;
+  const char *tmp_name = strrchr(r->out.tmp, '/') + 1;
+  if (!g_signal && send_commands(to_child, j->dir, tmp_name, j->script) != 0 && !g_signal)
+    fprintf(stderr, "%scannot send the commands to gnuplot\n", prefix);
+  return 0;
+}
+
+/* The job in r has ended with status: its PNG committed, or removed. */
+static void finish_job(running *r, int status, const char *prefix) {
+  gnuplot_job *j = r->job;
+  int rc = 0;
+  if (g_signal) {
+    rc = GNUPLOT_STOPPED;
+  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    fprintf(stderr, "%sgnuplot failed on %s/%s\n", prefix, j->dir, j->script);
+    rc = -1;
+  }
+  struct stat sb;
+  if (rc == 0 && (fstat(fileno(r->out.f), &sb) != 0 || sb.st_size == 0)) {
+    fprintf(stderr, "%sgnuplot did not write %s\n", prefix, r->out.path);
+    rc = -1;
+  }
+  if (rc != 0) {
+    if (rc == GNUPLOT_STOPPED)
+      fprintf(stderr, "%sstopped by %s while drawing %s\n", prefix,
+              g_signal == SIGINT ? "SIGINT" : g_signal == SIGTERM ? "SIGTERM" : "SIGHUP",
+              r->out.path);
+    atomic_file_abort(&r->out);
+  } else {
+    rc = atomic_file_commit(&r->out);
+  }
+  j->rc = rc;
+  r->job = NULL;
+}
+
+int gnuplot_run_jobs(gnuplot_job *jobs, size_t n, int parallel, const char *prefix) {
+  if (parallel < 1) parallel = 1;
+  if (parallel > GNUPLOT_MAX_PARALLEL) parallel = GNUPLOT_MAX_PARALLEL;
+  for (size_t i = 0; i < n; ++i) jobs[i].rc = GNUPLOT_NOT_RUN;
+  /* the stop signals kill every gnuplot while they run */
+  struct sigaction sa, saved[N_STOP_SIGNALS];
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
   g_signal = 0;
   for (int i = 0; i < N_STOP_SIGNALS; ++i) {
     sigaction(STOP_SIGNALS[i], NULL, &saved[i]);
@@ -130,44 +195,44 @@ int gnuplot_run(const char *dir, const char *script, const char *png, const char
   memset(&ign, 0, sizeof ign);
   ign.sa_handler = SIG_IGN;
   sigaction(SIGPIPE, &ign, &saved_pipe);
-  int to_child = -1;
-  const pid_t pid = spawn(&to_child);
-  const int spawn_errno = errno;
-  if (pid > 0) g_child = pid;
-  sigprocmask(SIG_SETMASK, &prev, NULL);
-
-  int rc = 0, status = 0;
-  if (pid < 0) {
-    fprintf(stderr, "%scannot run gnuplot: %s\n", prefix, strerror(spawn_errno));
-    rc = -1;
-  } else {
-    if (!g_signal && send_commands(to_child, dir, tmp_name, script) != 0 && !g_signal)
-      fprintf(stderr, "%scannot send the commands to gnuplot\n", prefix);
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  running run[GNUPLOT_MAX_PARALLEL];
+  memset(run, 0, sizeof run);
+  size_t next = 0, active = 0;
+  for (;;) {
+    /* fill the free slots (none once a signal came) */
+    for (int k = 0; k < parallel && next < n && !g_signal; ++k)
+      if (!run[k].job && start_job(&run[k], k, &jobs[next++], prefix) == 0) ++active;
+    if (active == 0 && (next >= n || g_signal)) break;
+    if (active == 0) continue; /* every start failed: try the next ones */
+    int status = 0;
+    const pid_t done = waitpid(-1, &status, 0);
+    if (done < 0) {
+      if (errno == EINTR) continue;
+      break; /* ECHILD: none left (cannot happen with active > 0) */
     }
-    g_child = 0;
-    if (g_signal) rc = GNUPLOT_STOPPED;
-    else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      fprintf(stderr, "%sgnuplot failed on %s/%s\n", prefix, dir, script);
-      rc = -1;
-    }
+    for (int k = 0; k < parallel; ++k)
+      if (run[k].job && run[k].pid == done) {
+        g_child[k] = 0;
+        finish_job(&run[k], status, prefix);
+        --active;
+      }
   }
   sigaction(SIGPIPE, &saved_pipe, NULL);
   for (int i = 0; i < N_STOP_SIGNALS; ++i) sigaction(STOP_SIGNALS[i], &saved[i], NULL);
-  struct stat sb;
-  if (rc == 0 && (fstat(fileno(out.f), &sb) != 0 || sb.st_size == 0)) {
-    fprintf(stderr, "%sgnuplot did not write %s\n", prefix, out.path);
-    rc = -1;
+  int rc = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (g_signal && jobs[i].rc == GNUPLOT_NOT_RUN) jobs[i].rc = GNUPLOT_STOPPED;
+    if (jobs[i].rc != 0 && rc == 0) rc = -1;
   }
-  if (rc != 0) {
-    atomic_file_abort(&out);
-    if (rc == GNUPLOT_STOPPED) {
-      const int sig = g_signal;
-      fprintf(stderr, "%sstopped by %s while drawing %s\n", prefix,
-              sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP", out.path);
-      raise(g_signal); /* to the handler or default action that was in place */
-    }
-    return rc;
+  if (g_signal) {
+    raise(g_signal); /* to the handler or default action that was in place */
+    return GNUPLOT_STOPPED;
   }
-  return atomic_file_commit(&out);
+  return rc;
+}
+
+int gnuplot_run(const char *dir, const char *script, const char *png, const char *prefix) {
+  gnuplot_job j = {dir, script, png, 0};
+  const int rc = gnuplot_run_jobs(&j, 1, 1, prefix);
+  return rc == GNUPLOT_STOPPED ? rc : j.rc;
 }

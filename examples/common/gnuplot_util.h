@@ -3,9 +3,10 @@
 #ifndef ROTORSFD_GNUPLOT_UTIL_H
 #define ROTORSFD_GNUPLOT_UTIL_H
 
+#include <stddef.h>
 #include <stdio.h>
 
-/* Whether `gnuplot` can be run. */
+/* Whether `gnuplot` can be run (found out once per process). */
 int gnuplot_available(void);
 /* The script's terminal: pngcairo when gnuplot has it, else libgd's png. */
 void gnuplot_terminal(FILE *f, int width, int height);
@@ -26,5 +27,17 @@ enum { GNUPLOT_STOPPED = -2 };
  * one). Messages on stderr start with prefix. 0, -1, or GNUPLOT_STOPPED
  * (when a handler returns). */
 int gnuplot_run(const char *dir, const char *script, const char *png, const char *prefix);
+
+/* Several figures at once: each job as gnuplot_run does it, up to parallel
+ * gnuplots at a time (at most GNUPLOT_MAX_PARALLEL), each job's status in
+ * its rc (0, -1, GNUPLOT_STOPPED; GNUPLOT_NOT_RUN for one never started).
+ * A stop signal kills them all and starts no more. 0 when every job drew,
+ * -1 when one failed, GNUPLOT_STOPPED (when a handler returns). */
+enum { GNUPLOT_MAX_PARALLEL = 64, GNUPLOT_NOT_RUN = -3 };
+typedef struct gnuplot_job {
+  const char *dir, *script, *png;
+  int rc;
+} gnuplot_job;
+int gnuplot_run_jobs(gnuplot_job *jobs, size_t n, int parallel, const char *prefix);
 
 #endif /* ROTORSFD_GNUPLOT_UTIL_H */

@@ -39,6 +39,15 @@ enum {
   STUDY_NAME = 64
 };
 
+/* The study's default simulation accuracy (docs/study.md, "Simulation"):
+ * the harmonics to 1e-4 of their amplitude or 1e-11 m, the step found from
+ * 32 steps per revolution up, at least 2 revolutions recorded. */
+#define STUDY_HARMONIC_TOL 1e-4
+#define STUDY_HARMONIC_FLOOR 1e-11
+enum { STUDY_START_STEPS = 32, STUDY_MIN_RECORD = 2 };
+/* Revolutions of each record the phase figure draws (phase_*.csv). */
+enum { STUDY_PHASE_REVS = 20 };
+
 /* How the design is picked from an NSGA-II front (sfdopt_study_choice), with
  * STUDY_CHOICE_MIN's objective in study_settings.choice_objective. */
 typedef enum study_choice {
@@ -153,7 +162,16 @@ typedef struct study_settings {
                                whose role is objective); a state in which that output is
                                not optimised takes the ideal rule */
   size_t sensitivity_points;
-  long steps_per_rev, transient_revs, record_revs; /* -1: the simulation's defaults */
+  /* > 0: each simulation's step and record are chosen for this relative
+   * tolerance on its harmonics, with an absolute floor (m)
+   * (RSFD_SIM_HARMONIC_TOL, _FLOOR; docs/simulation.md); steps_per_rev is
+   * then the first step count tried (-1: STUDY_START_STEPS), record_revs the
+   * fewest revolutions recorded (-1: STUDY_MIN_RECORD), transient_revs the
+   * most per stage (-1: the simulation's 200). 0: the fixed settings (-1:
+   * the simulation's defaults, the paper's 256 steps/rev, 200 + 200). */
+  double harmonic_tol, harmonic_floor;
+  int timeseries;           /* the report writes the whole records (timeseries_*.csv) */
+  long steps_per_rev, transient_revs, record_revs;
   study_progress_fn progress;
   void *progress_data;
   volatile sig_atomic_t *stop; /* non-NULL and set: stop soon, keep what was done */
@@ -211,6 +229,27 @@ typedef struct study_record {
   char damper[STUDY_MAX_TARGETS][RSFD_NAME_MAX + 16];
 } study_record;
 
+/* What the simulations of a state did: the step counts and record lengths
+ * the harmonic tolerance chose, each distinct value with the number of
+ * designs that used it (in increasing order, so that the counts do not
+ * depend on the order the designs finish in; values past the last bin are
+ * counted in it), how many missed the tolerance, and their right-hand-side
+ * evaluations. */
+enum { STUDY_TALLY_BINS = 24 };
+typedef struct study_tally_bin {
+  long value;
+  size_t count;
+} study_tally_bin;
+typedef struct study_sim_tally {
+  size_t runs;  /* simulations that succeeded */
+  size_t unmet; /* of them, the harmonic tolerance not met */
+  study_tally_bin steps[STUDY_TALLY_BINS], revs[STUDY_TALLY_BINS];
+  double rhs;   /* right-hand-side evaluations, all stages */
+} study_sim_tally;
+
+/* Count value in bins (study_sim_tally's rule). */
+void study_tally_count(study_tally_bin *bins, long value, size_t count);
+
 typedef struct study_state_result {
   size_t state;         /* index in settings.state */
   int complete;         /* all steps done */
@@ -250,6 +289,7 @@ typedef struct study_state_result {
   sfdopt_study *engine; /* the state's study, for predictions; owned */
   /* wall seconds of the parts (not in report.json: see timings.json) */
   double t_design, t_simulation, t_surrogate, t_optimisation;
+  study_sim_tally tally; /* the state's simulations */
 } study_state_result;
 
 typedef struct study_result {

@@ -155,11 +155,12 @@ int study_outputs_record(rsfd_sim *sim, study_record *rec) {
   rec->direction = (int)v;
   rsfd_model_get(sm, RSFD_MODEL_RESPONSE_STATION, &v);
   model_station_label(sm, (int)v, rec->station, sizeof rec->station);
-  rsfd_sim_get(sim, RSFD_SIM_STEPS_PER_REV, &v);
+  /* as run: with the harmonic tolerance, the last stage's (sim.h) */
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_STEPS_PER_REV_USED, &v);
   rec->steps_per_rev = (long)v;
-  rsfd_sim_get(sim, RSFD_SIM_TRANSIENT_REVS, &v);
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_TRANSIENT_REVS, &v);
   rec->transient_revs = (long)v;
-  rsfd_sim_get(sim, RSFD_SIM_RECORD_REVS, &v);
+  rsfd_sim_get_stat(sim, RSFD_SIM_STAT_RECORD_REVS_USED, &v);
   rec->record_revs = (long)v;
   rsfd_sim_record_timing(sim, 0, &rec->t0, &rec->dt);
   for (int c = 0; c < 4 && rc == RSFD_OK; ++c) {

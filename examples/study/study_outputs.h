@@ -14,6 +14,7 @@ typedef struct study_eval_ctx {
   study_record *rec[2];    /* if non-NULL: the VERIFICATION batch keeps rows 0 and 1's records
                               (empty ones: each is overwritten; free with study_record_free);
                               zeroed where that row failed; other batches leave them alone */
+  study_sim_tally *tally;  /* if non-NULL: every successful simulation is counted in it */
 } study_eval_ctx;
 
 /* An sfdopt_study_eval_fn (ctx: a study_eval_ctx): the n designs x (n x

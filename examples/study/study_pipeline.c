@@ -345,7 +345,7 @@ static int run_state(const study_settings *s, study_state_result *R, const doubl
   if (sfdopt_study_create(&h, s->nv, s->nout) != SFDOPT_OK)
     return FAIL("state %s: cannot create the study engine", s->state[R->state].name);
   R->engine = h;
-  study_eval_ctx ctx = {s, R->state, {&R->before_rec, &R->after_rec}};
+  study_eval_ctx ctx = {s, R->state, {&R->before_rec, &R->after_rec}, &R->tally};
   run_clock clk = {s, R, 0, &ctx, 0};
   if (configure(s, R->state, start, h, &ctx, &clk, msg, msgn)) return -1;
   const int rc = run_watched(s, h);

@@ -401,7 +401,7 @@ static int spectra(const study_plot_info *in) {
 
 static int phase(const study_plot_info *in) {
   static const char *const names[] = {"x_m", "y_m", "vx_m_per_s", "vy_m_per_s"};
-  static const char *const file[2] = {"timeseries_before.csv", "timeseries_after.csv"};
+  static const char *const file[2] = {"phase_before.csv", "phase_after.csv"};
   static const char *const when[2] = {"before (the state's start design)", "after (optimum)"};
   int col[2][4];
   long rows[2];
@@ -423,8 +423,8 @@ static int phase(const study_plot_info *in) {
   const long step = (most + LINE_ROWS - 1) / LINE_ROWS;
   FILE *f = script(in->dir, "phase",
                    "Orbits and phase portraits of the response station, before (top) and\n"
-                   "# after (bottom). Data: timeseries_before.csv, timeseries_after.csv\n"
-                   "# (t, x, y, vx, vy in s, m, m, m/s, m/s).",
+                   "# after (bottom). Data: phase_before.csv, phase_after.csv, the\n"
+                   "# records' last revolutions (t, x, y, vx, vy in s, m, m, m/s, m/s).",
                    1000, 900, &af);
   if (!f) return -1;
   const char d = in->direction ? 'y' : 'x';
@@ -801,17 +801,17 @@ static int infill(const study_plot_info *in) {
   return close_out(&af);
 }
 
-int study_plot_state(const study_plot_info *in) {
+int study_plot_state_scripts(const study_plot_info *in, gnuplot_job *jobs, size_t *n) {
   typedef int (*figure_fn)(const study_plot_info *);
   static const struct {
-    const char *name;
+    const char *name, *gp, *png;
     figure_fn write;
-  } fig[] = {{"spectra", spectra},
-             {"phase", phase},
-             {"surrogate", surrogate},
-             {"sensitivity", sensitivity},
-             {"pareto", pareto},
-             {"infill", infill}};
+  } fig[STUDY_PLOT_FIGURES] = {{"spectra", "spectra.gp", "spectra.png", spectra},
+                               {"phase", "phase.gp", "phase.png", phase},
+                               {"surrogate", "surrogate.gp", "surrogate.png", surrogate},
+                               {"sensitivity", "sensitivity.gp", "sensitivity.png", sensitivity},
+                               {"pareto", "pareto.gp", "pareto.png", pareto},
+                               {"infill", "infill.gp", "infill.png", infill}};
   if (!in || !in->dir || !in->dir[0]) {
     fprintf(stderr, ERR "no directory\n");
     return -1;
@@ -836,23 +836,35 @@ int study_plot_state(const study_plot_info *in) {
   }
   /* every figure is tried, so that one bad CSV costs only its own */
   int rc = 0;
-  for (size_t i = 0; i < sizeof fig / sizeof fig[0]; ++i) {
+  for (size_t i = 0; i < STUDY_PLOT_FIGURES; ++i) {
     char png[PATH_LEN];
     if (fig[i].write == pareto && !in->has_pareto) continue;
     if (fig[i].write == infill && !in->has_infill) continue;
-    if (in->stop && *in->stop) return STUDY_PLOT_STOPPED; /* between two gnuplot runs */
-    if (snprintf(png, sizeof png, "%s/%s.png", in->dir, fig[i].name) >= (int)sizeof png) {
-      fprintf(stderr, ERR "path too long: %s/%s.png\n", in->dir, fig[i].name);
+    if (snprintf(png, sizeof png, "%s/%s", in->dir, fig[i].png) >= (int)sizeof png) {
+      fprintf(stderr, ERR "path too long: %s/%s\n", in->dir, fig[i].png);
       rc = -1;
       continue;
     }
     remove(png); /* a figure left from an earlier run must not pass for this one */
-    char gp[64];
-    snprintf(gp, sizeof gp, "%s.gp", fig[i].name);
-    snprintf(png, sizeof png, "%s.png", fig[i].name);
-    const int drawn = fig[i].write(in) != 0 ? -1 : gnuplot_run(in->dir, gp, png, ERR);
-    if (drawn == GNUPLOT_STOPPED) return STUDY_PLOT_STOPPED; /* the rest too */
-    if (drawn != 0) rc = -1;
+    if (fig[i].write(in) != 0) {
+      rc = -1;
+      continue;
+    }
+    jobs[*n].dir = in->dir;
+    jobs[*n].script = fig[i].gp;
+    jobs[*n].png = fig[i].png;
+    jobs[*n].rc = GNUPLOT_NOT_RUN;
+    ++*n;
   }
   return rc;
+}
+
+int study_plot_state(const study_plot_info *in) {
+  gnuplot_job jobs[STUDY_PLOT_FIGURES];
+  size_t n = 0;
+  if (in && in->stop && *in->stop) return STUDY_PLOT_STOPPED;
+  int rc = study_plot_state_scripts(in, jobs, &n);
+  const int drawn = gnuplot_run_jobs(jobs, n, 1, ERR);
+  if (drawn == GNUPLOT_STOPPED) return STUDY_PLOT_STOPPED;
+  return drawn != 0 ? -1 : rc;
 }

@@ -10,6 +10,7 @@
 #include <signal.h>
 #include <stddef.h>
 
+#include "gnuplot_util.h"
 #include "study.h"
 
 typedef struct study_plot_info {
@@ -33,6 +34,13 @@ enum { STUDY_PLOT_STOPPED = -2 };
 /* Draw the state's figures into info->dir (see below); 0, -1 with a message
  * on stderr, or STUDY_PLOT_STOPPED (the figures after it not drawn). */
 int study_plot_state(const study_plot_info *info);
+/* The state's figure scripts written into info->dir (each a figure's
+ * earlier PNG removed) and their gnuplot jobs appended at jobs[*n] (room for
+ * STUDY_PLOT_FIGURES), to be run with gnuplot_run_jobs (all states' at
+ * once, several in parallel); 0, or -1 when a script could not be written
+ * (the others' jobs are still appended). */
+enum { STUDY_PLOT_FIGURES = 6 };
+int study_plot_state_scripts(const study_plot_info *info, gnuplot_job *jobs, size_t *n);
 /* Whether `gnuplot` can be run. */
 int study_plot_have_gnuplot(void);
 

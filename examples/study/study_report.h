@@ -50,6 +50,12 @@ int study_report_complete(const study_result *r, const study_report_info *info, 
  * own file names is ever removed. 0 or -1 (a message on stderr). */
 int study_report_prune(const char *dir, const study_result *r, const int *figures_drawn);
 
+/* The simulations of every state of r, summed. */
+void study_tally_total(const study_result *r, study_sim_tally *t);
+/* A tally's bins as "64 (250), 128 (15)" (value, designs) into buf of n
+ * bytes. */
+void study_tally_text(const study_tally_bin *bins, char *buf, size_t n);
+
 /* Each writes into dir (which exists); 0, or -1 with a message on stderr. */
 int study_report_csv(const char *dir, const study_result *r);
 int study_report_json(const char *dir, const study_result *r, const study_report_info *info);

@@ -195,7 +195,8 @@ int study_report_spectrum(const study_record *rec, int direction, double max_ord
   return 0;
 }
 
-static int record_csvs(const char *dir, const char *which, const study_record *rec) {
+static int record_csvs(const char *dir, const char *which, const study_record *rec,
+                       int timeseries) {
   atomic_file af;
   char name[64];
   double *sp;
@@ -209,13 +210,20 @@ static int record_csvs(const char *dir, const char *which, const study_record *r
   for (size_t i = 0; f && i < ns; ++i) fprintf(f, "%.10g,%.10g\n", sp[2 * i], sp[2 * i + 1]);
   free(sp);
   if (!f || close_csv(&af)) return -1;
-  snprintf(name, sizeof name, "timeseries_%s.csv", which);
-  if (!(f = open_csv(dir, name, "t_s,x_m,y_m,vx_m_per_s,vy_m_per_s", &af)))
-    return -1;
-  for (size_t i = 0; i < rec->n; ++i)
-    fprintf(f, "%.12g,%.10g,%.10g,%.10g,%.10g\n", rec->t0 + (double)i * rec->dt, rec->ch[0][i],
-            rec->ch[1][i], rec->ch[2][i], rec->ch[3][i]);
-  return close_csv(&af);
+  /* the phase figure's data: the record's last STUDY_PHASE_REVS revolutions
+   * (from a revolution boundary, so that its once-per-revolution dots are
+   * the Poincare section); the whole record only when asked for */
+  const size_t spr = rec->steps_per_rev > 0 ? (size_t)rec->steps_per_rev : 1;
+  const size_t keep = STUDY_PHASE_REVS * spr, first = rec->n > keep ? rec->n - keep : 0;
+  for (int whole = 0; whole <= timeseries; ++whole) {
+    snprintf(name, sizeof name, "%s_%s.csv", whole ? "timeseries" : "phase", which);
+    if (!(f = open_csv(dir, name, "t_s,x_m,y_m,vx_m_per_s,vy_m_per_s", &af))) return -1;
+    for (size_t i = whole ? 0 : first; i < rec->n; ++i)
+      fprintf(f, "%.12g,%.10g,%.10g,%.10g,%.10g\n", rec->t0 + (double)i * rec->dt, rec->ch[0][i],
+              rec->ch[1][i], rec->ch[2][i], rec->ch[3][i]);
+    if (close_csv(&af)) return -1;
+  }
+  return 0;
 }
 
 /* The validation rounds: the training designs then and each output's
@@ -291,8 +299,9 @@ static int state_csvs(const char *dir, const study_settings *s, const study_stat
     }
     if (close_csv(&af)) return -1;
   }
-  if (R->before.status == RSFD_OK && record_csvs(dir, "before", &R->before_rec)) return -1;
-  if (R->after.status == RSFD_OK && record_csvs(dir, "after", &R->after_rec)) return -1;
+  const int ts = s->timeseries;
+  if (R->before.status == RSFD_OK && record_csvs(dir, "before", &R->before_rec, ts)) return -1;
+  if (R->after.status == RSFD_OK && record_csvs(dir, "after", &R->after_rec, ts)) return -1;
   return 0;
 }
 

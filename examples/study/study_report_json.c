@@ -162,6 +162,23 @@ static json_t *infill_obj(const study_settings *s, const study_state_result *R) 
                    (json_int_t)(R->n_designs - R->n_infill), "history", h);
 }
 
+static json_t *bins_obj(const study_tally_bin *b) {
+  json_t *o = json_object();
+  for (int k = 0; k < STUDY_TALLY_BINS && b[k].count; ++k) {
+    char key[32];
+    snprintf(key, sizeof key, "%ld", b[k].value);
+    json_object_set_new(o, key, json_integer((json_int_t)b[k].count));
+  }
+  return o;
+}
+
+/* What the state's simulations did (study_sim_tally): deterministic counts. */
+static json_t *tally_obj(const study_sim_tally *t) {
+  return json_pack("{s:I, s:I, s:o, s:o, s:o}", "runs", (json_int_t)t->runs,
+                   "tolerance_missed", (json_int_t)t->unmet, "steps_per_rev", bins_obj(t->steps),
+                   "record_revs", bins_obj(t->revs), "rhs_evaluations", num(t->rhs));
+}
+
 static json_t *state_obj(const study_settings *s, const study_state_result *R) {
   char k1[96], rule[STUDY_NAME + 8];
   json_t *o = json_object();
@@ -204,6 +221,7 @@ static json_t *state_obj(const study_settings *s, const study_state_result *R) {
   }
   json_object_set_new(json_object_get(o, "validation"), "above_paper_bound", above);
   json_object_set_new(o, "infill", infill_obj(s, R));
+  json_object_set_new(o, "simulations", tally_obj(&R->tally));
   if (!R->complete) return o;
   json_t *opt = json_pack("{s:s, s:s, s:I, s:I, s:o, s:o}", "method", R->optimiser,
                           "termination", R->termination, "iterations", (json_int_t)R->iterations,
@@ -345,6 +363,9 @@ static json_t *settings_obj(const study_settings *s) {
       "choice", choice, "weights", nums(w, s->nout), "sensitivity_points",
       (json_int_t)s->sensitivity_points, "steps_per_rev", (json_int_t)s->steps_per_rev,
       "transient_revs", (json_int_t)s->transient_revs, "record_revs", (json_int_t)s->record_revs);
+  json_object_set_new(o, "simulation", json_string(s->harmonic_tol > 0 ? "accuracy" : "fixed"));
+  json_object_set_new(o, "harmonic_tol", num(s->harmonic_tol));
+  json_object_set_new(o, "harmonic_floor", num(s->harmonic_floor));
   json_object_set_new(o, "kriging", json_boolean(s->kriging));
   json_object_set_new(o, "infill_budget", json_integer((json_int_t)s->infill_budget));
   json_object_set_new(o, "infill_target", num(s->infill_target));

@@ -221,7 +221,14 @@ static void method_md(FILE *f, const study_result *r) {
   fputs(" For each state: an optimal (maximin) Latin hypercube of designs; one RK4 simulation "
         "per design",
         f);
-  if (rec)
+  if (rec && s->harmonic_tol > 0)
+    fprintf(f, " (%s, %c; its step and record chosen so that its 1X, 2X, 3X and VC lines are "
+               "within %g of their amplitude or %g m, by step doubling from %ld steps per "
+               "revolution, the transient ended when the motion had settled; "
+               "docs/simulation.md)",
+            rec->station, rec->direction ? 'y' : 'x', s->harmonic_tol, s->harmonic_floor,
+            s->steps_per_rev >= 0 ? s->steps_per_rev : (long)STUDY_START_STEPS);
+  else if (rec)
     fprintf(f, " (%s, %c, %ld + %ld revolutions, %ld steps per revolution)", rec->station,
             rec->direction ? 'y' : 'x', rec->transient_revs, rec->record_revs, rec->steps_per_rev);
   if (s->reference)
@@ -383,9 +390,27 @@ static void settings_md(FILE *f, const study_result *r, const study_report_info 
   fputs(" |\n", f);
   /* as run: -1 in the settings stands for the simulation's defaults */
   const study_record *rec = first_record(r);
-  if (rec)
-    fprintf(f, "| simulation | RK4, %ld steps/rev, %ld + %ld revolutions |\n", rec->steps_per_rev,
-            rec->transient_revs, rec->record_revs);
+  study_sim_tally t;
+  study_tally_total(r, &t);
+  if (s->harmonic_tol > 0) {
+    char steps[256], revs[256];
+    study_tally_text(t.steps, steps, sizeof steps);
+    study_tally_text(t.revs, revs, sizeof revs);
+    fprintf(f, "| simulation | RK4, step and record from the accuracy wanted: harmonics within "
+               "%g or %g m (not the paper's fixed 256 steps/rev, 200 + 200 revolutions: "
+               "`--paper-settings`) |\n",
+            s->harmonic_tol, s->harmonic_floor);
+    fprintf(f, "| simulations | %zu, %.3g right-hand sides in all (%.0f each; the paper's "
+               "settings: 409,600); steps/rev used (designs): %s; revolutions recorded: %s; "
+               "%zu missed the tolerance at the bounds |\n",
+            t.runs, t.rhs, t.runs ? t.rhs / (double)t.runs : 0.0, steps, revs, t.unmet);
+  } else if (rec) {
+    fprintf(f, "| simulation | RK4, %ld steps/rev, %ld + %ld revolutions (fixed%s) |\n",
+            rec->steps_per_rev, rec->transient_revs, rec->record_revs,
+            rec->steps_per_rev == 256 && rec->transient_revs == 200 && rec->record_revs == 200
+                ? ": the paper's settings"
+                : "");
+  }
   char machine[1024];
   study_report_machine(machine, sizeof machine);
   fprintf(f, "| command | `%s` |\n| machine | %s |\n| wall time | %.1f s on %d threads "

@@ -23,8 +23,9 @@
 enum { N_FIGURES = 6 };
 static const char *const FIGURES[N_FIGURES] = {"spectra", "phase",  "surrogate", "sensitivity",
                                                "pareto",  "infill"};
-static const char *const RECORDS[] = {"spectrum_before.csv", "timeseries_before.csv",
-                                      "spectrum_after.csv", "timeseries_after.csv"};
+static const char *const RECORDS[] = {"spectrum_before.csv", "phase_before.csv",
+                                      "timeseries_before.csv", "spectrum_after.csv",
+                                      "phase_after.csv", "timeseries_after.csv"};
 
 /* Remove DIR/name unless keep; -1 only for a failure other than "no such file". */
 static int drop(const char *dir, const char *name, int keep) {
@@ -83,7 +84,8 @@ static int prune_state(const char *dir, const study_settings *s, const study_sta
   rc |= drop(dir, "pareto.csv", front);
   rc |= drop(dir, "infill.csv", infill);
   rc |= drop_sensitivity(dir, s, done);
-  for (int k = 0; k < 4; ++k) rc |= drop(dir, RECORDS[k], k < 2 ? before : after);
+  for (int k = 0; k < 6; ++k) /* the whole records only when asked for */
+    rc |= drop(dir, RECORDS[k], (k < 3 ? before : after) && (k % 3 != 2 || s->timeseries));
   for (int k = 0; k < N_FIGURES; ++k) {
     char name[64];
     const int kept = drawn && (strcmp(FIGURES[k], "pareto") != 0 || front) &&

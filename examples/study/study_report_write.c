@@ -48,14 +48,19 @@ int study_report_write(const char *dir, const study_result *r, const study_repor
   in.figures_stopped = 0;
   if (path_make_dir(dir, "the report directory", ERR) || study_report_csv(dir, r)) return -1;
   int rc = 0;
-  for (size_t i = 0; in.plots && !in.figures_stopped && i < r->n_states; ++i) {
+  /* every state's scripts first, then all their figures drawn together on
+   * the study's threads (a gnuplot each) */
+  char sub[STUDY_MAX_STATES][4200];
+  gnuplot_job jobs[STUDY_MAX_STATES * STUDY_PLOT_FIGURES];
+  size_t nj = 0;
+  for (size_t i = 0; in.plots && i < r->n_states; ++i) {
     const study_state_result *R = &r->st[i];
     if (!R->complete || R->before.status != RSFD_OK || R->after.status != RSFD_OK) continue;
-    char sub[4200], title[256];
-    if (study_report_state_dir(dir, &r->settings, R->state, sub, sizeof sub)) return -1;
+    char title[256];
+    if (study_report_state_dir(dir, &r->settings, R->state, sub[i], sizeof sub[i])) return -1;
     snprintf(title, sizeof title, "%s, %s", r->settings.state[R->state].name,
              r->settings.model_label ? r->settings.model_label : "the model");
-    const study_plot_info pi = {sub,
+    const study_plot_info pi = {sub[i],
                                 title,
                                 study_has_front(&r->settings, R),
                                 R->after_rec.vc_order,
@@ -65,14 +70,18 @@ int study_report_write(const char *dir, const study_result *r, const study_repor
                                 &r->settings,
                                 R->state,
                                 R->n_rounds > 1};
-    const int pr = study_plot_state(&pi);
-    if (pr == STUDY_PLOT_STOPPED) {
-      in.figures_stopped = 1;
-      continue;
-    }
+    if (study_plot_state_scripts(&pi, jobs, &nj) != 0) rc = -1;
     drawn[i] = 1; /* a failed figure removed its PNG; the others stand */
-    if (pr != 0) rc = -1; /* report.md is still written */
   }
+  if (nj && !(in.signal && *in.signal)) {
+    const int pr = gnuplot_run_jobs(jobs, nj, r->settings.threads, ERR);
+    if (pr == GNUPLOT_STOPPED) in.figures_stopped = 1;
+    else if (pr != 0) rc = -1; /* report.md is still written */
+  } else if (nj) {
+    in.figures_stopped = 1;
+  }
+  if (in.figures_stopped)
+    for (size_t i = 0; i < r->n_states; ++i) drawn[i] = 0;
   /* after the figures: whether they were all drawn belongs to "complete" */
   if (study_report_json(dir, r, &in) || study_report_timings(dir, r, &in) ||
       study_report_markdown(dir, r, &in) || study_report_prune(dir, r, drawn))

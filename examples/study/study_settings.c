@@ -58,6 +58,8 @@ void study_settings_default(study_settings *s) {
   s->infill_target = 0.1; /* the paper's 10% */
   s->infill_batch = 10;
   s->infill_criterion = SFDOPT_STUDY_INFILL_EPE;
+  s->harmonic_tol = STUDY_HARMONIC_TOL;
+  s->harmonic_floor = STUDY_HARMONIC_FLOOR;
   s->steps_per_rev = s->transient_revs = s->record_revs = -1;
 }
 
@@ -294,6 +296,10 @@ int study_settings_check(const study_settings *s, char *msg, size_t n) {
   /* the simulation checks the values themselves (rsfd_sim_param_bounds) */
   if (s->steps_per_rev < -1 || s->transient_revs < -1 || s->record_revs < -1)
     BAD("simulation settings must be >= 0, or -1 for the simulation's default");
+  if (!(s->harmonic_tol >= 0 && s->harmonic_tol <= 0.1))
+    BAD("harmonic tolerance = %g: must be in [0, 0.1] (0: the fixed settings)", s->harmonic_tol);
+  if (!(s->harmonic_floor >= 0 && s->harmonic_floor <= 1))
+    BAD("harmonic floor = %g m: must be in [0, 1]", s->harmonic_floor);
   return 0;
 #undef BAD
 }

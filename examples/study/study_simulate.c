@@ -33,13 +33,16 @@ static int cancel_on_stop(void *userdata, double fraction) {
 }
 
 static int set_sim(const study_settings *s, rsfd_sim *sim) {
+  const int acc = s->harmonic_tol > 0;
+  const long spr = s->steps_per_rev >= 0 ? s->steps_per_rev : acc ? STUDY_START_STEPS : -1;
+  const long rec = s->record_revs >= 0 ? s->record_revs : acc ? STUDY_MIN_RECORD : -1;
   int rc = RSFD_OK;
-  if (s->steps_per_rev >= 0)
-    rc = rsfd_sim_set(sim, RSFD_SIM_STEPS_PER_REV, (double)s->steps_per_rev);
+  if (spr >= 0) rc = rsfd_sim_set(sim, RSFD_SIM_STEPS_PER_REV, (double)spr);
   if (rc == RSFD_OK && s->transient_revs >= 0)
     rc = rsfd_sim_set(sim, RSFD_SIM_TRANSIENT_REVS, (double)s->transient_revs);
-  if (rc == RSFD_OK && s->record_revs >= 0)
-    rc = rsfd_sim_set(sim, RSFD_SIM_RECORD_REVS, (double)s->record_revs);
+  if (rc == RSFD_OK && rec >= 0) rc = rsfd_sim_set(sim, RSFD_SIM_RECORD_REVS, (double)rec);
+  if (rc == RSFD_OK && acc) rc = rsfd_sim_set(sim, RSFD_SIM_HARMONIC_TOL, s->harmonic_tol);
+  if (rc == RSFD_OK && acc) rc = rsfd_sim_set(sim, RSFD_SIM_HARMONIC_FLOOR, s->harmonic_floor);
   if (rc == RSFD_OK) rc = rsfd_sim_set_progress_callback(sim, cancel_on_stop, (void *)s);
   return rc;
 }
@@ -106,6 +109,38 @@ static int run_design(const study_settings *s, const study_probe *p, rsfd_sim *s
   return rc;
 }
 
+void study_tally_count(study_tally_bin *b, long value, size_t count) {
+  const int L = STUDY_TALLY_BINS - 1;
+  int k = 0;
+  while (k < L && b[k].count && b[k].value < value) ++k;
+  if (b[k].count && b[k].value == value) {
+    b[k].count += count;
+  } else if (!b[k].count) {
+    b[k].value = value;
+    b[k].count = count;
+  } else if (k == L) {
+    b[L].count += count; /* past the last bin: counted in it */
+  } else {
+    /* before b[k]: the rest moves up, the last two bins merged */
+    if (b[L].count) b[L].count += b[L - 1].count;
+    else b[L] = b[L - 1];
+    memmove(&b[k + 1], &b[k], (size_t)(L - 1 - k) * sizeof *b);
+    b[k].value = value;
+    b[k].count = count;
+  }
+}
+
+/* One successful simulation's steps per revolution, revolutions recorded,
+ * estimated harmonic error (-1: fixed settings) and evaluations, counted
+ * (under the pool's lock: the sums do not depend on the order). */
+static void tally_add(study_sim_tally *t, const double used[4]) {
+  t->runs++;
+  if (used[2] > 1) t->unmet++;
+  study_tally_count(t->steps, (long)used[0], 1);
+  study_tally_count(t->revs, (long)used[1], 1);
+  t->rhs += used[3];
+}
+
 typedef struct pool {
   const study_eval_ctx *c;
   int phase;
@@ -158,10 +193,18 @@ static void *worker(void *arg) {
     for (size_t k = 0; p->cc && k < p->ncomp; ++k)
       p->cc[i * p->ncomp + k] = rc == RSFD_OK ? cc[k] : NAN;
     p->status[i] = rc;
+    double used[4] = {0, 0, -1, 0};
+    if (rc == RSFD_OK && p->c->tally) {
+      rsfd_sim_get_stat(sim, RSFD_SIM_STAT_STEPS_PER_REV_USED, &used[0]);
+      rsfd_sim_get_stat(sim, RSFD_SIM_STAT_RECORD_REVS_USED, &used[1]);
+      rsfd_sim_get_stat(sim, RSFD_SIM_STAT_HARMONIC_ERROR, &used[2]);
+      rsfd_sim_get_stat(sim, RSFD_SIM_STAT_RHS_EVALUATIONS, &used[3]);
+    }
     if (p->why && p->why_size)
       snprintf(&p->why[i * p->why_size], p->why_size, "%s", rc != RSFD_OK ? why : "");
     pthread_mutex_lock(&p->lock);
     ++p->done;
+    if (rc == RSFD_OK && p->c->tally) tally_add(p->c->tally, used);
     if (s->progress && rc != RSFD_ECANCELLED)
       s->progress(s->progress_data, s->state[p->c->state].name, phase_name(p->phase), p->done,
                   p->n);

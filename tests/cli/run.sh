@@ -257,6 +257,30 @@ then pass; else fail "--transient auto against the fixed run"; fi
 run simulate --transient auto --transient-revs 20 --record-revs 5
 if [ $RC -eq 0 ] && grep -q "did not settle within 20" "$TMP/err" && grep -q "not settled within 20" "$TMP/out"
 then pass; else fail "--transient auto --transient-revs 20: status $RC, $(cat "$TMP/err")"; fi
+# --harmonic-tol: the step and the record chosen (step doubling from 32, a record on
+# the VC line's bins), the harmonics of a fixed run at 1024 steps/rev to the
+# tolerance or 1e-11 m; an adaptive integrator refused; bad values
+bad 2 --harmonic-tol simulate --harmonic-tol 0.5
+bad 2 --harmonic-max-revs simulate --harmonic-tol 1e-4 --harmonic-max-revs 1
+bad 2 "--integrator rkf45 controls its own" simulate --harmonic-tol 1e-4 --integrator rkf45
+"$BIN" simulate --state misalignment --steps-per-rev 1024 --json >"$TMP/fine.json" 2>"$TMP/err" || fail "simulate (1024): $(cat "$TMP/err")"
+"$BIN" simulate --state misalignment --harmonic-tol 1e-4 --steps-per-rev 32 --record-revs 2 --json >"$TMP/acc.json" 2>"$TMP/err" || fail "simulate --harmonic-tol: $(cat "$TMP/err")"
+if "$PY" - "$TMP/fine.json" "$TMP/acc.json" <<'EOF'
+import json, sys
+f, a = (json.load(open(p)) for p in sys.argv[1:])
+assert f["step_and_record"] == "fixed" and "harmonic_error" not in f
+assert a["step_and_record"] == "accuracy" and a["transient"] == "auto" and a["settled"] is True
+assert a["harmonic_tol"] == 1e-4 and a["harmonic_floor"] == 1e-11 and a["harmonic_error"] <= 1
+assert a["steps_per_rev"] == 64 and a["record_revs"] == 10 and a["stages"] == 2, a
+assert a["rhs_evaluations"] < f["rhs_evaluations"] / 50
+for h in ("1X", "2X", "3X"):
+    x, y = f["harmonics"][h], a["harmonics"][h]
+    assert abs(x - y) <= max(1e-4 * abs(x), 1e-11), (h, x, y)
+EOF
+then pass; else fail "--harmonic-tol against a fine fixed run"; fi
+run simulate --harmonic-tol 1e-4 --steps-per-rev 32 --record-revs 2
+if [ $RC -eq 0 ] && grep -q "accuracy   harmonics within 0.0001 or 1e-11 m" "$TMP/out" && grep -q "64 steps/rev" "$TMP/out"
+then pass; else fail "--harmonic-tol summary: status $RC, $(cat "$TMP/out")"; fi
 # a stiff model (damper 1 5.011 m long) under rkf45: its automatic budget stops it at once
 "$PY" - "$SRC/examples/models/reference.json" "$TMP/stiff.json" <<'EOF'
 import json, sys

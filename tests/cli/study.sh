@@ -65,6 +65,8 @@ bad 'bent' --state-objectives 'bent=1X'
 bad '4X' --state-objectives 'normal=4X'
 bad 'mu' --var 'sfd*.clearance=4e-5:2e-4' --mu-range 0.005,0.05
 bad --start --var 'sfd*.clearance=4e-5:2e-4' --start 1e-4,2e-4
+bad --paper-settings --paper-settings --steps-per-rev 128
+bad --harmonic-tol --harmonic-tol 0.2
 
 # ---- a small study on 1 and on 3 threads: the same report.json, byte for byte
 run $SMALL --threads 1 --out "$TMP/one"
@@ -74,6 +76,46 @@ run $SMALL --threads 3 --no-plots --quiet --out "$TMP/three"
 if [ $RC -eq 0 ] && [ ! -s "$TMP/out" ]; then pass; else fail "small study, 3 threads, --quiet: status $RC"; fi
 if cmp -s "$TMP/one/report.json" "$TMP/three/report.json"; then pass
 else fail "report.json differs between 1 and 3 threads"; fi
+
+# ---- the simulation settings: by default the step and record from the harmonic
+# tolerance (report.json and report.md say so, with what the simulations used);
+# --paper-settings: the fixed 256 steps/rev, 200 + 200 revolutions. The phase
+# figure's data (the records' last 20 revolutions) always, the whole records
+# only with --timeseries
+if "$PY" - "$TMP/one/report.json" "$TMP/one/report.md" "$TMP/one/normal" <<'EOF'
+import json, os, sys
+r = json.load(open(sys.argv[1]))
+md = open(sys.argv[2]).read()
+st = r["settings"]
+assert st["simulation"] == "accuracy" and st["harmonic_tol"] == 1e-4 and st["harmonic_floor"] == 1e-11
+for s in r["states"]:
+    t = s["simulations"]
+    runs = t["runs"]
+    assert runs == sum(t["steps_per_rev"].values()) == sum(t["record_revs"].values()) > 0, t
+    assert all(int(k) >= 32 for k in t["steps_per_rev"]) and t["tolerance_missed"] <= runs, t
+    assert all(int(k) % 10 == 0 and int(k) >= 20 for k in t["record_revs"]), t  # on the VC bins
+assert "step and record from the accuracy wanted" in md and "`--paper-settings`" in md
+files = os.listdir(sys.argv[3])
+assert "phase_before.csv" in files and "timeseries_before.csv" not in files, files
+EOF
+then pass; else fail "the default simulation settings in the report"; fi
+run --samples 8 --validation 2 --population 8 --generations 5 --sensitivity-points 5 --seed 3 \
+  --infill-budget 0 --no-kriging --states normal --paper-settings --timeseries --no-plots --quiet \
+  --out "$TMP/paper"
+if [ $RC -eq 0 ] && "$PY" - "$TMP/paper/report.json" "$TMP/paper/report.md" "$TMP/paper/normal" <<'EOF'
+import json, os, sys
+r = json.load(open(sys.argv[1]))
+md = open(sys.argv[2]).read()
+assert r["settings"]["simulation"] == "fixed"
+t = r["states"][0]["simulations"]
+assert t["steps_per_rev"] == {"256": t["runs"]} and t["record_revs"] == {"200": t["runs"]}, t
+assert t["rhs_evaluations"] == 409600 * t["runs"], t
+assert "256 steps/rev, 200 + 200 revolutions (fixed: the paper's settings)" in md
+d = sys.argv[3]
+rows = lambda f: sum(1 for _ in open(os.path.join(d, f))) - 1
+assert rows("timeseries_before.csv") == 51200 and rows("phase_before.csv") == 20 * 256
+EOF
+then pass; else fail "--paper-settings --timeseries: status $RC: $(cat "$TMP/err")"; fi
 
 # ---- OpenBLAS on 1 and on 4 threads: the same report.json, byte for byte.
 # 72 designs make the surrogates' systems 76 rows, past the 64 from which
@@ -288,7 +330,7 @@ then pass; else fail "fewer states: status $RC, left $(ls -R "$TMP/fewer" | tr '
 # the older complete report in --out is replaced by one marked incomplete -----
 for sig in TERM HUP; do
   cp -r "$TMP/three" "$TMP/$sig"
-  "$BIN" study --samples 400 --threads 1 --no-plots --quiet --out "$TMP/$sig" >"$TMP/out" 2>"$TMP/err" &
+  "$BIN" study --samples 400 --paper-settings --threads 1 --no-plots --quiet --out "$TMP/$sig" >"$TMP/out" 2>"$TMP/err" &
   pid=$!
   sleep 2
   kill -$sig $pid
@@ -313,7 +355,7 @@ done
 if command -v gnuplot >/dev/null 2>&1; then
   # 400 recorded revolutions: the phase figure takes a second, and its
   # gnuplot is the one signalled
-  "$BIN" study $SMALL --record-revs 400 --states normal --threads 2 --quiet --out "$TMP/figstop" \
+  "$BIN" study $SMALL --harmonic-tol 0 --record-revs 400 --states normal --threads 2 --quiet --out "$TMP/figstop" \
     >"$TMP/out" 2>"$TMP/err" &
   pid=$!
   gp=$(long_gnuplot $pid)
@@ -339,7 +381,7 @@ EOF
 fi
 
 # ---- Ctrl-C: a clean stop, the report keeps what was done, status 130 --------
-"$BIN" study --samples 400 --threads 1 --no-plots --quiet --out "$TMP/stop" >"$TMP/out" 2>"$TMP/err" &
+"$BIN" study --samples 400 --paper-settings --threads 1 --no-plots --quiet --out "$TMP/stop" >"$TMP/out" 2>"$TMP/err" &
 pid=$!
 sleep 2
 kill -INT $pid

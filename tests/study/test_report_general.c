@@ -413,6 +413,7 @@ static void remove_report(const char *dir, const study_result *r) {
   static const char *const top[] = {"report.json", "report.md", "timings.json"};
   static const char *const files[] = {"designs.csv", "validation.csv", "optimum.csv",
                                       "pareto.csv", "spectrum_before.csv", "spectrum_after.csv",
+                                      "phase_before.csv", "phase_after.csv",
                                       "timeseries_before.csv", "timeseries_after.csv"};
   char path[4400];
   for (size_t i = 0; i < r->settings.n_states; ++i) {

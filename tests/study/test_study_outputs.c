@@ -38,6 +38,7 @@ static void settings_on(study_settings *s, const rsfd_model *m, const char *cons
                         size_t nv, const char *const *outs, size_t nout) {
   char msg[512];
   study_settings_default(s);
+  s->harmonic_tol = 0; /* the fixed settings below */
   s->model = m;
   s->reference = 0;
   s->nv = nv;
@@ -97,7 +98,7 @@ static void linear_rotor_closed_form(void **state) {
   double y[2 * LIN_OUT], ph[2 * 6];
   int status[2];
   char why[2 * 256];
-  study_eval_ctx ctx = {&s, state_index(&s, "balanced"), {NULL, NULL}};
+  study_eval_ctx ctx = {&s, state_index(&s, "balanced"), {NULL, NULL}, NULL};
   assert_int_equal(study_evaluate(&ctx, SFDOPT_STUDY_PHASE_DESIGNS, 2, X, y, ph, status, why, 256),
                    0);
   for (int i = 0; i < 2; ++i) {
@@ -139,7 +140,7 @@ static void linear_rotor_2x_force(void **state) {
   double y[LIN_OUT], ph[6];
   int status;
   char why[256];
-  study_eval_ctx ctx = {&s, state_index(&s, "misaligned"), {NULL, NULL}};
+  study_eval_ctx ctx = {&s, state_index(&s, "misaligned"), {NULL, NULL}, NULL};
   assert_int_equal(study_evaluate(&ctx, SFDOPT_STUDY_PHASE_DESIGNS, 1, X, y, ph, &status, why,
                                   sizeof why), 0);
   if (status != RSFD_OK) fail_msg("%s", why);
@@ -244,7 +245,7 @@ static void eccentricity_of_dampers(void **state) {
   int status[2];
   char why[2 * 256];
   study_record rec[2];
-  study_eval_ctx ctx = {&s, state_index(&s, "both"), {&rec[0], &rec[1]}};
+  study_eval_ctx ctx = {&s, state_index(&s, "both"), {&rec[0], &rec[1]}, NULL};
   assert_int_equal(study_evaluate(&ctx, SFDOPT_STUDY_PHASE_VERIFICATION, 2, X, y, NULL, status,
                                   why, 256), 0);
   for (int i = 0; i < 2; ++i) {
@@ -282,6 +283,7 @@ static void eccentricity_of_dampers(void **state) {
 /* Short simulations on the reference model. */
 static void short_settings(study_settings *s) {
   study_settings_default(s);
+  s->harmonic_tol = 0; /* fixed */
   s->transient_revs = 10;
   s->record_revs = 10;
 }
@@ -302,7 +304,7 @@ static void reference_outputs_bit_for_bit(void **state) {
     double y[3], c[6];
     int status;
     char why[256];
-    study_eval_ctx ctx = {&s, (size_t)i, {NULL, NULL}};
+    study_eval_ctx ctx = {&s, (size_t)i, {NULL, NULL}, NULL};
     assert_string_equal(s.state[i].name, rsfd_reference_state_name(ST[i]));
     assert_int_equal(study_evaluate(&ctx, SFDOPT_STUDY_PHASE_DESIGNS, 1, X, y, c, &status, why,
                                     sizeof why), 0);
@@ -321,6 +323,52 @@ static void reference_outputs_bit_for_bit(void **state) {
       const double a = hypot(p[0], p[1]);
       assert_memory_equal(&y[k], &a, sizeof a);
       assert_memory_equal(&c[2 * k], p, sizeof p);
+    }
+    rsfd_sim_destroy(sim);
+    rsfd_model_destroy(m);
+  }
+}
+
+/* The study's default simulations choose their step and record for the
+ * harmonic tolerance (STUDY_HARMONIC_TOL, from STUDY_START_STEPS steps per
+ * revolution and STUDY_MIN_RECORD revolutions): the outputs those of a run so
+ * set, bit for bit; and with the fixed settings (harmonic_tol 0, the
+ * simulation's defaults), the paper's 256 steps per revolution and 200 + 200
+ * revolutions. */
+static void accuracy_and_paper_settings(void **state) {
+  (void)state;
+  const double X[3] = {4e-5, 3e6, 0.05}; /* a heavy film: the step is refined */
+  for (int paper = 0; paper <= 1; ++paper) {
+    study_settings s;
+    study_settings_default(&s);
+    if (paper) s.harmonic_tol = 0;
+    double y[3], c[6];
+    int status;
+    char why[256];
+    study_eval_ctx ctx = {&s, 0, {NULL, NULL}, NULL};
+    assert_int_equal(study_evaluate(&ctx, SFDOPT_STUDY_PHASE_DESIGNS, 1, X, y, c, &status, why,
+                                    sizeof why), 0);
+    assert_int_equal(status, RSFD_OK);
+    const rsfd_reference_design d = {X[0], X[1], X[2]};
+    rsfd_model *m;
+    rsfd_sim *sim;
+    assert_int_equal(rsfd_reference_create(&m, RSFD_STATE_NORMAL, &d), RSFD_OK);
+    assert_int_equal(rsfd_sim_create(&sim, m), RSFD_OK);
+    if (!paper) {
+      rsfd_sim_set(sim, RSFD_SIM_HARMONIC_TOL, STUDY_HARMONIC_TOL);
+      rsfd_sim_set(sim, RSFD_SIM_HARMONIC_FLOOR, STUDY_HARMONIC_FLOOR);
+      rsfd_sim_set(sim, RSFD_SIM_STEPS_PER_REV, STUDY_START_STEPS);
+      rsfd_sim_set(sim, RSFD_SIM_RECORD_REVS, STUDY_MIN_RECORD);
+    }
+    assert_int_equal(rsfd_sim_run(sim), RSFD_OK);
+    double used = 0;
+    rsfd_sim_get_stat(sim, RSFD_SIM_STAT_STEPS_PER_REV_USED, &used);
+    assert_true(paper ? used == 256 : used >= 128);
+    for (int k = 0; k < 3; ++k) {
+      double p[2];
+      assert_int_equal(rsfd_sim_harmonic_phasor(sim, k + 1.0, RSFD_WINDOW_RECTANGULAR, p), RSFD_OK);
+      const double a = hypot(p[0], p[1]);
+      assert_memory_equal(&y[k], &a, sizeof a);
     }
     rsfd_sim_destroy(sim);
     rsfd_model_destroy(m);
@@ -361,7 +409,7 @@ static void independent_of_threads(void **state) {
     s.threads = t ? 3 : 1;
     s.progress = count_progress;
     s.progress_data = &seen;
-    study_eval_ctx ctx = {&s, 2, {NULL, NULL}};
+    study_eval_ctx ctx = {&s, 2, {NULL, NULL}, NULL};
     memset(why[t], 0, sizeof why[t]);
     assert_int_equal(study_evaluate(&ctx, SFDOPT_STUDY_PHASE_VALIDATION, N, X, y[t], c[t],
                                     status[t], why[t], 256), 0);
@@ -399,7 +447,7 @@ static void reused_matches_alone(void **state) {
   double y[N * 3], c[N * 6];
   int status[N];
   char why[N * 256];
-  study_eval_ctx ctx = {&s, 2, {NULL, NULL}};
+  study_eval_ctx ctx = {&s, 2, {NULL, NULL}, NULL};
   assert_int_equal(study_evaluate(&ctx, SFDOPT_STUDY_PHASE_DESIGNS, N, X, y, c, status, why, 256), 0);
   assert_int_not_equal(status[1], RSFD_OK);
   assert_int_equal(status[3], RSFD_EINVAL);
@@ -434,7 +482,7 @@ static void stop_marks_not_run(void **state) {
   double y[6], c[12];
   int status[2];
   char why[2 * 256];
-  study_eval_ctx ctx = {&s, 0, {NULL, NULL}};
+  study_eval_ctx ctx = {&s, 0, {NULL, NULL}, NULL};
   assert_int_equal(study_evaluate(&ctx, SFDOPT_STUDY_PHASE_DESIGNS, 2, X, y, c, status, why, 256), 0);
   for (int i = 0; i < 2; ++i) {
     assert_int_equal(status[i], RSFD_ECANCELLED);
@@ -444,7 +492,7 @@ static void stop_marks_not_run(void **state) {
   assert_int_equal(seen.n, 0);
   /* a bad context is the callback's own failure */
   assert_int_not_equal(study_evaluate(NULL, 1, 1, X, y, c, status, why, 256), 0);
-  study_eval_ctx bad = {&s, 7, {NULL, NULL}};
+  study_eval_ctx bad = {&s, 7, {NULL, NULL}, NULL};
   assert_int_not_equal(study_evaluate(&bad, 1, 1, X, y, c, status, why, 256), 0);
 }
 
@@ -461,7 +509,7 @@ static void verification_records(void **state) {
   int status[3];
   char why[3 * 256];
   study_record rec[2];
-  study_eval_ctx ctx = {&s, 1, {&rec[0], &rec[1]}};
+  study_eval_ctx ctx = {&s, 1, {&rec[0], &rec[1]}, NULL};
   assert_int_equal(study_evaluate(&ctx, SFDOPT_STUDY_PHASE_VERIFICATION, 3, X, y, c, status, why,
                                   256), 0);
   for (int i = 0; i < 2; ++i) {
@@ -496,6 +544,7 @@ int main(void) {
       cmocka_unit_test(orbit_axis_closed_form),
       cmocka_unit_test(eccentricity_of_dampers),
       cmocka_unit_test(reference_outputs_bit_for_bit),
+      cmocka_unit_test(accuracy_and_paper_settings),
       cmocka_unit_test(independent_of_threads),
       cmocka_unit_test(reused_matches_alone),
       cmocka_unit_test(stop_marks_not_run),
