@@ -43,7 +43,8 @@ target_link_libraries(study_pipeline PUBLIC study_rotor example_common rotorsfd 
   Threads::Threads ${RSFD_LIBM})
 # its report directory (study/study_report.h): CSVs, JSON, figures, markdown
 add_library(study_report STATIC study/study_report_write.c study/study_report_csv.c
-  study/study_report_json.c study/study_report_md.c study/study_report_prune.c study/study_plot.c)
+  study/study_report_json.c study/study_report_md.c study/study_report_prune.c study/study_plot.c
+  study/study_report_tally.c)
 target_link_libraries(study_report PUBLIC study_pipeline example_common PkgConfig::JANSSON)
 add_executable(study_example tutorials/study_example.c)
 target_link_libraries(study_example PRIVATE study_report)
@@ -70,6 +71,8 @@ foreach(ex bench_forces bench_simulate)
   add_executable(${ex} bench/${ex}.c)
   target_link_libraries(${ex} PRIVATE rotorsfd ${RSFD_LIBM})
 endforeach()
+add_executable(bench_study_settings bench/bench_study_settings.c)
+target_link_libraries(bench_study_settings PRIVATE study_pipeline)
 add_executable(bench_study bench/bench_study.c)
 target_link_libraries(bench_study PRIVATE study_pipeline)
 # libsfdopt's benchmarks: bench/sfdopt_bench_*.c, linked to libsfdopt only;

@@ -8,7 +8,9 @@
  * every force through its public call with its own trigonometry, the
  * paper's 16-point Gauss–Legendre damper integrals, a textbook RK4 — runs in
  * the same process; its 1X amplitude is printed beside the library's as a
- * cross-check of the optimised path.
+ * cross-check of the optimised path. The last variant is the study's
+ * default: the step and record from a 1e-4 tolerance on the harmonics
+ * (from 32 steps per revolution, at least 2 revolutions recorded).
  *   bench_simulate [REPEATS]   (default 7) */
 #define _POSIX_C_SOURCE 199309L
 #include <math.h>
@@ -26,6 +28,7 @@ typedef struct variant {
   rsfd_reference_state state;
   int integrator;
   int gauss_legendre; /* 0: closed form; else the number of points (unsplit, the paper's way) */
+  double harmonic_tol; /* > 0: the step and record from it (the study's settings), else fixed */
 } variant;
 
 /* median seconds of `repeats` runs; *rhs the evaluations of one run */
@@ -44,6 +47,11 @@ static int measure(const variant *v, int repeats, double *median, double *best, 
   rsfd_model_destroy(m);
   if (rc != RSFD_OK) return 1;
   rsfd_sim_set(s, RSFD_SIM_INTEGRATOR, v->integrator);
+  if (v->harmonic_tol > 0) { /* as the study sets it (docs/study.md) */
+    rsfd_sim_set(s, RSFD_SIM_HARMONIC_TOL, v->harmonic_tol);
+    rsfd_sim_set(s, RSFD_SIM_STEPS_PER_REV, 32);
+    rsfd_sim_set(s, RSFD_SIM_RECORD_REVS, 2);
+  }
   double *t = malloc((size_t)repeats * sizeof *t);
   if (!t) {
     rsfd_sim_destroy(s);
@@ -204,11 +212,13 @@ int main(int argc, char **argv) {
     return 2;
   }
   const variant V[] = {
-      {"reference_all_faults_rk4", RSFD_STATE_MISALIGNMENT_RUBBING, RSFD_INTEGRATOR_RK4, 0},
-      {"normal_state_rk4", RSFD_STATE_NORMAL, RSFD_INTEGRATOR_RK4, 0},
+      {"reference_all_faults_rk4", RSFD_STATE_MISALIGNMENT_RUBBING, RSFD_INTEGRATOR_RK4, 0, 0},
+      {"normal_state_rk4", RSFD_STATE_NORMAL, RSFD_INTEGRATOR_RK4, 0, 0},
       {"all_faults_rk4_sfd_gauss_legendre_16", RSFD_STATE_MISALIGNMENT_RUBBING,
-       RSFD_INTEGRATOR_RK4, 16},
-      {"all_faults_rkf45_rtol_1e-9", RSFD_STATE_MISALIGNMENT_RUBBING, RSFD_INTEGRATOR_RKF45, 0},
+       RSFD_INTEGRATOR_RK4, 16, 0},
+      {"all_faults_rkf45_rtol_1e-9", RSFD_STATE_MISALIGNMENT_RUBBING, RSFD_INTEGRATOR_RKF45, 0, 0},
+      {"all_faults_rk4_harmonic_tol_1e-4", RSFD_STATE_MISALIGNMENT_RUBBING, RSFD_INTEGRATOR_RK4,
+       0, 1e-4},
   };
   const int nv = (int)(sizeof V / sizeof V[0]);
   printf("{\n  \"benchmark\": \"reference simulation, 400 revolutions x 256 steps\",\n");
