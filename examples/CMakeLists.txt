@@ -24,7 +24,7 @@ target_link_libraries(study_engine_example PRIVATE sfdopt ${RSFD_LIBM})
 add_library(example_common STATIC common/path_util.c common/atomic_file.c common/model_util.c
   common/number_util.c common/gnuplot_util.c)
 target_include_directories(example_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(example_common PUBLIC rotorsfd ${RSFD_LIBM})
+target_link_libraries(example_common PUBLIC rotorsfd Threads::Threads ${RSFD_LIBM})
 
 # ---- the paper's study (study/study.h, docs/study.md): one pipeline on both
 # libraries, shared by `rotorsfd study`, the C example and the benchmark ----

@@ -253,8 +253,10 @@ static int parse_simulate(int argc, char **argv, cli_options *o) {
         rc = parse_tolerance(opt, val, RSFD_SIM_HARMONIC_TOL, &o->harmonic_tol);
         o->harmonic_tol_set = 1;
         break;
-      case O_HARMONIC_FLOOR:
-        rc = parse_tolerance(opt, val, RSFD_SIM_HARMONIC_FLOOR, &o->harmonic_floor);
+      case O_HARMONIC_FLOOR: /* 0 allowed: the relative tolerance alone */
+        if (cli_parse_double("simulate", opt, val, &o->harmonic_floor)) return CLI_EXIT_USAGE;
+        if (!(o->harmonic_floor >= 0 && o->harmonic_floor <= 1))
+          rc = usage_error("%s: %s is out of range (0..1 m)", opt, val);
         o->harmonic_floor_set = 1;
         break;
       case O_HARMONIC_MAX_REVS:

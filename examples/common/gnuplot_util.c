@@ -1,9 +1,11 @@
 /* gnuplot helpers shared by the figure writers (gnuplot_util.h). */
 #define _GNU_SOURCE /* prctl's PR_SET_PDEATHSIG */
 #include <errno.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -107,39 +109,46 @@ static int send_commands(int fd, const char *dir, const char *tmp_name, const ch
   return fclose(p) != 0 || bad ? -1 : 0;
 }
 
-/* One job in flight: its slot's child and its PNG's temporary file. */
+/* One job in flight: its slot's child and its PNG's temporary file (job
+ * NULL: the slot is free). */
 typedef struct running {
   gnuplot_job *job;
   atomic_file out;
   pid_t pid;
 } running;
 
+static void block_stops(sigset_t *prev) {
+  sigset_t stops;
+  sigemptyset(&stops);
+  for (int i = 0; i < N_STOP_SIGNALS; ++i) sigaddset(&stops, STOP_SIGNALS[i]);
+  pthread_sigmask(SIG_BLOCK, &stops, prev);
+}
+
 /* Start job j in slot r: its PNG's temporary file, gnuplot, its commands
  * (with the stop signals blocked until the child is in g_child, so that a
- * signal cannot arrive between the fork and the record). 0 or -1 (the job's
- * rc set, nothing left running). */
+ * signal cannot arrive between the fork and the record). 0, or -1 with the
+ * job's rc set and the slot left free. */
 static int start_job(running *r, int slot, gnuplot_job *j, const char *prefix) {
   char old[ATOMIC_FILE_PATH];
-  r->job = j;
+  r->job = NULL;
   r->pid = -1;
   if (snprintf(old, sizeof old, "%s/%s", j->dir, j->png) >= (int)sizeof old ||
       atomic_file_open(&r->out, j->dir, j->png, prefix) != 0)
     return j->rc = -1;
   remove(old); /* a figure left from an earlier run must not pass for this one */
-  sigset_t stops, prev;
-  sigemptyset(&stops);
-  for (int i = 0; i < N_STOP_SIGNALS; ++i) sigaddset(&stops, STOP_SIGNALS[i]);
-  sigprocmask(SIG_BLOCK, &stops, &prev);
+  sigset_t prev;
+  block_stops(&prev);
   int to_child = -1;
   const pid_t pid = g_signal ? -1 : spawn(&to_child);
   const int spawn_errno = errno;
   if (pid > 0) g_child[slot] = pid;
-  sigprocmask(SIG_SETMASK, &prev, NULL);
+  pthread_sigmask(SIG_SETMASK, &prev, NULL);
   if (pid < 0) {
     if (!g_signal) fprintf(stderr, "%scannot run gnuplot: %s\n", prefix, strerror(spawn_errno));
     atomic_file_abort(&r->out);
     return j->rc = -1;
   }
+  r->job = j;
   r->pid = pid;
   const char *tmp_name = strrchr(r->out.tmp, '/') + 1;
   if (!g_signal && send_commands(to_child, j->dir, tmp_name, j->script) != 0 && !g_signal)
@@ -147,13 +156,14 @@ static int start_job(running *r, int slot, gnuplot_job *j, const char *prefix) {
   return 0;
 }
 
-/* The job in r has ended with status: its PNG committed, or removed. */
-static void finish_job(running *r, int status, const char *prefix) {
+/* The job in r has ended with status (waited 0: it could not be waited
+ * for): its PNG committed, or removed; the slot freed. */
+static void finish_job(running *r, int waited, int status, const char *prefix) {
   gnuplot_job *j = r->job;
   int rc = 0;
   if (g_signal) {
     rc = GNUPLOT_STOPPED;
-  } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  } else if (!waited || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     fprintf(stderr, "%sgnuplot failed on %s/%s\n", prefix, j->dir, j->script);
     rc = -1;
   }
@@ -175,10 +185,44 @@ static void finish_job(running *r, int status, const char *prefix) {
   r->job = NULL;
 }
 
+/* Reap the slots' children that have ended (only our own: each pid is
+ * waited for by itself), with the stop signals blocked from the reaping to
+ * the slot's clearing, so that the handler never kills a reused pid; the
+ * number reaped. */
+static int reap(running *run, int parallel, const char *prefix) {
+  int reaped = 0;
+  for (int k = 0; k < parallel; ++k) {
+    if (!run[k].job) continue;
+    sigset_t prev;
+    block_stops(&prev);
+    int status = 0;
+    pid_t got;
+    while ((got = waitpid(run[k].pid, &status, WNOHANG)) < 0 && errno == EINTR) {
+    }
+    if (got != 0) g_child[k] = 0; /* ended, or cannot be waited for (ECHILD) */
+    pthread_sigmask(SIG_SETMASK, &prev, NULL);
+    if (got == 0) continue;
+    if (got < 0) { /* not ours to wait for any more: kill it, count it failed */
+      kill(-run[k].pid, SIGKILL);
+      finish_job(&run[k], 0, 0, prefix);
+    } else {
+      finish_job(&run[k], 1, status, prefix);
+    }
+    ++reaped;
+  }
+  return reaped;
+}
+
 int gnuplot_run_jobs(gnuplot_job *jobs, size_t n, int parallel, const char *prefix) {
   if (parallel < 1) parallel = 1;
   if (parallel > GNUPLOT_MAX_PARALLEL) parallel = GNUPLOT_MAX_PARALLEL;
+  if ((size_t)parallel > n) parallel = n ? (int)n : 1;
   for (size_t i = 0; i < n; ++i) jobs[i].rc = GNUPLOT_NOT_RUN;
+  running *run = calloc((size_t)parallel, sizeof *run);
+  if (!run) {
+    fprintf(stderr, "%sout of memory for the figures\n", prefix);
+    return -1;
+  }
   /* the stop signals kill every gnuplot while they run */
   struct sigaction sa, saved[N_STOP_SIGNALS];
   memset(&sa, 0, sizeof sa);
@@ -195,28 +239,23 @@ int gnuplot_run_jobs(gnuplot_job *jobs, size_t n, int parallel, const char *pref
   memset(&ign, 0, sizeof ign);
   ign.sa_handler = SIG_IGN;
   sigaction(SIGPIPE, &ign, &saved_pipe);
-  running run[GNUPLOT_MAX_PARALLEL];
-  memset(run, 0, sizeof run);
-  size_t next = 0, active = 0;
+  size_t next = 0;
+  int active = 0;
   for (;;) {
-    /* fill the free slots (none once a signal came) */
+    /* fill the free slots (none once a signal came); a job that cannot be
+     * started is done (failed) and its slot stays free for the next */
     for (int k = 0; k < parallel && next < n && !g_signal; ++k)
-      if (!run[k].job && start_job(&run[k], k, &jobs[next++], prefix) == 0) ++active;
-    if (active == 0 && (next >= n || g_signal)) break;
-    if (active == 0) continue; /* every start failed: try the next ones */
-    int status = 0;
-    const pid_t done = waitpid(-1, &status, 0);
-    if (done < 0) {
-      if (errno == EINTR) continue;
-      break; /* ECHILD: none left (cannot happen with active > 0) */
+      while (!run[k].job && next < n && !g_signal)
+        if (start_job(&run[k], k, &jobs[next++], prefix) == 0) ++active;
+    if (active == 0) break; /* all done, or none could start */
+    const int reaped = reap(run, parallel, prefix);
+    active -= reaped;
+    if (!reaped) { /* gnuplot takes a tenth of a second: look again in a millisecond */
+      const struct timespec ms = {0, 1000000};
+      nanosleep(&ms, NULL);
     }
-    for (int k = 0; k < parallel; ++k)
-      if (run[k].job && run[k].pid == done) {
-        g_child[k] = 0;
-        finish_job(&run[k], status, prefix);
-        --active;
-      }
   }
+  free(run);
   sigaction(SIGPIPE, &saved_pipe, NULL);
   for (int i = 0; i < N_STOP_SIGNALS; ++i) sigaction(STOP_SIGNALS[i], &saved[i], NULL);
   int rc = 0;

@@ -31,8 +31,10 @@ int gnuplot_run(const char *dir, const char *script, const char *png, const char
 /* Several figures at once: each job as gnuplot_run does it, up to parallel
  * gnuplots at a time (at most GNUPLOT_MAX_PARALLEL), each job's status in
  * its rc (0, -1, GNUPLOT_STOPPED; GNUPLOT_NOT_RUN for one never started).
- * A stop signal kills them all and starts no more. 0 when every job drew,
- * -1 when one failed, GNUPLOT_STOPPED (when a handler returns). */
+ * A job that cannot be started fails alone. Only its own children are
+ * waited for (polled every millisecond). A stop signal kills them all and
+ * starts no more. 0 when every job drew, -1 when one failed,
+ * GNUPLOT_STOPPED (when a handler returns). */
 enum { GNUPLOT_MAX_PARALLEL = 64, GNUPLOT_NOT_RUN = -3 };
 typedef struct gnuplot_job {
   const char *dir, *script, *png;

@@ -232,9 +232,9 @@ typedef struct study_record {
 /* What the simulations of a state did: the step counts and record lengths
  * the harmonic tolerance chose, each distinct value with the number of
  * designs that used it (in increasing order, so that the counts do not
- * depend on the order the designs finish in; values past the last bin are
- * counted in it), how many missed the tolerance, and their right-hand-side
- * evaluations. */
+ * depend on the order the designs finish in; values beyond the last bin are
+ * counted in it, labelled by the least value it holds), how many missed the
+ * tolerance, and their right-hand-side evaluations. */
 enum { STUDY_TALLY_BINS = 24 };
 typedef struct study_tally_bin {
   long value;

@@ -406,10 +406,12 @@ static int phase(const study_plot_info *in) {
   int col[2][4];
   long rows[2];
   atomic_file af;
-  if (in->steps_per_rev < 1) {
-    fprintf(stderr, ERR "steps per revolution %ld: must be at least 1\n", in->steps_per_rev);
-    return -1;
-  }
+  const long spr[2] = {in->steps_per_rev_before, in->steps_per_rev};
+  for (int i = 0; i < 2; ++i)
+    if (spr[i] < 1) {
+      fprintf(stderr, ERR "steps per revolution %ld: must be at least 1\n", spr[i]);
+      return -1;
+    }
   for (int i = 0; i < 2; ++i) {
     long full = 0;
     if ((rows[i] = scan_csv(in->dir, file[i], 4, names, col[i], count_full, &full)) < 0)
@@ -432,10 +434,11 @@ static int phase(const study_plot_info *in) {
           "# the lines use every step-th row (the records have %ld and %ld rows; 1:\n"
           "# all rows); the points are every rev-th row from the first, once per\n"
           "# revolution (a Poincare section: a few points periodic, a closed curve\n"
-          "# or cloud quasi-periodic)\n"
+          "# or cloud quasi-periodic), each record at its own step\n"
           "step = %ld\n"
-          "rev = %ld\n",
-          rows[0], rows[1], step, in->steps_per_rev);
+          "rev0 = %ld\n"
+          "rev1 = %ld\n",
+          rows[0], rows[1], step, spr[0], spr[1]);
   fputs("set multiplot layout 2,2 title ", f);
   gp_title(f, in->title, "orbits and phase portraits (dots: once per revolution)");
   fputs(" noenhanced\n"
@@ -454,7 +457,7 @@ static int phase(const study_plot_info *in) {
             "set ylabel \"y (µm)\"\n"
             "plot '%s' skip 1 every step using ($%d*1e6):($%d*1e6) with lines lc rgb \"%s\" "
             "title \"orbit\", \\\n"
-            "     '%s' skip 1 every rev using ($%d*1e6):($%d*1e6) with points pt 7 ps 0.7 "
+            "     '%s' skip 1 every rev%d using ($%d*1e6):($%d*1e6) with points pt 7 ps 0.7 "
             "lc rgb \"%s\" title \"once per revolution\"\n"
             "set size noratio\n"
             "set title \"%s: phase portrait of %c\"\n"
@@ -462,10 +465,10 @@ static int phase(const study_plot_info *in) {
             "set ylabel \"d%c/dt (mm/s)\"\n"
             "plot '%s' skip 1 every step using ($%d*1e6):($%d*1e3) with lines lc rgb \"%s\" "
             "title \"%c, d%c/dt\", \\\n"
-            "     '%s' skip 1 every rev using ($%d*1e6):($%d*1e3) with points pt 7 ps 0.7 "
+            "     '%s' skip 1 every rev%d using ($%d*1e6):($%d*1e3) with points pt 7 ps 0.7 "
             "lc rgb \"%s\" title \"once per revolution\"\n",
-            when[i], file[i], c[0], c[1], AFTER, file[i], c[0], c[1], BEFORE, when[i], d, d, d,
-            file[i], dc, vc, AFTER, d, d, file[i], dc, vc, BEFORE);
+            when[i], file[i], c[0], c[1], AFTER, file[i], i, c[0], c[1], BEFORE, when[i], d, d, d,
+            file[i], dc, vc, AFTER, d, d, file[i], i, dc, vc, BEFORE);
   }
   fputs("unset multiplot\n", f);
   return close_out(&af);

@@ -19,7 +19,7 @@ typedef struct study_plot_info {
   int has_pareto;       /* pareto.csv exists (two or more objectives) */
   double vc_order;      /* order of the VC line to mark on the spectra; <= 0: none */
   int direction;        /* response direction: 0 x, 1 y */
-  long steps_per_rev;   /* samples per revolution in the time series (once-per-rev points) */
+  long steps_per_rev;   /* samples per revolution of the "after" record (once-per-rev points) */
   /* a stop signal's number as a handler records it: set (non-zero) before a
    * figure, the figures stop there (STUDY_PLOT_STOPPED); NULL: never */
   const volatile sig_atomic_t *stop;
@@ -28,6 +28,7 @@ typedef struct study_plot_info {
   const study_settings *settings;
   size_t state;
   int has_infill;       /* infill.csv exists with two rounds or more */
+  long steps_per_rev_before; /* and of the "before" record (each run its own step) */
 } study_plot_info;
 /* study_plot_state's status when a signal stopped gnuplot (gnuplot_util.h). */
 enum { STUDY_PLOT_STOPPED = -2 };

@@ -69,7 +69,8 @@ int study_report_write(const char *dir, const study_result *r, const study_repor
                                 in.signal,
                                 &r->settings,
                                 R->state,
-                                R->n_rounds > 1};
+                                R->n_rounds > 1,
+                                R->before_rec.steps_per_rev};
     if (study_plot_state_scripts(&pi, jobs, &nj) != 0) rc = -1;
     drawn[i] = 1; /* a failed figure removed its PNG; the others stand */
   }

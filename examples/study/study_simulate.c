@@ -119,11 +119,19 @@ void study_tally_count(study_tally_bin *b, long value, size_t count) {
     b[k].value = value;
     b[k].count = count;
   } else if (k == L) {
-    b[L].count += count; /* past the last bin: counted in it */
+    /* past the last bin: counted in it, which is labelled by the least
+     * value it holds (so the bins do not depend on the order of the counts) */
+    b[L].count += count;
+    if (value < b[L].value) b[L].value = value;
   } else {
-    /* before b[k]: the rest moves up, the last two bins merged */
-    if (b[L].count) b[L].count += b[L - 1].count;
-    else b[L] = b[L - 1];
+    /* before b[k]: the rest moves up, the last two bins merged under the
+     * lesser value */
+    if (b[L].count) {
+      b[L].count += b[L - 1].count;
+      b[L].value = b[L - 1].value;
+    } else {
+      b[L] = b[L - 1];
+    }
     memmove(&b[k + 1], &b[k], (size_t)(L - 1 - k) * sizeof *b);
     b[k].value = value;
     b[k].count = count;

@@ -113,13 +113,20 @@ typedef enum rsfd_sim_param {
    *     RSFD_SIM_RECORD_REVS, at most RSFD_SIM_HARMONIC_MAX_REVS (or that
    *     first length, where it is longer); where the
    *     lines of its two halves differ by more than the allowed error
-   *     (non-periodic motion, leakage), R doubles;
+   *     (non-periodic motion, leakage), R doubles, recorded on from the
+   *     stage's end at the same step;
    *   - the step starts at RSFD_SIM_STEPS_PER_REV and doubles, each stage
-   *     going on from the last one's end state, until the lines of two
-   *     successive step counts differ by at most 15 times the allowed error
-   *     (RK4's error falls 16-fold when the step halves, so the finer one's
-   *     is then within it); a stage that touches or diverges restarts from
-   *     the start state with twice the steps.
+   *     going on from the last one's end state, until the lines (their
+   *     phasors) of two successive step counts differ by at most 15 times
+   *     the allowed error (RK4's error falls 16-fold when the step halves, so
+   *     the finer one's is then within it); a stage from the start state
+   *     that touches or diverges runs again from it with the steps the step
+   *     check suggests (RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV, at least
+   *     twice), or, when the check does not put it down to the step, the
+   *     run fails; a stage that went on from an earlier one and fails runs
+   *     once from the start state at its step.
+   * The sample callback sees every stage: a stage that goes on repeats the
+   * last one's end time, and one that starts afresh starts again at t = 0.
    * The records and results are the last stage's (RSFD_SIM_STAT_STEPS_PER_
    * REV_USED, _RECORD_REVS_USED); the counters add up every stage's.
    * RK4 only (RSFD_EINVAL with an adaptive integrator). 0 (default): the
@@ -165,7 +172,8 @@ typedef enum rsfd_sim_stat {
    * RSFD_OK), the larger of the step's and the record's estimates; -1
    * without. */
   RSFD_SIM_STAT_HARMONIC_ERROR = 12,
-  RSFD_SIM_STAT_STAGES = 13 /* runs made (1 without RSFD_SIM_HARMONIC_TOL) */
+  RSFD_SIM_STAT_STAGES = 13 /* runs made (1 without RSFD_SIM_HARMONIC_TOL; 0 for a run
+                               that failed its checks before any) */
 } rsfd_sim_stat;
 
 /* Channels of a record. */

@@ -18,6 +18,7 @@
 #include <cmocka.h>
 
 #include "atomic_file.h"
+#include "gnuplot_util.h"
 #include "model_util.h"
 #include "path_util.h"
 
@@ -157,11 +158,84 @@ static void atomic_files(void **state) {
   assert_int_equal(rmdir(dir), 0);
 }
 
+/* gnuplot_run_jobs with a stand-in gnuplot on PATH (a shell script that
+ * reads the commands, writes "PNG" into the file they name, after a delay
+ * that makes the jobs overlap, and fails for a script named bad.gp): eight
+ * jobs on three slots, one in a directory that does not exist (its start
+ * fails), one whose gnuplot fails. Every other figure is drawn, the two
+ * failures are each their own job's, the call returns -1 and does not hang
+ * (a start that failed used to keep its slot busy for ever), and no
+ * temporary file is left. */
+static void gnuplot_jobs(void **state) {
+  (void)state;
+  char dir[64], bin[96], script[160], path[4200], oldpath[4096];
+  snprintf(dir, sizeof dir, "/tmp/rsfd-gnuplot-%ld", (long)getpid());
+  snprintf(bin, sizeof bin, "%s/bin", dir);
+  assert_int_equal(path_make_dir(bin, "bin", "test: "), 0);
+  snprintf(script, sizeof script, "%s/gnuplot", bin);
+  FILE *f = fopen(script, "w");
+  assert_non_null(f);
+  fputs("#!/bin/sh\n"
+        "if [ \"${1:-}\" = \"--version\" ]; then echo stand-in; exit 0; fi\n"
+        "while IFS= read -r line; do\n"
+        "  case $line in\n"
+        "    \"cd '\"*) d=${line#cd \\'}; d=${d%\\'} ;;\n"
+        "    \"rsfd_png = '\"*) p=${line#rsfd_png = \\'}; p=${p%\\'} ;;\n"
+        "    \"load 'bad.gp'\"*) exit 1 ;;\n"
+        "  esac\n"
+        "done\n"
+        "sleep 0.05\n"
+        "printf PNG >\"$d/$p\"\n",
+        f);
+  assert_int_equal(fclose(f), 0);
+  assert_int_equal(chmod(script, 0755), 0);
+  const char *was = getenv("PATH");
+  snprintf(oldpath, sizeof oldpath, "%s", was ? was : "/usr/bin:/bin");
+  snprintf(path, sizeof path, "%s:%s", bin, oldpath);
+  setenv("PATH", path, 1);
+  static const char *const png[8] = {"a.png", "b.png", "c.png", "d.png",
+                                     "e.png", "f.png", "g.png", "h.png"};
+  char missing[96];
+  snprintf(missing, sizeof missing, "%s/no-such-dir", dir);
+  gnuplot_job jobs[8];
+  for (int i = 0; i < 8; ++i) {
+    jobs[i].dir = i == 2 ? missing : dir;
+    jobs[i].script = i == 5 ? "bad.gp" : "good.gp";
+    jobs[i].png = png[i];
+    jobs[i].rc = 42;
+  }
+  assert_int_equal(gnuplot_run_jobs(jobs, 8, 3, "test: "), -1);
+  setenv("PATH", oldpath, 1);
+  for (int i = 0; i < 8; ++i) {
+    char file[160];
+    struct stat st;
+    snprintf(file, sizeof file, "%s/%s", dir, png[i]);
+    const int there = stat(file, &st) == 0 && st.st_size == 3;
+    if (i == 2 || i == 5) {
+      assert_int_equal(jobs[i].rc, -1);
+      assert_false(there);
+    } else {
+      assert_int_equal(jobs[i].rc, 0);
+      assert_true(there);
+    }
+    remove(file);
+  }
+  DIR *d = opendir(dir);
+  assert_non_null(d);
+  const struct dirent *e;
+  while ((e = readdir(d)) != NULL) assert_null(strstr(e->d_name, ".tmp-"));
+  closedir(d);
+  remove(script);
+  rmdir(bin);
+  assert_int_equal(rmdir(dir), 0);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(paths),
       cmocka_unit_test(atomic_files),
       cmocka_unit_test(model_queries),
+      cmocka_unit_test(gnuplot_jobs),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

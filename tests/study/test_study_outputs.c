@@ -375,6 +375,35 @@ static void accuracy_and_paper_settings(void **state) {
   }
 }
 
+/* The tally's bins (study_sim_tally): distinct values in increasing order
+ * with their counts, whatever the order the counts come in, also past the
+ * last bin (counted in it under the least value it holds). */
+static void tally_bins_independent_of_order(void **state) {
+  (void)state;
+  enum { N = STUDY_TALLY_BINS + 6 };
+  study_tally_bin up[STUDY_TALLY_BINS], down[STUDY_TALLY_BINS], mixed[STUDY_TALLY_BINS];
+  memset(up, 0, sizeof up);
+  memset(down, 0, sizeof down);
+  memset(mixed, 0, sizeof mixed);
+  for (long v = 1; v <= N; ++v) study_tally_count(up, 32 * v, (size_t)v);
+  for (long v = N; v >= 1; --v) study_tally_count(down, 32 * v, (size_t)v);
+  for (long i = 0; i < N; ++i) { /* a permutation of 1..N */
+    const long v = 1 + (7 * i) % N;
+    study_tally_count(mixed, 32 * v, (size_t)v);
+  }
+  assert_memory_equal(up, down, sizeof up);
+  assert_memory_equal(up, mixed, sizeof up);
+  for (int k = 0; k < STUDY_TALLY_BINS - 1; ++k) {
+    assert_int_equal(up[k].value, 32 * (k + 1));
+    assert_int_equal(up[k].count, k + 1);
+  }
+  /* the last bin: values 24 .. 30, counted 24 + ... + 30 */
+  assert_int_equal(up[STUDY_TALLY_BINS - 1].value, 32 * STUDY_TALLY_BINS);
+  size_t rest = 0;
+  for (long v = STUDY_TALLY_BINS; v <= N; ++v) rest += (size_t)v;
+  assert_int_equal(up[STUDY_TALLY_BINS - 1].count, rest);
+}
+
 typedef struct calls {
   size_t n, last_done, last_total;
   char state[64], phase[64];
@@ -545,6 +574,7 @@ int main(void) {
       cmocka_unit_test(eccentricity_of_dampers),
       cmocka_unit_test(reference_outputs_bit_for_bit),
       cmocka_unit_test(accuracy_and_paper_settings),
+      cmocka_unit_test(tally_bins_independent_of_order),
       cmocka_unit_test(independent_of_threads),
       cmocka_unit_test(reused_matches_alone),
       cmocka_unit_test(stop_marks_not_run),

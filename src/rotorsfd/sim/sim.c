@@ -646,6 +646,7 @@ int rsfd_sim_stage_run(rsfd_sim *s, const rsfd_sim_stage *st, double *y) {
   s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
   s->stat[RSFD_SIM_STAT_SETTLED] = -1; /* until a record window starts */
   s->stat[RSFD_SIM_STAT_TRANSIENT_REVS] = 0;
+  s->stat[RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV] = 0;
   free(s->maxeps);
   s->maxeps = NULL;
   free(s->peakf);
@@ -752,7 +753,12 @@ int rsfd_sim_run(rsfd_sim *s) {
   int rc = run_checks(s);
   if (rc != RSFD_OK) return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
   if (s->v[RSFD_SIM_HARMONIC_TOL] > 0) {
+    /* a stage that failed and was run again finer leaves its message; a run
+     * that succeeds leaves the message as it was (sim.h) */
+    char before[RSFD_ERRMSG_LEN];
+    memcpy(before, s->msg, sizeof before);
     rc = rsfd_sim_run_accurate(s, wall0);
+    if (rc == RSFD_OK) memcpy(s->msg, before, sizeof before);
   } else {
     const rsfd_sim_stage st = {(long long)s->v[RSFD_SIM_STEPS_PER_REV], 0,
                                (long long)s->v[RSFD_SIM_TRANSIENT_REVS],

@@ -7,8 +7,9 @@
  *     is then within it of the closed form, the estimate the size of the
  *     true error;
  *   - the same rotor undamped with a free motion at 0.618X (quasi-periodic):
- *     the record doubles until the leakage is within the tolerance, or says
- *     it is not at its bound;
+ *     the record doubles until the leakage (the rectangular window's lines
+ *     against the Hann window's) is within the tolerance, or says it is not
+ *     at its bound;
  *   - the reference model: records on the VC line's bins (2.8X: a multiple
  *     of 10 revolutions), the lines within the tolerance of a converged
  *     fixed run; a heavy film whose coarse steps touch restarts finer;
@@ -122,8 +123,9 @@ static void step_from_the_error_estimate(void **state) {
 
 /* Undamped, wn / W = 0.618 (irrational): a free motion of 10% of |Z| never
  * decays and leaks into the 1X bin of any record; the record doubles until
- * the halves agree to the tolerance, and the 1X line is then within it. At
- * a bound of 8 revolutions it cannot: the estimate says so, status OK. */
+ * its rectangular and Hann lines agree to the tolerance, and the 1X line
+ * (along x, where the free motion is) is then within it. At a bound of 8
+ * revolutions it cannot: the estimate says so, status OK. */
 static void record_doubles_for_quasi_periodic_motion(void **state) {
   (void)state;
   const double tol = 1e-3, wn = W * (sqrt(5.0) - 1) / 2;
@@ -142,6 +144,8 @@ static void record_doubles_for_quasi_periodic_motion(void **state) {
     set(s, RSFD_SIM_STEPS_PER_REV, 64);
     set(s, RSFD_SIM_RECORD_REVS, 2);
     if (bounded) set(s, RSFD_SIM_HARMONIC_MAX_REVS, 8);
+    /* the free motion 0.1 Z cos(wn t) is along x: 1X's error read there */
+    assert_int_equal(rsfd_model_set(rsfd_sim_model(s), RSFD_MODEL_RESPONSE_DIRECTION, 0), RSFD_OK);
     assert_int_equal(rsfd_sim_run(s), RSFD_OK);
     const double revs = sim_stat(s, RSFD_SIM_STAT_RECORD_REVS_USED);
     const double est = sim_stat(s, RSFD_SIM_STAT_HARMONIC_ERROR);
@@ -200,9 +204,11 @@ static void reference_model(void **state) {
 }
 
 /* A heavy film (CS 4e-5 m, mu_s 0.05 Pa s): 32 steps per revolution make
- * the damper touch, and coarse steps settle on a wrong orbit (at 64 the
- * damper's eccentricity is far from the converged one): the run restarts
- * finer and ends at the converged lines of a fixed 1024-step run. */
+ * the damper touch (the step check puts it down to the step and suggests
+ * 150), and coarse steps settle on a wrong orbit (at 64 the damper's
+ * eccentricity is far from the converged one): the run starts again with
+ * the steps suggested and ends at the converged lines of a fixed 1024-step
+ * run. */
 static void heavy_film_refines(void **state) {
   (void)state;
   const double tol = 1e-4, floor = 1e-11, orders[4] = {1, 2, 3, 2.8};
@@ -223,7 +229,10 @@ static void heavy_film_refines(void **state) {
   print_message("%g steps per revolution, %g stages\n",
                 sim_stat(a, RSFD_SIM_STAT_STEPS_PER_REV_USED), sim_stat(a, RSFD_SIM_STAT_STAGES));
   assert_true(sim_stat(a, RSFD_SIM_STAT_STEPS_PER_REV_USED) >= 256);
-  assert_true(sim_stat(a, RSFD_SIM_STAT_STAGES) >= 4);
+  assert_true(sim_stat(a, RSFD_SIM_STAT_STAGES) >= 3);
+  /* the run succeeded: no suggestion, and the failed stage's message gone */
+  assert_true(sim_stat(a, RSFD_SIM_STAT_SUGGESTED_STEPS_PER_REV) == 0);
+  assert_string_equal(rsfd_sim_errmsg(a), "");
   for (int k = 0; k < 4; ++k) {
     const double x = sim_harmonic(a, orders[k]), r = sim_harmonic(f, orders[k]);
     assert_true(fabs(x - r) <= fmax(tol * r, floor));
