@@ -14,7 +14,8 @@
 #   3. the example programs: the study pipeline from C, the force models at
 #      the reference defaults, a host code's own RK4 integration through the
 #      library's forces, and the SFD quadrature error table of docs/model.md;
-#   4. the benchmarks, as JSON: the study and its parts, force evaluation and
+#   4. the benchmarks, as JSON: the study and its parts, its simulations at
+#      their default accuracy against the paper's fixed settings, force evaluation and
 #      the reference simulation, then libsfdopt's optimal Latin hypercube, RBF
 #      surrogate (up to 2,000 points), NSGA-II and SQP (their peers:
 #      examples/peers/*-compare.sh), kriging (up to 200 points), the
@@ -54,6 +55,10 @@ echo
 "$build/examples/sfd_quadrature_error"
 echo
 "$build/examples/bench_study"
+echo
+# the study's simulations at their default accuracy against the paper's
+# fixed settings, on every design both simulate (RBF surrogates: 10 s)
+"$build/examples/bench_study_settings" --no-kriging
 echo
 "$build/examples/bench_forces"
 echo

@@ -22,11 +22,11 @@ set title "Pareto front: 1X and ground" noenhanced
 set xlabel "predicted 1X (µm)" noenhanced
 set ylabel "predicted ground (N)" noenhanced
 set logscale x
-set xrange [12.2574:21.1082]
+set xrange [12.2574:21.1112]
 set format x "%g"
 set xtics (20)
 set logscale y
-set yrange [272.193:469.057]
+set yrange [272.167:468.972]
 set format y "%g"
 set ytics (300, 400)
 plot 'pareto.csv' skip 1 using ($3*1e+06):($4*1) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \

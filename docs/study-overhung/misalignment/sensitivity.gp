@@ -28,11 +28,11 @@ set autoscale xfix
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [2.04305:22.4386]
+set yrange [2.04286:22.4413]
 set format y "%g"
 set ytics (5, 10, 20)
-set arrow 1 from 60.27044923, graph 0 to 60.27044923, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 60.27044923, graph 0.04 left offset 0.5,0
+set arrow 1 from 60.49669847, graph 0 to 60.49669847, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 60.49669847, graph 0.04 left offset 0.5,0
 plot 'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($5*1e+06) with lines lw 2 lc rgb "#e08000" title "2X" noenhanced, \
      'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($6*1e+06) with lines lw 2 lc rgb "#7b3294" title "orbit1X@Md" noenhanced
@@ -45,11 +45,11 @@ set xrange [0.6:10]
 set format x "%g"
 set xtics (1, 2, 5, 10)
 set logscale y
-set yrange [2.1205:21.1436]
+set yrange [2.12023:21.1474]
 set format y "%g"
 set ytics (5, 10, 20)
-set arrow 1 from 0.6073781035, graph 0 to 0.6073781035, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 0.6073781035, graph 0.04 left offset 0.5,0
+set arrow 1 from 0.6000084546, graph 0 to 0.6000084546, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 0.6000084546, graph 0.04 left offset 0.5,0
 plot 'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($5*1e+06) with lines lw 2 lc rgb "#e08000" title "2X" noenhanced, \
      'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($6*1e+06) with lines lw 2 lc rgb "#7b3294" title "orbit1X@Md" noenhanced
@@ -64,11 +64,11 @@ set autoscale xfix
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [21.3165:471.175]
+set yrange [21.4635:470.821]
 set format y "%g"
 set ytics (50, 100, 200)
-set arrow 1 from 60.27044923, graph 0 to 60.27044923, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 60.27044923, graph 0.04 left offset 0.5,0
+set arrow 1 from 60.49669847, graph 0 to 60.49669847, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 60.49669847, graph 0.04 left offset 0.5,0
 plot 'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($3*1) with lines lw 2 lc rgb "#c03020" title "ground" noenhanced, \
      'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($7*1) with lines lw 2 lc rgb "#008080" title "force@bearing1" noenhanced
 unset arrow 1
@@ -80,11 +80,11 @@ set xrange [0.6:10]
 set format x "%g"
 set xtics (1, 2, 5, 10)
 set logscale y
-set yrange [29.7036:470.538]
+set yrange [29.6393:470.556]
 set format y "%g"
 set ytics (50, 100, 200)
-set arrow 1 from 0.6073781035, graph 0 to 0.6073781035, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 0.6073781035, graph 0.04 left offset 0.5,0
+set arrow 1 from 0.6000084546, graph 0 to 0.6000084546, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 0.6000084546, graph 0.04 left offset 0.5,0
 plot 'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($3*1) with lines lw 2 lc rgb "#c03020" title "ground" noenhanced, \
      'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($7*1) with lines lw 2 lc rgb "#008080" title "force@bearing1" noenhanced
 unset arrow 1
@@ -98,11 +98,11 @@ set autoscale xfix
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [0.0532999:0.119892]
+set yrange [0.053371:0.119895]
 set format y "%g"
 set ytics (0.06, 0.07, 0.08, 0.09, 0.1)
-set arrow 1 from 60.27044923, graph 0 to 60.27044923, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 60.27044923, graph 0.04 left offset 0.5,0
+set arrow 1 from 60.49669847, graph 0 to 60.49669847, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 60.49669847, graph 0.04 left offset 0.5,0
 plot 'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($4*1) with lines lw 2 lc rgb "#2a9d3a" title "eps" noenhanced
 unset arrow 1
 unset label 1
@@ -113,11 +113,11 @@ set xrange [0.6:10]
 set format x "%g"
 set xtics (1, 2, 5, 10)
 set logscale y
-set yrange [0.0349881:0.105302]
+set yrange [0.0349439:0.10534]
 set format y "%g"
 set ytics (0.04, 0.05, 0.06, 0.07, 0.08, 0.09, 0.1)
-set arrow 1 from 0.6073781035, graph 0 to 0.6073781035, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 0.6073781035, graph 0.04 left offset 0.5,0
+set arrow 1 from 0.6000084546, graph 0 to 0.6000084546, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 0.6000084546, graph 0.04 left offset 0.5,0
 plot 'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($4*1) with lines lw 2 lc rgb "#2a9d3a" title "eps" noenhanced
 unset arrow 1
 unset label 1

@@ -25,11 +25,11 @@ set title "1X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [10.6183:25.8193]
+set xrange [10.6184:25.8193]
 set format x "%g"
 set xtics (20)
 set logscale y
-set yrange [10.6183:25.8193]
+set yrange [10.6184:25.8193]
 set format y "%g"
 set ytics (20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -40,11 +40,11 @@ set title "ground" noenhanced
 set xlabel "simulated value (N)" noenhanced
 set ylabel "surrogate prediction (N)" noenhanced
 set logscale x
-set xrange [236.042:550.888]
+set xrange [236.017:550.934]
 set format x "%g"
 set xtics (300, 400, 500)
 set logscale y
-set yrange [236.042:550.888]
+set yrange [236.017:550.934]
 set format y "%g"
 set ytics (300, 400, 500)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -55,11 +55,11 @@ set title "eps" noenhanced
 set xlabel "simulated value" noenhanced
 set ylabel "surrogate prediction" noenhanced
 set logscale x
-set xrange [0.0150139:0.136808]
+set xrange [0.0150079:0.136663]
 set format x "%g"
 set xtics (0.02, 0.05, 0.1)
 set logscale y
-set yrange [0.0150139:0.136808]
+set yrange [0.0150079:0.136663]
 set format y "%g"
 set ytics (0.02, 0.05, 0.1)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -70,11 +70,11 @@ set title "2X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [1.77688:4.39917]
+set xrange [1.77687:4.39918]
 set format x "%g"
 set xtics (2, 3, 4)
 set logscale y
-set yrange [1.77688:4.39917]
+set yrange [1.77687:4.39918]
 set format y "%g"
 set ytics (2, 3, 4)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -100,11 +100,11 @@ set title "force@bearing1" noenhanced
 set xlabel "simulated value (N)" noenhanced
 set ylabel "surrogate prediction (N)" noenhanced
 set logscale x
-set xrange [16.3458:74.7958]
+set xrange [16.3299:74.5912]
 set format x "%g"
 set xtics (20, 30, 40, 50, 60, 70)
 set logscale y
-set yrange [16.3458:74.7958]
+set yrange [16.3299:74.5912]
 set format y "%g"
 set ytics (20, 30, 40, 50, 60, 70)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \

@@ -28,11 +28,11 @@ set autoscale xfix
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [0.00300086:22.0003]
+set yrange [0.002972:22.0013]
 set format y "%g"
 set ytics autofreq
-set arrow 1 from 41.0944613, graph 0 to 41.0944613, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 41.0944613, graph 0.04 left offset 0.5,0
+set arrow 1 from 41.12886779, graph 0 to 41.12886779, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 41.12886779, graph 0.04 left offset 0.5,0
 plot 'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($5*1e+06) with lines lw 2 lc rgb "#e08000" title "2X" noenhanced, \
      'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($6*1e+06) with lines lw 2 lc rgb "#7b3294" title "orbit1X@Md" noenhanced
@@ -45,11 +45,11 @@ set xrange [0.6:10]
 set format x "%g"
 set xtics (1, 2, 5, 10)
 set logscale y
-set yrange [0.0272221:21.2507]
+set yrange [0.0272004:21.2508]
 set format y "%g"
 set ytics autofreq
-set arrow 1 from 3.403668072, graph 0 to 3.403668072, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 3.403668072, graph 0.04 right offset -0.5,0
+set arrow 1 from 3.391815214, graph 0 to 3.391815214, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 3.391815214, graph 0.04 right offset -0.5,0
 plot 'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($5*1e+06) with lines lw 2 lc rgb "#e08000" title "2X" noenhanced, \
      'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($6*1e+06) with lines lw 2 lc rgb "#7b3294" title "orbit1X@Md" noenhanced
@@ -64,11 +64,11 @@ set autoscale xfix
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [19.919:424.863]
+set yrange [19.8878:424.859]
 set format y "%g"
 set ytics (20, 50, 100, 200)
-set arrow 1 from 41.0944613, graph 0 to 41.0944613, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 41.0944613, graph 0.04 left offset 0.5,0
+set arrow 1 from 41.12886779, graph 0 to 41.12886779, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 41.12886779, graph 0.04 left offset 0.5,0
 plot 'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($3*1) with lines lw 2 lc rgb "#c03020" title "ground" noenhanced, \
      'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($7*1) with lines lw 2 lc rgb "#008080" title "force@bearing1" noenhanced
 unset arrow 1
@@ -80,11 +80,11 @@ set xrange [0.6:10]
 set format x "%g"
 set xtics (1, 2, 5, 10)
 set logscale y
-set yrange [27.8183:414.744]
+set yrange [27.8083:414.687]
 set format y "%g"
 set ytics (50, 100, 200)
-set arrow 1 from 3.403668072, graph 0 to 3.403668072, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 3.403668072, graph 0.04 right offset -0.5,0
+set arrow 1 from 3.391815214, graph 0 to 3.391815214, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 3.391815214, graph 0.04 right offset -0.5,0
 plot 'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($3*1) with lines lw 2 lc rgb "#c03020" title "ground" noenhanced, \
      'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($7*1) with lines lw 2 lc rgb "#008080" title "force@bearing1" noenhanced
 unset arrow 1
@@ -98,11 +98,11 @@ set autoscale xfix
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [0.0166562:0.0726225]
+set yrange [0.0166755:0.0726764]
 set format y "%g"
 set ytics (0.02, 0.03, 0.04, 0.05, 0.06, 0.07)
-set arrow 1 from 41.0944613, graph 0 to 41.0944613, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 41.0944613, graph 0.04 left offset 0.5,0
+set arrow 1 from 41.12886779, graph 0 to 41.12886779, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 41.12886779, graph 0.04 left offset 0.5,0
 plot 'sensitivity_sfd1_clearance.csv' skip 1 using ($1*1e+06):($4*1) with lines lw 2 lc rgb "#2a9d3a" title "eps" noenhanced
 unset arrow 1
 unset label 1
@@ -113,11 +113,11 @@ set xrange [0.6:10]
 set format x "%g"
 set xtics (1, 2, 5, 10)
 set logscale y
-set yrange [0.029606:0.0836255]
+set yrange [0.02961:0.0836136]
 set format y "%g"
 set ytics (0.03, 0.04, 0.05, 0.06, 0.07, 0.08)
-set arrow 1 from 3.403668072, graph 0 to 3.403668072, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 3.403668072, graph 0.04 right offset -0.5,0
+set arrow 1 from 3.391815214, graph 0 to 3.391815214, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 3.391815214, graph 0.04 right offset -0.5,0
 plot 'sensitivity_cage1_stiffness.csv' skip 1 using ($1*1e-06):($4*1) with lines lw 2 lc rgb "#2a9d3a" title "eps" noenhanced
 unset arrow 1
 unset label 1

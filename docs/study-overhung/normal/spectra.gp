@@ -19,7 +19,7 @@ set title "normal, examples/models/overhung.json: amplitude spectra, y direction
 # the largest amplitude of the two spectra (m); the axis shows 7 decades
 # under it, and smaller values (zeros too) are drawn at its floor so that
 # the lines do not break
-top = 1.651178651e-05
+top = 1.651187452e-05
 floor = top * 1e-7
 clip(a) = a > floor ? a : floor
 set xlabel "frequency / shaft frequency (order)"

@@ -25,11 +25,11 @@ set title "1X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [10.4957:25.8219]
+set xrange [10.4957:25.8221]
 set format x "%g"
 set xtics (20)
 set logscale y
-set yrange [10.4957:25.8219]
+set yrange [10.4957:25.8221]
 set format y "%g"
 set ytics (20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -40,11 +40,11 @@ set title "ground" noenhanced
 set xlabel "simulated value (N)" noenhanced
 set ylabel "surrogate prediction (N)" noenhanced
 set logscale x
-set xrange [209.964:497.003]
+set xrange [209.935:497.027]
 set format x "%g"
 set xtics (300, 400)
 set logscale y
-set yrange [209.964:497.003]
+set yrange [209.935:497.027]
 set format y "%g"
 set ytics (300, 400)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -55,11 +55,11 @@ set title "eps" noenhanced
 set xlabel "simulated value" noenhanced
 set ylabel "surrogate prediction" noenhanced
 set logscale x
-set xrange [0.00958069:0.109034]
+set xrange [0.00957857:0.109025]
 set format x "%g"
 set xtics (0.01, 0.02, 0.05, 0.1)
 set logscale y
-set yrange [0.00958069:0.109034]
+set yrange [0.00957857:0.109025]
 set format y "%g"
 set ytics (0.01, 0.02, 0.05, 0.1)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -70,11 +70,11 @@ set title "2X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [0.000346575:0.0955449]
+set xrange [0.000346744:0.0955448]
 set format x "%g"
 set xtics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
 set logscale y
-set yrange [0.000346575:0.0955449]
+set yrange [0.000346744:0.0955448]
 set format y "%g"
 set ytics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -85,11 +85,11 @@ set title "orbit1X@Md" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [10.8214:25.8291]
+set xrange [10.8214:25.8293]
 set format x "%g"
 set xtics (20)
 set logscale y
-set yrange [10.8214:25.8291]
+set yrange [10.8214:25.8293]
 set format y "%g"
 set ytics (20)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -100,11 +100,11 @@ set title "force@bearing1" noenhanced
 set xlabel "simulated value (N)" noenhanced
 set ylabel "surrogate prediction (N)" noenhanced
 set logscale x
-set xrange [10.0806:57.6876]
+set xrange [10.0814:57.6694]
 set format x "%g"
 set xtics (20, 30, 40, 50)
 set logscale y
-set yrange [10.0806:57.6876]
+set yrange [10.0814:57.6694]
 set format y "%g"
 set ytics (20, 30, 40, 50)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \

@@ -22,11 +22,11 @@ set title "Pareto front: 1X and 2X" noenhanced
 set xlabel "predicted 1X (µm)" noenhanced
 set ylabel "predicted 2X (µm)" noenhanced
 set logscale x
-set xrange [8.10054:17.81]
+set xrange [8.10055:17.8092]
 set format x "%g"
 set xtics (9, 10)
 set logscale y
-set yrange [0.392021:1.07973]
+set yrange [0.392036:1.14674]
 set format y "%g"
 set ytics (0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1)
 plot 'pareto.csv' skip 1 using ($4*1e+06):($5*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
@@ -35,11 +35,11 @@ set title "Pareto front: 1X and 3X" noenhanced
 set xlabel "predicted 1X (µm)" noenhanced
 set ylabel "predicted 3X (µm)" noenhanced
 set logscale x
-set xrange [8.10054:17.81]
+set xrange [8.10055:17.8092]
 set format x "%g"
 set xtics (9, 10)
 set logscale y
-set yrange [0.000473022:0.0306538]
+set yrange [0.00047312:0.0306625]
 set format y "%g"
 set ytics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02)
 plot 'pareto.csv' skip 1 using ($4*1e+06):($6*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
@@ -48,11 +48,11 @@ set title "Pareto front: 2X and 3X" noenhanced
 set xlabel "predicted 2X (µm)" noenhanced
 set ylabel "predicted 3X (µm)" noenhanced
 set logscale x
-set xrange [0.392021:1.07973]
+set xrange [0.392036:1.14674]
 set format x "%g"
 set xtics (0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1)
 set logscale y
-set yrange [0.000473022:0.0306538]
+set yrange [0.00047312:0.0306625]
 set format y "%g"
 set ytics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02)
 plot 'pareto.csv' skip 1 using ($5*1e+06):($6*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \

@@ -28,11 +28,11 @@ set autoscale xfix
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [0.000491491:17.8052]
+set yrange [0.00060111:17.6908]
 set format y "%g"
 set ytics autofreq
-set arrow 1 from 72.94018163, graph 0 to 72.94018163, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 72.94018163, graph 0.04 left offset 0.5,0
+set arrow 1 from 76.76784252, graph 0 to 76.76784252, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 76.76784252, graph 0.04 left offset 0.5,0
 plot 'sensitivity_cs.csv' skip 1 using ($1*1e+06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_cs.csv' skip 1 using ($1*1e+06):($3*1e+06) with lines lw 2 lc rgb "#c03020" title "2X" noenhanced, \
      'sensitivity_cs.csv' skip 1 using ($1*1e+06):($4*1e+06) with lines lw 2 lc rgb "#2a9d3a" title "3X" noenhanced
@@ -45,11 +45,11 @@ set xrange [0.6:10]
 set format x "%g"
 set xtics (1, 2, 5, 10)
 set logscale y
-set yrange [0.00650197:15.4414]
+set yrange [0.00581366:15.6043]
 set format y "%g"
 set ytics autofreq
-set arrow 1 from 0.6093241469, graph 0 to 0.6093241469, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 0.6093241469, graph 0.04 left offset 0.5,0
+set arrow 1 from 0.8239725283, graph 0 to 0.8239725283, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 0.8239725283, graph 0.04 left offset 0.5,0
 plot 'sensitivity_ka.csv' skip 1 using ($1*1e-06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_ka.csv' skip 1 using ($1*1e-06):($3*1e+06) with lines lw 2 lc rgb "#c03020" title "2X" noenhanced, \
      'sensitivity_ka.csv' skip 1 using ($1*1e-06):($4*1e+06) with lines lw 2 lc rgb "#2a9d3a" title "3X" noenhanced
@@ -62,11 +62,11 @@ set xrange [0.005:0.05]
 set format x "%g"
 set xtics (0.005, 0.01, 0.02, 0.05)
 set logscale y
-set yrange [0.00093236:17.2597]
+set yrange [0.000923118:17.2777]
 set format y "%g"
 set ytics autofreq
-set arrow 1 from 0.02298049251, graph 0 to 0.02298049251, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 0.02298049251, graph 0.04 right offset -0.5,0
+set arrow 1 from 0.02394170531, graph 0 to 0.02394170531, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 0.02394170531, graph 0.04 right offset -0.5,0
 plot 'sensitivity_mu.csv' skip 1 using ($1*1):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_mu.csv' skip 1 using ($1*1):($3*1e+06) with lines lw 2 lc rgb "#c03020" title "2X" noenhanced, \
      'sensitivity_mu.csv' skip 1 using ($1*1):($4*1e+06) with lines lw 2 lc rgb "#2a9d3a" title "3X" noenhanced

@@ -40,11 +40,11 @@ set title "2X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [0.342785:1.77409]
+set xrange [0.342793:1.77408]
 set format x "%g"
 set xtics (0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1)
 set logscale y
-set yrange [0.342785:1.77409]
+set yrange [0.342793:1.77408]
 set format y "%g"
 set ytics (0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -55,11 +55,11 @@ set title "3X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [0.000394501:0.0807895]
+set xrange [0.00039452:0.0807761]
 set format x "%g"
 set xtics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
 set logscale y
-set yrange [0.000394501:0.0807895]
+set yrange [0.00039452:0.0807761]
 set format y "%g"
 set ytics (0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \

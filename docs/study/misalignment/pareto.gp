@@ -22,11 +22,11 @@ set title "Pareto front: 1X and 2X" noenhanced
 set xlabel "predicted 1X (µm)" noenhanced
 set ylabel "predicted 2X (µm)" noenhanced
 set logscale x
-set xrange [7.71498:14.4011]
+set xrange [7.71504:14.5075]
 set format x "%g"
 set xtics (8, 9, 10)
 set logscale y
-set yrange [0.305812:0.677997]
+set yrange [0.305818:0.67799]
 set format y "%g"
 set ytics (0.4, 0.5, 0.6)
 plot 'pareto.csv' skip 1 using ($4*1e+06):($5*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
@@ -35,11 +35,11 @@ set title "Pareto front: 1X and 3X" noenhanced
 set xlabel "predicted 1X (µm)" noenhanced
 set ylabel "predicted 3X (µm)" noenhanced
 set logscale x
-set xrange [7.71498:14.4011]
+set xrange [7.71504:14.5075]
 set format x "%g"
 set xtics (8, 9, 10)
 set logscale y
-set yrange [5.23534e-05:0.00362683]
+set yrange [5.22313e-05:0.00366566]
 set format y "%g"
 set ytics (0.0001, 0.0002, 0.0005, 0.001, 0.002)
 plot 'pareto.csv' skip 1 using ($4*1e+06):($6*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \
@@ -48,11 +48,11 @@ set title "Pareto front: 2X and 3X" noenhanced
 set xlabel "predicted 2X (µm)" noenhanced
 set ylabel "predicted 3X (µm)" noenhanced
 set logscale x
-set xrange [0.305812:0.677997]
+set xrange [0.305818:0.67799]
 set format x "%g"
 set xtics (0.4, 0.5, 0.6)
 set logscale y
-set yrange [5.23534e-05:0.00362683]
+set yrange [5.22313e-05:0.00366566]
 set format y "%g"
 set ytics (0.0001, 0.0002, 0.0005, 0.001, 0.002)
 plot 'pareto.csv' skip 1 using ($5*1e+06):($6*1e+06) with points pt 7 ps 0.7 lc rgb "#1f4e9c" title "front", \

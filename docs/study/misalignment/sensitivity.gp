@@ -28,11 +28,11 @@ set autoscale xfix
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [8.09436e-05:15.4916]
+set yrange [8.08508e-05:15.492]
 set format y "%g"
 set ytics autofreq
-set arrow 1 from 163.1009572, graph 0 to 163.1009572, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 163.1009572, graph 0.04 right offset -0.5,0
+set arrow 1 from 163.3413648, graph 0 to 163.3413648, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 163.3413648, graph 0.04 right offset -0.5,0
 plot 'sensitivity_cs.csv' skip 1 using ($1*1e+06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_cs.csv' skip 1 using ($1*1e+06):($3*1e+06) with lines lw 2 lc rgb "#c03020" title "2X" noenhanced, \
      'sensitivity_cs.csv' skip 1 using ($1*1e+06):($4*1e+06) with lines lw 2 lc rgb "#2a9d3a" title "3X" noenhanced
@@ -45,11 +45,11 @@ set xrange [0.6:10]
 set format x "%g"
 set xtics (1, 2, 5, 10)
 set logscale y
-set yrange [7.22488e-05:18.5298]
+set yrange [7.18743e-05:18.5302]
 set format y "%g"
 set ytics autofreq
-set arrow 1 from 0.6000004951, graph 0 to 0.6000004951, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 0.6000004951, graph 0.04 left offset 0.5,0
+set arrow 1 from 0.600000002, graph 0 to 0.600000002, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 0.600000002, graph 0.04 left offset 0.5,0
 plot 'sensitivity_ka.csv' skip 1 using ($1*1e-06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_ka.csv' skip 1 using ($1*1e-06):($3*1e+06) with lines lw 2 lc rgb "#c03020" title "2X" noenhanced, \
      'sensitivity_ka.csv' skip 1 using ($1*1e-06):($4*1e+06) with lines lw 2 lc rgb "#2a9d3a" title "3X" noenhanced
@@ -62,11 +62,11 @@ set xrange [0.005:0.05]
 set format x "%g"
 set xtics (0.005, 0.01, 0.02, 0.05)
 set logscale y
-set yrange [0.000109433:13.9012]
+set yrange [0.000109079:13.9003]
 set format y "%g"
 set ytics autofreq
-set arrow 1 from 0.005000000001, graph 0 to 0.005000000001, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 0.005000000001, graph 0.04 left offset 0.5,0
+set arrow 1 from 0.005, graph 0 to 0.005, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 0.005, graph 0.04 left offset 0.5,0
 plot 'sensitivity_mu.csv' skip 1 using ($1*1):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_mu.csv' skip 1 using ($1*1):($3*1e+06) with lines lw 2 lc rgb "#c03020" title "2X" noenhanced, \
      'sensitivity_mu.csv' skip 1 using ($1*1):($4*1e+06) with lines lw 2 lc rgb "#2a9d3a" title "3X" noenhanced

@@ -40,11 +40,11 @@ set title "2X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [0.270047:0.98263]
+set xrange [0.270047:0.982628]
 set format x "%g"
 set xtics (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
 set logscale y
-set yrange [0.270047:0.98263]
+set yrange [0.270047:0.982628]
 set format y "%g"
 set ytics (0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9)
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -55,11 +55,11 @@ set title "3X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [7.99614e-05:0.0662954]
+set xrange [7.98028e-05:0.066286]
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [7.99614e-05:0.0662954]
+set yrange [7.98028e-05:0.066286]
 set format y "%g"
 set ytics autofreq
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \

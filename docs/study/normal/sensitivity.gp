@@ -28,11 +28,11 @@ set autoscale xfix
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [5.29198e-05:21.4804]
+set yrange [5.29567e-05:21.4803]
 set format y "%g"
 set ytics autofreq
-set arrow 1 from 81.95488595, graph 0 to 81.95488595, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 81.95488595, graph 0.04 left offset 0.5,0
+set arrow 1 from 81.95468726, graph 0 to 81.95468726, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 81.95468726, graph 0.04 left offset 0.5,0
 plot 'sensitivity_cs.csv' skip 1 using ($1*1e+06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_cs.csv' skip 1 using ($1*1e+06):($3*1e+06) with lines lw 2 lc rgb "#c03020" title "2X" noenhanced, \
      'sensitivity_cs.csv' skip 1 using ($1*1e+06):($4*1e+06) with lines lw 2 lc rgb "#2a9d3a" title "3X" noenhanced
@@ -45,11 +45,11 @@ set xrange [0.6:10]
 set format x "%g"
 set xtics (1, 2, 5, 10)
 set logscale y
-set yrange [0.00222625:16.3306]
+set yrange [0.0022331:16.3306]
 set format y "%g"
 set ytics autofreq
-set arrow 1 from 0.9159118702, graph 0 to 0.9159118702, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
-set label 1 "optimum" at first 0.9159118702, graph 0.04 left offset 0.5,0
+set arrow 1 from 0.9160457141, graph 0 to 0.9160457141, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"
+set label 1 "optimum" at first 0.9160457141, graph 0.04 left offset 0.5,0
 plot 'sensitivity_ka.csv' skip 1 using ($1*1e-06):($2*1e+06) with lines lw 2 lc rgb "#1f4e9c" title "1X" noenhanced, \
      'sensitivity_ka.csv' skip 1 using ($1*1e-06):($3*1e+06) with lines lw 2 lc rgb "#c03020" title "2X" noenhanced, \
      'sensitivity_ka.csv' skip 1 using ($1*1e-06):($4*1e+06) with lines lw 2 lc rgb "#2a9d3a" title "3X" noenhanced
@@ -62,7 +62,7 @@ set xrange [0.005:0.05]
 set format x "%g"
 set xtics (0.005, 0.01, 0.02, 0.05)
 set logscale y
-set yrange [0.000198398:14.7065]
+set yrange [0.000198322:14.7066]
 set format y "%g"
 set ytics autofreq
 set arrow 1 from 0.05, graph 0 to 0.05, graph 1 nohead dt 2 lw 1.5 lc rgb "#555555"

@@ -19,7 +19,7 @@ set title "normal, reference model: amplitude spectra, y direction" noenhanced
 # the largest amplitude of the two spectra (m); the axis shows 7 decades
 # under it, and smaller values (zeros too) are drawn at its floor so that
 # the lines do not break
-top = 1.155986942e-05
+top = 1.155987246e-05
 floor = top * 1e-7
 clip(a) = a > floor ? a : floor
 set xlabel "frequency / shaft frequency (order)"

@@ -40,11 +40,11 @@ set title "2X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [1.16089e-05:0.270777]
+set xrange [1.16109e-05:0.270863]
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [1.16089e-05:0.270777]
+set yrange [1.16109e-05:0.270863]
 set format y "%g"
 set ytics autofreq
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \
@@ -55,11 +55,11 @@ set title "3X" noenhanced
 set xlabel "simulated amplitude (µm)" noenhanced
 set ylabel "surrogate prediction (µm)" noenhanced
 set logscale x
-set xrange [3.705e-05:0.0509589]
+set xrange [3.70499e-05:0.0509464]
 set format x "%g"
 set xtics autofreq
 set logscale y
-set yrange [3.705e-05:0.0509589]
+set yrange [3.70499e-05:0.0509464]
 set format y "%g"
 set ytics autofreq
 plot x with lines dt 2 lc rgb "#555555" title "y = x", \

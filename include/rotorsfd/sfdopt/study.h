@@ -283,7 +283,8 @@ SFDOPT_API int sfdopt_study_set_evaluator(sfdopt_study *h, sfdopt_study_eval_fn 
 SFDOPT_API int sfdopt_study_set_progress_callback(sfdopt_study *h, sfdopt_study_progress_fn fn,
                                                   void *userdata);
 /* Ask a running study to stop; safe from any thread and from a signal
- * handler (an atomic flag). Seen between steps and inside the optimisers;
+ * handler (an atomic flag). Seen between steps, inside the optimisers and
+ * between two surrogate candidates' fits (a kriging fit runs to its end);
  * the callback's batch is not interrupted (the caller stops its own
  * simulations). Each run starts with the request cleared, so a request made
  * while no run is under way (or just as one starts) has no effect: to stop a

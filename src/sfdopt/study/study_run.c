@@ -1,7 +1,7 @@
 /* sfdopt_study_run: the steps in order (rotorsfd/sfdopt/study.h,
  * docs/sfdopt-study.md), each begun and ended through the progress
- * callback, a stop seen between steps, inside the optimisers and right after
- * each batch of the callback. */
+ * callback, a stop seen between steps, inside the optimisers, between the
+ * surrogates' fits and right after each batch of the callback. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
