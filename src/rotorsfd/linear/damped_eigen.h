@@ -1,0 +1,22 @@
+/* Internal: the damped eigenvalues of M q'' + D q' + K q = 0 (issue 18's
+ * first part; docs/linear.md): the first-order form y = (q, q'),
+ * y' = A y, A = [0, I; -M^-1 K, -M^-1 D], its eigenvalues by LAPACK's
+ * dgeev. A mode of eigenvalue lambda = -zeta wn + i wd has the damped
+ * natural frequency wd = Im lambda, the undamped wn = |lambda| and the
+ * damping ratio zeta = -Re lambda / |lambda|; the log decrement is
+ * 2 pi zeta / sqrt(1 - zeta^2). */
+#ifndef RSFD_LINEAR_DAMPED_EIGEN_H
+#define RSFD_LINEAR_DAMPED_EIGEN_H
+
+#include <stddef.h>
+
+/* The eigenvalues with Im lambda > 0 (one of each conjugate pair; the
+ * overdamped real ones left out), sorted by Im lambda increasing, into
+ * re[0 .. *count), im[0 .. *count) (room for n each). M, D, K are n x n row
+ * major (not changed). RSFD_OK, RSFD_EINVAL (n == 0, a NULL pointer),
+ * RSFD_ESINGULAR (M singular), RSFD_ENOCONVERGE (dgeev did not converge) or
+ * RSFD_ENOMEM. */
+int rsfd_damped_eigenvalues(size_t n, const double *M, const double *D, const double *K,
+                            double *re, double *im, size_t *count);
+
+#endif

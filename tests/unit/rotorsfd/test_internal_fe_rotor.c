@@ -1,0 +1,146 @@
+/* The finite-element rotor's core (src/rotorsfd/fe/, src/rotorsfd/linear/;
+ * issue 18's first part) against published and closed-form values:
+ *   - the element matrices: at Phi = 0 the Euler-Bernoulli element's
+ *     (rho A L / 420 [156, 22L, 54, -13L; ...], rho I / (30 L) [36, 3L, ...],
+ *     E I / L^3 [12, 6L, ...]), and with shear E I / ((1 + Phi) L^3) [12, ...];
+ *   - Friswell et al., Dynamics of Rotating Machines (2010), Example 5.9.1 as
+ *     ROSS's test suite pins it: a 1.5 m steel shaft of 50 mm diameter in 6
+ *     Timoshenko elements (E 211 GPa, G 81.2 GPa, rho 7810 kg/m^3), steel
+ *     disks 70 mm wide with a 50 mm bore, 280 mm at 0.5 m and 350 mm at
+ *     1.0 m, isotropic undamped bearings of 1 MN/m at both ends: natural
+ *     frequencies 86.66, 86.66, 274.31, 274.31, 716.78, 716.78 rad/s at rest
+ *     and 85.39, 87.80, 251.78, 294.71, 600.18, 827.08 rad/s at 4000 rpm (the
+ *     gyroscopic split), to the book's printed digits;
+ *   - a Jeffcott rotor (a disk on a damped bearing): lambda = -zeta wn +-
+ *     i wn sqrt(1 - zeta^2), wn = sqrt(k / m), to 1e-10. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fe/fe_rotor.h"
+#include "fe/timoshenko_element.h"
+#include "linear/damped_eigen.h"
+#include "rotorsfd/status.h"
+#include "test_util.h"
+
+static const rsfd_tube STEEL50 = {211e9, 81.2e9, 7810, 0.05, 0, 0};
+
+static void element_matrices(void **state) {
+  (void)state;
+  const double L = 0.25;
+  double A, I, kappa, k[16], m[16], g[16];
+  rsfd_tube_section(&STEEL50, &A, &I, &kappa);
+  const double nu = 211.0 / 162.4 - 1;
+  assert_close(kappa, 6 * (1 + nu) / (7 + 6 * nu), 1e-15, 0);
+  rsfd_timoshenko_element(&STEEL50, L, 0, k, m, g);
+  static const double MT[16] = {156, 22, 54, -13, 22, 4, 13, -3, 54, 13, 156, -22, -13, -3, -22, 4};
+  static const double MR[16] = {36, 3, -36, 3, 3, 4, -3, -1, -36, -3, 36, -3, 3, -1, -3, 4};
+  static const double KE[16] = {12, 6, -12, 6, 6, 4, -6, 2, -12, -6, 12, -6, 6, 2, -6, 4};
+  const double rho = STEEL50.rho;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const int lp = (i % 2) + (j % 2); /* the powers of L the rotations bring */
+      const double Lp = pow(L, lp);
+      const double mt = rho * A * L / 420 * MT[4 * i + j] * Lp;
+      const double mr = rho * I / (30 * L) * MR[4 * i + j] * Lp;
+      assert_close(m[4 * i + j], mt + mr, 1e-13, 1e-300);
+      assert_close(g[4 * i + j], 2 * mr, 1e-13, 1e-300);
+      assert_close(k[4 * i + j], 211e9 * I / (L * L * L) * KE[4 * i + j] * Lp, 1e-13, 1e-300);
+    }
+  /* with shear: the translation block of the stiffness scales by 1 / (1 + Phi) */
+  rsfd_timoshenko_element(&STEEL50, L, 1, k, m, g);
+  const double phi = 12 * 211e9 * I / (kappa * 81.2e9 * A * L * L);
+  assert_close(k[0], 12 * 211e9 * I / ((1 + phi) * L * L * L), 1e-13, 0);
+  assert_close(k[5], (4 + phi) * 211e9 * I / ((1 + phi) * L), 1e-13, 0);
+  assert_close(k[7], (2 - phi) * 211e9 * I / ((1 + phi) * L), 1e-13, 0);
+}
+
+static void friswell_rotor(rsfd_fe_rotor *r) {
+  assert_int_equal(rsfd_fe_rotor_init(r, 7), RSFD_OK);
+  for (int e = 0; e < 6; ++e) assert_int_equal(rsfd_fe_rotor_add_shaft(r, e, 0.25, &STEEL50, 1), RSFD_OK);
+  double m, Id, Ip;
+  rsfd_fe_disk_of_tube(7810, 0.28, 0.05, 0.07, &m, &Id, &Ip);
+  assert_int_equal(rsfd_fe_rotor_add_disk(r, 2, m, Id, Ip), RSFD_OK);
+  rsfd_fe_disk_of_tube(7810, 0.35, 0.05, 0.07, &m, &Id, &Ip);
+  assert_int_equal(rsfd_fe_rotor_add_disk(r, 4, m, Id, Ip), RSFD_OK);
+  for (int b = 0; b <= 6; b += 6)
+    assert_int_equal(rsfd_fe_rotor_add_bearing(r, b, 1e6, 1e6, 0, 0, 0, 0), RSFD_OK);
+}
+
+static void friswell_example_5_9_1(void **state) {
+  (void)state;
+  static const double BOOK[2][6] = {{86.66, 86.66, 274.31, 274.31, 716.78, 716.78},
+                                    {85.39, 87.80, 251.78, 294.71, 600.18, 827.08}};
+  rsfd_fe_rotor r;
+  friswell_rotor(&r);
+  const size_t n = r.n;
+  double *D = malloc(n * n * sizeof *D), re[56], im[56];
+  assert_non_null(D);
+  for (int s = 0; s < 2; ++s) {
+    const double W = s ? 4000 * 2 * TEST_PI / 60 : 0;
+    for (size_t i = 0; i < n * n; ++i) D[i] = r.C[i] + W * r.G[i];
+    size_t c = 0;
+    assert_int_equal(rsfd_damped_eigenvalues(n, r.M, D, r.K, re, im, &c), RSFD_OK);
+    assert_true(c >= 6);
+    print_message("%s rpm:", s ? "4000" : "0");
+    for (int k = 0; k < 6; ++k) print_message(" %.4f", im[k]);
+    print_message("\n");
+    for (int k = 0; k < 6; ++k) {
+      assert_true(fabs(im[k] - BOOK[s][k]) <= 0.01); /* the book's two decimals */
+      assert_true(fabs(re[k]) <= 1e-9 * im[k]);      /* undamped */
+    }
+  }
+  free(D);
+  rsfd_fe_rotor_free(&r);
+}
+
+/* A disk of 10 kg (Id, Ip as a steel disk's) on a bearing of 4e6 N/m and
+ * 400 N s/m in each direction: its two translational modes at
+ * -zeta wn +- i wd; the tilts, with no stiffness, are rigid-body modes
+ * (eigenvalue 0, left out). */
+static void jeffcott_closed_form(void **state) {
+  (void)state;
+  const double m = 10, k = 4e6, c = 400;
+  rsfd_fe_rotor r;
+  assert_int_equal(rsfd_fe_rotor_init(&r, 1), RSFD_OK);
+  assert_int_equal(rsfd_fe_rotor_add_disk(&r, 0, m, 0.05, 0.1), RSFD_OK);
+  assert_int_equal(rsfd_fe_rotor_add_bearing(&r, 0, k, k, 0, 0, c, c), RSFD_OK);
+  double re[8], im[8];
+  size_t count = 0;
+  assert_int_equal(rsfd_damped_eigenvalues(r.n, r.M, r.C, r.K, re, im, &count), RSFD_OK);
+  const double wn = sqrt(k / m), zeta = c / (2 * sqrt(k * m));
+  assert_int_equal(count, 2);
+  for (size_t i = 0; i < count; ++i) {
+    assert_close(im[i], wn * sqrt(1 - zeta * zeta), 1e-10, 0);
+    assert_close(re[i], -zeta * wn, 1e-10, 0);
+  }
+  rsfd_fe_rotor_free(&r);
+}
+
+static void bad_input(void **state) {
+  (void)state;
+  rsfd_fe_rotor r;
+  assert_int_equal(rsfd_fe_rotor_init(&r, 0), RSFD_EINVAL);
+  assert_int_equal(rsfd_fe_rotor_init(&r, 2), RSFD_OK);
+  assert_int_equal(rsfd_fe_rotor_add_shaft(&r, 1, 0.1, &STEEL50, 1), RSFD_EINVAL); /* no node 2 */
+  assert_int_equal(rsfd_fe_rotor_add_shaft(&r, 0, 0, &STEEL50, 1), RSFD_EINVAL);
+  assert_int_equal(rsfd_fe_rotor_add_disk(&r, 2, 1, 1, 1), RSFD_EINVAL);
+  assert_int_equal(rsfd_fe_rotor_add_bearing(&r, -1, 1, 1, 0, 0, 0, 0), RSFD_EINVAL);
+  double re[16], im[16];
+  size_t count = 0;
+  /* a node with no mass: M singular */
+  assert_int_equal(rsfd_damped_eigenvalues(r.n, r.M, r.C, r.K, re, im, &count), RSFD_ESINGULAR);
+  assert_int_equal(rsfd_damped_eigenvalues(0, r.M, r.C, r.K, re, im, &count), RSFD_EINVAL);
+  rsfd_fe_rotor_free(&r);
+  rsfd_fe_rotor_free(NULL);
+}
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(element_matrices),
+      cmocka_unit_test(friswell_example_5_9_1),
+      cmocka_unit_test(jeffcott_closed_form),
+      cmocka_unit_test(bad_input),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
