@@ -11,6 +11,7 @@
  *     frequencies 86.66, 86.66, 274.31, 274.31, 716.78, 716.78 rad/s at rest
  *     and 85.39, 87.80, 251.78, 294.71, 600.18, 827.08 rad/s at 4000 rpm (the
  *     gyroscopic split), to the book's printed digits;
+ *   - Example 5.9.2 (the bearings 0.8 MN/m in y): ROSS's printed values;
  *   - a Jeffcott rotor (a disk on a damped bearing): lambda = -zeta wn +-
  *     i wn sqrt(1 - zeta^2), wn = sqrt(k / m), to 1e-10. */
 #include <math.h>
@@ -55,7 +56,7 @@ static void element_matrices(void **state) {
   assert_close(k[7], (2 - phi) * 211e9 * I / ((1 + phi) * L), 1e-13, 0);
 }
 
-static void friswell_rotor(rsfd_fe_rotor *r) {
+static void friswell_rotor(rsfd_fe_rotor *r, double ky) {
   assert_int_equal(rsfd_fe_rotor_init(r, 7), RSFD_OK);
   for (int e = 0; e < 6; ++e) assert_int_equal(rsfd_fe_rotor_add_shaft(r, e, 0.25, &STEEL50, 1), RSFD_OK);
   double m, Id, Ip;
@@ -64,7 +65,7 @@ static void friswell_rotor(rsfd_fe_rotor *r) {
   rsfd_fe_disk_of_tube(7810, 0.35, 0.05, 0.07, &m, &Id, &Ip);
   assert_int_equal(rsfd_fe_rotor_add_disk(r, 4, m, Id, Ip), RSFD_OK);
   for (int b = 0; b <= 6; b += 6)
-    assert_int_equal(rsfd_fe_rotor_add_bearing(r, b, 1e6, 1e6, 0, 0, 0, 0), RSFD_OK);
+    assert_int_equal(rsfd_fe_rotor_add_bearing(r, b, 1e6, ky, 0, 0, 0, 0), RSFD_OK);
 }
 
 static void friswell_example_5_9_1(void **state) {
@@ -72,7 +73,7 @@ static void friswell_example_5_9_1(void **state) {
   static const double BOOK[2][6] = {{86.66, 86.66, 274.31, 274.31, 716.78, 716.78},
                                     {85.39, 87.80, 251.78, 294.71, 600.18, 827.08}};
   rsfd_fe_rotor r;
-  friswell_rotor(&r);
+  friswell_rotor(&r, 1e6);
   const size_t n = r.n;
   double *D = malloc(n * n * sizeof *D), re[56], im[56];
   assert_non_null(D);
@@ -89,6 +90,33 @@ static void friswell_example_5_9_1(void **state) {
       assert_true(fabs(im[k] - BOOK[s][k]) <= 0.01); /* the book's two decimals */
       assert_true(fabs(re[k]) <= 1e-9 * im[k]);      /* undamped */
     }
+  }
+  free(D);
+  rsfd_fe_rotor_free(&r);
+}
+
+/* Example 5.9.2: the same rotor on anisotropic bearings, 1 MN/m in x and
+ * 0.8 MN/m in y. The values ROSS's documentation prints for it (its
+ * example_05_09_02: 82.65303734 ... rad/s at rest, 82.32547398 ... at
+ * 4000 rpm), which for Example 5.9.1 are our digits too (86.65811435), to
+ * 1e-8 relative. */
+static void friswell_example_5_9_2(void **state) {
+  (void)state;
+  static const double ROSS[2][6] = {
+      {82.65303734, 86.65811435, 254.52047828, 274.31285391, 679.48903239, 716.78631221},
+      {82.32547398, 86.86369902, 239.64228361, 287.24958074, 583.48782916, 806.8872843}};
+  rsfd_fe_rotor r;
+  friswell_rotor(&r, 0.8e6);
+  const size_t n = r.n;
+  double *D = malloc(n * n * sizeof *D), re[56], im[56];
+  assert_non_null(D);
+  for (int s = 0; s < 2; ++s) {
+    const double W = s ? 4000 * 2 * TEST_PI / 60 : 0;
+    for (size_t i = 0; i < n * n; ++i) D[i] = r.C[i] + W * r.G[i];
+    size_t c = 0;
+    assert_int_equal(rsfd_damped_eigenvalues(n, r.M, D, r.K, re, im, &c), RSFD_OK);
+    assert_true(c >= 6);
+    for (int k = 0; k < 6; ++k) assert_close(im[k], ROSS[s][k], 1e-8, 0);
   }
   free(D);
   rsfd_fe_rotor_free(&r);
@@ -139,6 +167,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(element_matrices),
       cmocka_unit_test(friswell_example_5_9_1),
+      cmocka_unit_test(friswell_example_5_9_2),
       cmocka_unit_test(jeffcott_closed_form),
       cmocka_unit_test(bad_input),
   };
