@@ -68,21 +68,32 @@ static void friswell_rotor(rsfd_fe_rotor *r, double ky) {
     assert_int_equal(rsfd_fe_rotor_add_bearing(r, b, 1e6, ky, 0, 0, 0, 0), RSFD_OK);
 }
 
+/* The Friswell rotor's lowest six eigenvalues (y bearings ky) at rest
+ * (s 0) and at 4000 rpm (s 1). */
+static void friswell_eigenvalues(double ky, int s, double re[6], double im[6]) {
+  rsfd_fe_rotor r;
+  friswell_rotor(&r, ky);
+  const size_t n = r.n;
+  double *D = malloc(n * n * sizeof *D), lre[56], lim[56];
+  assert_non_null(D);
+  const double W = s ? 4000 * 2 * TEST_PI / 60 : 0;
+  for (size_t i = 0; i < n * n; ++i) D[i] = r.C[i] + W * r.G[i];
+  size_t c = 0;
+  assert_int_equal(rsfd_damped_eigenvalues(n, r.M, D, r.K, lre, lim, &c), RSFD_OK);
+  assert_true(c >= 6);
+  memcpy(re, lre, 6 * sizeof *re);
+  memcpy(im, lim, 6 * sizeof *im);
+  free(D);
+  rsfd_fe_rotor_free(&r);
+}
+
 static void friswell_example_5_9_1(void **state) {
   (void)state;
   static const double BOOK[2][6] = {{86.66, 86.66, 274.31, 274.31, 716.78, 716.78},
                                     {85.39, 87.80, 251.78, 294.71, 600.18, 827.08}};
-  rsfd_fe_rotor r;
-  friswell_rotor(&r, 1e6);
-  const size_t n = r.n;
-  double *D = malloc(n * n * sizeof *D), re[56], im[56];
-  assert_non_null(D);
   for (int s = 0; s < 2; ++s) {
-    const double W = s ? 4000 * 2 * TEST_PI / 60 : 0;
-    for (size_t i = 0; i < n * n; ++i) D[i] = r.C[i] + W * r.G[i];
-    size_t c = 0;
-    assert_int_equal(rsfd_damped_eigenvalues(n, r.M, D, r.K, re, im, &c), RSFD_OK);
-    assert_true(c >= 6);
+    double re[6], im[6];
+    friswell_eigenvalues(1e6, s, re, im);
     print_message("%s rpm:", s ? "4000" : "0");
     for (int k = 0; k < 6; ++k) print_message(" %.4f", im[k]);
     print_message("\n");
@@ -91,8 +102,6 @@ static void friswell_example_5_9_1(void **state) {
       assert_true(fabs(re[k]) <= 1e-9 * im[k]);      /* undamped */
     }
   }
-  free(D);
-  rsfd_fe_rotor_free(&r);
 }
 
 /* Example 5.9.2: the same rotor on anisotropic bearings, 1 MN/m in x and
@@ -105,21 +114,11 @@ static void friswell_example_5_9_2(void **state) {
   static const double ROSS[2][6] = {
       {82.65303734, 86.65811435, 254.52047828, 274.31285391, 679.48903239, 716.78631221},
       {82.32547398, 86.86369902, 239.64228361, 287.24958074, 583.48782916, 806.8872843}};
-  rsfd_fe_rotor r;
-  friswell_rotor(&r, 0.8e6);
-  const size_t n = r.n;
-  double *D = malloc(n * n * sizeof *D), re[56], im[56];
-  assert_non_null(D);
   for (int s = 0; s < 2; ++s) {
-    const double W = s ? 4000 * 2 * TEST_PI / 60 : 0;
-    for (size_t i = 0; i < n * n; ++i) D[i] = r.C[i] + W * r.G[i];
-    size_t c = 0;
-    assert_int_equal(rsfd_damped_eigenvalues(n, r.M, D, r.K, re, im, &c), RSFD_OK);
-    assert_true(c >= 6);
+    double re[6], im[6];
+    friswell_eigenvalues(0.8e6, s, re, im);
     for (int k = 0; k < 6; ++k) assert_close(im[k], ROSS[s][k], 1e-8, 0);
   }
-  free(D);
-  rsfd_fe_rotor_free(&r);
 }
 
 /* A disk of 10 kg (Id, Ip as a steel disk's) on a bearing of 4e6 N/m and
