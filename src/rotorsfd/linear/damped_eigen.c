@@ -10,24 +10,43 @@
 
 #include "rotorsfd/status.h"
 
-/* The pairs (re, im) sorted by im, re to break ties (a stable order for a
- * deterministic result). */
+/* An eigenvalue (re, im) and its column in dgeev's output, sorted by im,
+ * re to break ties (a stable order for a deterministic result). */
+typedef struct eig {
+  double re, im;
+  size_t col;
+} eig;
+
 static int by_im(const void *a, const void *b) {
-  const double *x = a, *y = b;
-  if (x[1] != y[1]) return x[1] < y[1] ? -1 : 1;
-  return (x[0] > y[0]) - (x[0] < y[0]);
+  const eig *x = a, *y = b;
+  if (x->im != y->im) return x->im < y->im ? -1 : 1;
+  if (x->re != y->re) return x->re < y->re ? -1 : 1;
+  return (x->col > y->col) - (x->col < y->col);
+}
+
+int rsfd_whirl_at(const double X[2], const double Y[2]) {
+  const double cross = X[0] * Y[1] - X[1] * Y[0]; /* Im(conj(X) Y) */
+  const double size = hypot(X[0], X[1]) * hypot(Y[0], Y[1]);
+  if (!(fabs(cross) > 1e-9 * size)) return 0;
+  return cross < 0 ? 1 : -1;
 }
 
 int rsfd_damped_eigenvalues(size_t n, const double *M, const double *D, const double *K,
                             double *re, double *im, size_t *count) {
+  return rsfd_damped_modes(n, M, D, K, re, im, NULL, count);
+}
+
+int rsfd_damped_modes(size_t n, const double *M, const double *D, const double *K, double *re,
+                      double *im, double *shape, size_t *count) {
   if (!n || !M || !D || !K || !re || !im || !count) return RSFD_EINVAL;
   *count = 0;
   const size_t N = 2 * n;
   double *lu = malloc(n * n * sizeof *lu), *rhs = malloc(n * 2 * n * sizeof *rhs);
   double *A = calloc(N * N, sizeof *A), *wr = malloc(N * sizeof *wr), *wi = malloc(N * sizeof *wi);
-  double *pairs = malloc(2 * N * sizeof *pairs);
+  double *vr = shape ? malloc(N * N * sizeof *vr) : NULL;
+  eig *ev = malloc(N * sizeof *ev);
   lapack_int *ipiv = malloc(n * sizeof *ipiv);
-  int rc = lu && rhs && A && wr && wi && pairs && ipiv ? RSFD_OK : RSFD_ENOMEM;
+  int rc = lu && rhs && A && wr && wi && ev && ipiv && (!shape || vr) ? RSFD_OK : RSFD_ENOMEM;
   if (rc == RSFD_OK) {
     /* M, K and D are row major: their column-major copies for LAPACK, the
      * right-hand sides [K D] side by side */
@@ -50,22 +69,36 @@ int rsfd_damped_eigenvalues(size_t n, const double *M, const double *D, const do
         A[(n + j) * N + n + i] = -rhs[(n + j) * n + i];
       }
     double dummy = 0;
-    const lapack_int info = LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', (lapack_int)N, A,
-                                          (lapack_int)N, wr, wi, &dummy, 1, &dummy, 1);
+    const lapack_int info =
+        LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', shape ? 'V' : 'N', (lapack_int)N, A, (lapack_int)N,
+                      wr, wi, &dummy, 1, shape ? vr : &dummy, shape ? (lapack_int)N : 1);
     if (info != 0) rc = info > 0 ? RSFD_ENOCONVERGE : RSFD_EINVAL;
   }
   if (rc == RSFD_OK) {
     size_t c = 0;
     for (size_t i = 0; i < N; ++i)
-      if (wi[i] > 0) {
-        pairs[2 * c] = wr[i];
-        pairs[2 * c + 1] = wi[i];
+      if (wi[i] > 0) { /* the first of a conjugate pair: its vector is vr[i] + i vr[i + 1] */
+        ev[c].re = wr[i];
+        ev[c].im = wi[i];
+        ev[c].col = i;
         ++c;
       }
-    qsort(pairs, c, 2 * sizeof *pairs, by_im);
-    for (size_t i = 0; i < c; ++i) {
-      re[i] = pairs[2 * i];
-      im[i] = pairs[2 * i + 1];
+    qsort(ev, c, sizeof *ev, by_im);
+    for (size_t k = 0; k < c; ++k) {
+      re[k] = ev[k].re;
+      im[k] = ev[k].im;
+      if (!shape) continue;
+      const double *vre = &vr[ev[k].col * N], *vim = &vr[(ev[k].col + 1) * N];
+      double *sh = &shape[k * 2 * n];
+      size_t big = 0;
+      for (size_t i = 1; i < n; ++i)
+        if (hypot(vre[i], vim[i]) > hypot(vre[big], vim[big])) big = i;
+      /* divide by the largest component: it becomes 1 */
+      const double br = vre[big], bi = vim[big], b2 = br * br + bi * bi;
+      for (size_t i = 0; i < n; ++i) {
+        sh[2 * i] = b2 > 0 ? (vre[i] * br + vim[i] * bi) / b2 : 0;
+        sh[2 * i + 1] = b2 > 0 ? (vim[i] * br - vre[i] * bi) / b2 : 0;
+      }
     }
     *count = c;
   }
@@ -74,7 +107,8 @@ int rsfd_damped_eigenvalues(size_t n, const double *M, const double *D, const do
   free(A);
   free(wr);
   free(wi);
-  free(pairs);
+  free(vr);
+  free(ev);
   free(ipiv);
   return rc;
 }

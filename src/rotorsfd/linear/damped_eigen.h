@@ -19,4 +19,19 @@
 int rsfd_damped_eigenvalues(size_t n, const double *M, const double *D, const double *K,
                             double *re, double *im, size_t *count);
 
+/* The same with the mode shapes: shape (room for n modes of 2 n doubles)
+ * receives each mode's displacements q (the first half of the first-order
+ * eigenvector), as complex amplitudes (re, im) per degree of freedom,
+ * scaled so that the largest in modulus is 1 (real): a mode's motion is
+ * q(t) = Re(shape e^(lambda t)). */
+int rsfd_damped_modes(size_t n, const double *M, const double *D, const double *K, double *re,
+                      double *im, double *shape, size_t *count);
+
+/* Whirl (a mode's orbit at a node, its x and y amplitudes X, Y in the mode
+ * shape): forward (+1) when the orbit turns the way the shaft spins, from +x
+ * to +y (Im(conj(X) Y) < 0 for Im lambda > 0: x = cos wt, y = sin wt is
+ * X = 1, Y = -i), backward (-1) the other way, 0 for a straight line (no
+ * turning to within 1e-9 of |X| |Y|) or no motion. */
+int rsfd_whirl_at(const double X[2], const double Y[2]);
+
 #endif

@@ -121,6 +121,68 @@ static void friswell_example_5_9_2(void **state) {
   }
 }
 
+/* The mode shapes of Example 5.9.1 at 4000 rpm: each satisfies
+ * (lambda^2 M + lambda D + K) v = 0 (to 1e-9 of |K| |v|), and the whirl is
+ * what the gyroscopic effect makes it, at every node: the mode each pair's
+ * speed lowers (85.39, 251.78, 600.18 rad/s) backward, the one it raises
+ * (87.80, 294.71, 827.08) forward (the shaft spins from +x to +y, the sense
+ * of fe_rotor.h's gyroscopic terms: Id psi_x'' + Omega Ip psi_y' for a disk
+ * spinning about +z); at rest the isotropic rotor's pairs are degenerate. */
+static void friswell_mode_shapes_and_whirl(void **state) {
+  (void)state;
+  rsfd_fe_rotor r;
+  friswell_rotor(&r, 1e6);
+  const size_t n = r.n;
+  const double W = 4000 * 2 * TEST_PI / 60;
+  double *D = malloc(n * n * sizeof *D), *shape = malloc(n * 2 * n * sizeof *shape);
+  double re[28], im[28];
+  assert_true(D && shape);
+  for (size_t i = 0; i < n * n; ++i) D[i] = r.C[i] + W * r.G[i];
+  size_t c = 0;
+  assert_int_equal(rsfd_damped_modes(n, r.M, D, r.K, re, im, shape, &c), RSFD_OK);
+  assert_true(c >= 6);
+  double kmax = 0;
+  for (size_t i = 0; i < n * n; ++i) kmax = fmax(kmax, fabs(r.K[i]));
+  for (size_t k = 0; k < 6; ++k) {
+    const double *v = &shape[k * 2 * n];
+    /* lambda^2 = (re^2 - im^2) + 2 i re im */
+    const double l2r = re[k] * re[k] - im[k] * im[k], l2i = 2 * re[k] * im[k];
+    double vmax = 0, res = 0;
+    for (size_t i = 0; i < n; ++i) vmax = fmax(vmax, hypot(v[2 * i], v[2 * i + 1]));
+    assert_close(vmax, 1.0, 1e-12, 0);
+    for (size_t i = 0; i < n; ++i) {
+      double sr = 0, si = 0;
+      for (size_t j = 0; j < n; ++j) {
+        const double ar = l2r * r.M[i * n + j] + re[k] * D[i * n + j] + r.K[i * n + j];
+        const double ai = l2i * r.M[i * n + j] + im[k] * D[i * n + j];
+        sr += ar * v[2 * j] - ai * v[2 * j + 1];
+        si += ar * v[2 * j + 1] + ai * v[2 * j];
+      }
+      res = fmax(res, hypot(sr, si));
+    }
+    assert_true(res <= 1e-9 * kmax * vmax);
+    const int want = k % 2 ? 1 : -1;
+    for (int node = 0; node < r.nodes; ++node) {
+      const double *X = &v[2 * (4 * (size_t)node)], *Y = &v[2 * (4 * (size_t)node + 2)];
+      assert_int_equal(rsfd_whirl_at(X, Y), want);
+    }
+  }
+  free(D);
+  free(shape);
+  rsfd_fe_rotor_free(&r);
+}
+
+static void whirl_closed_forms(void **state) {
+  (void)state;
+  /* x = cos wt, y = sin wt: forward; y = -sin wt: backward; a line: none */
+  const double one[2] = {1, 0}, minus_i[2] = {0, -1}, plus_i[2] = {0, 1}, half[2] = {0.5, 0};
+  const double zero[2] = {0, 0};
+  assert_int_equal(rsfd_whirl_at(one, minus_i), 1);
+  assert_int_equal(rsfd_whirl_at(one, plus_i), -1);
+  assert_int_equal(rsfd_whirl_at(one, half), 0);
+  assert_int_equal(rsfd_whirl_at(zero, zero), 0);
+}
+
 /* A disk of 10 kg (Id, Ip as a steel disk's) on a bearing of 4e6 N/m and
  * 400 N s/m in each direction: its two translational modes at
  * -zeta wn +- i wd; the tilts, with no stiffness, are rigid-body modes
@@ -167,6 +229,8 @@ int main(void) {
       cmocka_unit_test(element_matrices),
       cmocka_unit_test(friswell_example_5_9_1),
       cmocka_unit_test(friswell_example_5_9_2),
+      cmocka_unit_test(friswell_mode_shapes_and_whirl),
+      cmocka_unit_test(whirl_closed_forms),
       cmocka_unit_test(jeffcott_closed_form),
       cmocka_unit_test(bad_input),
   };
