@@ -640,8 +640,9 @@ static int run_checks(rsfd_sim *s) {
   return rsfd_sim_solve_static(s, "rsfd_sim_run");
 }
 
-int rsfd_sim_stage_run(rsfd_sim *s, const rsfd_sim_stage *st, double *y) {
-  rsfd_model *m = s->m;
+/* Empty the records and the results of the record window (the stats a
+ * stage sets are reset too; the counters are the caller's). */
+static void clear_results(rsfd_sim *s) {
   for (int i = 0; i < s->nrec; ++i) s->rec[i].n = 0; /* buffers kept for reuse */
   s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
   s->stat[RSFD_SIM_STAT_SETTLED] = -1; /* until a record window starts */
@@ -652,6 +653,11 @@ int rsfd_sim_stage_run(rsfd_sim *s, const rsfd_sim_stage *st, double *y) {
   free(s->peakf);
   s->peakf = NULL;
   s->peakg = NAN;
+}
+
+int rsfd_sim_stage_run(rsfd_sim *s, const rsfd_sim_stage *st, double *y) {
+  rsfd_model *m = s->m;
+  clear_results(s);
   int rc = RSFD_OK;
   run r;
   memset(&r, 0, sizeof r);
@@ -740,16 +746,9 @@ int rsfd_sim_stage_run(rsfd_sim *s, const rsfd_sim_stage *st, double *y) {
 int rsfd_sim_run(rsfd_sim *s) {
   if (!s) return RSFD_EINVAL;
   const double wall0 = rsfd_budget_clock();
-  for (int i = 0; i < s->nrec; ++i) s->rec[i].n = 0; /* buffers kept for reuse */
   for (int i = 1; i <= NSTAT; ++i) s->stat[i] = 0;
-  s->stat[RSFD_SIM_STAT_FAILED_ELEMENT] = -1;
-  s->stat[RSFD_SIM_STAT_SETTLED] = -1;
+  clear_results(s); /* also when the checks fail: no result of an earlier run stays */
   s->stat[RSFD_SIM_STAT_HARMONIC_ERROR] = -1;
-  free(s->maxeps);
-  s->maxeps = NULL;
-  free(s->peakf);
-  s->peakf = NULL;
-  s->peakg = NAN;
   int rc = run_checks(s);
   if (rc != RSFD_OK) return (int)(s->stat[RSFD_SIM_STAT_STATUS] = rc);
   if (s->v[RSFD_SIM_HARMONIC_TOL] > 0) {
